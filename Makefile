@@ -1,0 +1,69 @@
+# raystep: build, test, demo, bench, install.
+# `make` builds build/raystep; `make test` runs every test; `make asan` runs the C
+# tests under AddressSanitizer and UndefinedBehaviorSanitizer.
+
+CC       ?= cc
+BUILD    ?= build
+PREFIX   ?= /usr/local
+DESTDIR  ?=
+PKGS     := libcjson libpng
+OPT      ?= -O2
+SANITIZE ?=
+
+PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS))
+PKG_LIBS   := $(shell pkg-config --libs $(PKGS))
+CMOCKA_CFLAGS := $(shell pkg-config --cflags cmocka 2>/dev/null)
+CMOCKA_LIBS   := $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
+
+WARN   := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+CFLAGS_ALL := -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(OPT) -g $(PKG_CFLAGS) $(EXTRA_CFLAGS)
+LDLIBS_ALL := $(PKG_LIBS) -lm -lpthread
+
+ifeq ($(SANITIZE),1)
+CFLAGS_ALL += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+LDFLAGS_ALL += -fsanitize=address,undefined
+endif
+
+LIB_SRC  := $(filter-out src/main.c,$(wildcard src/*.c src/shapes/*.c src/accel/*.c))
+LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
+TEST_SRC := $(wildcard tests/test_*.c)
+TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+
+.PHONY: all test test-c test-js asan demo traces bench install clean
+all: $(BUILD)/raystep
+
+$(BUILD)/raystep: $(LIB_OBJ) $(BUILD)/src/main.o
+	$(CC) $(LDFLAGS_ALL) -o $@ $^ $(LDLIBS_ALL)
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) -MMD -MP -c -o $@ $<
+
+$(BUILD)/tests/%: tests/%.c $(LIB_OBJ) tests/test_util.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) $(CMOCKA_CFLAGS) -MMD -MP -o $@ $< $(LIB_OBJ) $(LDFLAGS_ALL) $(LDLIBS_ALL) $(CMOCKA_LIBS)
+
+# The C tests run from the top folder (they read lessons/ and tests/data/).
+test-c: $(TEST_BIN) $(BUILD)/raystep
+	@set -e; for t in $(TEST_BIN); do echo "== $$t"; RAYSTEP=$(BUILD)/raystep ./$$t; done
+	@RAYSTEP=$(BUILD)/raystep bash tests/cli_test.sh
+
+test: test-c
+
+asan:
+	$(MAKE) BUILD=build/asan SANITIZE=1 OPT=-O1 test-c
+
+DEMO_SCENE := lessons/01-first-image/scene.json
+demo: $(BUILD)/raystep
+	$(BUILD)/raystep render $(DEMO_SCENE) -o $(BUILD)/demo.png --size 640x480
+	$(BUILD)/raystep trace $(DEMO_SCENE) --pixel 120,110 -o $(BUILD)/demo-trace.json
+	@echo "wrote $(BUILD)/demo.png and $(BUILD)/demo-trace.json"
+
+install: $(BUILD)/raystep
+	install -d $(DESTDIR)$(PREFIX)/bin
+	install -m 755 $(BUILD)/raystep $(DESTDIR)$(PREFIX)/bin/raystep
+
+clean:
+	rm -rf build
+
+-include $(LIB_OBJ:.o=.d) $(BUILD)/src/main.d $(TEST_BIN:=.d)

@@ -1,0 +1,291 @@
+/* main.c: the raystep command line: render, trace, --help, --version.
+ * Lesson 01: `raystep render` runs the lecture's Image() loop over a scene file. */
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "accel/accel.h"
+#include "error.h"
+#include "fileio.h"
+#include "image.h"
+#include "render.h"
+#include "scene.h"
+#include "trace.h"
+#include "trace_scene.h"
+
+#define RS_VERSION "0.1.0"
+
+static const char usage_text[] =
+    "usage: raystep render SCENE.json -o OUT.png [options]\n"
+    "       raystep trace  SCENE.json --pixel I,J [-o TRACE.json] [options]\n"
+    "       raystep --help | --version\n"
+    "\n"
+    "options (render and trace):\n"
+    "  --size WxH              image size (default: the scene's \"image\")\n"
+    "  --accel KIND            list (brute force, default), bounds, bvh, grid, octree, bsp\n"
+    "  --sphere METHOD         algebraic (default) or geometric: the lecture's two ray-sphere tests\n"
+    "  --triangle METHOD       edges (default) or barycentric: the lecture's two inside tests\n"
+    "  --spp N                 samples per pixel on a regular sub-grid; a square: 1, 4, 9, ... (default 1)\n"
+    "render:\n"
+    "  -o, --output OUT.png    the image to write (required)\n"
+    "  --threads N             worker threads (default: all cores)\n"
+    "  --quiet                 no progress bar\n"
+    "trace:\n"
+    "  --pixel I,J             the pixel to trace: column I from the left, row J from the top\n"
+    "  -o, --output TRACE.json where to write the trace (default: standard output)\n"
+    "  --max-steps N           stop recording after N steps (default 100000)\n"
+    "\n"
+    "Exit status: 0 success, 1 run-time failure (I/O), 2 bad usage or invalid scene.\n";
+
+typedef struct cli {
+    const char *command;      /* "render" or "trace" */
+    const char *scene_path;
+    const char *output;
+    int width, height;        /* 0: from the scene */
+    rs_accel_kind accel;
+    rs_methods methods;
+    int spp;
+    int threads;              /* 0: all cores */
+    bool quiet;
+    bool have_pixel;
+    int pixel_i, pixel_j;
+    long max_steps;
+} cli;
+
+static int usage_error(const char *fmt, const char *arg)
+{
+    fprintf(stderr, "raystep: ");
+    fprintf(stderr, fmt, arg);
+    fprintf(stderr, "\n(see raystep --help)\n");
+    return 2;
+}
+
+/* A whole decimal number in [lo, hi]; false otherwise. */
+static bool parse_long(const char *s, long lo, long hi, long *out)
+{
+    if (s == NULL || *s == '\0') return false;
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (errno != 0 || *end != '\0' || v < lo || v > hi) return false;
+    *out = v;
+    return true;
+}
+
+/* "A<sep>B" as two whole numbers in [lo, hi]. */
+static bool parse_pair(const char *s, char sep, long lo, long hi, long *a, long *b)
+{
+    const char *mid = strchr(s, sep);
+    if (mid == NULL || mid - s >= 32) return false;
+    char first[32];
+    memcpy(first, s, (size_t)(mid - s));
+    first[mid - s] = '\0';
+    return parse_long(first, lo, hi, a) && parse_long(mid + 1, lo, hi, b);
+}
+
+static bool takes_value(const char *opt)
+{
+    static const char *const with_value[] = {"-o", "--output", "--size", "--accel", "--sphere", "--triangle",
+                                             "--spp", "--threads", "--pixel", "--max-steps"};
+    for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
+        if (strcmp(opt, with_value[k]) == 0) return true;
+    return false;
+}
+
+static int parse_args(int argc, char **argv, cli *c)
+{
+    memset(c, 0, sizeof *c);
+    c->accel = RS_ACCEL_LIST;
+    c->methods.sphere = RS_SPHERE_ALGEBRAIC;
+    c->methods.triangle = RS_TRIANGLE_EDGES;
+    c->spp = 1;
+    c->max_steps = RS_TRACE_DEFAULT_MAX_STEPS;
+    c->command = argv[1];
+    for (int k = 2; k < argc; k++) {
+        const char *a = argv[k];
+        const char *v = (k + 1 < argc) ? argv[k + 1] : NULL;
+        long x, y;
+        if (a[0] != '-' || strcmp(a, "-") == 0) {
+            if (c->scene_path != NULL) return usage_error("unexpected argument '%s'", a);
+            c->scene_path = a;
+            continue;
+        }
+        if (strcmp(a, "--quiet") == 0) { c->quiet = true; continue; }
+        if (!takes_value(a)) return usage_error("unknown option '%s'", a);
+        if (v == NULL) return usage_error("option %s needs a value", a);
+        k++;
+        if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
+            c->output = v;
+        } else if (strcmp(a, "--size") == 0) {
+            if (!parse_pair(v, 'x', 1, RS_MAX_IMAGE_SIDE, &x, &y) || x * y > RS_MAX_IMAGE_PIXELS)
+                return usage_error("--size wants WxH with each side from 1 to 16384 and at most 64 Mpixels, got '%s'", v);
+            c->width = (int)x;
+            c->height = (int)y;
+        } else if (strcmp(a, "--accel") == 0) {
+            if (!rs_accel_kind_parse(v, &c->accel))
+                return usage_error("--accel wants list, bounds, bvh, grid, octree or bsp, got '%s'", v);
+        } else if (strcmp(a, "--sphere") == 0) {
+            if (strcmp(v, "algebraic") == 0) c->methods.sphere = RS_SPHERE_ALGEBRAIC;
+            else if (strcmp(v, "geometric") == 0) c->methods.sphere = RS_SPHERE_GEOMETRIC;
+            else return usage_error("--sphere wants algebraic or geometric, got '%s'", v);
+        } else if (strcmp(a, "--triangle") == 0) {
+            if (strcmp(v, "edges") == 0) c->methods.triangle = RS_TRIANGLE_EDGES;
+            else if (strcmp(v, "barycentric") == 0) c->methods.triangle = RS_TRIANGLE_BARYCENTRIC;
+            else return usage_error("--triangle wants edges or barycentric, got '%s'", v);
+        } else if (strcmp(a, "--spp") == 0) {
+            if (!parse_long(v, 1, 1024, &x)) return usage_error("--spp wants a square from 1 to 1024, got '%s'", v);
+            long k2 = 1;
+            while (k2 * k2 < x) k2++;
+            if (k2 * k2 != x) return usage_error("--spp wants a square (1, 4, 9, 16, ...), got '%s'", v);
+            c->spp = (int)x;
+        } else if (strcmp(a, "--threads") == 0) {
+            if (!parse_long(v, 1, 256, &x)) return usage_error("--threads wants a number from 1 to 256, got '%s'", v);
+            c->threads = (int)x;
+        } else if (strcmp(a, "--pixel") == 0) {
+            if (!parse_pair(v, ',', 0, RS_MAX_IMAGE_SIDE, &x, &y))
+                return usage_error("--pixel wants I,J (two whole numbers), got '%s'", v);
+            c->have_pixel = true;
+            c->pixel_i = (int)x;
+            c->pixel_j = (int)y;
+        } else if (strcmp(a, "--max-steps") == 0) {
+            if (!parse_long(v, 1, 100000000, &x))
+                return usage_error("--max-steps wants a number from 1 to 100000000, got '%s'", v);
+            c->max_steps = x;
+        }
+    }
+    if (c->scene_path == NULL) return usage_error("%s needs a scene file", c->command);
+    return 0;
+}
+
+static int fail(const rs_error *err)
+{
+    rs_error_print(err, stderr);
+    return err->status != 0 ? err->status : 1;
+}
+
+static void fill_render_options(const cli *c, const rs_scene *scene, rs_render_options *opt)
+{
+    opt->width = c->width > 0 ? c->width : scene->width;
+    opt->height = c->height > 0 ? c->height : scene->height;
+    opt->spp = c->spp;
+    opt->methods = c->methods;
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    opt->threads = c->threads > 0 ? c->threads : (int)(cores > 0 ? (cores < 256 ? cores : 256) : 1);
+    opt->progress = !c->quiet && isatty(STDERR_FILENO);
+}
+
+static int run_render(const cli *c, const rs_scene *scene, const rs_accel *accel)
+{
+    rs_error err = {0};
+    if (c->output == NULL) return usage_error("%s", "render needs -o OUT.png");
+    rs_render_options opt;
+    fill_render_options(c, scene, &opt);
+    rs_image img;
+    if (!rs_render(scene, accel, &opt, &img, NULL, &err)) return fail(&err);
+    bool ok = rs_png_write(c->output, &img, &err);
+    rs_image_free(&img);
+    return ok ? 0 : fail(&err);
+}
+
+static int run_trace(const cli *c, const rs_scene *scene, const rs_accel *accel)
+{
+    rs_error err = {0};
+    rs_render_options opt;
+    fill_render_options(c, scene, &opt);
+    if (!c->have_pixel) return usage_error("%s", "trace needs --pixel I,J");
+    if (c->pixel_i >= opt.width || c->pixel_j >= opt.height) {
+        char buf[96];
+        snprintf(buf, sizeof buf, "%d,%d", c->pixel_i, c->pixel_j);
+        fprintf(stderr, "raystep: --pixel %s is outside the %dx%d image\n", buf, opt.width, opt.height);
+        return 2;
+    }
+    rs_trace *tr = rs_trace_create(c->max_steps);
+    if (tr == NULL) {
+        fprintf(stderr, "raystep: out of memory\n");
+        return 1;
+    }
+    rs_step *h = rs_trace_header(tr);
+    rs_step_str(h, "format", "raystep-trace");
+    rs_step_int(h, "version", 1);
+    rs_step_str(h, "scene", c->scene_path);
+    long image[2] = {opt.width, opt.height}, pixel[2] = {c->pixel_i, c->pixel_j};
+    rs_step_ints(h, "image", image, 2);
+    rs_step_ints(h, "pixel", pixel, 2);
+    rs_step_str(h, "accel", rs_accel_kind_name(rs_accel_get_kind(accel)));
+    rs_step *m = rs_step_obj(h, "methods");
+    rs_step_str(m, "sphere", opt.methods.sphere == RS_SPHERE_GEOMETRIC ? "geometric" : "algebraic");
+    rs_step_str(m, "triangle", opt.methods.triangle == RS_TRIANGLE_BARYCENTRIC ? "barycentric" : "edges");
+    rs_step_int(h, "spp", opt.spp);
+    rs_step_num(h, "epsilon", RS_T_EPS);
+    rs_trace_describe_scene(tr, scene);
+
+    rs_sample first;
+    rs_stats stats = {0};
+    const rs_vec3 color = rs_render_pixel(scene, accel, &opt, c->pixel_i, c->pixel_j, &first, &stats, tr);
+    rs_trace_describe_hit(tr, &first, color);
+    rs_step *st = rs_step_obj(rs_trace_footer(tr), "stats");
+    rs_step_int(st, "rays", (long)stats.rays);
+    rs_step_int(st, "primitive_tests", (long)stats.prim_tests);
+    rs_step_int(st, "node_visits", (long)stats.node_visits);
+
+    char *text = rs_trace_print(tr);
+    rs_trace_destroy(tr);
+    if (text == NULL) {
+        fprintf(stderr, "raystep: out of memory printing the trace\n");
+        return 1;
+    }
+    int status = 0;
+    if (c->output == NULL || strcmp(c->output, "-") == 0) {
+        if (fputs(text, stdout) == EOF || fputc('\n', stdout) == EOF) status = 1;
+    } else {
+        size_t len = strlen(text);
+        char *with_newline = malloc(len + 2);
+        if (with_newline == NULL) {
+            status = 1;
+        } else {
+            memcpy(with_newline, text, len);
+            memcpy(with_newline + len, "\n", 2);
+            if (!rs_write_text_file(c->output, with_newline, &err)) status = fail(&err);
+            free(with_newline);
+        }
+    }
+    free(text);
+    return status;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fputs(usage_text, stderr);
+        return 2;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
+        fputs(usage_text, stdout);
+        return 0;
+    }
+    if (strcmp(argv[1], "--version") == 0) {
+        printf("raystep %s\n", RS_VERSION);
+        return 0;
+    }
+    if (strcmp(argv[1], "render") != 0 && strcmp(argv[1], "trace") != 0)
+        return usage_error("unknown command '%s' (expected render or trace)", argv[1]);
+    cli c;
+    int status = parse_args(argc, argv, &c);
+    if (status != 0) return status;
+
+    rs_error err = {0};
+    rs_scene *scene = rs_scene_load(c.scene_path, stderr, &err);
+    if (scene == NULL) return fail(&err);
+    rs_accel *accel = rs_accel_build(scene, c.accel, &err);
+    if (accel == NULL) {
+        rs_scene_destroy(scene);
+        return fail(&err);
+    }
+    status = strcmp(c.command, "render") == 0 ? run_render(&c, scene, accel) : run_trace(&c, scene, accel);
+    rs_accel_destroy(accel);
+    rs_scene_destroy(scene);
+    return status;
+}

@@ -1,0 +1,956 @@
+/* scene.c: loading and validating a scene file (JSON, read through cJSON).
+ * Lesson: the scene every lecture example is cast into; a bad value is named by its path. */
+#include "scene.h"
+#include "camera.h"
+
+#include <assert.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cJSON.h>
+
+#define RS_SCENE_MAX_BYTES (64L * 1024 * 1024)   /* larger files are refused (status 2) */
+
+/* The built-in material objects use when they name none: materials[0]. */
+static const rs_material default_material = {
+    "default", {0.8, 0.8, 0.8}, {0.0, 0.0, 0.0}, 32.0,
+};
+
+/* Everything a validation step needs: where to report, and the JSON path it is at.
+ * The path grows as the loader descends ("objects" → "objects[3]" → "objects[3].radius")
+ * and shrinks back on the way out, so every message names the value it is about. */
+typedef struct loader {
+    const char *file;     /* for messages */
+    FILE *warnings;       /* unknown-key warnings, or NULL */
+    rs_error *err;        /* the caller's error record */
+    char path[256];       /* the current JSON path */
+    size_t n;             /* its length */
+} loader;
+
+/* ---- paths and messages ------------------------------------------------------------ */
+
+/* Appends s to the path; control characters (a key may hold anything) become '?'. */
+static void path_append(loader *ld, const char *s)
+{
+    for (; *s != '\0' && ld->n + 1 < sizeof ld->path; s++)
+        ld->path[ld->n++] = ((unsigned char)*s < 0x20 || *s == 0x7f) ? '?' : *s;
+    ld->path[ld->n] = '\0';
+}
+
+/* Descends into key; returns the length to restore with path_pop. */
+static size_t path_key(loader *ld, const char *key)
+{
+    size_t old = ld->n;
+    if (ld->n > 0) path_append(ld, ".");
+    path_append(ld, key);
+    return old;
+}
+
+static size_t path_index(loader *ld, int i)
+{
+    size_t old = ld->n;
+    char buf[24];
+    snprintf(buf, sizeof buf, "[%d]", i);
+    path_append(ld, buf);
+    return old;
+}
+
+static void path_pop(loader *ld, size_t old)
+{
+    ld->n = old;
+    ld->path[old] = '\0';
+}
+
+/* Fills the error (status 2) at the current path; returns false for `return fail(...)`. */
+static bool fail(loader *ld, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static bool fail(loader *ld, const char *fmt, ...)
+{
+    char msg[256];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    rs_error_set(ld->err, RS_ERR_INPUT, ld->file, ld->path, "%s", msg);
+    return false;
+}
+
+/* Same, at the field `key` below the current path. */
+static bool fail_at(loader *ld, const char *key, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static bool fail_at(loader *ld, const char *key, const char *fmt, ...)
+{
+    char msg[256];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    size_t old = path_key(ld, key);
+    rs_error_set(ld->err, RS_ERR_INPUT, ld->file, ld->path, "%s", msg);
+    path_pop(ld, old);
+    return false;
+}
+
+static bool fail_oom(loader *ld)
+{
+    rs_error_set(ld->err, RS_ERR_RUNTIME, ld->file, NULL, "out of memory");
+    return false;
+}
+
+/* A number as short as it can be written and still read back exactly. */
+static const char *fmt_num(char buf[32], double v)
+{
+    snprintf(buf, 32, "%.15g", v);
+    if (strtod(buf, NULL) != v) snprintf(buf, 32, "%.17g", v);
+    return buf;
+}
+
+/* A user's string, fit for quoting in a message: at most 40 bytes, no control characters. */
+static const char *quoted(char buf[48], const char *s)
+{
+    size_t n = 0;
+    for (; s[n] != '\0' && n < 40; n++)
+        buf[n] = ((unsigned char)s[n] < 0x20 || s[n] == 0x7f || s[n] == '"') ? '?' : s[n];
+    if (s[n] != '\0') {
+        if (((unsigned char)s[n] & 0xC0) == 0x80) {   /* cut before a split UTF-8 character */
+            while (n > 0 && ((unsigned char)buf[n - 1] & 0xC0) == 0x80) n--;
+            if (n > 0) n--;
+        }
+        memcpy(buf + n, "...", 4);
+    } else {
+        buf[n] = '\0';
+    }
+    return buf;
+}
+
+static const char *type_name(const cJSON *v)
+{
+    if (cJSON_IsNumber(v)) return "a number";
+    if (cJSON_IsString(v)) return "a string";
+    if (cJSON_IsArray(v)) return "an array";
+    if (cJSON_IsObject(v)) return "an object";
+    if (cJSON_IsTrue(v)) return "true";
+    if (cJSON_IsFalse(v)) return "false";
+    if (cJSON_IsNull(v)) return "null";
+    return "an invalid value";
+}
+
+static bool is_note_key(const char *key)
+{
+    return strcmp(key, "comment") == 0 || key[0] == '_';
+}
+
+/* ---- suggestions: the nearest known key ------------------------------------------ */
+
+/* Edit distance with adjacent transpositions ("raduis" is one edit from "radius"). */
+static int edit_distance(const char *a, const char *b)
+{
+    enum { MAX = 32 };
+    size_t la = strlen(a), lb = strlen(b);
+    if (la >= MAX || lb >= MAX) return MAX;
+    int d[MAX + 1][MAX + 1];
+    for (size_t i = 0; i <= la; i++) d[i][0] = (int)i;
+    for (size_t j = 0; j <= lb; j++) d[0][j] = (int)j;
+    for (size_t i = 1; i <= la; i++) {
+        for (size_t j = 1; j <= lb; j++) {
+            int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+            int best = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < best) best = d[i][j - 1] + 1;
+            if (d[i - 1][j - 1] + cost < best) best = d[i - 1][j - 1] + cost;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+                d[i - 2][j - 2] + 1 < best)
+                best = d[i - 2][j - 2] + 1;
+            d[i][j] = best;
+        }
+    }
+    return d[la][lb];
+}
+
+/* Keeps cand as *best when it is within 2 edits of word, nearer than *best so far and
+ * not a wholesale rewrite ("x" is not a misspelling of "d"). */
+static void consider(const char *word, const char *cand, const char **best, int *best_d)
+{
+    int d = edit_distance(word, cand);
+    size_t longest = strlen(word) > strlen(cand) ? strlen(word) : strlen(cand);
+    if (d <= 2 && d < *best_d && (size_t)d < longest) {
+        *best = cand;
+        *best_d = d;
+    }
+}
+
+/* The nearest candidate within 2 edits of word, or NULL. */
+static const char *nearest(const char *word, const char *const *candidates, int n)
+{
+    const char *best = NULL;
+    int best_d = 3;
+    for (int k = 0; k < n; k++) consider(word, candidates[k], &best, &best_d);
+    return best;
+}
+
+/* ---- object checks: duplicates and unknown keys ------------------------------------ */
+
+typedef struct key_ref {
+    const char *key;
+    int index;            /* position in the object, to report the first repeat in file order */
+} key_ref;
+
+static int key_ref_cmp(const void *pa, const void *pb)
+{
+    const key_ref *a = pa, *b = pb;
+    int c = strcmp(a->key, b->key);
+    return c != 0 ? c : (a->index > b->index) - (a->index < b->index);
+}
+
+/* Rejects an object with a key given twice (cJSON keeps both; which one would win?).
+ * Sorting keeps this O(n log n) for objects with many keys. */
+static bool check_duplicates(loader *ld, const cJSON *obj)
+{
+    int n = cJSON_GetArraySize(obj);
+    if (n < 2) return true;
+    key_ref *refs = malloc((size_t)n * sizeof *refs);
+    if (refs == NULL) return fail_oom(ld);
+    int k = 0;
+    const cJSON *item;
+    cJSON_ArrayForEach(item, obj) {
+        refs[k].key = item->string != NULL ? item->string : "";
+        refs[k].index = k;
+        k++;
+    }
+    qsort(refs, (size_t)n, sizeof *refs, key_ref_cmp);
+    int first = -1;
+    const char *dup = NULL;
+    for (k = 1; k < n; k++) {
+        if (strcmp(refs[k].key, refs[k - 1].key) == 0 && (first < 0 || refs[k].index < first)) {
+            first = refs[k].index;
+            dup = refs[k].key;
+        }
+    }
+    bool ok = true;
+    if (dup != NULL) ok = fail_at(ld, dup, "duplicate key");
+    free(refs);
+    return ok;
+}
+
+/* Warns about keys not in known (nor notes: "comment", "_..."); loading goes on. */
+static void warn_unknown_keys(loader *ld, const cJSON *obj, const char *const *known, int n_known)
+{
+    const cJSON *item;
+    cJSON_ArrayForEach(item, obj) {
+        const char *key = item->string != NULL ? item->string : "";
+        if (is_note_key(key)) continue;
+        bool found = false;
+        for (int k = 0; k < n_known && !found; k++) found = strcmp(key, known[k]) == 0;
+        if (found || ld->warnings == NULL) continue;
+        const char *hint = nearest(key, known, n_known);
+        size_t old = path_key(ld, key);
+        if (ld->file[0] != '\0') fprintf(ld->warnings, "raystep: %s: ", ld->file);
+        else fprintf(ld->warnings, "raystep: ");
+        fprintf(ld->warnings, "%s: warning: unknown key", ld->path);
+        if (hint != NULL) fprintf(ld->warnings, " (did you mean \"%s\"?)", hint);
+        fprintf(ld->warnings, "\n");
+        path_pop(ld, old);
+    }
+}
+
+/* Duplicates, then unknown keys: the checks every object of the scene gets first. */
+static bool check_object(loader *ld, const cJSON *obj, const char *const *known, int n_known)
+{
+    if (!check_duplicates(ld, obj)) return false;
+    warn_unknown_keys(ld, obj, known, n_known);
+    return true;
+}
+
+#define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
+
+/* ---- values ------------------------------------------------------------------------ */
+
+static const cJSON *member(const cJSON *obj, const char *key)
+{
+    return cJSON_GetObjectItemCaseSensitive(obj, key);
+}
+
+/* A finite number at the current path. */
+static bool get_number(loader *ld, const cJSON *v, double *out)
+{
+    if (!cJSON_IsNumber(v)) return fail(ld, "expected a number, got %s", type_name(v));
+    if (!isfinite(v->valuedouble)) return fail(ld, "must be finite");
+    *out = v->valuedouble;
+    return true;
+}
+
+/* An array of 3 finite numbers at the current path. */
+static bool get_vec3(loader *ld, const cJSON *v, rs_vec3 *out)
+{
+    if (!cJSON_IsArray(v)) return fail(ld, "expected an array of 3 numbers, got %s", type_name(v));
+    int n = cJSON_GetArraySize(v);
+    if (n != 3) return fail(ld, "expected an array of 3 numbers, got %d element%s", n, n == 1 ? "" : "s");
+    double c[3];
+    int k = 0;
+    const cJSON *e;
+    cJSON_ArrayForEach(e, v) {
+        size_t old = path_index(ld, k);
+        if (!get_number(ld, e, &c[k])) return false;
+        path_pop(ld, old);
+        k++;
+    }
+    *out = rs_v3(c[0], c[1], c[2]);
+    return true;
+}
+
+/* obj[key] as a number: def when absent and not required. */
+static bool number_field(loader *ld, const cJSON *obj, const char *key, bool required, double def,
+                         double *out)
+{
+    const cJSON *v = member(obj, key);
+    if (v == NULL) {
+        if (required) return fail_at(ld, key, "missing required field");
+        *out = def;
+        return true;
+    }
+    size_t old = path_key(ld, key);
+    bool ok = get_number(ld, v, out);
+    path_pop(ld, old);
+    return ok;
+}
+
+static bool vec3_field(loader *ld, const cJSON *obj, const char *key, bool required, rs_vec3 def,
+                       rs_vec3 *out)
+{
+    const cJSON *v = member(obj, key);
+    if (v == NULL) {
+        if (required) return fail_at(ld, key, "missing required field");
+        *out = def;
+        return true;
+    }
+    size_t old = path_key(ld, key);
+    bool ok = get_vec3(ld, v, out);
+    path_pop(ld, old);
+    return ok;
+}
+
+/* A colour: 3 numbers each in [0, max] (max is INFINITY for light, which may exceed 1). */
+static bool color_field(loader *ld, const cJSON *obj, const char *key, rs_vec3 def, double max,
+                        rs_vec3 *out)
+{
+    if (!vec3_field(ld, obj, key, false, def, out)) return false;
+    for (int k = 0; k < 3; k++) {
+        double c = rs_vget(*out, k);
+        if (c >= 0.0 && c <= max) continue;
+        char num[32];
+        size_t old = path_key(ld, key);
+        path_index(ld, k);
+        if (max == 1.0) fail(ld, "must be in [0, 1], got %s", fmt_num(num, c));
+        else fail(ld, "must be at least 0, got %s", fmt_num(num, c));
+        path_pop(ld, old);
+        return false;
+    }
+    return true;
+}
+
+/* obj[key] as a string, or NULL when absent (and not required). */
+static bool string_field(loader *ld, const cJSON *obj, const char *key, bool required, const char **out)
+{
+    const cJSON *v = member(obj, key);
+    *out = NULL;
+    if (v == NULL) return required ? fail_at(ld, key, "missing required field") : true;
+    if (!cJSON_IsString(v) || v->valuestring == NULL)
+        return fail_at(ld, key, "expected a string, got %s", type_name(v));
+    *out = v->valuestring;
+    return true;
+}
+
+/* Scales v to unit length without overflow or underflow; false for the zero vector. */
+static bool unit_vector(rs_vec3 v, rs_vec3 *out, double *len)
+{
+    double m = fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z)));
+    if (!(m > 0.0)) return false;
+    rs_vec3 w = rs_scale(v, 1.0 / m);
+    double lw = rs_length(w);
+    *out = rs_scale(w, 1.0 / lw);
+    if (len != NULL) *len = m * lw;
+    return true;
+}
+
+/* obj[key] as a non-zero direction, returned unit (and its length when len is not NULL). */
+static bool direction_field(loader *ld, const cJSON *obj, const char *key, rs_vec3 *out, double *len)
+{
+    rs_vec3 v;
+    if (!vec3_field(ld, obj, key, true, rs_v3(0, 0, 0), &v)) return false;
+    if (!unit_vector(v, out, len)) return fail_at(ld, key, "must not be the zero vector");
+    return true;
+}
+
+/* An object at the current path, else an error naming what was found. */
+static bool expect_object(loader *ld, const cJSON *v)
+{
+    return cJSON_IsObject(v) ? true : fail(ld, "expected an object, got %s", type_name(v));
+}
+
+/* ---- the sections of the scene ----------------------------------------------------- */
+
+static bool load_camera(loader *ld, const cJSON *root, rs_camera *cam)
+{
+    static const char *const keys[] = {"eye", "towards", "up", "half_angle", "distance"};
+    const cJSON *c = member(root, "camera");
+    if (c == NULL) return fail_at(ld, "camera", "missing required field");
+    size_t old = path_key(ld, "camera");
+    char num[32];
+    if (!expect_object(ld, c) || !check_object(ld, c, keys, COUNT(keys))) return false;
+    if (!vec3_field(ld, c, "eye", true, rs_v3(0, 0, 0), &cam->eye)) return false;
+    if (!direction_field(ld, c, "towards", &cam->towards, NULL)) return false;
+    if (!direction_field(ld, c, "up", &cam->up, NULL)) return false;
+    if (!number_field(ld, c, "half_angle", false, 30.0, &cam->half_angle)) return false;
+    if (!(cam->half_angle > 0.0 && cam->half_angle < 90.0))
+        return fail_at(ld, "half_angle", "must be between 0 and 90 degrees (both excluded), got %s",
+                       fmt_num(num, cam->half_angle));
+    if (!number_field(ld, c, "distance", false, 1.0, &cam->distance)) return false;
+    if (!(cam->distance > 0.0))
+        return fail_at(ld, "distance", "must be positive, got %s", fmt_num(num, cam->distance));
+    /* right = normalize(towards × up), up' = right × towards; needs up not along towards. */
+    if (!rs_camera_setup(cam)) return fail_at(ld, "up", "must not be parallel to camera.towards");
+    path_pop(ld, old);
+    return true;
+}
+
+static bool image_side(loader *ld, const cJSON *img, const char *key, int *out)
+{
+    double v;
+    char num[32];
+    if (!number_field(ld, img, key, true, 0.0, &v)) return false;
+    if (v != floor(v)) return fail_at(ld, key, "must be an integer, got %s", fmt_num(num, v));
+    if (v < 1.0) return fail_at(ld, key, "must be at least 1, got %s", fmt_num(num, v));
+    if (v > RS_MAX_IMAGE_SIDE)
+        return fail_at(ld, key, "must be at most %d, got %s", RS_MAX_IMAGE_SIDE, fmt_num(num, v));
+    *out = (int)v;
+    return true;
+}
+
+static bool load_image(loader *ld, const cJSON *root, rs_scene *scene)
+{
+    static const char *const keys[] = {"width", "height"};
+    const cJSON *img = member(root, "image");
+    scene->width = 320;
+    scene->height = 240;
+    if (img == NULL) return true;
+    size_t old = path_key(ld, "image");
+    if (!expect_object(ld, img) || !check_object(ld, img, keys, COUNT(keys))) return false;
+    if (!image_side(ld, img, "width", &scene->width)) return false;
+    if (!image_side(ld, img, "height", &scene->height)) return false;
+    long pixels = (long)scene->width * scene->height;
+    if (pixels > RS_MAX_IMAGE_PIXELS)
+        return fail(ld, "%dx%d is %ld pixels, more than the limit of %ld", scene->width,
+                    scene->height, pixels, (long)RS_MAX_IMAGE_PIXELS);
+    path_pop(ld, old);
+    return true;
+}
+
+static bool load_light(loader *ld, const cJSON *l, rs_light *light)
+{
+    static const char *const point_keys[] = {"type", "position", "color"};
+    static const char *const dir_keys[] = {"type", "direction", "color"};
+    const char *type;
+    char q[48];
+    if (!expect_object(ld, l) || !check_duplicates(ld, l)) return false;
+    if (!string_field(ld, l, "type", true, &type)) return false;
+    if (strcmp(type, "point") == 0) {
+        warn_unknown_keys(ld, l, point_keys, COUNT(point_keys));
+        light->type = RS_LIGHT_POINT;
+        if (!vec3_field(ld, l, "position", true, rs_v3(0, 0, 0), &light->position)) return false;
+    } else if (strcmp(type, "directional") == 0) {
+        warn_unknown_keys(ld, l, dir_keys, COUNT(dir_keys));
+        light->type = RS_LIGHT_DIRECTIONAL;
+        if (!direction_field(ld, l, "direction", &light->direction, NULL)) return false;
+    } else {
+        return fail_at(ld, "type", "unknown light type \"%s\" (expected point or directional)",
+                       quoted(q, type));
+    }
+    return color_field(ld, l, "color", rs_v3(1, 1, 1), INFINITY, &light->color);
+}
+
+static bool load_lights(loader *ld, const cJSON *root, rs_scene *scene)
+{
+    const cJSON *ls = member(root, "lights");
+    if (ls == NULL) return true;
+    size_t old = path_key(ld, "lights");
+    if (!cJSON_IsArray(ls)) return fail(ld, "expected an array, got %s", type_name(ls));
+    int n = cJSON_GetArraySize(ls);
+    scene->lights = calloc((size_t)(n > 0 ? n : 1), sizeof *scene->lights);
+    if (scene->lights == NULL) return fail_oom(ld);
+    const cJSON *l;
+    cJSON_ArrayForEach(l, ls) {
+        size_t at = path_index(ld, scene->n_lights);
+        if (!load_light(ld, l, &scene->lights[scene->n_lights])) return false;
+        scene->n_lights++;
+        path_pop(ld, at);
+    }
+    path_pop(ld, old);
+    return true;
+}
+
+static bool load_material(loader *ld, const cJSON *m, rs_material *mat)
+{
+    static const char *const keys[] = {"diffuse", "specular", "shininess"};
+    char num[32];
+    if (!expect_object(ld, m) || !check_object(ld, m, keys, COUNT(keys))) return false;
+    if (!color_field(ld, m, "diffuse", default_material.diffuse, 1.0, &mat->diffuse)) return false;
+    if (!color_field(ld, m, "specular", default_material.specular, 1.0, &mat->specular)) return false;
+    if (!number_field(ld, m, "shininess", false, default_material.shininess, &mat->shininess))
+        return false;
+    if (!(mat->shininess >= 0.0))
+        return fail_at(ld, "shininess", "must be at least 0, got %s", fmt_num(num, mat->shininess));
+    return true;
+}
+
+/* materials[0] is the built-in "default" (or the scene's own "default"); the rest follow
+ * in file order. Keys "comment" and "_..." in the map are notes, not materials. */
+static bool load_materials(loader *ld, const cJSON *root, rs_scene *scene)
+{
+    const cJSON *ms = member(root, "materials");
+    int n = 0;
+    const cJSON *m;
+    if (ms != NULL) {
+        if (!cJSON_IsObject(ms)) return fail_at(ld, "materials", "expected an object, got %s", type_name(ms));
+        size_t old = path_key(ld, "materials");
+        if (!check_duplicates(ld, ms)) return false;
+        path_pop(ld, old);
+        n = cJSON_GetArraySize(ms);
+    }
+    scene->materials = calloc((size_t)n + 1, sizeof *scene->materials);
+    if (scene->materials == NULL) return fail_oom(ld);
+    scene->materials[0] = default_material;
+    scene->n_materials = 1;
+    if (ms == NULL) return true;
+    size_t old = path_key(ld, "materials");
+    cJSON_ArrayForEach(m, ms) {
+        const char *name = m->string != NULL ? m->string : "";
+        char q[48];
+        if (is_note_key(name)) continue;
+        if (strlen(name) > RS_NAME_MAX - 1)
+            return fail(ld, "name \"%s\" is longer than %d characters", quoted(q, name), RS_NAME_MAX - 1);
+        bool is_default = strcmp(name, "default") == 0;
+        rs_material *mat = &scene->materials[is_default ? 0 : scene->n_materials];
+        size_t at = path_key(ld, name);
+        if (!load_material(ld, m, mat)) return false;
+        snprintf(mat->name, sizeof mat->name, "%s", name);
+        if (!is_default) scene->n_materials++;
+        path_pop(ld, at);
+    }
+    path_pop(ld, old);
+    return true;
+}
+
+/* Material names sorted, to resolve every object's "material" in O(log n). */
+typedef struct name_index {
+    const char *name;
+    int material;
+} name_index;
+
+static int name_index_cmp(const void *pa, const void *pb)
+{
+    return strcmp(((const name_index *)pa)->name, ((const name_index *)pb)->name);
+}
+
+typedef struct object_kind {
+    const char *type;
+    int shape;            /* an rs_shape_type, or -1: in the contract, not supported yet */
+} object_kind;
+
+static const object_kind object_kinds[] = {
+    {"sphere", RS_SHAPE_SPHERE}, {"plane", RS_SHAPE_PLANE}, {"triangle", RS_SHAPE_TRIANGLE},
+    {"box", -1}, {"cylinder", -1}, {"cone", -1}, {"ellipsoid", -1}, {"polygon", -1}, {"mesh", -1},
+};
+
+static bool load_shape(loader *ld, const cJSON *o, rs_shape *s)
+{
+    char num[32];
+    switch (s->type) {
+    case RS_SHAPE_SPHERE: {
+        rs_sphere *sp = &s->u.sphere;
+        if (!vec3_field(ld, o, "center", true, rs_v3(0, 0, 0), &sp->O)) return false;
+        if (!number_field(ld, o, "radius", true, 0.0, &sp->r)) return false;
+        if (!(sp->r > 0.0)) return fail_at(ld, "radius", "must be positive, got %s", fmt_num(num, sp->r));
+        return true;
+    }
+    case RS_SHAPE_PLANE: {
+        /* P·N + d = 0 with N unit: divide N and d by |N|, the same plane. */
+        rs_plane *pl = &s->u.plane;
+        double len, d;
+        if (!direction_field(ld, o, "normal", &pl->N, &len)) return false;
+        if (!number_field(ld, o, "d", true, 0.0, &d)) return false;
+        pl->d = d / len;
+        if (!isfinite(pl->d)) return fail_at(ld, "d", "must be finite once divided by |normal|, got %s",
+                                             fmt_num(num, pl->d));
+        return true;
+    }
+    case RS_SHAPE_TRIANGLE: {
+        rs_triangle *tri = &s->u.triangle;
+        const cJSON *vs = member(o, "vertices");
+        if (vs == NULL) return fail_at(ld, "vertices", "missing required field");
+        size_t old = path_key(ld, "vertices");
+        if (!cJSON_IsArray(vs)) return fail(ld, "expected an array of 3 vertices, got %s", type_name(vs));
+        int n = cJSON_GetArraySize(vs);
+        if (n != 3) return fail(ld, "expected an array of 3 vertices, got %d element%s", n, n == 1 ? "" : "s");
+        int k = 0;
+        const cJSON *v;
+        cJSON_ArrayForEach(v, vs) {
+            size_t at = path_index(ld, k);
+            if (!get_vec3(ld, v, &tri->T[k])) return false;
+            path_pop(ld, at);
+            k++;
+        }
+        if (!rs_triangle_setup(tri)) {
+            rs_vec3 cross = rs_cross(rs_sub(tri->T[1], tri->T[0]), rs_sub(tri->T[2], tri->T[0]));
+            if (!rs_vfinite(cross)) return fail(ld, "triangle too large: its normal overflows");
+            return fail(ld, "degenerate triangle (its vertices are collinear)");
+        }
+        path_pop(ld, old);
+        return true;
+    }
+    case RS_SHAPE_COUNT: break;
+    }
+    return fail(ld, "unknown shape");
+}
+
+static bool load_object(loader *ld, const cJSON *o, const name_index *names, int n_names,
+                        rs_object *obj, rs_shape *s)
+{
+    static const char *const keys[RS_SHAPE_COUNT][6] = {
+        [RS_SHAPE_SPHERE] = {"type", "name", "material", "center", "radius"},
+        [RS_SHAPE_PLANE] = {"type", "name", "material", "normal", "d"},
+        [RS_SHAPE_TRIANGLE] = {"type", "name", "material", "vertices"},
+    };
+    static const int n_keys[RS_SHAPE_COUNT] = {5, 5, 4};
+    const char *type, *name, *material;
+    char q[48];
+    if (!expect_object(ld, o) || !check_duplicates(ld, o)) return false;
+    if (!string_field(ld, o, "type", true, &type)) return false;
+    int kind = -1;
+    for (int k = 0; k < COUNT(object_kinds) && kind < 0; k++)
+        if (strcmp(type, object_kinds[k].type) == 0) kind = k;
+    if (kind < 0)
+        return fail_at(ld, "type", "unknown object type \"%s\" (expected sphere, plane or triangle)",
+                       quoted(q, type));
+    if (object_kinds[kind].shape < 0) return fail_at(ld, "type", "type \"%s\" is not supported yet", type);
+    s->type = obj->type = (rs_shape_type)object_kinds[kind].shape;
+    warn_unknown_keys(ld, o, keys[s->type], n_keys[s->type]);
+
+    if (!string_field(ld, o, "name", false, &name)) return false;
+    if (name != NULL && strlen(name) > RS_NAME_MAX - 1)
+        return fail_at(ld, "name", "must be at most %d characters, got %zu", RS_NAME_MAX - 1, strlen(name));
+    snprintf(obj->name, sizeof obj->name, "%s", name != NULL ? name : "");
+
+    if (!string_field(ld, o, "material", false, &material)) return false;
+    obj->material = 0;
+    if (material != NULL) {
+        name_index key = {material, 0};
+        const name_index *hit = bsearch(&key, names, (size_t)n_names, sizeof *names, name_index_cmp);
+        if (hit == NULL) {
+            /* Suggest a near name; scanning is fine here, this is the failing path. */
+            const char *best = NULL;
+            int best_d = 3;
+            for (int k = 0; k < n_names; k++) consider(material, names[k].name, &best, &best_d);
+            char qb[48];
+            if (best != NULL)
+                return fail_at(ld, "material", "unknown material \"%s\" (did you mean \"%s\"?)",
+                               quoted(q, material), quoted(qb, best));
+            return fail_at(ld, "material", "unknown material \"%s\"", quoted(q, material));
+        }
+        obj->material = hit->material;
+    }
+    return load_shape(ld, o, s);
+}
+
+/* Each object is one primitive for now: objects[k] owns prims[k] alone. */
+static bool load_objects(loader *ld, const cJSON *root, rs_scene *scene)
+{
+    const cJSON *os = member(root, "objects");
+    if (os == NULL) return fail_at(ld, "objects", "missing required field");
+    size_t old = path_key(ld, "objects");
+    if (!cJSON_IsArray(os)) return fail(ld, "expected an array, got %s", type_name(os));
+    int n = cJSON_GetArraySize(os);
+    size_t alloc = (size_t)(n > 0 ? n : 1);
+    scene->objects = calloc(alloc, sizeof *scene->objects);
+    scene->prims = calloc(alloc, sizeof *scene->prims);
+    scene->prim_object = calloc(alloc, sizeof *scene->prim_object);
+    name_index *names = malloc((size_t)scene->n_materials * sizeof *names);
+    if (scene->objects == NULL || scene->prims == NULL || scene->prim_object == NULL || names == NULL) {
+        free(names);
+        return fail_oom(ld);
+    }
+    for (int k = 0; k < scene->n_materials; k++) {
+        names[k].name = scene->materials[k].name;
+        names[k].material = k;
+    }
+    qsort(names, (size_t)scene->n_materials, sizeof *names, name_index_cmp);
+    const cJSON *o;
+    bool ok = true;
+    cJSON_ArrayForEach(o, os) {
+        int k = scene->n_objects;
+        size_t at = path_index(ld, k);
+        ok = load_object(ld, o, names, scene->n_materials, &scene->objects[k], &scene->prims[k]);
+        if (!ok) break;
+        scene->objects[k].first_prim = k;
+        scene->objects[k].n_prims = 1;
+        scene->prim_object[k] = k;
+        scene->n_objects = scene->n_prims = k + 1;
+        path_pop(ld, at);
+    }
+    free(names);
+    if (ok) path_pop(ld, old);
+    return ok;
+}
+
+static bool load_root(loader *ld, const cJSON *root, rs_scene *scene)
+{
+    static const char *const keys[] = {"camera", "image", "background", "ambient",
+                                       "lights", "materials", "objects"};
+    if (!check_object(ld, root, keys, COUNT(keys))) return false;
+    return load_camera(ld, root, &scene->camera) && load_image(ld, root, scene) &&
+           color_field(ld, root, "background", rs_v3(0, 0, 0), 1.0, &scene->background) &&
+           color_field(ld, root, "ambient", rs_v3(0.1, 0.1, 0.1), INFINITY, &scene->ambient) &&
+           load_lights(ld, root, scene) && load_materials(ld, root, scene) &&
+           load_objects(ld, root, scene);
+}
+
+/* ---- text → JSON ------------------------------------------------------------------- */
+
+/* 1-based line and column of offset `at` in text; columns count UTF-8 characters. */
+static void line_col(const char *text, size_t at, int *line, int *col)
+{
+    int l = 1, c = 1;
+    for (size_t k = 0; k < at && text[k] != '\0'; k++) {
+        unsigned char ch = (unsigned char)text[k];
+        if (ch == '\n') {
+            l++;
+            c = 1;
+        } else if ((ch & 0xC0) != 0x80) {
+            c++;
+        }
+    }
+    *line = l;
+    *col = c;
+}
+
+/* A syntax error at offset `at`: `what`, or else "near '...'" quoting up to 10 bytes of
+ * the text there (on one line). */
+static void syntax_error(rs_error *err, const char *file, const char *text, size_t at, const char *what)
+{
+    int line, col;
+    line_col(text, at, &line, &col);
+    if (what != NULL) {
+        rs_error_set_at(err, RS_ERR_INPUT, file, line, col, "JSON syntax error: %s", what);
+        return;
+    }
+    char near[16];
+    size_t n = 0;
+    for (const char *p = text + at; *p != '\0' && *p != '\n' && *p != '\r' && n < 10; p++)
+        near[n++] = ((unsigned char)*p < 0x20 || *p == 0x7f) ? '?' : *p;
+    if (n == 10 && ((unsigned char)text[at + n] & 0xC0) == 0x80) {   /* a split UTF-8 character */
+        while (n > 0 && ((unsigned char)near[n - 1] & 0xC0) == 0x80) n--;
+        if (n > 0) n--;
+    }
+    near[n] = '\0';
+    if (n == 0 && text[at] == '\0')
+        rs_error_set_at(err, RS_ERR_INPUT, file, line, col, "JSON syntax error: unexpected end of input");
+    else if (n == 0)
+        rs_error_set_at(err, RS_ERR_INPUT, file, line, col, "JSON syntax error at end of line");
+    else
+        rs_error_set_at(err, RS_ERR_INPUT, file, line, col, "JSON syntax error near '%s'", near);
+}
+
+/* Where the text stands just before offset `upto`: the innermost open bracket ('{', '['
+ * or 0), and the opening quote of the string it is inside (or -1). */
+typedef struct json_state {
+    char innermost;
+    long string_at;
+} json_state;
+
+static json_state scan_json(const char *text, size_t upto)
+{
+    enum { DEPTH = 1024 };   /* cJSON refuses more than 1000 levels anyway */
+    char stack[DEPTH];
+    size_t depth = 0;
+    json_state st = {0, -1};
+    bool escape = false;
+    for (size_t k = 0; k < upto && text[k] != '\0'; k++) {
+        char c = text[k];
+        if (st.string_at >= 0) {
+            if (escape) escape = false;
+            else if (c == '\\') escape = true;
+            else if (c == '"') st.string_at = -1;
+        } else if (c == '"') {
+            st.string_at = (long)k;
+        } else if (c == '{' || c == '[') {
+            if (depth < DEPTH) stack[depth] = c;
+            depth++;
+        } else if ((c == '}' || c == ']') && depth > 0) {
+            depth--;
+        }
+    }
+    st.innermost = depth == 0 ? 0 : (depth <= DEPTH ? stack[depth - 1] : '[');
+    return st;
+}
+
+/* cJSON reports some errors one byte late: a member name that is not a string ({'a': 1},
+ * {"a": 1,}) is reported just after its first byte, and an unterminated string just after
+ * its opening quote. Moves `at` back to the byte at fault; what is set for the second. */
+static size_t fix_error_offset(const char *text, size_t len, size_t at, const char **what)
+{
+    *what = NULL;
+    json_state all = scan_json(text, len);
+    if (all.string_at >= 0 && at == (size_t)all.string_at + 1) {
+        *what = "unterminated string";
+        return (size_t)all.string_at;
+    }
+    if (at == 0) return at;
+    size_t cand = at - 1;
+    if (strchr(" \t\r\n\"", text[cand]) != NULL) return at;
+    json_state st = scan_json(text, cand);
+    if (st.innermost != '{' || st.string_at >= 0) return at;
+    size_t k = cand;
+    while (k > 0 && strchr(" \t\r\n", text[k - 1]) != NULL) k--;
+    if (k > 0 && (text[k - 1] == '{' || text[k - 1] == ',')) return cand;
+    return at;
+}
+
+/* text holds len bytes and a terminating NUL. */
+static rs_scene *parse_text(const char *text, size_t len, const char *file, FILE *warnings, rs_error *err)
+{
+    if (len > (size_t)RS_SCENE_MAX_BYTES) {
+        rs_error_set(err, RS_ERR_INPUT, file, NULL, "file is larger than 64 MiB");
+        return NULL;
+    }
+    if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) {   /* a UTF-8 byte-order mark */
+        text += 3;
+        len -= 3;
+    }
+    const char *nul = memchr(text, '\0', len);
+    if (nul != NULL) {
+        syntax_error(err, file, text, (size_t)(nul - text), "unexpected NUL byte");
+        return NULL;
+    }
+    size_t k = 0;
+    while (k < len && strchr(" \t\r\n", text[k]) != NULL) k++;
+    if (k == len) {
+        rs_error_set(err, RS_ERR_INPUT, file, NULL, "empty file (expected a JSON object)");
+        return NULL;
+    }
+    const char *end = NULL;
+    cJSON *root = cJSON_ParseWithOpts(text, &end, 1);
+    if (root == NULL) {
+        size_t at = (end != NULL && end >= text && end <= text + len) ? (size_t)(end - text) : len;
+        const char *what;
+        at = fix_error_offset(text, len, at, &what);
+        syntax_error(err, file, text, at, what);
+        return NULL;
+    }
+    if (!cJSON_IsObject(root)) {
+        rs_error_set(err, RS_ERR_INPUT, file, NULL, "the top level must be an object, got %s",
+                     type_name(root));
+        cJSON_Delete(root);
+        return NULL;
+    }
+    rs_scene *scene = calloc(1, sizeof *scene);
+    if (scene == NULL) {
+        cJSON_Delete(root);
+        rs_error_set(err, RS_ERR_RUNTIME, file, NULL, "out of memory");
+        return NULL;
+    }
+    snprintf(scene->file, sizeof scene->file, "%s", file);
+    loader ld = {file, warnings, err, "", 0};
+    bool ok = load_root(&ld, root, scene);
+    cJSON_Delete(root);
+    if (!ok) {
+        rs_scene_destroy(scene);
+        return NULL;
+    }
+    return scene;
+}
+
+rs_scene *rs_scene_parse(const char *text, const char *path, FILE *warnings, rs_error *err)
+{
+    const char *file = path != NULL ? path : "";
+    if (text == NULL) {
+        rs_error_set(err, RS_ERR_INPUT, file, NULL, "no scene text");
+        return NULL;
+    }
+    /* strlen, but stop counting past the limit. */
+    size_t len = 0;
+    while (text[len] != '\0' && len <= (size_t)RS_SCENE_MAX_BYTES) len++;
+    return parse_text(text, len, file, warnings, err);
+}
+
+rs_scene *rs_scene_load(const char *path, FILE *warnings, rs_error *err)
+{
+    const char *file = path != NULL ? path : "";
+    FILE *f = path != NULL ? fopen(path, "rb") : NULL;
+    if (f == NULL) {
+        rs_error_set(err, RS_ERR_RUNTIME, file, NULL, "cannot read: %s", strerror(path != NULL ? errno : EINVAL));
+        return NULL;
+    }
+    size_t cap = 1 << 16, len = 0;
+    char *text = malloc(cap + 1);
+    bool too_big = false;
+    while (text != NULL) {
+        if (len == cap) {
+            if (cap > (size_t)RS_SCENE_MAX_BYTES) {
+                too_big = true;
+                break;
+            }
+            char *grown = realloc(text, (2 * cap) + 1);
+            if (grown == NULL) {
+                free(text);
+                text = NULL;
+                break;
+            }
+            text = grown;
+            cap *= 2;
+        }
+        size_t got = fread(text + len, 1, cap - len, f);
+        len += got;
+        if (got == 0) break;
+    }
+    int read_errno = ferror(f) ? errno : 0;
+    bool read_failed = ferror(f) != 0;
+    fclose(f);
+    if (text == NULL) {
+        rs_error_set(err, RS_ERR_RUNTIME, file, NULL, "out of memory");
+        return NULL;
+    }
+    if (too_big || len > (size_t)RS_SCENE_MAX_BYTES) {
+        free(text);
+        rs_error_set(err, RS_ERR_INPUT, file, NULL, "file is larger than 64 MiB");
+        return NULL;
+    }
+    if (read_failed) {
+        free(text);
+        rs_error_set(err, RS_ERR_RUNTIME, file, NULL, "cannot read: %s",
+                     strerror(read_errno != 0 ? read_errno : EIO));
+        return NULL;
+    }
+    text[len] = '\0';
+    rs_scene *scene = parse_text(text, len, file, warnings, err);
+    free(text);
+    return scene;
+}
+
+void rs_scene_destroy(rs_scene *scene)
+{
+    if (scene == NULL) return;
+    free(scene->lights);
+    free(scene->materials);
+    free(scene->objects);
+    free(scene->prims);
+    free(scene->prim_object);
+    free(scene);
+}
+
+const rs_material *rs_scene_prim_material(const rs_scene *scene, int k)
+{
+    assert(scene != NULL && k >= 0 && k < scene->n_prims);
+    if (scene == NULL || k < 0 || k >= scene->n_prims) return NULL;
+    int m = scene->objects[scene->prim_object[k]].material;
+    assert(m >= 0 && m < scene->n_materials);
+    return &scene->materials[m];
+}

@@ -1,0 +1,82 @@
+/* shape.c: dispatch on the shape's tag; pitfall notes shared by every primitive.
+ * Lesson 08: FindIntersection tries each primitive in turn. */
+#include "shape.h"
+
+#include <math.h>
+
+static const char *const type_names[RS_SHAPE_COUNT] = {
+    [RS_SHAPE_SPHERE] = "sphere",
+    [RS_SHAPE_PLANE] = "plane",
+    [RS_SHAPE_TRIANGLE] = "triangle",
+};
+
+const char *rs_shape_type_name(rs_shape_type type)
+{
+    return (type >= 0 && type < RS_SHAPE_COUNT) ? type_names[type] : "unknown";
+}
+
+bool rs_shape_intersect(const rs_shape *s, const rs_ray *ray, const rs_methods *m, long id,
+                        rs_isect *out, rs_trace *tr)
+{
+    switch (s->type) {
+    case RS_SHAPE_SPHERE: return rs_sphere_intersect(&s->u.sphere, ray, m->sphere, id, out, tr);
+    case RS_SHAPE_PLANE: return rs_plane_intersect(&s->u.plane, ray, id, out, tr);
+    case RS_SHAPE_TRIANGLE: return rs_triangle_intersect(&s->u.triangle, ray, m->triangle, id, out, tr);
+    case RS_SHAPE_COUNT: break;
+    }
+    return false;
+}
+
+rs_vec3 rs_shape_normal(const rs_shape *s, rs_vec3 P, const rs_isect *is)
+{
+    (void)is;
+    switch (s->type) {
+    /* N = (P − O) / |P − O| */
+    case RS_SHAPE_SPHERE: return rs_normalize(rs_sub(P, s->u.sphere.O));
+    case RS_SHAPE_PLANE: return s->u.plane.N;
+    case RS_SHAPE_TRIANGLE: return s->u.triangle.N;
+    case RS_SHAPE_COUNT: break;
+    }
+    return rs_v3(0, 0, 0);
+}
+
+void rs_shape_bounds(const rs_shape *s, rs_vec3 *min, rs_vec3 *max)
+{
+    switch (s->type) {
+    case RS_SHAPE_SPHERE: {
+        const rs_vec3 r = rs_v3(s->u.sphere.r, s->u.sphere.r, s->u.sphere.r);
+        *min = rs_sub(s->u.sphere.O, r);
+        *max = rs_add(s->u.sphere.O, r);
+        return;
+    }
+    case RS_SHAPE_TRIANGLE: {
+        const rs_vec3 *T = s->u.triangle.T;
+        *min = rs_vmin(T[0], rs_vmin(T[1], T[2]));
+        *max = rs_vmax(T[0], rs_vmax(T[1], T[2]));
+        return;
+    }
+    case RS_SHAPE_PLANE:
+    case RS_SHAPE_COUNT:
+        break;
+    }
+    *min = rs_v3(-INFINITY, -INFINITY, -INFINITY);
+    *max = rs_v3(INFINITY, INFINITY, INFINITY);
+}
+
+void rs_note_direction(rs_step *s, const rs_ray *ray)
+{
+    const double a = rs_dot(ray->V, ray->V);
+    if (fabs(a - 1.0) > 1e-12)
+        rs_step_note(s, "ray.not_unit",
+                     "V·V = %.17g ≠ 1: the lecture's formulas assume a unit direction "
+                     "(a = 1); raystep divides by a (or |V|) so t stays a parameter along V.", a);
+}
+
+void rs_note_self_hit(rs_step *s, const char *name, double t)
+{
+    if (fabs(t) <= RS_T_EPS)
+        rs_step_note(s, "ray.self_hit",
+                     "%s = %.3g ≈ 0: the ray starts on this surface and meets it again through "
+                     "rounding; roots with t ≤ ε = %g are ignored, or the surface would shadow itself.",
+                     name, t, RS_T_EPS);
+}

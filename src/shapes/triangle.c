@@ -1,0 +1,153 @@
+/* triangle.c: ray–triangle intersection: the plane, then an inside test.
+ * Lessons 06 (edge normals) and 07 (barycentric areas). */
+#include "shape.h"
+
+#include <math.h>
+
+bool rs_triangle_setup(rs_triangle *tri)
+{
+    const rs_vec3 cross = rs_cross(rs_sub(tri->T[1], tri->T[0]), rs_sub(tri->T[2], tri->T[0]));
+    const double len = rs_length(cross);
+    if (!(len > 0.0) || !isfinite(len)) return false;
+    tri->N = rs_scale(cross, 1.0 / len);
+    tri->d = -rs_dot(tri->N, tri->T[0]);
+    tri->area = 0.5 * len;
+    return true;
+}
+
+/* Signed area of A B C, positive when counter-clockwise seen from the side N points to. */
+static double signed_area(rs_vec3 A, rs_vec3 B, rs_vec3 C, rs_vec3 N)
+{
+    return 0.5 * rs_dot(rs_cross(rs_sub(B, A), rs_sub(C, A)), N);
+}
+
+static void record_plane(rs_step *st, const rs_triangle *tri, double P0dotN, double VdotN, double t)
+{
+    rs_step *pl = rs_step_obj(st, "plane");
+    rs_step_vec(pl, "N", tri->N);
+    rs_step_num(pl, "d", tri->d);
+    rs_step_num(pl, "P0dotN", P0dotN);
+    rs_step_num(pl, "VdotN", VdotN);
+    if (isnan(t)) rs_step_null(pl, "t");
+    else rs_step_num(pl, "t", t);
+}
+
+/* The edge-normal test: for each side T_a T_b, the plane through P0, T_a and T_b has
+ * normal N1 = V2 × V1 (V1 = T_a − P0, V2 = T_b − P0); P is inside when it lies on the
+ * same side of all three. The lecture's pseudo-code returns FALSE as soon as one
+ * (P − P0)·N1 < 0, which only works for triangles facing the ray; raystep's
+ * triangles are two-sided and accept three signs that agree. */
+static bool inside_by_edges(const rs_triangle *tri, const rs_ray *ray, double t, rs_step *st)
+{
+    bool all_pos = true, all_neg = true;
+    for (int k = 0; k < 3; k++) {
+        const rs_vec3 V1 = rs_sub(tri->T[k], ray->P0);
+        const rs_vec3 V2 = rs_sub(tri->T[(k + 1) % 3], ray->P0);
+        const rs_vec3 N1 = rs_normalize(rs_cross(V2, V1));
+        /* (P − P0)·N1, computed as t (V·N1): the same number without the rounding of
+         * P − P0, so that two triangles sharing an edge (whose N1 are exact opposites)
+         * never both reject a ray through it. */
+        const double dot = t * rs_dot(ray->V, N1);
+        all_pos = all_pos && dot >= 0.0;
+        all_neg = all_neg && dot <= 0.0;
+        if (st != NULL) {
+            rs_step *e = rs_step_push(st, "edges");
+            rs_step_vec(e, "V1", V1);
+            rs_step_vec(e, "V2", V2);
+            rs_step_vec(e, "N1", N1);
+            rs_step_num(e, "dot", dot);
+            rs_step_bool(e, "inside", dot >= 0.0);
+        }
+    }
+    return all_pos || all_neg;
+}
+
+/* The barycentric test: P = T1 + α(T2 − T1) + β(T3 − T1) with α = area(T1 P T3) / area
+ * and β = area(T1 T2 P) / area (signed areas); inside when α ≥ 0, β ≥ 0, α + β ≤ 1. */
+static bool inside_by_areas(const rs_triangle *tri, rs_vec3 P, double *alpha, double *beta, rs_step *st)
+{
+    const rs_vec3 *T = tri->T;
+    const double area_alpha = signed_area(T[0], P, T[2], tri->N);
+    const double area_beta = signed_area(T[0], T[1], P, tri->N);
+    *alpha = area_alpha / tri->area;
+    *beta = area_beta / tri->area;
+    const double gamma = 1.0 - *alpha - *beta;
+    const bool inside = *alpha >= 0.0 && *beta >= 0.0 && gamma >= 0.0;
+    if (st != NULL) {
+        rs_step_num(st, "area", tri->area);
+        rs_step_num(st, "area_alpha", area_alpha);
+        rs_step_num(st, "area_beta", area_beta);
+        rs_step_num(st, "alpha", *alpha);
+        rs_step_num(st, "beta", *beta);
+        rs_step_num(st, "gamma", gamma);
+    }
+    return inside;
+}
+
+bool rs_triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_triangle_method method,
+                           long id, rs_isect *out, rs_trace *tr)
+{
+    /* First the ray–plane intersection of the triangle's plane (lesson 05). */
+    const double VdotN = rs_dot(ray->V, tri->N);
+    const double P0dotN = rs_dot(ray->P0, tri->N);
+    const bool parallel = VdotN == 0.0;
+    const double t = parallel ? NAN : -(P0dotN + tri->d) / VdotN;
+    rs_step *st = NULL;
+    if (RS_TRACING(tr)) {
+        st = rs_trace_step(tr, method == RS_TRIANGLE_EDGES ? "triangle.edges" : "triangle.barycentric");
+        rs_step_int(st, "object", id);
+        rs_step_push_vec(st, "T", tri->T[0]);
+        rs_step_push_vec(st, "T", tri->T[1]);
+        rs_step_push_vec(st, "T", tri->T[2]);
+        rs_step_vec(st, "P0", ray->P0);
+        rs_step_vec(st, "V", ray->V);
+        record_plane(st, tri, P0dotN, VdotN, t);
+    }
+    if (parallel) {
+        if (st != NULL) {
+            rs_step_null(st, "P");
+            rs_step_bool(st, "inside", false);
+            rs_step_bool(st, "hit", false);
+            rs_step_note(st, "plane.parallel",
+                         "V·N = 0: the ray is parallel to the triangle's plane and cannot cross it.");
+        }
+        return false;
+    }
+    const rs_vec3 P = rs_ray_at(ray->P0, ray->V, t);
+    /* The triangle faces the ray when the ray runs against its normal. */
+    const bool facing = VdotN < 0.0;
+    if (st != NULL) {
+        rs_step_vec(st, "P", P);
+        rs_step_bool(st, "facing", facing);
+    }
+    double alpha = 0.0, beta = 0.0;
+    bool inside;
+    if (method == RS_TRIANGLE_EDGES) {
+        inside = inside_by_edges(tri, ray, t, st);
+    } else {
+        inside = inside_by_areas(tri, P, &alpha, &beta, st);
+    }
+    if (st != NULL) {
+        rs_step_bool(st, "inside", inside);
+        rs_step_bool(st, "hit", inside && t > RS_T_EPS);
+        if (method == RS_TRIANGLE_EDGES && inside && !facing && t > 0.0)
+            rs_step_note(st, "triangle.back_facing",
+                         "The triangle faces away from the ray (V·N > 0), so every (P − P0)·N1 is "
+                         "negative: the lecture's test \"if ((P − P0)·N1 < 0) return FALSE\" would miss "
+                         "this hit; raystep's triangles are two-sided and accept three equal signs.");
+        rs_note_direction(st, ray);
+        if (inside) rs_note_self_hit(st, "t", t);
+    }
+    if (!inside) return false;
+    if (method == RS_TRIANGLE_EDGES) {
+        /* The barycentric weights are still needed for smooth normals later. */
+        const rs_vec3 *T = tri->T;
+        alpha = signed_area(T[0], P, T[2], tri->N) / tri->area;
+        beta = signed_area(T[0], T[1], P, tri->N) / tri->area;
+    }
+    out->t = t;
+    out->alpha = alpha;
+    out->beta = beta;
+    out->part = 0;
+    return true;
+}

@@ -1,0 +1,106 @@
+/* trace.h: the step recorder, and the trace format it writes.
+ * Lesson: all of them; a trace is one pixel's ray told step by step.
+ *
+ * Format "raystep-trace", version 1 (a JSON document):
+ *
+ *   { "format": "raystep-trace", "version": 1,
+ *     "scene": FILE, "image": [W, H], "pixel": [I, J], "accel": "list",
+ *     "methods": {"sphere": ..., "triangle": ...}, "epsilon": EPS,
+ *     "camera": {...}, "lights": [...], "materials": {...},
+ *     "objects": [ {"id", "type", "name", "material", ...fields, "bounds": {"min","max"}} ],
+ *     "truncated": false, "max_steps": N,
+ *     "steps": [ {"id": 0, "parent": null, "kind": "camera.ray", ...}, ... ],
+ *     "hit": {"object", "t", "P", "N", "color"} | null, "color": [r,g,b] }
+ *
+ * Steps appear in the order they happened; "parent" is the id of the step that
+ * was open (rs_trace_open) when it was recorded, or null. Kinds and their fields,
+ * always in this order (the lecture's symbols):
+ *
+ *   camera.ray          i j W H P0 towards up right d theta phi P1 P2 P V
+ *   scene.intersect     purpose (primary|shadow) P0 V t_min t_max; closed with object t
+ *                       (the lecture's FindIntersection; the candidates nest inside)
+ *   sphere.algebraic    object O r P0 V a b c discriminant t0 t1 t hit
+ *   sphere.geometric    object O r P0 V L t_ca d2 r2 inside t_hc t0 t1 t exit hit
+ *   plane               object N d VdotN t hit
+ *   triangle.edges      object T plane{N d VdotN t} P facing edges[{V1 V2 N1 dot inside}] inside hit
+ *   triangle.barycentric object T plane{...} P area alpha beta gamma inside hit
+ *   scene.closest       object t accepted reason (hit|miss|behind|farther) min_t
+ *   shade               object P N V material ambient lights[{light L NdotL diffuse R RdotV
+ *                       specular shadowed shadow_step}] color
+ *
+ * Any step may carry "notes": [{"id": "...", "text": "..."}] for the pitfalls of the
+ * lecture's pseudo-code (ids: sphere.t_ca_negative_inside, triangle.back_facing,
+ * plane.parallel, ray.self_hit, ray.not_unit).
+ *
+ * Numbers are written in the shortest form that reads back to the same double;
+ * infinities and NaN, which JSON lacks, are written as the strings "inf", "-inf"
+ * and "nan". A trace holds at most max_steps steps; past that nothing more is
+ * recorded and "truncated" is true.
+ */
+#ifndef RS_TRACE_H
+#define RS_TRACE_H
+
+#include <stdbool.h>
+#include "error.h"
+#include "vec3.h"
+
+/* Tracing is an optional last argument `rs_trace *tr`: NULL means off, and the
+ * only cost is this branch. With RS_NO_TRACE it is the constant 0, so the compiler
+ * removes every recording block. */
+#ifdef RS_NO_TRACE
+#  define RS_TRACING(tr) 0
+#else
+#  define RS_TRACING(tr) ((tr) != NULL)
+#endif
+
+typedef struct rs_trace rs_trace;
+typedef struct rs_step rs_step;   /* one JSON object inside the trace */
+
+#define RS_TRACE_DEFAULT_MAX_STEPS 100000
+
+/* A new empty trace, or NULL when out of memory. Free with rs_trace_destroy. */
+rs_trace *rs_trace_create(long max_steps);
+void rs_trace_destroy(rs_trace *tr);
+
+/* A new step of `kind`, child of the innermost open step; NULL once the trace is
+ * full (every rs_step_* function accepts NULL and does nothing). */
+rs_step *rs_trace_step(rs_trace *tr, const char *kind);
+/* Like rs_trace_step, and the step becomes the parent of the following steps
+ * until the matching rs_trace_close. */
+rs_step *rs_trace_open(rs_trace *tr, const char *kind);
+void rs_trace_close(rs_trace *tr);
+
+/* The step's id (-1 for NULL): other steps can refer to it. */
+long rs_step_id(const rs_step *s);
+long rs_trace_n_steps(const rs_trace *tr);
+bool rs_trace_truncated(const rs_trace *tr);
+
+/* Document-level fields: header before "steps", footer after. */
+rs_step *rs_trace_header(rs_trace *tr);
+rs_step *rs_trace_footer(rs_trace *tr);
+
+void rs_step_num(rs_step *s, const char *key, double v);
+void rs_step_int(rs_step *s, const char *key, long v);
+void rs_step_bool(rs_step *s, const char *key, bool v);
+void rs_step_str(rs_step *s, const char *key, const char *v);
+void rs_step_null(rs_step *s, const char *key);
+void rs_step_vec(rs_step *s, const char *key, rs_vec3 v);
+void rs_step_nums(rs_step *s, const char *key, const double *v, int n);
+void rs_step_ints(rs_step *s, const char *key, const long *v, int n);
+/* A nested object under key (created once, then returned again). */
+rs_step *rs_step_obj(rs_step *s, const char *key);
+/* Appends a new object to the array under key (creating the array). */
+rs_step *rs_step_push(rs_step *s, const char *key);
+/* Appends a vec3 to the array under key. */
+void rs_step_push_vec(rs_step *s, const char *key, rs_vec3 v);
+/* Appends {"id": id, "text": ...} to the step's "notes". */
+void rs_step_note(rs_step *s, const char *id, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+bool rs_step_has_note(const rs_step *s, const char *id);
+
+/* The whole trace as JSON text (malloc'ed, caller frees), or NULL when out of memory. */
+char *rs_trace_print(const rs_trace *tr);
+
+/* Formats v the way traces do (shortest round-trip form). buf needs 32 bytes. */
+void rs_format_double(double v, char *buf);
+
+#endif

@@ -1,0 +1,16 @@
+/* trace_scene.h: what a trace records about its scene, for the viewer to draw.
+ * Lesson: all; the viewer never reads the scene file, only the trace. */
+#ifndef RS_TRACE_SCENE_H
+#define RS_TRACE_SCENE_H
+
+#include "render.h"
+#include "trace.h"
+
+/* Adds "camera", "lights", "materials" and the resolved "objects" (with ids and
+ * bounds) to the trace's header. */
+void rs_trace_describe_scene(rs_trace *tr, const rs_scene *scene);
+
+/* Adds the final "hit" (object, prim, t, P, N, color) or null, and "color". */
+void rs_trace_describe_hit(rs_trace *tr, const rs_sample *first, rs_vec3 pixel_color);
+
+#endif
