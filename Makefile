@@ -29,7 +29,7 @@ LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
-.PHONY: all test test-c test-js asan demo traces bench install clean
+.PHONY: notrace all test test-c test-js asan demo traces bench install clean
 all: $(BUILD)/raystep
 
 $(BUILD)/raystep: $(LIB_OBJ) $(BUILD)/src/main.o
@@ -58,6 +58,13 @@ demo: $(BUILD)/raystep
 	$(BUILD)/raystep render $(DEMO_SCENE) -o $(BUILD)/demo.png --size 640x480
 	$(BUILD)/raystep trace $(DEMO_SCENE) --pixel 120,110 -o $(BUILD)/demo-trace.json
 	@echo "wrote $(BUILD)/demo.png and $(BUILD)/demo-trace.json"
+
+# The same code with every trace block compiled out, to measure the recorder's cost.
+notrace:
+	$(MAKE) BUILD=$(BUILD)/notrace EXTRA_CFLAGS=-DRS_NO_TRACE all
+
+bench: $(BUILD)/raystep notrace
+	RAYSTEP=$(BUILD)/raystep NOTRACE=$(BUILD)/notrace/raystep bash tests/bench/run.sh
 
 install: $(BUILD)/raystep
 	install -d $(DESTDIR)$(PREFIX)/bin

@@ -60,16 +60,20 @@ static void *render_rows(void *arg)
     render_worker *w = arg;
     render_job *job = w->job;
     const int W = job->opt->width, H = job->opt->height;
+    /* Counted on this thread's stack: workers' counters side by side in one array
+     * would share cache lines and slow every thread down. */
+    rs_stats stats = {0};
     for (;;) {
         const int j = atomic_fetch_add(&job->next_row, 1);
         if (j >= H) break;
         uint8_t *row = job->img->rgb + ((size_t)j * (size_t)W * 3);
         for (int i = 0; i < W; i++) {
-            const rs_vec3 c = rs_render_pixel(job->scene, job->accel, job->opt, i, j, NULL, &w->stats, NULL);
+            const rs_vec3 c = rs_render_pixel(job->scene, job->accel, job->opt, i, j, NULL, &stats, NULL);
             rs_color_to_srgb8(c, row + ((size_t)i * 3));
         }
         atomic_fetch_add(&job->rows_done, 1);
     }
+    w->stats = stats;
     return NULL;
 }
 

@@ -32,12 +32,48 @@ typedef struct loader {
 
 /* ---- paths and messages ------------------------------------------------------------ */
 
-/* Appends s to the path; control characters (a key may hold anything) become '?'. */
+/* Bytes in the valid UTF-8 character starting at p (1 to 4), or 0 when none starts there. */
+static int utf8_char_len(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    if (p[0] < 0x80) return 1;
+    int n = (p[0] >= 0xC2 && p[0] <= 0xDF) ? 2 : (p[0] >= 0xE0 && p[0] <= 0xEF) ? 3
+          : (p[0] >= 0xF0 && p[0] <= 0xF4) ? 4 : 0;
+    for (int k = 1; k < n; k++)
+        if ((p[k] & 0xC0) != 0x80) return 0;
+    /* No overlong forms, surrogates or code points past U+10FFFF. */
+    if ((p[0] == 0xE0 && p[1] < 0xA0) || (p[0] == 0xED && p[1] >= 0xA0) ||
+        (p[0] == 0xF0 && p[1] < 0x90) || (p[0] == 0xF4 && p[1] >= 0x90))
+        return 0;
+    return n;
+}
+
+/* Copies at most max bytes of src into dst (which holds max + 1) fit to print in a
+ * message: control characters, invalid UTF-8 and (when quote) '"' become '?'; a
+ * character is never split. Stops at a line end when one_line. Returns where it stopped. */
+static const char *printable(char *dst, size_t max, const char *src, bool quote, bool one_line)
+{
+    size_t n = 0;
+    while (*src != '\0' && !(one_line && (*src == '\n' || *src == '\r'))) {
+        int len = utf8_char_len(src);
+        unsigned char c = (unsigned char)*src;
+        bool bad = len == 0 || c < 0x20 || c == 0x7f || (quote && c == '"');
+        size_t out = bad ? 1 : (size_t)len;
+        if (n + out > max) break;
+        if (bad) dst[n] = '?';
+        else memcpy(dst + n, src, out);
+        n += out;
+        src += bad ? 1 : len;
+    }
+    dst[n] = '\0';
+    return src;
+}
+
+/* Appends s to the path, made printable (a key may hold anything). */
 static void path_append(loader *ld, const char *s)
 {
-    for (; *s != '\0' && ld->n + 1 < sizeof ld->path; s++)
-        ld->path[ld->n++] = ((unsigned char)*s < 0x20 || *s == 0x7f) ? '?' : *s;
-    ld->path[ld->n] = '\0';
+    printable(ld->path + ld->n, sizeof ld->path - 1 - ld->n, s, false, false);
+    ld->n += strlen(ld->path + ld->n);
 }
 
 /* Descends into key; returns the length to restore with path_pop. */
@@ -109,18 +145,7 @@ static const char *fmt_num(char buf[32], double v)
 /* A user's string, fit for quoting in a message: at most 40 bytes, no control characters. */
 static const char *quoted(char buf[48], const char *s)
 {
-    size_t n = 0;
-    for (; s[n] != '\0' && n < 40; n++)
-        buf[n] = ((unsigned char)s[n] < 0x20 || s[n] == 0x7f || s[n] == '"') ? '?' : s[n];
-    if (s[n] != '\0') {
-        if (((unsigned char)s[n] & 0xC0) == 0x80) {   /* cut before a split UTF-8 character */
-            while (n > 0 && ((unsigned char)buf[n - 1] & 0xC0) == 0x80) n--;
-            if (n > 0) n--;
-        }
-        memcpy(buf + n, "...", 4);
-    } else {
-        buf[n] = '\0';
-    }
+    if (*printable(buf, 40, s, true, false) != '\0') strcat(buf, "...");
     return buf;
 }
 
@@ -285,7 +310,7 @@ static bool get_vec3(loader *ld, const cJSON *v, rs_vec3 *out)
     if (!cJSON_IsArray(v)) return fail(ld, "expected an array of 3 numbers, got %s", type_name(v));
     int n = cJSON_GetArraySize(v);
     if (n != 3) return fail(ld, "expected an array of 3 numbers, got %d element%s", n, n == 1 ? "" : "s");
-    double c[3];
+    double c[3] = {0.0, 0.0, 0.0};
     int k = 0;
     const cJSON *e;
     cJSON_ArrayForEach(e, v) {
@@ -415,7 +440,7 @@ static bool load_camera(loader *ld, const cJSON *root, rs_camera *cam)
 
 static bool image_side(loader *ld, const cJSON *img, const char *key, int *out)
 {
-    double v;
+    double v = 0.0;
     char num[32];
     if (!number_field(ld, img, key, true, 0.0, &v)) return false;
     if (v != floor(v)) return fail_at(ld, key, "must be an integer, got %s", fmt_num(num, v));
@@ -575,7 +600,7 @@ static bool load_shape(loader *ld, const cJSON *o, rs_shape *s)
     case RS_SHAPE_PLANE: {
         /* P·N + d = 0 with N unit: divide N and d by |N|, the same plane. */
         rs_plane *pl = &s->u.plane;
-        double len, d;
+        double len = 1.0, d = 0.0;
         if (!direction_field(ld, o, "normal", &pl->N, &len)) return false;
         if (!number_field(ld, o, "d", true, 0.0, &d)) return false;
         pl->d = d / len;
@@ -715,18 +740,20 @@ static bool load_root(loader *ld, const cJSON *root, rs_scene *scene)
 
 /* ---- text → JSON ------------------------------------------------------------------- */
 
-/* 1-based line and column of offset `at` in text; columns count UTF-8 characters. */
+/* 1-based line and column of offset `at` in text; columns count UTF-8 characters (and
+ * each byte of invalid UTF-8 as one, as messages print it). */
 static void line_col(const char *text, size_t at, int *line, int *col)
 {
     int l = 1, c = 1;
-    for (size_t k = 0; k < at && text[k] != '\0'; k++) {
-        unsigned char ch = (unsigned char)text[k];
-        if (ch == '\n') {
+    for (size_t k = 0; k < at && text[k] != '\0';) {
+        int len = utf8_char_len(text + k);
+        if (text[k] == '\n') {
             l++;
             c = 1;
-        } else if ((ch & 0xC0) != 0x80) {
+        } else {
             c++;
         }
+        k += len > 0 ? (size_t)len : 1;
     }
     *line = l;
     *col = c;
@@ -743,14 +770,8 @@ static void syntax_error(rs_error *err, const char *file, const char *text, size
         return;
     }
     char near[16];
-    size_t n = 0;
-    for (const char *p = text + at; *p != '\0' && *p != '\n' && *p != '\r' && n < 10; p++)
-        near[n++] = ((unsigned char)*p < 0x20 || *p == 0x7f) ? '?' : *p;
-    if (n == 10 && ((unsigned char)text[at + n] & 0xC0) == 0x80) {   /* a split UTF-8 character */
-        while (n > 0 && ((unsigned char)near[n - 1] & 0xC0) == 0x80) n--;
-        if (n > 0) n--;
-    }
-    near[n] = '\0';
+    printable(near, 10, text + at, false, true);
+    size_t n = strlen(near);
     if (n == 0 && text[at] == '\0')
         rs_error_set_at(err, RS_ERR_INPUT, file, line, col, "JSON syntax error: unexpected end of input");
     else if (n == 0)
