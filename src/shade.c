@@ -4,7 +4,7 @@
 
 #include <math.h>
 
-rs_shading rs_shade(const rs_scene *scene, const rs_accel *accel, const rs_methods *m, const rs_ray *ray,
+RS_TWIN rs_shading shade(const rs_scene *scene, const rs_accel *accel, const rs_methods *m, const rs_ray *ray,
                  const rs_hit *hit, rs_stats *stats, rs_trace *tr)
 {
     if (hit->prim < 0) {
@@ -50,26 +50,25 @@ rs_shading rs_shade(const rs_scene *scene, const rs_accel *accel, const rs_metho
             t_light = INFINITY;
         }
         const double NdotL = rs_dot(N, L);
-        rs_step *ls = (s != NULL) ? rs_step_push(s, "lights") : NULL;
-        rs_step_int(ls, "light", k);
-        rs_step_vec(ls, "L", L);
-        rs_step_num(ls, "NdotL", NdotL);
-        if (!(NdotL > 0.0)) {
-            /* The light is behind the surface: no contribution, no shadow ray needed. */
-            rs_step_bool(ls, "facing", false);
-            continue;
+        rs_step *ls = RS_TRACING(tr) ? rs_step_push(s, "lights") : NULL;
+        if (ls != NULL) {
+            rs_step_int(ls, "light", k);
+            rs_step_vec(ls, "L", L);
+            rs_step_num(ls, "NdotL", NdotL);
+            rs_step_bool(ls, "facing", NdotL > 0.0);
         }
-        rs_step_bool(ls, "facing", true);
+        /* A light behind the surface adds nothing and needs no shadow ray. */
+        if (!(NdotL > 0.0)) continue;
         /* Shadow ray from P toward the light; anything between them blocks it. */
         const rs_ray shadow_ray = {P, L};
         rs_hit blocker;
-        rs_step_int(ls, "shadow_step", RS_TRACING(tr) ? rs_trace_n_steps(tr) : -1);
+        if (ls != NULL) rs_step_int(ls, "shadow_step", rs_trace_n_steps(tr));
         const bool shadowed = rs_accel_intersect(accel, &shadow_ray, t_light, m, "shadow", &blocker, stats, tr);
-        rs_step_bool(ls, "shadowed", shadowed);
-        if (shadowed) {
-            rs_step_int(ls, "blocker", blocker.object);
-            continue;
+        if (ls != NULL) {
+            rs_step_bool(ls, "shadowed", shadowed);
+            if (shadowed) rs_step_int(ls, "blocker", blocker.object);
         }
+        if (shadowed) continue;
         /* Diffuse: I_L · kd · (N·L) */
         const rs_vec3 diffuse = rs_scale(rs_mul(light->color, mat->diffuse), NdotL);
         /* Reflected light direction R = 2 (N·L) N − L; specular: I_L · ks · (R·E)^n */
@@ -78,10 +77,12 @@ rs_shading rs_shade(const rs_scene *scene, const rs_accel *accel, const rs_metho
         const double highlight = RdotE > 0.0 ? pow(RdotE, mat->shininess) : 0.0;
         const rs_vec3 specular = rs_scale(rs_mul(light->color, mat->specular), highlight);
         color = rs_add(color, rs_add(diffuse, specular));
-        rs_step_vec(ls, "diffuse", diffuse);
-        rs_step_vec(ls, "R", R);
-        rs_step_num(ls, "RdotE", RdotE);
-        rs_step_vec(ls, "specular", specular);
+        if (ls != NULL) {
+            rs_step_vec(ls, "diffuse", diffuse);
+            rs_step_vec(ls, "R", R);
+            rs_step_num(ls, "RdotE", RdotE);
+            rs_step_vec(ls, "specular", specular);
+        }
     }
     if (RS_TRACING(tr)) {
         rs_step_vec(s, "color", color);
@@ -89,4 +90,17 @@ rs_shading rs_shade(const rs_scene *scene, const rs_accel *accel, const rs_metho
     }
     rs_shading result = {P, N, color};
     return result;
+}
+
+static RS_COLD rs_shading traced(const rs_scene *scene, const rs_accel *accel, const rs_methods *m,
+                                 const rs_ray *ray, const rs_hit *hit, rs_stats *stats, rs_trace *tr)
+{
+    return shade(scene, accel, m, ray, hit, stats, tr);
+}
+
+rs_shading rs_shade(const rs_scene *scene, const rs_accel *accel, const rs_methods *m, const rs_ray *ray,
+                    const rs_hit *hit, rs_stats *stats, rs_trace *tr)
+{
+    if (RS_TRACING(tr)) return traced(scene, accel, m, ray, hit, stats, tr);
+    return shade(scene, accel, m, ray, hit, stats, NULL);
 }

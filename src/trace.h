@@ -50,8 +50,20 @@
 #ifdef RS_NO_TRACE
 #  define RS_TRACING(tr) 0
 #else
-#  define RS_TRACING(tr) ((tr) != NULL)
+#  define RS_TRACING(tr) __builtin_expect((tr) != NULL, 0)
 #endif
+
+/* Recording lives in functions of its own marked RS_COLD, called from behind
+ * RS_TRACING: the hot function then keeps its values in registers instead of
+ * spilling them for a call it almost never makes. */
+#define RS_COLD __attribute__((cold, noinline))
+
+/* A hot function is written once as an RS_TWIN body taking `tr`, and its public
+ * wrapper calls that body either with the caller's recorder or with the constant
+ * NULL. The compiler folds every RS_TRACING(NULL) away in the second copy, so the
+ * untraced path is the RS_NO_TRACE code, while both copies run the same source:
+ * what a trace shows is what the renderer computes. */
+#define RS_TWIN static inline __attribute__((always_inline))
 
 typedef struct rs_trace rs_trace;
 typedef struct rs_step rs_step;   /* one JSON object inside the trace */

@@ -47,45 +47,45 @@ rs_accel *rs_accel_build(const rs_scene *scene, rs_accel_kind kind, rs_error *er
 void rs_accel_destroy(rs_accel *accel) { free(accel); }
 rs_accel_kind rs_accel_get_kind(const rs_accel *accel) { return accel->kind; }
 
-bool rs_accel_try_prim(const rs_scene *scene, int k, const rs_ray *ray, const rs_methods *m,
-                       rs_hit *hit, rs_stats *stats, rs_trace *tr)
+void rs_accel_record_candidate(rs_trace *tr, int k, int object, bool line_hits, double t, bool accepted,
+                               const char *reason, double min_t)
 {
-    rs_isect is;
-    const int object = scene->prim_object[k];
-    if (stats != NULL) stats->prim_tests++;
-    const bool line_hits = rs_shape_intersect(&scene->prims[k], ray, m, object, &is, tr);
-    const char *reason;
-    bool accepted = false;
-    if (!line_hits) {
-        reason = "miss";
-    } else if (!(is.t > RS_T_EPS)) {
-        reason = "behind";
-    } else if (!(is.t < hit->t)) {
-        /* Equal t keeps the earlier primitive: ties resolve by index everywhere. */
-        reason = "farther";
+    rs_step *s = rs_trace_step(tr, "scene.closest");
+    rs_step_int(s, "object", object);
+    rs_step_int(s, "prim", k);
+    if (line_hits) rs_step_num(s, "t", t);
+    else rs_step_null(s, "t");
+    rs_step_bool(s, "accepted", accepted);
+    rs_step_str(s, "reason", reason);
+    rs_step_num(s, "min_t", min_t);
+    if (line_hits && !accepted && fabs(t) <= RS_T_EPS)
+        rs_step_note(s, "ray.self_hit",
+                     "t = %.3g ≈ 0 is rejected (t ≤ ε = %g): a ray leaving a surface must not "
+                     "hit that same surface at its own origin.", t, RS_T_EPS);
+}
+
+static RS_COLD bool traced_intersect(const rs_accel *accel, const rs_ray *ray, double t_max, const rs_methods *m,
+                                     const char *purpose, rs_hit *hit, rs_stats *stats, rs_trace *tr)
+{
+    rs_step *s = rs_trace_open(tr, "scene.intersect");
+    rs_step_str(s, "purpose", purpose);
+    rs_step_str(s, "accel", rs_accel_kind_name(accel->kind));
+    rs_step_vec(s, "P0", ray->P0);
+    rs_step_vec(s, "V", ray->V);
+    rs_step_num(s, "t_min", RS_T_EPS);
+    rs_step_num(s, "t_max", t_max);
+    const bool found = rs_list_intersect(accel, ray, m, hit, stats, tr);
+    rs_trace_close(tr);
+    if (found) {
+        rs_step_int(s, "object", hit->object);
+        rs_step_int(s, "prim", hit->prim);
+        rs_step_num(s, "t", hit->t);
     } else {
-        reason = "hit";
-        accepted = true;
-        hit->t = is.t;
-        hit->prim = k;
-        hit->object = object;
-        hit->is = is;
+        rs_step_null(s, "object");
+        rs_step_null(s, "prim");
+        rs_step_null(s, "t");
     }
-    if (RS_TRACING(tr)) {
-        rs_step *s = rs_trace_step(tr, "scene.closest");
-        rs_step_int(s, "object", object);
-        rs_step_int(s, "prim", k);
-        if (line_hits) rs_step_num(s, "t", is.t);
-        else rs_step_null(s, "t");
-        rs_step_bool(s, "accepted", accepted);
-        rs_step_str(s, "reason", reason);
-        rs_step_num(s, "min_t", hit->t);
-        if (line_hits && !accepted && fabs(is.t) <= RS_T_EPS)
-            rs_step_note(s, "ray.self_hit",
-                         "t = %.3g ≈ 0 is rejected (t ≤ ε = %g): a ray leaving a surface must not "
-                         "hit that same surface at its own origin.", is.t, RS_T_EPS);
-    }
-    return accepted;
+    return found;
 }
 
 bool rs_accel_intersect(const rs_accel *accel, const rs_ray *ray, double t_max, const rs_methods *m,
@@ -96,26 +96,6 @@ bool rs_accel_intersect(const rs_accel *accel, const rs_ray *ray, double t_max, 
     hit->object = -1;
     memset(&hit->is, 0, sizeof hit->is);
     if (stats != NULL) stats->rays++;
-    if (RS_TRACING(tr)) {
-        rs_step *s = rs_trace_open(tr, "scene.intersect");
-        rs_step_str(s, "purpose", purpose);
-        rs_step_str(s, "accel", rs_accel_kind_name(accel->kind));
-        rs_step_vec(s, "P0", ray->P0);
-        rs_step_vec(s, "V", ray->V);
-        rs_step_num(s, "t_min", RS_T_EPS);
-        rs_step_num(s, "t_max", t_max);
-        bool found = rs_list_intersect(accel, ray, m, hit, stats, tr);
-        rs_trace_close(tr);
-        if (found) {
-            rs_step_int(s, "object", hit->object);
-            rs_step_int(s, "prim", hit->prim);
-            rs_step_num(s, "t", hit->t);
-        } else {
-            rs_step_null(s, "object");
-            rs_step_null(s, "prim");
-            rs_step_null(s, "t");
-        }
-        return found;
-    }
+    if (RS_TRACING(tr)) return traced_intersect(accel, ray, t_max, m, purpose, hit, stats, tr);
     return rs_list_intersect(accel, ray, m, hit, stats, tr);
 }

@@ -4,7 +4,7 @@
 
 #include <math.h>
 
-bool rs_plane_intersect(const rs_plane *p, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr)
+RS_TWIN bool plane_intersect(const rs_plane *p, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr)
 {
     const rs_vec3 P0 = ray->P0, V = ray->V, N = p->N;
     const double VdotN = rs_dot(V, N);
@@ -36,4 +36,15 @@ bool rs_plane_intersect(const rs_plane *p, const rs_ray *ray, long id, rs_isect 
     out->alpha = out->beta = 0.0;
     out->part = 0;
     return true;
+}
+
+static RS_COLD bool traced(const rs_plane *p, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr)
+{
+    return plane_intersect(p, ray, id, out, tr);
+}
+
+bool rs_plane_intersect(const rs_plane *p, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr)
+{
+    if (RS_TRACING(tr)) return traced(p, ray, id, out, tr);
+    return plane_intersect(p, ray, id, out, NULL);
 }

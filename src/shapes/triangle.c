@@ -37,7 +37,7 @@ static void record_plane(rs_step *st, const rs_triangle *tri, double P0dotN, dou
  * same side of all three. The lecture's pseudo-code returns FALSE as soon as one
  * (P − P0)·N1 < 0, which only works for triangles facing the ray; raystep's
  * triangles are two-sided and accept three signs that agree. */
-static bool inside_by_edges(const rs_triangle *tri, const rs_ray *ray, double t, rs_step *st)
+RS_TWIN bool inside_by_edges(const rs_triangle *tri, const rs_ray *ray, double t, rs_step *st)
 {
     bool all_pos = true, all_neg = true;
     for (int k = 0; k < 3; k++) {
@@ -64,7 +64,7 @@ static bool inside_by_edges(const rs_triangle *tri, const rs_ray *ray, double t,
 
 /* The barycentric test: P = T1 + α(T2 − T1) + β(T3 − T1) with α = area(T1 P T3) / area
  * and β = area(T1 T2 P) / area (signed areas); inside when α ≥ 0, β ≥ 0, α + β ≤ 1. */
-static bool inside_by_areas(const rs_triangle *tri, rs_vec3 P, double *alpha, double *beta, rs_step *st)
+RS_TWIN bool inside_by_areas(const rs_triangle *tri, rs_vec3 P, double *alpha, double *beta, rs_step *st)
 {
     const rs_vec3 *T = tri->T;
     const double area_alpha = signed_area(T[0], P, T[2], tri->N);
@@ -84,8 +84,8 @@ static bool inside_by_areas(const rs_triangle *tri, rs_vec3 P, double *alpha, do
     return inside;
 }
 
-bool rs_triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_triangle_method method,
-                           long id, rs_isect *out, rs_trace *tr)
+RS_TWIN bool triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_triangle_method method,
+                                long id, rs_isect *out, rs_trace *tr)
 {
     /* First the ray–plane intersection of the triangle's plane (lesson 05). */
     const double VdotN = rs_dot(ray->V, tri->N);
@@ -150,4 +150,17 @@ bool rs_triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_triangl
     out->beta = beta;
     out->part = 0;
     return true;
+}
+
+static RS_COLD bool traced(const rs_triangle *tri, const rs_ray *ray, rs_triangle_method method, long id,
+                           rs_isect *out, rs_trace *tr)
+{
+    return triangle_intersect(tri, ray, method, id, out, tr);
+}
+
+bool rs_triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_triangle_method method,
+                           long id, rs_isect *out, rs_trace *tr)
+{
+    if (RS_TRACING(tr)) return traced(tri, ray, method, id, out, tr);
+    return triangle_intersect(tri, ray, method, id, out, NULL);
 }
