@@ -25,15 +25,28 @@ LDFLAGS_ALL += -fsanitize=address,undefined
 endif
 
 LIB_SRC  := $(filter-out src/main.c,$(wildcard src/*.c src/shapes/*.c src/accel/*.c))
-LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
+# The viewer's files, compiled into the command for `raystep trace --html`.
+VIEWER_FILES := $(wildcard viewer/*.html viewer/*.css viewer/*.js viewer/diagrams/*.js)
+LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/viewer_assets.o
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
-.PHONY: notrace all test test-c test-js asan demo traces bench install clean
+.PHONY: notrace traces test-traces test-js all test test-c test-js asan demo traces bench install clean
 all: $(BUILD)/raystep
 
 $(BUILD)/raystep: $(LIB_OBJ) $(BUILD)/src/main.o
 	$(CC) $(LDFLAGS_ALL) -o $@ $^ $(LDLIBS_ALL)
+
+$(BUILD)/embed: src/embed/embed.c
+	@mkdir -p $(dir $@)
+	$(CC) -std=c11 -O1 -Wall -Wextra -Werror -o $@ $<
+
+$(BUILD)/gen/viewer_assets.c: $(BUILD)/embed $(VIEWER_FILES)
+	@mkdir -p $(dir $@)
+	$(BUILD)/embed $@ $(foreach f,$(VIEWER_FILES),$(patsubst viewer/%,%,$(f))=$(f))
+
+$(BUILD)/gen/viewer_assets.o: $(BUILD)/gen/viewer_assets.c
+	$(CC) $(CFLAGS_ALL) -Isrc -c -o $@ $<
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
@@ -45,10 +58,24 @@ $(BUILD)/tests/%: tests/%.c $(LIB_OBJ) tests/test_util.h
 
 # The C tests run from the top folder (they read lessons/ and tests/data/).
 test-c: $(TEST_BIN) $(BUILD)/raystep
-	@set -e; for t in $(TEST_BIN); do echo "== $$t"; RAYSTEP=$(BUILD)/raystep ./$$t; done
+	@rm -rf $(BUILD)/test-traces && mkdir -p $(BUILD)/test-traces
+	@set -e; for t in $(TEST_BIN); do echo "== $$t"; RS_TRACE_DUMP=$(BUILD)/test-traces RAYSTEP=$(BUILD)/raystep ./$$t; done
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_test.sh
 
-test: test-c
+# Lesson traces: regenerated from lessons/*/lesson.json; the committed copies must stay current.
+traces: $(BUILD)/raystep
+	node lessons/make_traces.js --raystep $(BUILD)/raystep
+
+test-traces: $(BUILD)/raystep
+	node lessons/make_traces.js --check --raystep $(BUILD)/raystep
+
+# JavaScript tests (Node's runner): the trace schema, and the viewer in headless Chromium.
+JS_TESTS := $(wildcard tests/schema/*.test.js tests/viewer/*.test.js)
+test-js: $(BUILD)/raystep test-c
+	@test -d node_modules || { echo "node_modules missing: run npm ci (bash .ci/install-deps does)"; exit 1; }
+	RAYSTEP=$(BUILD)/raystep node --test $(JS_TESTS)
+
+test: test-c test-traces test-js
 
 asan:
 	$(MAKE) BUILD=build/asan SANITIZE=1 OPT=-O1 test-c

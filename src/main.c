@@ -10,6 +10,7 @@
 #include "accel/accel.h"
 #include "error.h"
 #include "fileio.h"
+#include "html.h"
 #include "image.h"
 #include "render.h"
 #include "scene.h"
@@ -37,6 +38,7 @@ static const char usage_text[] =
     "  --pixel I,J             the pixel to trace: column I from the left, row J from the top\n"
     "  -o, --output TRACE.json where to write the trace (default: standard output)\n"
     "  --max-steps N           stop recording after N steps (default 100000)\n"
+    "  --html OUT.html         also write a self-contained viewer page with the trace inlined\n"
     "\n"
     "Exit status: 0 success, 1 run-time failure (I/O), 2 bad usage or invalid scene.\n";
 
@@ -44,6 +46,7 @@ typedef struct cli {
     const char *command;      /* "render" or "trace" */
     const char *scene_path;
     const char *output;
+    const char *html;         /* trace: standalone viewer page */
     int width, height;        /* 0: from the scene */
     rs_accel_kind accel;
     rs_methods methods;
@@ -89,7 +92,7 @@ static bool parse_pair(const char *s, char sep, long lo, long hi, long *a, long 
 static bool takes_value(const char *opt)
 {
     static const char *const with_value[] = {"-o", "--output", "--size", "--accel", "--sphere", "--triangle",
-                                             "--spp", "--threads", "--pixel", "--max-steps"};
+                                             "--spp", "--threads", "--pixel", "--max-steps", "--html"};
     for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
         if (strcmp(opt, with_value[k]) == 0) return true;
     return false;
@@ -150,6 +153,8 @@ static int parse_args(int argc, char **argv, cli *c)
             c->have_pixel = true;
             c->pixel_i = (int)x;
             c->pixel_j = (int)y;
+        } else if (strcmp(a, "--html") == 0) {
+            c->html = v;
         } else if (strcmp(a, "--max-steps") == 0) {
             if (!parse_long(v, 1, 100000000, &x))
                 return usage_error("--max-steps wants a number from 1 to 100000000, got '%s'", v);
@@ -207,20 +212,7 @@ static int run_trace(const cli *c, const rs_scene *scene, const rs_accel *accel)
         fprintf(stderr, "raystep: out of memory\n");
         return 1;
     }
-    rs_step *h = rs_trace_header(tr);
-    rs_step_str(h, "format", "raystep-trace");
-    rs_step_int(h, "version", 1);
-    rs_step_str(h, "scene", c->scene_path);
-    long image[2] = {opt.width, opt.height}, pixel[2] = {c->pixel_i, c->pixel_j};
-    rs_step_ints(h, "image", image, 2);
-    rs_step_ints(h, "pixel", pixel, 2);
-    rs_step_str(h, "accel", rs_accel_kind_name(rs_accel_get_kind(accel)));
-    rs_step *m = rs_step_obj(h, "methods");
-    rs_step_str(m, "sphere", opt.methods.sphere == RS_SPHERE_GEOMETRIC ? "geometric" : "algebraic");
-    rs_step_str(m, "triangle", opt.methods.triangle == RS_TRIANGLE_BARYCENTRIC ? "barycentric" : "edges");
-    rs_step_int(h, "spp", opt.spp);
-    rs_step_num(h, "epsilon", RS_T_EPS);
-    rs_trace_describe_scene(tr, scene);
+    rs_trace_describe_run(tr, c->scene_path, scene, &opt, rs_accel_get_kind(accel), c->pixel_i, c->pixel_j);
 
     rs_sample first;
     rs_stats stats = {0};
@@ -237,10 +229,12 @@ static int run_trace(const cli *c, const rs_scene *scene, const rs_accel *accel)
         fprintf(stderr, "raystep: out of memory printing the trace\n");
         return 1;
     }
+    /* Without -o the trace goes to standard output, unless only a page was asked for. */
     int status = 0;
-    if (c->output == NULL || strcmp(c->output, "-") == 0) {
+    if (c->html != NULL && !rs_html_write(c->html, text, &err)) status = fail(&err);
+    if (status == 0 && (c->output == NULL || strcmp(c->output, "-") == 0) && !(c->html != NULL && c->output == NULL)) {
         if (fputs(text, stdout) == EOF || fputc('\n', stdout) == EOF) status = 1;
-    } else {
+    } else if (status == 0 && c->output != NULL) {
         size_t len = strlen(text);
         char *with_newline = malloc(len + 2);
         if (with_newline == NULL) {

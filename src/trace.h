@@ -16,21 +16,33 @@
  * was open (rs_trace_open) when it was recorded, or null. Kinds and their fields,
  * always in this order (the lecture's symbols):
  *
- *   camera.ray          i j W H P0 towards up right d theta phi P1 P2 P V
- *   scene.intersect     purpose (primary|shadow) P0 V t_min t_max; closed with object t
+ *   camera.ray          i j x y W H P0 towards up right up_prime d theta tan_theta tan_phi v
+ *                       P1 P2 P V   (x, y: the image point, i + 0.5 and j + 0.5 for a centre)
+ *   scene.intersect     purpose (primary|shadow) accel P0 V t_min t_max, and once its
+ *                       candidates are done: object prim t (null on a miss)
  *                       (the lecture's FindIntersection; the candidates nest inside)
  *   sphere.algebraic    object O r P0 V a b c discriminant t0 t1 t hit
- *   sphere.geometric    object O r P0 V L t_ca d2 r2 inside t_hc t0 t1 t exit hit
- *   plane               object N d VdotN t hit
- *   triangle.edges      object T plane{N d VdotN t} P facing edges[{V1 V2 N1 dot inside}] inside hit
- *   triangle.barycentric object T plane{...} P area alpha beta gamma inside hit
- *   scene.closest       object t accepted reason (hit|miss|behind|farther) min_t
- *   shade               object P N V material ambient lights[{light L NdotL diffuse R RdotV
- *                       specular shadowed shadow_step}] color
+ *   sphere.geometric    object O r P0 V L t_ca L2 d2 r2 inside t_hc t0 t1 t exit hit
+ *                       (exit: null, "t_ca<0" or "d2>r2", the early-out that fired)
+ *   plane               object N d P0 V P0dotN VdotN t hit
+ *   triangle.edges      object T P0 V plane{N d P0dotN VdotN t} P facing
+ *                       edges[{V1 V2 N1 dot inside}] inside hit
+ *   triangle.barycentric object T P0 V plane{...} P facing area area_alpha area_beta
+ *                       alpha beta gamma inside hit
+ *   scene.closest       object prim t accepted reason (hit|miss|behind|farther) min_t
+ *                       (one per candidate, right after its test; min_t after the decision)
+ *   shade               object prim P N flipped E material kd ks n ambient
+ *                       lights[{light L NdotL facing shadow_step shadowed blocker
+ *                       diffuse R RdotE specular}] color; each shadow ray's
+ *                       scene.intersect nests inside, its id in shadow_step
+ *
+ * A step's "t" is the test's candidate: the nearest root in front of P0, else the
+ * farthest behind; "hit" says whether it is in front (t > epsilon).
  *
  * Any step may carry "notes": [{"id": "...", "text": "..."}] for the pitfalls of the
  * lecture's pseudo-code (ids: sphere.t_ca_negative_inside, triangle.back_facing,
- * plane.parallel, ray.self_hit, ray.not_unit).
+ * plane.parallel, ray.self_hit, ray.not_unit). The JSON Schema of this format is
+ * src/trace.schema.json; the tests validate every trace they make against it.
  *
  * Numbers are written in the shortest form that reads back to the same double;
  * infinities and NaN, which JSON lacks, are written as the strings "inf", "-inf"

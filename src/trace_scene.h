@@ -6,6 +6,11 @@
 #include "render.h"
 #include "trace.h"
 
+/* Adds the document header: format, version, scene (the path as given), image,
+ * pixel, accel, methods, spp, epsilon, then everything rs_trace_describe_scene adds. */
+void rs_trace_describe_run(rs_trace *tr, const char *scene_path, const rs_scene *scene,
+                           const rs_render_options *opt, rs_accel_kind accel, int i, int j);
+
 /* Adds "camera", "lights", "materials" and the resolved "objects" (with ids and
  * bounds) to the trace's header. */
 void rs_trace_describe_scene(rs_trace *tr, const rs_scene *scene);

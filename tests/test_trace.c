@@ -15,6 +15,19 @@
 /* Eye at the origin looking down −z, Θ = 45°, a 3×1 image (the lecture's 2D example). */
 #define CAMERA "\"camera\": {\"eye\": [0,0,0], \"towards\": [0,0,-1], \"up\": [0,1,0], \"half_angle\": 45}"
 
+/* With RS_TRACE_DUMP set (make test does), every trace made here is also written
+ * to that folder, and the schema test validates them all. */
+static void dump_for_schema_test(const char *text)
+{
+    static int count;
+    const char *dir = getenv("RS_TRACE_DUMP");
+    if (dir == NULL) return;
+    char path[512];
+    snprintf(path, sizeof path, "%s/test_trace-%02d.json", dir, count++);
+    rs_error err = {0};
+    if (!rs_write_text_file(path, text, &err)) fail_msg("cannot dump %s: %s", path, err.msg);
+}
+
 typedef struct traced {
     rs_scene *scene;
     cJSON *doc;          /* the printed trace, parsed back */
@@ -40,10 +53,11 @@ static traced trace_pixel(const char *json, int W, int H, int i, int j, rs_metho
     assert_non_null(accel);
     rs_render_options opt = {W, H, 1, 1, m, false};
     rs_trace *tr = rs_trace_create(1000);
-    rs_trace_describe_scene(tr, r.scene);
+    rs_trace_describe_run(tr, "test.json", r.scene, &opt, RS_ACCEL_LIST, i, j);
     r.color = rs_render_pixel(r.scene, accel, &opt, i, j, &r.first, NULL, tr);
     rs_trace_describe_hit(tr, &r.first, r.color);
     char *text = rs_trace_print(tr);
+    dump_for_schema_test(text);
     r.doc = cJSON_Parse(text);
     assert_non_null(r.doc);
     free(text);

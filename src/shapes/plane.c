@@ -29,7 +29,6 @@ RS_TWIN bool plane_intersect(const rs_plane *p, const rs_ray *ray, long id, rs_i
                          "V·N = 0: the ray is parallel to the plane; the formula would divide by zero, "
                          "so the test reports a miss.");
         rs_note_direction(st, ray);
-        if (!parallel) rs_note_self_hit(st, "t", t);
     }
     if (parallel) return false;
     out->t = t;

@@ -77,6 +77,6 @@ void rs_note_self_hit(rs_step *s, const char *name, double t)
     if (fabs(t) <= RS_T_EPS)
         rs_step_note(s, "ray.self_hit",
                      "%s = %.3g ≈ 0: the ray starts on this surface and meets it again through "
-                     "rounding; roots with t ≤ ε = %g are ignored, or the surface would shadow itself.",
+                     "rounding; roots with t ≤ ε = %g are passed over, or the surface would shadow itself.",
                      name, t, RS_T_EPS);
 }

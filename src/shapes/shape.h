@@ -91,7 +91,9 @@ bool rs_triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_triangl
 /* Fills the triangle's N, d and area from its vertices; false when degenerate. */
 bool rs_triangle_setup(rs_triangle *tri);
 
-/* Common trace pitfall notes on an intersection step. */
+/* Common trace pitfall notes on an intersection step: a direction that is not unit
+ * length; a root t ≈ 0 that the test passed over (a returned t ≈ 0 is flagged by
+ * the closest-hit loop when it rejects it). */
 void rs_note_direction(rs_step *s, const rs_ray *ray);
 void rs_note_self_hit(rs_step *s, const char *name, double t);
 

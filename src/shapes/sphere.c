@@ -43,8 +43,8 @@ static RS_COLD void record_algebraic(rs_trace *tr, const rs_sphere *s, const rs_
     rs_step_bool(st, "hit", line_hits && t > RS_T_EPS);
     rs_note_direction(st, ray);
     if (line_hits) {
-        rs_note_self_hit(st, "t0", t0);
-        rs_note_self_hit(st, "t1", t1);
+        /* A root ≈ 0 that is passed over; one that is returned is flagged by scene.closest. */
+        if (t != t0) rs_note_self_hit(st, "t0", t0);
     }
 }
 
@@ -109,8 +109,7 @@ static RS_COLD void record_geometric(rs_trace *tr, const rs_sphere *s, const rs_
                      "raystep goes on and takes the far root t1.", g->t_ca, g->L2, g->r2);
     rs_note_direction(st, ray);
     if (g->exit == NULL) {
-        rs_note_self_hit(st, "t0", g->t0);
-        rs_note_self_hit(st, "t1", g->t1);
+        if (g->t != g->t0) rs_note_self_hit(st, "t0", g->t0);
     }
 }
 

@@ -136,7 +136,6 @@ RS_TWIN bool triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_tr
                          "negative: the lecture's test \"if ((P − P0)·N1 < 0) return FALSE\" would miss "
                          "this hit; raystep's triangles are two-sided and accept three equal signs.");
         rs_note_direction(st, ray);
-        if (inside) rs_note_self_hit(st, "t", t);
     }
     if (!inside) return false;
     if (method == RS_TRIANGLE_EDGES) {

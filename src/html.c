@@ -1,0 +1,110 @@
+/* html.c: builds the standalone viewer page from the embedded viewer files.
+ * Lesson: all; `raystep trace ... --html OUT.html`. */
+#include "html.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "assets.h"
+#include "fileio.h"
+
+const rs_asset *rs_asset_find(const char *name)
+{
+    for (const rs_asset *a = rs_assets; a->name != NULL; a++)
+        if (strcmp(a->name, name) == 0) return a;
+    return NULL;
+}
+
+/* If `line` is exactly `<prefix>NAME<suffix>` (surrounding blanks allowed), copies
+ * NAME into name and returns true. */
+static bool match_reference(const char *line, size_t len, const char *prefix, const char *suffix,
+                            char *name, size_t size)
+{
+    while (len > 0 && (*line == ' ' || *line == '\t')) { line++; len--; }
+    while (len > 0 && (line[len - 1] == ' ' || line[len - 1] == '\t' || line[len - 1] == '\r')) len--;
+    const size_t lp = strlen(prefix), ls = strlen(suffix);
+    if (len <= lp + ls || strncmp(line, prefix, lp) != 0 || strncmp(line + len - ls, suffix, ls) != 0) return false;
+    const size_t n = len - lp - ls;
+    if (n + 1 > size) return false;
+    memcpy(name, line + lp, n);
+    name[n] = '\0';
+    return true;
+}
+
+/* Writes an embedded file inside an element; refuses one that would close it early. */
+static bool put_inline(FILE *out, const char *open, const char *close, const rs_asset *a, rs_error *err)
+{
+    if (strstr((const char *)a->data, close) != NULL) {
+        rs_error_set(err, 1, NULL, NULL, "viewer file %s contains %s and cannot be inlined", a->name, close);
+        return false;
+    }
+    fprintf(out, "%s\n", open);
+    fwrite(a->data, 1, (size_t)a->size, out);
+    fprintf(out, "%s\n", close);
+    return true;
+}
+
+/* The trace as a script: "</" becomes "<\/", which JSON reads as the same string. */
+static void put_trace(FILE *out, const char *json)
+{
+    fputs("<script>\nwindow.RS_EMBEDDED_TRACE = ", out);
+    for (const char *p = json; *p != '\0'; p++) {
+        if (p[0] == '<' && p[1] == '/') {
+            fputs("<\\/", out);
+            p++;
+        } else {
+            fputc(*p, out);
+        }
+    }
+    fputs(";\n</script>\n", out);
+}
+
+bool rs_html_write(const char *path, const char *trace_json, rs_error *err)
+{
+    const rs_asset *page = rs_asset_find("index.html");
+    if (page == NULL) {
+        rs_error_set(err, 1, NULL, NULL, "this raystep was built without the viewer");
+        return false;
+    }
+    rs_outfile out;
+    if (!rs_outfile_open(&out, path, err)) return false;
+    const char *text = (const char *)page->data;
+    bool ok = true, trace_written = false;
+    while (ok && *text != '\0') {
+        const char *end = strchr(text, '\n');
+        const size_t len = end != NULL ? (size_t)(end - text) : strlen(text);
+        char name[256];
+        const rs_asset *a;
+        if (match_reference(text, len, "<script src=\"", "\"></script>", name, sizeof name)) {
+            if (strcmp(name, "../traces/index.js") == 0) {
+                put_trace(out.fp, trace_json);
+                trace_written = true;
+            } else if ((a = rs_asset_find(name)) != NULL) {
+                ok = put_inline(out.fp, "<script>", "</script>", a, err);
+            } else {
+                rs_error_set(err, 1, NULL, NULL, "viewer/index.html names a script that was not embedded: %s", name);
+                ok = false;
+            }
+        } else if (match_reference(text, len, "<link rel=\"stylesheet\" href=\"", "\">", name, sizeof name)) {
+            if ((a = rs_asset_find(name)) != NULL) {
+                ok = put_inline(out.fp, "<style>", "</style>", a, err);
+            } else {
+                rs_error_set(err, 1, NULL, NULL, "viewer/index.html names a stylesheet that was not embedded: %s", name);
+                ok = false;
+            }
+        } else {
+            fwrite(text, 1, len, out.fp);
+            fputc('\n', out.fp);
+        }
+        text += len + (end != NULL ? 1 : 0);
+    }
+    if (ok && !trace_written) {
+        rs_error_set(err, 1, NULL, NULL, "viewer/index.html has no <script src=\"../traces/index.js\"> line to replace");
+        ok = false;
+    }
+    if (!ok) {
+        rs_outfile_abort(&out);
+        return false;
+    }
+    return rs_outfile_commit(&out, err);
+}
