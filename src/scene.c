@@ -28,6 +28,7 @@ typedef struct loader {
     rs_error *err;        /* the caller's error record */
     char path[256];       /* the current JSON path */
     size_t n;             /* its length */
+    size_t cap_prims, cap_shapes, cap_tris, cap_vertices;   /* allocated room in the scene's arrays */
 } loader;
 
 /* ---- paths and messages ------------------------------------------------------------ */
@@ -132,6 +133,68 @@ static bool fail_oom(loader *ld)
 {
     rs_error_set(ld->err, RS_ERR_RUNTIME, ld->file, NULL, "out of memory");
     return false;
+}
+
+/* Makes room for `more` elements after `count` in *array (capacity *cap), doubling. */
+static bool grow(loader *ld, void **array, size_t elem, size_t count, size_t more, size_t *cap)
+{
+    if (count + more <= *cap) return true;
+    size_t want = *cap > 0 ? *cap : 16;
+    while (want < count + more) want *= 2;
+    void *bigger = realloc(*array, want * elem);
+    if (bigger == NULL) return fail_oom(ld);
+    *array = bigger;
+    *cap = want;
+    return true;
+}
+
+/* Appends primitive p, owned by object `object`, to the scene's list. */
+static bool add_prim(loader *ld, rs_scene *scene, rs_prim p, int object)
+{
+    if (!grow(ld, (void **)&scene->prims, sizeof *scene->prims, (size_t)scene->n_prims, 1, &ld->cap_prims))
+        return false;
+    size_t cap = ld->cap_prims;
+    void *owners = realloc(scene->prim_object, cap * sizeof *scene->prim_object);
+    if (owners == NULL) return fail_oom(ld);
+    scene->prim_object = owners;
+    scene->prims[scene->n_prims] = p;
+    scene->prim_object[scene->n_prims] = object;
+    scene->n_prims++;
+    return true;
+}
+
+/* Adds a triangle with corners T to the store; false (with the error) when degenerate. */
+static bool add_triangle(loader *ld, rs_scene *scene, const rs_vec3 T[3], int object)
+{
+    rs_triangle tri = {{T[0], T[1], T[2]}, {0, 0, 0}, 0, 0};
+    if (!rs_triangle_setup(&tri)) {
+        rs_vec3 cross = rs_cross(rs_sub(T[1], T[0]), rs_sub(T[2], T[0]));
+        if (!rs_vfinite(cross)) return fail(ld, "triangle too large: its normal overflows");
+        return fail(ld, "degenerate triangle (its vertices are collinear)");
+    }
+    if (scene->n_tris >= (int)RS_PRIM_MAX_INDEX) return fail(ld, "too many triangles (at most %u)", RS_PRIM_MAX_INDEX);
+    if (!grow(ld, (void **)&scene->vertices, sizeof *scene->vertices, (size_t)scene->n_vertices, 3, &ld->cap_vertices) ||
+        !grow(ld, (void **)&scene->tris, sizeof *scene->tris, (size_t)scene->n_tris, 1, &ld->cap_tris))
+        return false;
+    rs_tri *t = &scene->tris[scene->n_tris];
+    for (int k = 0; k < 3; k++) {
+        scene->vertices[scene->n_vertices] = T[k];
+        t->v[k] = scene->n_vertices++;
+    }
+    t->N = tri.N;
+    t->d = tri.d;
+    t->area = tri.area;
+    return add_prim(ld, scene, rs_prim_make(RS_SHAPE_TRIANGLE, (uint32_t)scene->n_tris++), object);
+}
+
+/* Adds an analytic shape (not a triangle). */
+static bool add_shape(loader *ld, rs_scene *scene, const rs_shape *shape, int object)
+{
+    if (scene->n_shapes >= (int)RS_PRIM_MAX_INDEX) return fail(ld, "too many objects");
+    if (!grow(ld, (void **)&scene->shapes, sizeof *scene->shapes, (size_t)scene->n_shapes, 1, &ld->cap_shapes))
+        return false;
+    scene->shapes[scene->n_shapes] = *shape;
+    return add_prim(ld, scene, rs_prim_make(shape->type, (uint32_t)scene->n_shapes++), object);
 }
 
 /* A number as short as it can be written and still read back exactly. */
@@ -586,16 +649,18 @@ static const object_kind object_kinds[] = {
     {"box", -1}, {"cylinder", -1}, {"cone", -1}, {"ellipsoid", -1}, {"polygon", -1}, {"mesh", -1},
 };
 
-static bool load_shape(loader *ld, const cJSON *o, rs_shape *s)
+static bool load_shape(loader *ld, const cJSON *o, rs_shape_type type, rs_scene *scene, int object)
 {
     char num[32];
-    switch (s->type) {
+    rs_shape shape = {.type = type};
+    rs_shape *s = &shape;
+    switch (type) {
     case RS_SHAPE_SPHERE: {
         rs_sphere *sp = &s->u.sphere;
         if (!vec3_field(ld, o, "center", true, rs_v3(0, 0, 0), &sp->O)) return false;
         if (!number_field(ld, o, "radius", true, 0.0, &sp->r)) return false;
         if (!(sp->r > 0.0)) return fail_at(ld, "radius", "must be positive, got %s", fmt_num(num, sp->r));
-        return true;
+        return add_shape(ld, scene, s, object);
     }
     case RS_SHAPE_PLANE: {
         /* P·N + d = 0 with N unit: divide N and d by |N|, the same plane. */
@@ -606,10 +671,10 @@ static bool load_shape(loader *ld, const cJSON *o, rs_shape *s)
         pl->d = d / len;
         if (!isfinite(pl->d)) return fail_at(ld, "d", "must be finite once divided by |normal|, got %s",
                                              fmt_num(num, pl->d));
-        return true;
+        return add_shape(ld, scene, s, object);
     }
     case RS_SHAPE_TRIANGLE: {
-        rs_triangle *tri = &s->u.triangle;
+        rs_vec3 T[3];
         const cJSON *vs = member(o, "vertices");
         if (vs == NULL) return fail_at(ld, "vertices", "missing required field");
         size_t old = path_key(ld, "vertices");
@@ -620,15 +685,11 @@ static bool load_shape(loader *ld, const cJSON *o, rs_shape *s)
         const cJSON *v;
         cJSON_ArrayForEach(v, vs) {
             size_t at = path_index(ld, k);
-            if (!get_vec3(ld, v, &tri->T[k])) return false;
+            if (!get_vec3(ld, v, &T[k])) return false;
             path_pop(ld, at);
             k++;
         }
-        if (!rs_triangle_setup(tri)) {
-            rs_vec3 cross = rs_cross(rs_sub(tri->T[1], tri->T[0]), rs_sub(tri->T[2], tri->T[0]));
-            if (!rs_vfinite(cross)) return fail(ld, "triangle too large: its normal overflows");
-            return fail(ld, "degenerate triangle (its vertices are collinear)");
-        }
+        if (!add_triangle(ld, scene, T, object)) return false;
         path_pop(ld, old);
         return true;
     }
@@ -638,8 +699,9 @@ static bool load_shape(loader *ld, const cJSON *o, rs_shape *s)
 }
 
 static bool load_object(loader *ld, const cJSON *o, const name_index *names, int n_names,
-                        rs_object *obj, rs_shape *s)
+                        rs_scene *scene, int index)
 {
+    rs_object *obj = &scene->objects[index];
     static const char *const keys[RS_SHAPE_COUNT][6] = {
         [RS_SHAPE_SPHERE] = {"type", "name", "material", "center", "radius"},
         [RS_SHAPE_PLANE] = {"type", "name", "material", "normal", "d"},
@@ -657,8 +719,8 @@ static bool load_object(loader *ld, const cJSON *o, const name_index *names, int
         return fail_at(ld, "type", "unknown object type \"%s\" (expected sphere, plane or triangle)",
                        quoted(q, type));
     if (object_kinds[kind].shape < 0) return fail_at(ld, "type", "type \"%s\" is not supported yet", type);
-    s->type = obj->type = (rs_shape_type)object_kinds[kind].shape;
-    warn_unknown_keys(ld, o, keys[s->type], n_keys[s->type]);
+    obj->type = (rs_shape_type)object_kinds[kind].shape;
+    warn_unknown_keys(ld, o, keys[obj->type], n_keys[obj->type]);
 
     if (!string_field(ld, o, "name", false, &name)) return false;
     if (name != NULL && strlen(name) > RS_NAME_MAX - 1)
@@ -683,10 +745,14 @@ static bool load_object(loader *ld, const cJSON *o, const name_index *names, int
         }
         obj->material = hit->material;
     }
-    return load_shape(ld, o, s);
+    obj->first_prim = scene->n_prims;
+    if (!load_shape(ld, o, obj->type, scene, index)) return false;
+    obj->n_prims = scene->n_prims - obj->first_prim;
+    return true;
 }
 
-/* Each object is one primitive for now: objects[k] owns prims[k] alone. */
+/* objects[k] owns prims[first_prim .. first_prim + n_prims): one for most shapes,
+ * one per face for a mesh. */
 static bool load_objects(loader *ld, const cJSON *root, rs_scene *scene)
 {
     const cJSON *os = member(root, "objects");
@@ -696,10 +762,8 @@ static bool load_objects(loader *ld, const cJSON *root, rs_scene *scene)
     int n = cJSON_GetArraySize(os);
     size_t alloc = (size_t)(n > 0 ? n : 1);
     scene->objects = calloc(alloc, sizeof *scene->objects);
-    scene->prims = calloc(alloc, sizeof *scene->prims);
-    scene->prim_object = calloc(alloc, sizeof *scene->prim_object);
     name_index *names = malloc((size_t)scene->n_materials * sizeof *names);
-    if (scene->objects == NULL || scene->prims == NULL || scene->prim_object == NULL || names == NULL) {
+    if (scene->objects == NULL || names == NULL) {
         free(names);
         return fail_oom(ld);
     }
@@ -713,12 +777,9 @@ static bool load_objects(loader *ld, const cJSON *root, rs_scene *scene)
     cJSON_ArrayForEach(o, os) {
         int k = scene->n_objects;
         size_t at = path_index(ld, k);
-        ok = load_object(ld, o, names, scene->n_materials, &scene->objects[k], &scene->prims[k]);
+        ok = load_object(ld, o, names, scene->n_materials, scene, k);
         if (!ok) break;
-        scene->objects[k].first_prim = k;
-        scene->objects[k].n_prims = 1;
-        scene->prim_object[k] = k;
-        scene->n_objects = scene->n_prims = k + 1;
+        scene->n_objects = k + 1;
         path_pop(ld, at);
     }
     free(names);
@@ -879,7 +940,7 @@ static rs_scene *parse_text(const char *text, size_t len, const char *file, FILE
         return NULL;
     }
     snprintf(scene->file, sizeof scene->file, "%s", file);
-    loader ld = {file, warnings, err, "", 0};
+    loader ld = {file, warnings, err, "", 0, 0, 0, 0, 0};
     bool ok = load_root(&ld, root, scene);
     cJSON_Delete(root);
     if (!ok) {
@@ -964,6 +1025,11 @@ void rs_scene_destroy(rs_scene *scene)
     free(scene->objects);
     free(scene->prims);
     free(scene->prim_object);
+    free(scene->shapes);
+    free(scene->tris);
+    free(scene->vertices);
+    free(scene->tri_normals);
+    free(scene->normals);
     free(scene);
 }
 

@@ -4,6 +4,7 @@
 #define RS_SCENE_H
 
 #include <stdbool.h>
+#include <stdint.h>
 #include "error.h"
 #include "vec3.h"
 #include "shapes/shape.h"
@@ -47,6 +48,24 @@ typedef struct rs_object {
     int n_prims;
 } rs_object;
 
+/* A primitive, as the accelerators index it: its kind in the top 4 bits and its
+ * index (into scene->shapes, or scene->tris for triangles) in the other 28.
+ * Four bytes, so that a million mesh triangles stay small. */
+typedef uint32_t rs_prim;
+#define RS_PRIM_MAX_INDEX ((1u << 28) - 1)
+static inline rs_prim rs_prim_make(rs_shape_type kind, uint32_t index) { return ((uint32_t)kind << 28) | index; }
+static inline rs_shape_type rs_prim_kind(rs_prim p) { return (rs_shape_type)(p >> 28); }
+static inline uint32_t rs_prim_index(rs_prim p) { return p & RS_PRIM_MAX_INDEX; }
+
+/* A triangle of the scene (a "triangle" object or one face of a mesh): vertex
+ * indices into scene->vertices and its plane, computed once at load. */
+typedef struct rs_tri {
+    int32_t v[3];         /* T1, T2, T3 */
+    rs_vec3 N;            /* unit normal of (T2 − T1) × (T3 − T1) */
+    double d;             /* plane: P·N + d = 0 */
+    double area;          /* > 0 */
+} rs_tri;
+
 typedef struct rs_scene {
     char file[256];           /* the scene file, for messages and traces */
     rs_camera camera;
@@ -59,9 +78,18 @@ typedef struct rs_scene {
     int n_materials;
     rs_object *objects;
     int n_objects;
-    rs_shape *prims;          /* every primitive the accelerators index */
+    rs_prim *prims;           /* every primitive the accelerators index, in scene order */
     int *prim_object;         /* prims[k] belongs to objects[prim_object[k]] */
     int n_prims;
+    rs_shape *shapes;         /* the primitives that are not triangles */
+    int n_shapes;
+    rs_tri *tris;             /* every triangle */
+    int n_tris;
+    rs_vec3 *vertices;        /* triangle corners */
+    int n_vertices;
+    int32_t (*tri_normals)[3];/* per triangle, indices into normals (-1: none); NULL when no mesh has normals */
+    rs_vec3 *normals;         /* vertex normals for smooth shading */
+    int n_normals;
 } rs_scene;
 
 /* Loads and validates a scene file. Returns NULL and fills err on failure
@@ -77,5 +105,44 @@ void rs_scene_destroy(rs_scene *scene);
 
 /* The material of primitive k. */
 const rs_material *rs_scene_prim_material(const rs_scene *scene, int k);
+
+/* Primitive k as a shape (NULL when it is a triangle). */
+static inline const rs_shape *rs_scene_shape(const rs_scene *scene, int k)
+{
+    const rs_prim p = scene->prims[k];
+    return rs_prim_kind(p) == RS_SHAPE_TRIANGLE ? NULL : &scene->shapes[rs_prim_index(p)];
+}
+
+/* Triangle t of the store, assembled for the intersection test. */
+static inline void rs_scene_tri(const rs_scene *scene, uint32_t t, rs_triangle *out)
+{
+    const rs_tri *tri = &scene->tris[t];
+    out->T[0] = scene->vertices[tri->v[0]];
+    out->T[1] = scene->vertices[tri->v[1]];
+    out->T[2] = scene->vertices[tri->v[2]];
+    out->N = tri->N;
+    out->d = tri->d;
+    out->area = tri->area;
+}
+
+/* The lecture's test of primitive k against the ray (see rs_shape_intersect). */
+static inline bool rs_prim_intersect(const rs_scene *scene, int k, const rs_ray *ray, const rs_methods *m,
+                                     long object, rs_isect *out, rs_trace *tr)
+{
+    const rs_prim p = scene->prims[k];
+    if (rs_prim_kind(p) == RS_SHAPE_TRIANGLE) {
+        rs_triangle tri;
+        rs_scene_tri(scene, rs_prim_index(p), &tri);
+        return rs_triangle_intersect(&tri, ray, m->triangle, object, out, tr);
+    }
+    return rs_shape_intersect(&scene->shapes[rs_prim_index(p)], ray, m, object, out, tr);
+}
+
+/* The unit normal of primitive k at P (smooth when its mesh has vertex normals),
+ * not yet turned toward the ray. */
+rs_vec3 rs_prim_normal(const rs_scene *scene, int k, rs_vec3 P, const rs_isect *is);
+
+/* A box holding primitive k (±inf for planes). */
+void rs_prim_bounds(const rs_scene *scene, int k, rs_vec3 *min, rs_vec3 *max);
 
 #endif

@@ -13,7 +13,7 @@ RS_TWIN rs_shading shade(const rs_scene *scene, const rs_accel *accel, const rs_
     }
     const rs_material *mat = rs_scene_prim_material(scene, hit->prim);
     const rs_vec3 P = rs_ray_at(ray->P0, ray->V, hit->t);
-    rs_vec3 N = rs_shape_normal(&scene->prims[hit->prim], P, &hit->is);
+    rs_vec3 N = rs_prim_normal(scene, hit->prim, P, &hit->is);
     /* Surfaces are two-sided: use the normal on the side the ray came from. */
     const bool flipped = rs_dot(N, ray->V) > 0.0;
     if (flipped) N = rs_neg(N);

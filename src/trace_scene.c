@@ -2,8 +2,18 @@
  * Lesson: all; each object as the code resolved it (normalised normals, derived planes). */
 #include "trace_scene.h"
 
-static void describe_shape(rs_step *o, const rs_shape *s)
+static void describe_prim(rs_step *o, const rs_scene *scene, int k)
 {
+    const rs_shape *s = rs_scene_shape(scene, k);
+    if (s == NULL) {
+        rs_triangle tri;
+        rs_scene_tri(scene, rs_prim_index(scene->prims[k]), &tri);
+        for (int v = 0; v < 3; v++) rs_step_push_vec(o, "vertices", tri.T[v]);
+        rs_step_vec(o, "N", tri.N);
+        rs_step_num(o, "d", tri.d);
+        rs_step_num(o, "area", tri.area);
+        return;
+    }
     switch (s->type) {
     case RS_SHAPE_SPHERE:
         rs_step_vec(o, "center", s->u.sphere.O);
@@ -14,11 +24,6 @@ static void describe_shape(rs_step *o, const rs_shape *s)
         rs_step_num(o, "d", s->u.plane.d);
         break;
     case RS_SHAPE_TRIANGLE:
-        for (int k = 0; k < 3; k++) rs_step_push_vec(o, "vertices", s->u.triangle.T[k]);
-        rs_step_vec(o, "N", s->u.triangle.N);
-        rs_step_num(o, "d", s->u.triangle.d);
-        rs_step_num(o, "area", s->u.triangle.area);
-        break;
     case RS_SHAPE_COUNT:
         break;
     }
@@ -68,11 +73,11 @@ void rs_trace_describe_scene(rs_trace *tr, const rs_scene *scene)
         rs_vec3 lo = rs_v3(INFINITY, INFINITY, INFINITY), hi = rs_neg(lo);
         for (int p = obj->first_prim; p < obj->first_prim + obj->n_prims; p++) {
             rs_vec3 pmin, pmax;
-            rs_shape_bounds(&scene->prims[p], &pmin, &pmax);
+            rs_prim_bounds(scene, p, &pmin, &pmax);
             lo = rs_vmin(lo, pmin);
             hi = rs_vmax(hi, pmax);
         }
-        if (obj->n_prims == 1) describe_shape(o, &scene->prims[obj->first_prim]);
+        if (obj->n_prims == 1) describe_prim(o, scene, obj->first_prim);
         rs_step *b = rs_step_obj(o, "bounds");
         rs_step_vec(b, "min", lo);
         rs_step_vec(b, "max", hi);

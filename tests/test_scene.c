@@ -253,9 +253,9 @@ static void plane_normal_is_normalised_and_d_divided_by_its_length(void **state)
     (void)state;
     rs_scene *s = parse_ok(SCENE("{\"type\": \"plane\", \"normal\": [0, 2, 0], \"d\": 4}"));
     assert_int_equal(s->n_prims, 1);
-    assert_int_equal(s->prims[0].type, RS_SHAPE_PLANE);
-    RS_ASSERT_VEC_NEAR(s->prims[0].u.plane.N, 0, 1, 0, 0);
-    RS_ASSERT_NEAR(s->prims[0].u.plane.d, 2, 0);
+    assert_int_equal(rs_scene_shape(s, 0)->type, RS_SHAPE_PLANE);
+    RS_ASSERT_VEC_NEAR(rs_scene_shape(s, 0)->u.plane.N, 0, 1, 0, 0);
+    RS_ASSERT_NEAR(rs_scene_shape(s, 0)->u.plane.d, 2, 0);
     rs_scene_destroy(s);
 }
 
@@ -264,10 +264,10 @@ static void tiny_and_huge_plane_normals_normalise_without_underflow_or_overflow(
     (void)state;
     rs_scene *s = parse_ok(SCENE("{\"type\": \"plane\", \"normal\": [3e-200, 4e-200, 0], \"d\": 5e-200},"
                                  "{\"type\": \"plane\", \"normal\": [3e200, 0, 4e200], \"d\": 1e200}"));
-    RS_ASSERT_VEC_NEAR(s->prims[0].u.plane.N, 0.6, 0.8, 0, 1e-15);
-    RS_ASSERT_NEAR(s->prims[0].u.plane.d, 1, 1e-15);
-    RS_ASSERT_VEC_NEAR(s->prims[1].u.plane.N, 0.6, 0, 0.8, 1e-15);
-    RS_ASSERT_NEAR(s->prims[1].u.plane.d, 0.2, 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_scene_shape(s, 0)->u.plane.N, 0.6, 0.8, 0, 1e-15);
+    RS_ASSERT_NEAR(rs_scene_shape(s, 0)->u.plane.d, 1, 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_scene_shape(s, 1)->u.plane.N, 0.6, 0, 0.8, 1e-15);
+    RS_ASSERT_NEAR(rs_scene_shape(s, 1)->u.plane.d, 0.2, 1e-15);
     rs_scene_destroy(s);
 }
 
@@ -286,10 +286,12 @@ static void each_object_is_one_primitive_with_its_shape(void **state)
     assert_string_equal(s->objects[0].name, "ball");
     assert_string_equal(s->objects[1].name, "");
     assert_int_equal(s->objects[0].type, RS_SHAPE_SPHERE);
-    RS_ASSERT_VEC_NEAR(s->prims[0].u.sphere.O, 1, 2, 3, 0);
-    RS_ASSERT_NEAR(s->prims[0].u.sphere.r, 0.5, 0);
+    RS_ASSERT_VEC_NEAR(rs_scene_shape(s, 0)->u.sphere.O, 1, 2, 3, 0);
+    RS_ASSERT_NEAR(rs_scene_shape(s, 0)->u.sphere.r, 0.5, 0);
     assert_int_equal(s->objects[1].type, RS_SHAPE_TRIANGLE);
-    const rs_triangle *tri = &s->prims[1].u.triangle;
+    rs_triangle tri_copy;
+    rs_scene_tri(s, rs_prim_index(s->prims[1]), &tri_copy);
+    const rs_triangle *tri = &tri_copy;
     RS_ASSERT_VEC_NEAR(tri->T[1], 2, 0, 0, 0);
     /* N = unit (T2 − T1) × (T3 − T1) = (2,0,0) × (0,2,0) / 4 = (0,0,1); area = 4 / 2. */
     RS_ASSERT_VEC_NEAR(tri->N, 0, 0, 1, 0);
@@ -378,7 +380,7 @@ static void unknown_keys_warn_with_the_nearest_known_key_and_loading_goes_on(voi
                                  "bad.json", w, &err);
     fclose(w);
     assert_non_null(s);
-    RS_ASSERT_NEAR(s->prims[0].u.sphere.r, 1, 0);
+    RS_ASSERT_NEAR(rs_scene_shape(s, 0)->u.sphere.r, 1, 0);
     assert_string_equal(out,
                         "raystep: bad.json: lightz: warning: unknown key (did you mean \"lights\"?)\n"
                         "raystep: bad.json: objects[0].raduis: warning: unknown key (did you mean \"radius\"?)\n"

@@ -24,7 +24,7 @@ RS_TWIN bool rs_accel_try_prim(const rs_scene *scene, int k, const rs_ray *ray, 
     rs_isect is;
     const int object = scene->prim_object[k];
     if (stats != NULL) stats->prim_tests++;
-    const bool line_hits = rs_shape_intersect(&scene->prims[k], ray, m, object, &is, tr);
+    const bool line_hits = rs_prim_intersect(scene, k, ray, m, object, &is, tr);
     /* The lecture's "if (t < min_t) { min_t = t; ... }", with t > ε for "in front".
      * Equal t keeps the earlier primitive: ties resolve by index everywhere. */
     const bool accepted = line_hits && is.t > RS_T_EPS && is.t < hit->t;

@@ -21,7 +21,7 @@ bool rs_shape_intersect(const rs_shape *s, const rs_ray *ray, const rs_methods *
     switch (s->type) {
     case RS_SHAPE_SPHERE: return rs_sphere_intersect(&s->u.sphere, ray, m->sphere, id, out, tr);
     case RS_SHAPE_PLANE: return rs_plane_intersect(&s->u.plane, ray, id, out, tr);
-    case RS_SHAPE_TRIANGLE: return rs_triangle_intersect(&s->u.triangle, ray, m->triangle, id, out, tr);
+    case RS_SHAPE_TRIANGLE:   /* triangles go through rs_prim_intersect */
     case RS_SHAPE_COUNT: break;
     }
     return false;
@@ -34,7 +34,7 @@ rs_vec3 rs_shape_normal(const rs_shape *s, rs_vec3 P, const rs_isect *is)
     /* N = (P − O) / |P − O| */
     case RS_SHAPE_SPHERE: return rs_normalize(rs_sub(P, s->u.sphere.O));
     case RS_SHAPE_PLANE: return s->u.plane.N;
-    case RS_SHAPE_TRIANGLE: return s->u.triangle.N;
+    case RS_SHAPE_TRIANGLE:
     case RS_SHAPE_COUNT: break;
     }
     return rs_v3(0, 0, 0);
@@ -49,12 +49,7 @@ void rs_shape_bounds(const rs_shape *s, rs_vec3 *min, rs_vec3 *max)
         *max = rs_add(s->u.sphere.O, r);
         return;
     }
-    case RS_SHAPE_TRIANGLE: {
-        const rs_vec3 *T = s->u.triangle.T;
-        *min = rs_vmin(T[0], rs_vmin(T[1], T[2]));
-        *max = rs_vmax(T[0], rs_vmax(T[1], T[2]));
-        return;
-    }
+    case RS_SHAPE_TRIANGLE:
     case RS_SHAPE_PLANE:
     case RS_SHAPE_COUNT:
         break;

@@ -50,12 +50,13 @@ typedef struct rs_triangle {
     double area;   /* area of T1 T2 T3, > 0 */
 } rs_triangle;
 
+/* A primitive other than a triangle (triangles live in the scene's triangle store,
+ * see scene.h, so that meshes stay compact). */
 typedef struct rs_shape {
     rs_shape_type type;
     union {
         rs_sphere sphere;
         rs_plane plane;
-        rs_triangle triangle;
     } u;
 } rs_shape;
 
