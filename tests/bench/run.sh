@@ -36,3 +36,25 @@ time_pair "demo scene, 1 thread"   render lessons/01-first-image/scene.json -o "
 time_pair "demo scene, 2 threads"  render lessons/01-first-image/scene.json -o "$TMP/o.png" --size 640x480 --threads 2 --quiet
 time_pair "500 spheres, 1 thread"  render "$TMP/spheres500.json" -o "$TMP/o.png" --threads 1 --quiet
 time_pair "500 spheres, 2 threads" render "$TMP/spheres500.json" -o "$TMP/o.png" --threads 2 --quiet
+
+# Recording: size and time of each lesson trace (the median of REPS runs of `raystep trace`,
+# which includes loading the scene and writing the file).
+echo
+echo "| lesson trace                                  | steps | bytes   | time     |"
+echo "|-----------------------------------------------|------:|--------:|---------:|"
+for f in traces/*.json; do
+    scene=$(awk -F'"' '/"scene":/ { print $4; exit }' "$f")
+    pixel=$(awk '/"pixel":/ { gsub(/[^0-9,]/, ""); sub(/,$/, ""); print; exit }' "$f")
+    args=""
+    grep -q '"sphere":	"geometric"' "$f" && args="$args --sphere geometric"
+    grep -q '"triangle":	"barycentric"' "$f" && args="$args --triangle barycentric"
+    size=$(awk '/"image":/ { gsub(/[^0-9,]/, ""); sub(/,$/, ""); sub(/,/, "x"); print; exit }' "$f")
+    : > "$TMP/tt"
+    for _ in $(seq "$REPS"); do
+        # shellcheck disable=SC2086
+        seconds "$RAYSTEP" trace "$scene" --pixel "$pixel" --size "$size" $args -o "$TMP/t.json" >> "$TMP/tt"
+    done
+    cmp -s "$TMP/t.json" "$f" || echo "warning: $f differs from a fresh trace (run make traces)"
+    printf '| %-45s | %5d | %7d | %6.1f ms |\n' "$(basename "$f" .json)" "$(grep -c '"kind":' "$f")" \
+        "$(wc -c < "$f")" "$(median < "$TMP/tt" | awk '{ print $1 * 1000 }')"
+done
