@@ -5,11 +5,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "accel/accel.h"
 #include "error.h"
 #include "fileio.h"
+#include "bench.h"
+#include "heatmap.h"
 #include "html.h"
 #include "image.h"
 #include "render.h"
@@ -22,6 +25,7 @@
 static const char usage_text[] =
     "usage: raystep render SCENE.json -o OUT.png [options]\n"
     "       raystep trace  SCENE.json --pixel I,J [-o TRACE.json] [options]\n"
+    "       raystep bench  SCENE.json [--accel KIND] [--threads N] [--reps R] [--rays FILE] [--dump-hits FILE]\n"
     "       raystep --help | --version\n"
     "\n"
     "options (render and trace):\n"
@@ -34,11 +38,18 @@ static const char usage_text[] =
     "  -o, --output OUT.png    the image to write (required)\n"
     "  --threads N             worker threads (default: all cores)\n"
     "  --quiet                 no progress bar\n"
+    "  --stats FILE.json       write rays, primitive tests and node visits per ray, build and cast time\n"
+    "  --heatmap OUT.png       write each pixel's cost (primitive tests + node visits), with a legend\n"
     "trace:\n"
     "  --pixel I,J             the pixel to trace: column I from the left, row J from the top\n"
     "  -o, --output TRACE.json where to write the trace (default: standard output)\n"
     "  --max-steps N           stop recording after N steps (default 100000)\n"
     "  --html OUT.html         also write a self-contained viewer page with the trace inlined\n"
+    "bench (closest hit only, no shading; prints one JSON object):\n"
+    "  --reps R                timed passes (default 5)\n"
+    "  --rays FILE             rays to cast: little-endian float32 records ox oy oz dx dy dz\n"
+    "                          (default: the camera's ray through every pixel centre)\n"
+    "  --dump-hits FILE        per ray float32 t (+inf on a miss) and int32 primitive (-1)\n"
     "\n"
     "Exit status: 0 success, 1 run-time failure (I/O), 2 bad usage or invalid scene.\n";
 
@@ -47,6 +58,11 @@ typedef struct cli {
     const char *scene_path;
     const char *output;
     const char *html;         /* trace: standalone viewer page */
+    const char *stats;        /* render: statistics file */
+    const char *heatmap;      /* render: cost image */
+    const char *rays;         /* bench: rays file */
+    const char *dump_hits;    /* bench: hits file */
+    int reps;                 /* bench: timed passes */
     int width, height;        /* 0: from the scene */
     rs_accel_kind accel;
     rs_methods methods;
@@ -92,7 +108,8 @@ static bool parse_pair(const char *s, char sep, long lo, long hi, long *a, long 
 static bool takes_value(const char *opt)
 {
     static const char *const with_value[] = {"-o", "--output", "--size", "--accel", "--sphere", "--triangle",
-                                             "--spp", "--threads", "--pixel", "--max-steps", "--html"};
+                                             "--spp", "--threads", "--pixel", "--max-steps", "--html",
+                                             "--stats", "--heatmap", "--rays", "--dump-hits", "--reps"};
     for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
         if (strcmp(opt, with_value[k]) == 0) return true;
     return false;
@@ -106,6 +123,7 @@ static int parse_args(int argc, char **argv, cli *c)
     c->methods.triangle = RS_TRIANGLE_EDGES;
     c->spp = 1;
     c->max_steps = RS_TRACE_DEFAULT_MAX_STEPS;
+    c->reps = 5;
     c->command = argv[1];
     for (int k = 2; k < argc; k++) {
         const char *a = argv[k];
@@ -155,6 +173,17 @@ static int parse_args(int argc, char **argv, cli *c)
             c->pixel_j = (int)y;
         } else if (strcmp(a, "--html") == 0) {
             c->html = v;
+        } else if (strcmp(a, "--stats") == 0) {
+            c->stats = v;
+        } else if (strcmp(a, "--heatmap") == 0) {
+            c->heatmap = v;
+        } else if (strcmp(a, "--rays") == 0) {
+            c->rays = v;
+        } else if (strcmp(a, "--dump-hits") == 0) {
+            c->dump_hits = v;
+        } else if (strcmp(a, "--reps") == 0) {
+            if (!parse_long(v, 1, 1000, &x)) return usage_error("--reps wants a number from 1 to 1000, got '%s'", v);
+            c->reps = (int)x;
         } else if (strcmp(a, "--max-steps") == 0) {
             if (!parse_long(v, 1, 100000000, &x))
                 return usage_error("--max-steps wants a number from 1 to 100000000, got '%s'", v);
@@ -173,6 +202,7 @@ static int fail(const rs_error *err)
 
 static void fill_render_options(const cli *c, const rs_scene *scene, rs_render_options *opt)
 {
+    memset(opt, 0, sizeof *opt);
     opt->width = c->width > 0 ? c->width : scene->width;
     opt->height = c->height > 0 ? c->height : scene->height;
     opt->spp = c->spp;
@@ -182,17 +212,80 @@ static void fill_render_options(const cli *c, const rs_scene *scene, rs_render_o
     opt->progress = !c->quiet && isatty(STDERR_FILENO);
 }
 
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ((double)ts.tv_sec * 1e3) + ((double)ts.tv_nsec * 1e-6);
+}
+
+static bool write_stats(const char *path, const rs_accel *accel, const rs_stats *st, long pixels, double cast_ms,
+                        rs_error *err)
+{
+    char text[1024];
+    const double rays = st->rays > 0 ? (double)st->rays : 1.0;
+    snprintf(text, sizeof text,
+             "{\n  \"accel\": \"%s\",\n  \"pixels\": %ld,\n  \"rays\": %llu,\n  \"primitive_tests\": %llu,\n"
+             "  \"node_visits\": %llu,\n  \"primitive_tests_per_ray\": %.6g,\n  \"node_visits_per_ray\": %.6g,\n"
+             "  \"build_ms\": %.3f,\n  \"cast_ms\": %.3f\n}\n",
+             rs_accel_kind_name(rs_accel_get_kind(accel)), pixels, (unsigned long long)st->rays,
+             (unsigned long long)st->prim_tests, (unsigned long long)st->node_visits, (double)st->prim_tests / rays,
+             (double)st->node_visits / rays, rs_accel_build_ms(accel), cast_ms);
+    return rs_write_text_file(path, text, err);
+}
+
 static int run_render(const cli *c, const rs_scene *scene, const rs_accel *accel)
 {
     rs_error err = {0};
     if (c->output == NULL) return usage_error("%s", "render needs -o OUT.png");
     rs_render_options opt;
     fill_render_options(c, scene, &opt);
+    if (c->heatmap != NULL) {
+        opt.cost = calloc((size_t)opt.width * (size_t)opt.height, sizeof *opt.cost);
+        if (opt.cost == NULL) {
+            fprintf(stderr, "raystep: out of memory for the heatmap\n");
+            return 1;
+        }
+    }
     rs_image img;
-    if (!rs_render(scene, accel, &opt, &img, NULL, &err)) return fail(&err);
+    rs_stats stats = {0};
+    const double start = now_ms();
+    if (!rs_render(scene, accel, &opt, &img, &stats, &err)) {
+        free(opt.cost);
+        return fail(&err);
+    }
+    const double cast_ms = now_ms() - start;
     bool ok = rs_png_write(c->output, &img, &err);
     rs_image_free(&img);
+    if (ok && c->heatmap != NULL) {
+        rs_image map = {0, 0, NULL};
+        ok = rs_heatmap_image(opt.cost, opt.width, opt.height, &map);
+        if (!ok) rs_error_set(&err, 1, NULL, NULL, "out of memory for the heatmap");
+        if (ok) ok = rs_png_write(c->heatmap, &map, &err);
+        if (map.rgb != NULL) rs_image_free(&map);
+    }
+    free(opt.cost);
+    if (ok && c->stats != NULL) ok = write_stats(c->stats, accel, &stats, (long)opt.width * opt.height, cast_ms, &err);
     return ok ? 0 : fail(&err);
+}
+
+static int run_bench(const cli *c, const rs_scene *scene, const rs_accel *accel)
+{
+    rs_error err = {0};
+    rs_render_options ropt;
+    fill_render_options(c, scene, &ropt);
+    rs_bench_options opt = {ropt.width, ropt.height, c->rays, c->dump_hits, ropt.threads, c->reps, c->methods};
+    rs_bench_result r;
+    memset(&r, 0, sizeof r);
+    if (!rs_bench_run(scene, accel, &opt, &r, &err)) return fail(&err);
+    const double rays = r.rays > 0 ? (double)r.rays : 1.0;
+    printf("{\"accel\": \"%s\", \"threads\": %d, \"rays\": %ld, \"primitives\": %d, \"build_ms\": %.3f, "
+           "\"mrays_best\": %.4f, \"mrays_median\": %.4f, \"primitive_tests_per_ray\": %.4f, "
+           "\"node_visits_per_ray\": %.4f, \"accel_bytes\": %zu, \"reps\": %d}\n",
+           rs_accel_kind_name(rs_accel_get_kind(accel)), opt.threads, r.rays, scene->n_prims, rs_accel_build_ms(accel),
+           rays / r.best_s * 1e-6, rays / r.median_s * 1e-6, (double)r.stats.prim_tests / rays,
+           (double)r.stats.node_visits / rays, rs_accel_memory(accel), opt.reps);
+    return 0;
 }
 
 static int run_trace(const cli *c, const rs_scene *scene, const rs_accel *accel)
@@ -213,6 +306,7 @@ static int run_trace(const cli *c, const rs_scene *scene, const rs_accel *accel)
         return 1;
     }
     rs_trace_describe_run(tr, c->scene_path, scene, &opt, rs_accel_get_kind(accel), c->pixel_i, c->pixel_j);
+    rs_accel_describe(accel, rs_step_obj(rs_trace_header(tr), "accel_info"));
 
     rs_sample first;
     rs_stats stats = {0};
@@ -264,8 +358,8 @@ int main(int argc, char **argv)
         printf("raystep %s\n", RS_VERSION);
         return 0;
     }
-    if (strcmp(argv[1], "render") != 0 && strcmp(argv[1], "trace") != 0)
-        return usage_error("unknown command '%s' (expected render or trace)", argv[1]);
+    if (strcmp(argv[1], "render") != 0 && strcmp(argv[1], "trace") != 0 && strcmp(argv[1], "bench") != 0)
+        return usage_error("unknown command '%s' (expected render, trace or bench)", argv[1]);
     cli c;
     int status = parse_args(argc, argv, &c);
     if (status != 0) return status;
@@ -278,7 +372,9 @@ int main(int argc, char **argv)
         rs_scene_destroy(scene);
         return fail(&err);
     }
-    status = strcmp(c.command, "render") == 0 ? run_render(&c, scene, accel) : run_trace(&c, scene, accel);
+    if (strcmp(c.command, "render") == 0) status = run_render(&c, scene, accel);
+    else if (strcmp(c.command, "bench") == 0) status = run_bench(&c, scene, accel);
+    else status = run_trace(&c, scene, accel);
     rs_accel_destroy(accel);
     rs_scene_destroy(scene);
     return status;

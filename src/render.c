@@ -68,7 +68,10 @@ static void *render_rows(void *arg)
         if (j >= H) break;
         uint8_t *row = job->img->rgb + ((size_t)j * (size_t)W * 3);
         for (int i = 0; i < W; i++) {
+            const uint64_t before = stats.prim_tests + stats.node_visits;
             const rs_vec3 c = rs_render_pixel(job->scene, job->accel, job->opt, i, j, NULL, &stats, NULL);
+            if (job->opt->cost != NULL)
+                job->opt->cost[((size_t)j * (size_t)W) + (size_t)i] = (uint32_t)(stats.prim_tests + stats.node_visits - before);
             rs_color_to_srgb8(c, row + ((size_t)i * 3));
         }
         atomic_fetch_add(&job->rows_done, 1);

@@ -14,6 +14,7 @@ typedef struct rs_render_options {
     int threads;          /* worker threads, ≥ 1 */
     rs_methods methods;   /* which of the lecture's tests run */
     bool progress;        /* a progress bar on stderr (after a second) */
+    uint32_t *cost;       /* optional, width·height: each pixel's primitive tests + node visits */
 } rs_render_options;
 
 /* The first sample of a pixel, as the trace's "hit" reports it. */

@@ -87,7 +87,7 @@ static void one_and_two_and_three_threads_give_identical_images(void **state)
     rs_image imgs[3];
     rs_stats stats[3] = {{0}};
     for (int n = 1; n <= 3; n++) {
-        rs_render_options opt = {96, 72, 4, n, m, false};
+        rs_render_options opt = {96, 72, 4, n, m, false, NULL};
         assert_true(rs_render(scene, accel, &opt, &imgs[n - 1], &stats[n - 1], &err));
     }
     assert_memory_equal(imgs[0].rgb, imgs[1].rgb, 96 * 72 * 3);
@@ -113,8 +113,8 @@ static void the_lectures_methods_render_the_same_picture(void **state)
     rs_error err = {0};
     rs_accel *accel = rs_accel_build(scene, RS_ACCEL_LIST, &err);
     rs_image a, b;
-    rs_render_options oa = {160, 120, 1, 2, {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES}, false};
-    rs_render_options ob = {160, 120, 1, 2, {RS_SPHERE_GEOMETRIC, RS_TRIANGLE_BARYCENTRIC}, false};
+    rs_render_options oa = {160, 120, 1, 2, {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES}, false, NULL};
+    rs_render_options ob = {160, 120, 1, 2, {RS_SPHERE_GEOMETRIC, RS_TRIANGLE_BARYCENTRIC}, false, NULL};
     assert_true(rs_render(scene, accel, &oa, &a, NULL, &err));
     assert_true(rs_render(scene, accel, &ob, &b, NULL, &err));
     int differing = 0, max_delta = 0;

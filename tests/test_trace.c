@@ -51,7 +51,7 @@ static traced trace_pixel(const char *json, int W, int H, int i, int j, rs_metho
     rs_error err = {0};
     rs_accel *accel = rs_accel_build(r.scene, RS_ACCEL_LIST, &err);
     assert_non_null(accel);
-    rs_render_options opt = {W, H, 1, 1, m, false};
+    rs_render_options opt = {W, H, 1, 1, m, false, NULL};
     rs_trace *tr = rs_trace_create(1000);
     rs_trace_describe_run(tr, "test.json", r.scene, &opt, RS_ACCEL_LIST, i, j);
     r.color = rs_render_pixel(r.scene, accel, &opt, i, j, &r.first, NULL, tr);
@@ -451,7 +451,7 @@ static void traced_colour_equals_the_rendered_pixel(void **state)
     assert_non_null(json);
     rs_scene *scene = parse_scene(json);
     rs_accel *accel = rs_accel_build(scene, RS_ACCEL_LIST, &err);
-    rs_render_options opt = {64, 48, 1, 2, algebraic_edges, false};
+    rs_render_options opt = {64, 48, 1, 2, algebraic_edges, false, NULL};
     rs_image img;
     assert_true(rs_render(scene, accel, &opt, &img, NULL, &err));
     int checked = 0;

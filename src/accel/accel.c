@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 static const char *const kind_names[RS_ACCEL_COUNT] = {
     [RS_ACCEL_LIST] = "list",     [RS_ACCEL_BOUNDS] = "bounds", [RS_ACCEL_BVH] = "bvh",
@@ -27,10 +28,17 @@ bool rs_accel_kind_parse(const char *name, rs_accel_kind *kind)
     return false;
 }
 
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ((double)ts.tv_sec * 1e3) + ((double)ts.tv_nsec * 1e-6);
+}
+
 rs_accel *rs_accel_build(const rs_scene *scene, rs_accel_kind kind, rs_error *err)
 {
-    if (kind != RS_ACCEL_LIST) {
-        rs_error_set(err, 2, NULL, NULL, "--accel %s is not implemented yet (available: list)",
+    if (kind != RS_ACCEL_LIST && kind != RS_ACCEL_BOUNDS && kind != RS_ACCEL_BVH) {
+        rs_error_set(err, 2, NULL, NULL, "--accel %s is not implemented yet (available: list, bounds, bvh)",
                      rs_accel_kind_name(kind));
         return NULL;
     }
@@ -41,10 +49,52 @@ rs_accel *rs_accel_build(const rs_scene *scene, rs_accel_kind kind, rs_error *er
     }
     accel->kind = kind;
     accel->scene = scene;
+    const double start = now_ms();
+    bool ok = true;
+    if (kind == RS_ACCEL_BOUNDS) ok = (accel->bounds = rs_bounds_build(scene, err)) != NULL;
+    if (kind == RS_ACCEL_BVH) ok = (accel->bvh = rs_bvh_build(scene, err)) != NULL;
+    accel->build_ms = now_ms() - start;
+    if (!ok) {
+        rs_accel_destroy(accel);
+        return NULL;
+    }
     return accel;
 }
 
-void rs_accel_destroy(rs_accel *accel) { free(accel); }
+void rs_accel_destroy(rs_accel *accel)
+{
+    if (accel == NULL) return;
+    rs_bounds_destroy(accel->bounds);
+    rs_bvh_destroy(accel->bvh);
+    free(accel);
+}
+
+double rs_accel_build_ms(const rs_accel *accel) { return accel->build_ms; }
+
+size_t rs_accel_memory(const rs_accel *accel)
+{
+    return accel->bvh != NULL ? rs_bvh_memory(accel->bvh) : 0;
+}
+
+void rs_accel_describe(const rs_accel *accel, rs_step *out)
+{
+    rs_step_str(out, "kind", rs_accel_kind_name(accel->kind));
+    rs_step_num(out, "build_ms", accel->build_ms);
+    if (accel->bounds != NULL) rs_bounds_describe(accel->bounds, out);
+    if (accel->bvh != NULL) rs_bvh_describe(accel->bvh, out);
+}
+
+/* The structure's own search (the closest-hit loop over what it selects). */
+RS_TWIN bool search(const rs_accel *accel, const rs_ray *ray, const rs_methods *m, rs_hit *hit, rs_stats *stats,
+                    rs_trace *tr)
+{
+    switch (accel->kind) {
+    case RS_ACCEL_BOUNDS: return rs_bounds_intersect(accel, ray, m, hit, stats, tr);
+    case RS_ACCEL_BVH: return rs_bvh_intersect(accel, ray, m, hit, stats, tr);
+    default: return rs_list_intersect(accel, ray, m, hit, stats, tr);
+    }
+}
+
 rs_accel_kind rs_accel_get_kind(const rs_accel *accel) { return accel->kind; }
 
 void rs_accel_record_candidate(rs_trace *tr, int k, int object, bool line_hits, double t, bool accepted,
@@ -74,7 +124,7 @@ static RS_COLD bool traced_intersect(const rs_accel *accel, const rs_ray *ray, d
     rs_step_vec(s, "V", ray->V);
     rs_step_num(s, "t_min", RS_T_EPS);
     rs_step_num(s, "t_max", t_max);
-    const bool found = rs_list_intersect(accel, ray, m, hit, stats, tr);
+    const bool found = search(accel, ray, m, hit, stats, tr);
     rs_trace_close(tr);
     if (found) {
         rs_step_int(s, "object", hit->object);
@@ -97,5 +147,5 @@ bool rs_accel_intersect(const rs_accel *accel, const rs_ray *ray, double t_max, 
     memset(&hit->is, 0, sizeof hit->is);
     if (stats != NULL) stats->rays++;
     if (RS_TRACING(tr)) return traced_intersect(accel, ray, t_max, m, purpose, hit, stats, tr);
-    return rs_list_intersect(accel, ray, m, hit, stats, tr);
+    return search(accel, ray, m, hit, stats, NULL);
 }

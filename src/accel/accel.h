@@ -5,6 +5,7 @@
 #define RS_ACCEL_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 #include "../scene.h"
 #include "../trace.h"
@@ -48,6 +49,13 @@ rs_accel_kind rs_accel_get_kind(const rs_accel *accel);
  * labels the trace. Returns false on a miss (hit->prim = -1). stats may be NULL. */
 bool rs_accel_intersect(const rs_accel *accel, const rs_ray *ray, double t_max, const rs_methods *m,
                         const char *purpose, rs_hit *hit, rs_stats *stats, rs_trace *tr);
+
+/* Milliseconds the build took; bytes the structure holds beyond the scene. */
+double rs_accel_build_ms(const rs_accel *accel);
+size_t rs_accel_memory(const rs_accel *accel);
+
+/* Adds the structure's summary (kind, build time, node count, depth, SAH cost...) to out. */
+void rs_accel_describe(const rs_accel *accel, rs_step *out);
 
 const char *rs_accel_kind_name(rs_accel_kind kind);
 /* Parses "list", "bounds", ...; false for an unknown name. */

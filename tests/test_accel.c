@@ -1,0 +1,239 @@
+/* test_accel.c: every accelerator returns exactly the hit of brute force (src/accel/):
+ * the same primitive and the same t, bit for bit, on seeded random scenes and rays,
+ * including axis-aligned rays with ±0 components, rays through vertices and edges,
+ * and rays starting inside the boxes. */
+#include "test_util.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "../src/accel/accel.h"
+#include "../src/render.h"
+#include "../src/scene.h"
+
+static const rs_accel_kind kinds[] = {RS_ACCEL_BOUNDS, RS_ACCEL_BVH};
+#define N_KINDS ((int)(sizeof kinds / sizeof kinds[0]))
+
+/* A random scene as JSON: spheres, triangles (some sharing edges in strips), planes. */
+static char *random_scene(rs_rng *rng, int n_spheres, int n_strips, int n_planes)
+{
+    size_t cap = 1 << 20, len = 0;
+    char *s = malloc(cap);
+    len += (size_t)snprintf(s + len, cap - len,
+                            "{\"camera\": {\"eye\": [0, 0, 12], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]},"
+                            " \"objects\": [");
+    const char *sep = "";
+    for (int k = 0; k < n_spheres; k++) {
+        len += (size_t)snprintf(s + len, cap - len, "%s{\"type\": \"sphere\", \"center\": [%.17g, %.17g, %.17g], \"radius\": %.17g}",
+                                sep, rs_rng_range(rng, -5, 5), rs_rng_range(rng, -5, 5), rs_rng_range(rng, -5, 5),
+                                rs_rng_range(rng, 0.05, 1.5));
+        sep = ",";
+    }
+    for (int k = 0; k < n_strips; k++) {
+        /* A strip of 6 triangles on a random plane-ish sheet: neighbours share edges exactly. */
+        double x0 = rs_rng_range(rng, -5, 4), y0 = rs_rng_range(rng, -5, 4), z0 = rs_rng_range(rng, -5, 5);
+        double dz = rs_rng_range(rng, -0.5, 0.5), w = rs_rng_range(rng, 0.2, 1.0);
+        for (int q = 0; q < 3; q++) {
+            double xa = x0 + (q * w), xb = xa + w;
+            len += (size_t)snprintf(s + len, cap - len,
+                                    "%s{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}"
+                                    ",{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}",
+                                    sep, xa, y0, z0 + (q * dz), xb, y0, z0 + ((q + 1) * dz), xb, y0 + w, z0 + ((q + 1) * dz),
+                                    xa, y0, z0 + (q * dz), xb, y0 + w, z0 + ((q + 1) * dz), xa, y0 + w, z0 + (q * dz));
+            sep = ",";
+        }
+    }
+    for (int k = 0; k < n_planes; k++) {
+        len += (size_t)snprintf(s + len, cap - len, "%s{\"type\": \"plane\", \"normal\": [%.17g, %.17g, %.17g], \"d\": %.17g}", sep,
+                                rs_rng_range(rng, -1, 1), rs_rng_range(rng, -1, 1), rs_rng_range(rng, -1, 1), rs_rng_range(rng, 6, 9));
+        sep = ",";
+    }
+    snprintf(s + len, cap - len, "]}");
+    return s;
+}
+
+static rs_vec3 random_unit(rs_rng *rng)
+{
+    for (;;) {
+        rs_vec3 v = rs_v3(rs_rng_range(rng, -1, 1), rs_rng_range(rng, -1, 1), rs_rng_range(rng, -1, 1));
+        double l = rs_length(v);
+        if (l > 0.1 && l <= 1.0) return rs_scale(v, 1.0 / l);
+    }
+}
+
+/* A point of primitive k to aim at: a vertex, an edge midpoint, or the centre. */
+static rs_vec3 aim_point(const rs_scene *scene, int k, rs_rng *rng)
+{
+    const rs_shape *s = rs_scene_shape(scene, k);
+    if (s != NULL && s->type == RS_SHAPE_SPHERE) return s->u.sphere.O;
+    if (s != NULL) return rs_v3(0, 0, 0);
+    const rs_tri *t = &scene->tris[rs_prim_index(scene->prims[k])];
+    const rs_vec3 A = scene->vertices[t->v[0]], B = scene->vertices[t->v[1]], C = scene->vertices[t->v[2]];
+    switch ((int)(rs_rng_uniform(rng) * 4)) {
+    case 0: return A;
+    case 1: return B;
+    case 2: return rs_scale(rs_add(A, B), 0.5);
+    default: return rs_scale(rs_add(rs_add(A, B), C), 1.0 / 3.0);
+    }
+}
+
+static rs_ray random_ray(const rs_scene *scene, rs_rng *rng, int kind)
+{
+    rs_ray r;
+    r.P0 = rs_v3(rs_rng_range(rng, -7, 7), rs_rng_range(rng, -7, 7), rs_rng_range(rng, -7, 7));
+    switch (kind % 4) {
+    case 0: r.V = random_unit(rng); break;
+    case 1: {
+        /* Axis-aligned, with signed zeros in the other components. */
+        const int axis = (int)(rs_rng_uniform(rng) * 3);
+        const double sign = rs_rng_uniform(rng) < 0.5 ? -1.0 : 1.0;
+        const double z0 = rs_rng_uniform(rng) < 0.5 ? -0.0 : 0.0, z1 = rs_rng_uniform(rng) < 0.5 ? -0.0 : 0.0;
+        r.V = axis == 0 ? rs_v3(sign, z0, z1) : axis == 1 ? rs_v3(z0, sign, z1) : rs_v3(z0, z1, sign);
+        break;
+    }
+    default: {
+        /* Through a vertex, an edge or a centre of a random primitive. */
+        rs_vec3 target = aim_point(scene, (int)(rs_rng_uniform(rng) * scene->n_prims), rng);
+        rs_vec3 d = rs_sub(target, r.P0);
+        r.V = rs_length(d) > 0 ? rs_normalize(d) : random_unit(rng);
+        if (kind % 4 == 3) {
+            /* And an axis-aligned ray from the target's own x, y plane. */
+            r.P0 = rs_v3(target.x, target.y, 9.0);
+            r.V = rs_v3(0.0, -0.0, -1.0);
+        }
+        break;
+    }
+    }
+    return r;
+}
+
+static void compare_on_random_rays(uint64_t seed, int n_spheres, int n_strips, int n_planes, int n_rays,
+                                   rs_methods m)
+{
+    rs_rng rng = {seed};
+    char *json = random_scene(&rng, n_spheres, n_strips, n_planes);
+    rs_error err = {0};
+    rs_scene *scene = rs_scene_parse(json, "random.json", NULL, &err);
+    if (scene == NULL) fail_msg("seed %llu: %s: %s", (unsigned long long)seed, err.path, err.msg);
+    rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
+    rs_accel *acc[N_KINDS];
+    for (int a = 0; a < N_KINDS; a++) {
+        acc[a] = rs_accel_build(scene, kinds[a], &err);
+        assert_non_null(acc[a]);
+    }
+    int hits = 0;
+    for (int k = 0; k < n_rays; k++) {
+        const rs_ray ray = random_ray(scene, &rng, k);
+        rs_hit want;
+        rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
+        hits += want.prim >= 0;
+        for (int a = 0; a < N_KINDS; a++) {
+            rs_hit got;
+            rs_accel_intersect(acc[a], &ray, INFINITY, &m, "primary", &got, NULL, NULL);
+            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0)
+                fail_msg("seed %llu ray %d (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): %s hit prim %d t %.17g, "
+                         "list prim %d t %.17g", (unsigned long long)seed, k, ray.P0.x, ray.P0.y, ray.P0.z, ray.V.x,
+                         ray.V.y, ray.V.z, rs_accel_kind_name(kinds[a]), got.prim, got.t, want.prim, want.t);
+        }
+        /* Shadow-style queries with a finite t_max must agree too. */
+        if (k % 8 == 0) {
+            const double t_max = rs_rng_range(&rng, 0.5, 10);
+            rs_accel_intersect(list, &ray, t_max, &m, "shadow", &want, NULL, NULL);
+            for (int a = 0; a < N_KINDS; a++) {
+                rs_hit got;
+                rs_accel_intersect(acc[a], &ray, t_max, &m, "shadow", &got, NULL, NULL);
+                assert_int_equal(got.prim, want.prim);
+                assert_memory_equal(&got.t, &want.t, sizeof got.t);
+            }
+        }
+    }
+    assert_true(hits > n_rays / 10);
+    for (int a = 0; a < N_KINDS; a++) rs_accel_destroy(acc[a]);
+    rs_accel_destroy(list);
+    rs_scene_destroy(scene);
+    free(json);
+}
+
+static void accelerators_match_brute_force_on_spheres_and_triangles(void **state)
+{
+    (void)state;
+    const rs_methods m = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
+    for (uint64_t seed = 1; seed <= 8; seed++) compare_on_random_rays(seed * 7919, 20, 15, seed % 3, 62500, m);
+}
+
+static void accelerators_match_brute_force_with_the_other_methods(void **state)
+{
+    (void)state;
+    const rs_methods m = {RS_SPHERE_GEOMETRIC, RS_TRIANGLE_BARYCENTRIC};
+    for (uint64_t seed = 1; seed <= 8; seed++) compare_on_random_rays(seed * 104729, 30, 10, 1, 62500, m);
+}
+
+/* Exactly coincident primitives (the same sphere twice, the same triangle twice):
+ * the hit t is equal, and every accelerator must name the lower index as list does. */
+static void ties_at_equal_t_go_to_the_lower_index_everywhere(void **state)
+{
+    (void)state;
+    const char *json =
+        "{\"camera\": {\"eye\": [0, 0, 12], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
+        "{\"type\": \"sphere\", \"center\": [3, 0, 0], \"radius\": 1},"
+        "{\"type\": \"triangle\", \"vertices\": [[-1, -1, 0], [1, -1, 0], [0, 1, 0]]},"
+        "{\"type\": \"sphere\", \"center\": [5, 5, 5], \"radius\": 0.5},"
+        "{\"type\": \"triangle\", \"vertices\": [[-1, -1, 0], [1, -1, 0], [0, 1, 0]]},"
+        "{\"type\": \"sphere\", \"center\": [3, 0, 0], \"radius\": 1}]}";
+    rs_error err = {0};
+    rs_scene *scene = rs_scene_parse(json, "ties.json", NULL, &err);
+    assert_non_null(scene);
+    const rs_methods m = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
+    const rs_ray rays[2] = {{{0, 0, 12}, {0, 0, -1}}, {{3, 0, 12}, {0, 0, -1}}};
+    const int want[2] = {1, 0};
+    for (int a = 0; a < RS_ACCEL_COUNT; a++) {
+        rs_accel *acc = rs_accel_build(scene, (rs_accel_kind)a, &err);
+        if (acc == NULL) continue;   /* not implemented yet */
+        for (int r = 0; r < 2; r++) {
+            rs_hit hit;
+            assert_true(rs_accel_intersect(acc, &rays[r], INFINITY, &m, "primary", &hit, NULL, NULL));
+            if (hit.prim != want[r]) fail_msg("%s: ray %d hit prim %d, want %d", rs_accel_kind_name((rs_accel_kind)a), r, hit.prim, want[r]);
+        }
+        rs_accel_destroy(acc);
+    }
+    rs_scene_destroy(scene);
+}
+
+/* Whole images: byte-identical for every accelerator, on the lesson scenes. */
+static void lesson_images_are_byte_identical_for_every_accelerator(void **state)
+{
+    (void)state;
+    const char *scenes[] = {"lessons/01-first-image/scene.json", "lessons/08-closest-hit/scene.json",
+                            "lessons/07-triangle-barycentric/scene.json"};
+    for (size_t s = 0; s < sizeof scenes / sizeof scenes[0]; s++) {
+        rs_error err = {0};
+        rs_scene *scene = rs_scene_load(scenes[s], NULL, &err);
+        if (scene == NULL) fail_msg("%s: %s", scenes[s], err.msg);
+        rs_render_options opt = {120, 90, 1, 2, {RS_SPHERE_GEOMETRIC, RS_TRIANGLE_EDGES}, false, NULL};
+        rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
+        rs_image want;
+        assert_true(rs_render(scene, list, &opt, &want, NULL, &err));
+        for (int a = 0; a < N_KINDS; a++) {
+            rs_accel *acc = rs_accel_build(scene, kinds[a], &err);
+            rs_image got;
+            assert_true(rs_render(scene, acc, &opt, &got, NULL, &err));
+            assert_memory_equal(got.rgb, want.rgb, 120 * 90 * 3);
+            rs_image_free(&got);
+            rs_accel_destroy(acc);
+        }
+        rs_image_free(&want);
+        rs_accel_destroy(list);
+        rs_scene_destroy(scene);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(accelerators_match_brute_force_on_spheres_and_triangles),
+        cmocka_unit_test(accelerators_match_brute_force_with_the_other_methods),
+        cmocka_unit_test(ties_at_equal_t_go_to_the_lower_index_everywhere),
+        cmocka_unit_test(lesson_images_are_byte_identical_for_every_accelerator),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
