@@ -2,6 +2,7 @@
  * Lesson: the scene every lecture example is cast into; a bad value is named by its path. */
 #include "scene.h"
 #include "camera.h"
+#include "obj.h"
 
 #include <assert.h>
 #include <errno.h>
@@ -28,7 +29,7 @@ typedef struct loader {
     rs_error *err;        /* the caller's error record */
     char path[256];       /* the current JSON path */
     size_t n;             /* its length */
-    size_t cap_prims, cap_shapes, cap_tris, cap_vertices;   /* allocated room in the scene's arrays */
+    size_t cap_prims, cap_shapes, cap_tris, cap_vertices, cap_poly_vertices;   /* allocated room in the scene's arrays */
 } loader;
 
 /* ---- paths and messages ------------------------------------------------------------ */
@@ -176,6 +177,13 @@ static bool add_triangle(loader *ld, rs_scene *scene, const rs_vec3 T[3], int ob
     if (!grow(ld, (void **)&scene->vertices, sizeof *scene->vertices, (size_t)scene->n_vertices, 3, &ld->cap_vertices) ||
         !grow(ld, (void **)&scene->tris, sizeof *scene->tris, (size_t)scene->n_tris, 1, &ld->cap_tris))
         return false;
+    if (scene->tri_normals != NULL) {
+        /* A mesh with normals came before: this triangle has none. */
+        int32_t(*tri_n)[3] = realloc(scene->tri_normals, ld->cap_tris * sizeof *tri_n);
+        if (tri_n == NULL) return fail_oom(ld);
+        scene->tri_normals = tri_n;
+        tri_n[scene->n_tris][0] = tri_n[scene->n_tris][1] = tri_n[scene->n_tris][2] = -1;
+    }
     rs_tri *t = &scene->tris[scene->n_tris];
     for (int k = 0; k < 3; k++) {
         scene->vertices[scene->n_vertices] = T[k];
@@ -646,8 +654,70 @@ typedef struct object_kind {
 
 static const object_kind object_kinds[] = {
     {"sphere", RS_SHAPE_SPHERE}, {"plane", RS_SHAPE_PLANE}, {"triangle", RS_SHAPE_TRIANGLE},
-    {"box", -1}, {"cylinder", -1}, {"cone", -1}, {"ellipsoid", -1}, {"polygon", -1}, {"mesh", -1},
+    {"box", RS_SHAPE_BOX}, {"cylinder", RS_SHAPE_CYLINDER}, {"cone", RS_SHAPE_CONE},
+    {"ellipsoid", RS_SHAPE_ELLIPSOID}, {"polygon", RS_SHAPE_POLYGON}, {"mesh", -1},
 };
+
+/* obj[key] as a number > 0. */
+static bool positive_field(loader *ld, const cJSON *obj, const char *key, double *out)
+{
+    char num[32];
+    if (!number_field(ld, obj, key, true, 0.0, out)) return false;
+    if (!(*out > 0.0)) return fail_at(ld, key, "must be positive, got %s", fmt_num(num, *out));
+    return true;
+}
+
+/* A polygon's vertices go to scene->poly_vertices, checked by rs_polygon_setup: at
+ * least 3, no vertex repeating the previous one, not all on one line, planar within
+ * 1e-9 × its size, and no two edges meeting except neighbours at their vertex. */
+static bool load_polygon(loader *ld, const cJSON *o, rs_scene *scene, rs_shape *s, int object)
+{
+    const cJSON *vs = member(o, "vertices");
+    if (vs == NULL) return fail_at(ld, "vertices", "missing required field");
+    size_t old = path_key(ld, "vertices");
+    if (!cJSON_IsArray(vs)) return fail(ld, "expected an array of at least 3 vertices, got %s", type_name(vs));
+    const int n = cJSON_GetArraySize(vs);
+    if (n < 3) return fail(ld, "expected an array of at least 3 vertices, got %d element%s", n, n == 1 ? "" : "s");
+    if (n > RS_POLYGON_MAX_VERTICES)
+        return fail(ld, "a polygon has at most %d vertices, got %d", RS_POLYGON_MAX_VERTICES, n);
+    if (scene->n_poly_vertices > (1 << 30) - n) return fail(ld, "too many polygon vertices");
+    if (!grow(ld, (void **)&scene->poly_vertices, sizeof *scene->poly_vertices, (size_t)scene->n_poly_vertices,
+              (size_t)n, &ld->cap_poly_vertices))
+        return false;
+    const int first = scene->n_poly_vertices;
+    rs_vec3 *T = scene->poly_vertices + first;
+    int k = 0;
+    const cJSON *v;
+    cJSON_ArrayForEach(v, vs) {
+        size_t at = path_index(ld, k);
+        if (!get_vec3(ld, v, &T[k])) return false;
+        path_pop(ld, at);
+        k++;
+    }
+    rs_polygon *p = &s->u.polygon;
+    const rs_polygon_check ck = rs_polygon_setup(p, T, n);
+    switch (ck.problem) {
+    case RS_POLYGON_OK: break;
+    case RS_POLYGON_TOO_FEW:
+    case RS_POLYGON_TOO_MANY: return fail(ld, "expected 3 to %d vertices, got %d", RS_POLYGON_MAX_VERTICES, n);
+    case RS_POLYGON_TOO_LARGE: return fail(ld, "polygon too large: its area or normal overflows");
+    case RS_POLYGON_REPEATED:
+        path_index(ld, ck.i);
+        return fail(ld, "repeats vertices[%d] (a zero-length edge)", ck.j);
+    case RS_POLYGON_DEGENERATE: return fail(ld, "degenerate polygon (its vertices are collinear: zero area)");
+    case RS_POLYGON_NOT_PLANAR:
+        path_index(ld, ck.i);
+        return fail(ld, "not planar: this vertex is %.3g off the polygon's plane (at most %.3g, 1e-9 × its size)",
+                    ck.distance, ck.tolerance);
+    case RS_POLYGON_SELF_INTERSECTING:
+        return fail(ld, "self-intersecting polygon: edge vertices[%d]-vertices[%d] meets edge vertices[%d]-vertices[%d]",
+                    ck.i, (ck.i + 1) % n, ck.j, (ck.j + 1) % n);
+    }
+    p->first = first;
+    scene->n_poly_vertices += n;
+    path_pop(ld, old);
+    return add_shape(ld, scene, s, object);
+}
 
 static bool load_shape(loader *ld, const cJSON *o, rs_shape_type type, rs_scene *scene, int object)
 {
@@ -693,21 +763,241 @@ static bool load_shape(loader *ld, const cJSON *o, rs_shape_type type, rs_scene 
         path_pop(ld, old);
         return true;
     }
+    case RS_SHAPE_BOX: {
+        rs_box *b = &s->u.box;
+        if (!vec3_field(ld, o, "min", true, rs_v3(0, 0, 0), &b->min)) return false;
+        if (!vec3_field(ld, o, "max", true, rs_v3(0, 0, 0), &b->max)) return false;
+        for (int k = 0; k < 3; k++) {
+            const double lo = rs_vget(b->min, k), hi = rs_vget(b->max, k);
+            if (hi > lo) continue;
+            char num2[32];
+            size_t old = path_key(ld, "max");
+            path_index(ld, k);
+            fail(ld, "must be greater than min[%d] = %s, got %s", k, fmt_num(num, lo), fmt_num(num2, hi));
+            path_pop(ld, old);
+            return false;
+        }
+        return add_shape(ld, scene, s, object);
+    }
+    case RS_SHAPE_CYLINDER:
+    case RS_SHAPE_CONE: {
+        rs_quadric *q = type == RS_SHAPE_CYLINDER ? &s->u.cylinder : &s->u.cone;
+        if (!vec3_field(ld, o, "base", true, rs_v3(0, 0, 0), &q->B)) return false;
+        if (!direction_field(ld, o, "axis", &q->A, NULL)) return false;
+        if (!positive_field(ld, o, "radius", &q->r)) return false;
+        if (!positive_field(ld, o, "height", &q->h)) return false;
+        if (!rs_vfinite(rs_ray_at(q->B, q->A, q->h)))
+            return fail_at(ld, "height", "too large: base + height·axis overflows, got %s", fmt_num(num, q->h));
+        rs_quadric_setup(q);
+        return add_shape(ld, scene, s, object);
+    }
+    case RS_SHAPE_ELLIPSOID: {
+        rs_ellipsoid *e = &s->u.ellipsoid;
+        if (!vec3_field(ld, o, "center", true, rs_v3(0, 0, 0), &e->C)) return false;
+        if (!vec3_field(ld, o, "radii", true, rs_v3(0, 0, 0), &e->R)) return false;
+        for (int k = 0; k < 3; k++) {
+            const double r = rs_vget(e->R, k);
+            if (r > 0.0) continue;
+            size_t old = path_key(ld, "radii");
+            path_index(ld, k);
+            fail(ld, "must be positive, got %s", fmt_num(num, r));
+            path_pop(ld, old);
+            return false;
+        }
+        return add_shape(ld, scene, s, object);
+    }
+    case RS_SHAPE_POLYGON: return load_polygon(ld, o, scene, s, object);
     case RS_SHAPE_COUNT: break;
     }
     return fail(ld, "unknown shape");
+}
+
+/* ---- meshes ------------------------------------------------------------------------ */
+
+/* A mesh's placement: p' = R (s ∘ p) + translate, with R the rotations about x, then
+ * y, then z (degrees); normals go through R (n ∘ 1/s), the inverse transpose. */
+typedef struct mesh_transform {
+    rs_vec3 scale;
+    double R[3][3];
+    rs_vec3 translate;
+} mesh_transform;
+
+static rs_vec3 mat_apply(const double R[3][3], rs_vec3 v)
+{
+    return rs_v3((R[0][0] * v.x) + (R[0][1] * v.y) + (R[0][2] * v.z), (R[1][0] * v.x) + (R[1][1] * v.y) + (R[1][2] * v.z),
+                 (R[2][0] * v.x) + (R[2][1] * v.y) + (R[2][2] * v.z));
+}
+
+static void mat_mul(double out[3][3], const double A[3][3], const double B[3][3])
+{
+    double r[3][3];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) r[i][j] = (A[i][0] * B[0][j]) + (A[i][1] * B[1][j]) + (A[i][2] * B[2][j]);
+    memcpy(out, r, sizeof r);
+}
+
+static bool load_transform(loader *ld, const cJSON *o, mesh_transform *tf)
+{
+    static const char *const keys[] = {"translate", "scale", "rotate"};
+    static const double identity[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    tf->scale = rs_v3(1, 1, 1);
+    tf->translate = rs_v3(0, 0, 0);
+    memcpy(tf->R, identity, sizeof identity);
+    const cJSON *t = member(o, "transform");
+    if (t == NULL) return true;
+    size_t old = path_key(ld, "transform");
+    if (!expect_object(ld, t) || !check_duplicates(ld, t)) return false;
+    warn_unknown_keys(ld, t, keys, 3);
+    if (!vec3_field(ld, t, "translate", false, rs_v3(0, 0, 0), &tf->translate)) return false;
+    const cJSON *s = member(t, "scale");
+    if (s != NULL) {
+        size_t at = path_key(ld, "scale");
+        if (cJSON_IsNumber(s)) {
+            if (!isfinite(s->valuedouble)) return fail(ld, "must be finite");
+            tf->scale = rs_v3(s->valuedouble, s->valuedouble, s->valuedouble);
+        } else if (cJSON_IsArray(s)) {
+            if (!get_vec3(ld, s, &tf->scale)) return false;
+        } else {
+            return fail(ld, "expected a number or an array of 3 numbers, got %s", type_name(s));
+        }
+        if (tf->scale.x == 0.0 || tf->scale.y == 0.0 || tf->scale.z == 0.0)
+            return fail(ld, "must not be zero (the mesh would collapse flat)");
+        path_pop(ld, at);
+    }
+    rs_vec3 deg;
+    if (!vec3_field(ld, t, "rotate", false, rs_v3(0, 0, 0), &deg)) return false;
+    const double k = 3.14159265358979323846 / 180.0;
+    const double cx = cos(deg.x * k), sx = sin(deg.x * k), cy = cos(deg.y * k), sy = sin(deg.y * k);
+    const double cz = cos(deg.z * k), sz = sin(deg.z * k);
+    const double Rx[3][3] = {{1, 0, 0}, {0, cx, -sx}, {0, sx, cx}};
+    const double Ry[3][3] = {{cy, 0, sy}, {0, 1, 0}, {-sy, 0, cy}};
+    const double Rz[3][3] = {{cz, -sz, 0}, {sz, cz, 0}, {0, 0, 1}};
+    double Ryx[3][3];
+    mat_mul(Ryx, Ry, Rx);
+    mat_mul(tf->R, Rz, Ryx);
+    path_pop(ld, old);
+    return true;
+}
+
+/* The mesh file's path: relative to the scene file's folder unless absolute. */
+static void resolve_path(const char *scene_file, const char *file, char *out, size_t size)
+{
+    const char *slash = strrchr(scene_file, '/');
+    if (file[0] == '/' || slash == NULL) snprintf(out, size, "%s", file);
+    else snprintf(out, size, "%.*s/%s", (int)(slash - scene_file), scene_file, file);
+}
+
+static bool load_mesh(loader *ld, const cJSON *o, rs_scene *scene, int object)
+{
+    const char *file;
+    if (!string_field(ld, o, "file", true, &file)) return false;
+    mesh_transform tf;
+    if (!load_transform(ld, o, &tf)) return false;
+    char path[4096];
+    resolve_path(ld->file, file, path, sizeof path);
+    rs_obj_mesh mesh;
+    if (!rs_obj_load(path, &mesh, ld->err)) {
+        rs_obj_free(&mesh);
+        /* A mesh that cannot be read makes the scene invalid (status 2): name the scene
+         * file and the field, and the mesh path as it was resolved. */
+        if (ld->err != NULL && ld->err->status == RS_ERR_RUNTIME) {
+            char why[256];
+            const char *msg = ld->err->msg;
+            snprintf(why, sizeof why, "%s", strncmp(msg, "cannot read: ", 13) == 0 ? msg + 13 : msg);
+            char q[48];
+            if (strcmp(path, file) == 0) return fail_at(ld, "file", "cannot read mesh \"%s\": %s", quoted(q, file), why);
+            return fail_at(ld, "file", "cannot read mesh \"%s\" (looked for %s): %s", quoted(q, file), path, why);
+        }
+        return false;
+    }
+    bool ok = true;
+    const size_t nv = (size_t)mesh.n_vertices, nf = (size_t)mesh.n_faces;
+    if ((size_t)scene->n_tris + nf > RS_PRIM_MAX_INDEX || (size_t)scene->n_vertices + nv > INT32_MAX) {
+        ok = fail_at(ld, "file", "%s: too many triangles (at most %u in a scene)", path, RS_PRIM_MAX_INDEX);
+    }
+    ok = ok && grow(ld, (void **)&scene->vertices, sizeof *scene->vertices, (size_t)scene->n_vertices, nv, &ld->cap_vertices) &&
+         grow(ld, (void **)&scene->tris, sizeof *scene->tris, (size_t)scene->n_tris, nf, &ld->cap_tris);
+    /* Vertex normals: the scene's per-triangle normal indices exist once any mesh has normals. */
+    const int32_t base_n = scene->n_normals;
+    if (ok && mesh.face_normals != NULL) {
+        rs_vec3 *normals = realloc(scene->normals, ((size_t)scene->n_normals + (size_t)mesh.n_normals) * sizeof *normals);
+        int32_t(*tri_n)[3] = realloc(scene->tri_normals, ld->cap_tris * sizeof *tri_n);
+        if (normals != NULL) scene->normals = normals;
+        if (tri_n != NULL) {
+            if (scene->tri_normals == NULL)
+                for (int k = 0; k < scene->n_tris; k++) tri_n[k][0] = tri_n[k][1] = tri_n[k][2] = -1;
+            scene->tri_normals = tri_n;
+        }
+        ok = normals != NULL && tri_n != NULL;
+        if (!ok) fail_oom(ld);
+        for (int k = 0; ok && k < mesh.n_normals; k++) {
+            const rs_vec3 n = mesh.normals[k];
+            scene->normals[scene->n_normals++] =
+                mat_apply(tf.R, rs_v3(n.x / tf.scale.x, n.y / tf.scale.y, n.z / tf.scale.z));
+        }
+    } else if (ok && scene->tri_normals != NULL) {
+        int32_t(*tri_n)[3] = realloc(scene->tri_normals, ld->cap_tris * sizeof *tri_n);
+        if (tri_n == NULL) ok = fail_oom(ld);
+        else scene->tri_normals = tri_n;
+    }
+    const int32_t base_v = scene->n_vertices;
+    for (size_t k = 0; ok && k < nv; k++)
+        scene->vertices[scene->n_vertices++] = rs_add(mat_apply(tf.R, rs_mul(mesh.vertices[k], tf.scale)), tf.translate);
+    int degenerate = 0, first_degenerate = 0;
+    for (size_t f = 0; ok && f < nf; f++) {
+        rs_triangle tri;
+        rs_tri *t = &scene->tris[scene->n_tris];
+        for (int c = 0; c < 3; c++) {
+            t->v[c] = base_v + mesh.faces[f][c];
+            tri.T[c] = scene->vertices[t->v[c]];
+        }
+        /* A degenerate face is kept (so faces keep their numbers) with a zero normal:
+         * every ray is "parallel" to it and misses. */
+        if (!rs_triangle_setup(&tri)) {
+            if (degenerate++ == 0) first_degenerate = mesh.face_lines[f];
+            tri.N = rs_v3(0, 0, 0);
+            tri.d = 0.0;
+            tri.area = 0.0;
+        }
+        t->N = tri.N;
+        t->d = tri.d;
+        t->area = tri.area;
+        if (scene->tri_normals != NULL)
+            for (int c = 0; c < 3; c++) {
+                const int32_t n = mesh.face_normals != NULL ? mesh.face_normals[f][c] : -1;
+                scene->tri_normals[scene->n_tris][c] = n >= 0 ? base_n + n : -1;
+            }
+        ok = add_prim(ld, scene, rs_prim_make(RS_SHAPE_TRIANGLE, (uint32_t)scene->n_tris++), object);
+    }
+    if (ok && degenerate > 0 && ld->warnings != NULL) {
+        size_t at = path_key(ld, "file");
+        fprintf(ld->warnings, "raystep: %s: %s: warning: %s has %d degenerate triangle%s (the first on line %d): "
+                "kept, but no ray can hit them\n", ld->file, ld->path, path, degenerate, degenerate == 1 ? "" : "s",
+                first_degenerate);
+        path_pop(ld, at);
+    }
+    rs_obj_free(&mesh);
+    return ok;
 }
 
 static bool load_object(loader *ld, const cJSON *o, const name_index *names, int n_names,
                         rs_scene *scene, int index)
 {
     rs_object *obj = &scene->objects[index];
-    static const char *const keys[RS_SHAPE_COUNT][6] = {
+    static const char *const keys[RS_SHAPE_COUNT][8] = {
         [RS_SHAPE_SPHERE] = {"type", "name", "material", "center", "radius"},
         [RS_SHAPE_PLANE] = {"type", "name", "material", "normal", "d"},
         [RS_SHAPE_TRIANGLE] = {"type", "name", "material", "vertices"},
+        [RS_SHAPE_BOX] = {"type", "name", "material", "min", "max"},
+        [RS_SHAPE_CYLINDER] = {"type", "name", "material", "base", "axis", "radius", "height"},
+        [RS_SHAPE_CONE] = {"type", "name", "material", "base", "axis", "radius", "height"},
+        [RS_SHAPE_ELLIPSOID] = {"type", "name", "material", "center", "radii"},
+        [RS_SHAPE_POLYGON] = {"type", "name", "material", "vertices"},
     };
-    static const int n_keys[RS_SHAPE_COUNT] = {5, 5, 4};
+    static const int n_keys[RS_SHAPE_COUNT] = {
+        [RS_SHAPE_SPHERE] = 5, [RS_SHAPE_PLANE] = 5, [RS_SHAPE_TRIANGLE] = 4, [RS_SHAPE_BOX] = 5,
+        [RS_SHAPE_CYLINDER] = 7, [RS_SHAPE_CONE] = 7, [RS_SHAPE_ELLIPSOID] = 5, [RS_SHAPE_POLYGON] = 4,
+    };
     const char *type, *name, *material;
     char q[48];
     if (!expect_object(ld, o) || !check_duplicates(ld, o)) return false;
@@ -716,11 +1006,16 @@ static bool load_object(loader *ld, const cJSON *o, const name_index *names, int
     for (int k = 0; k < COUNT(object_kinds) && kind < 0; k++)
         if (strcmp(type, object_kinds[k].type) == 0) kind = k;
     if (kind < 0)
-        return fail_at(ld, "type", "unknown object type \"%s\" (expected sphere, plane or triangle)",
-                       quoted(q, type));
-    if (object_kinds[kind].shape < 0) return fail_at(ld, "type", "type \"%s\" is not supported yet", type);
-    obj->type = (rs_shape_type)object_kinds[kind].shape;
-    warn_unknown_keys(ld, o, keys[obj->type], n_keys[obj->type]);
+        return fail_at(ld, "type",
+                       "unknown object type \"%s\" (expected sphere, plane, triangle, box, cylinder, cone, "
+                       "ellipsoid, polygon or mesh)", quoted(q, type));
+    /* A mesh is a list of triangles from an OBJ file. */
+    const bool is_mesh = object_kinds[kind].shape < 0;
+    static const char *const mesh_keys[] = {"type", "name", "material", "file", "transform"};
+    obj->type = is_mesh ? RS_SHAPE_TRIANGLE : (rs_shape_type)object_kinds[kind].shape;
+    obj->is_mesh = is_mesh;
+    if (is_mesh) warn_unknown_keys(ld, o, mesh_keys, 5);
+    else warn_unknown_keys(ld, o, keys[obj->type], n_keys[obj->type]);
 
     if (!string_field(ld, o, "name", false, &name)) return false;
     if (name != NULL && strlen(name) > RS_NAME_MAX - 1)
@@ -746,7 +1041,7 @@ static bool load_object(loader *ld, const cJSON *o, const name_index *names, int
         obj->material = hit->material;
     }
     obj->first_prim = scene->n_prims;
-    if (!load_shape(ld, o, obj->type, scene, index)) return false;
+    if (is_mesh ? !load_mesh(ld, o, scene, index) : !load_shape(ld, o, obj->type, scene, index)) return false;
     obj->n_prims = scene->n_prims - obj->first_prim;
     return true;
 }
@@ -783,8 +1078,14 @@ static bool load_objects(loader *ld, const cJSON *root, rs_scene *scene)
         path_pop(ld, at);
     }
     free(names);
-    if (ok) path_pop(ld, old);
-    return ok;
+    if (!ok) return false;
+    /* The polygon vertex store has stopped moving: point each polygon into it. */
+    for (int k = 0; k < scene->n_shapes; k++) {
+        rs_shape *s = &scene->shapes[k];
+        if (s->type == RS_SHAPE_POLYGON) s->u.polygon.T = scene->poly_vertices + s->u.polygon.first;
+    }
+    path_pop(ld, old);
+    return true;
 }
 
 static bool load_root(loader *ld, const cJSON *root, rs_scene *scene)
@@ -940,7 +1241,7 @@ static rs_scene *parse_text(const char *text, size_t len, const char *file, FILE
         return NULL;
     }
     snprintf(scene->file, sizeof scene->file, "%s", file);
-    loader ld = {file, warnings, err, "", 0, 0, 0, 0, 0};
+    loader ld = {file, warnings, err, "", 0, 0, 0, 0, 0, 0};
     bool ok = load_root(&ld, root, scene);
     cJSON_Delete(root);
     if (!ok) {
@@ -1030,6 +1331,7 @@ void rs_scene_destroy(rs_scene *scene)
     free(scene->vertices);
     free(scene->tri_normals);
     free(scene->normals);
+    free(scene->poly_vertices);
     free(scene);
 }
 

@@ -46,6 +46,7 @@ typedef struct rs_object {
     int material;             /* index into materials */
     int first_prim;           /* its primitives: prims[first_prim .. first_prim + n_prims) */
     int n_prims;
+    bool is_mesh;             /* loaded from an OBJ file: one triangle per face */
 } rs_object;
 
 /* A primitive, as the accelerators index it: its kind in the top 4 bits and its
@@ -90,6 +91,8 @@ typedef struct rs_scene {
     int32_t (*tri_normals)[3];/* per triangle, indices into normals (-1: none); NULL when no mesh has normals */
     rs_vec3 *normals;         /* vertex normals for smooth shading */
     int n_normals;
+    rs_vec3 *poly_vertices;   /* every polygon's vertices, one run per polygon (rs_polygon.T points in) */
+    int n_poly_vertices;
 } rs_scene;
 
 /* Loads and validates a scene file. Returns NULL and fills err on failure

@@ -23,6 +23,37 @@ static void describe_prim(rs_step *o, const rs_scene *scene, int k)
         rs_step_vec(o, "normal", s->u.plane.N);
         rs_step_num(o, "d", s->u.plane.d);
         break;
+    case RS_SHAPE_BOX:
+        rs_step_vec(o, "min", s->u.box.min);
+        rs_step_vec(o, "max", s->u.box.max);
+        break;
+    case RS_SHAPE_CYLINDER:
+    case RS_SHAPE_CONE: {
+        const rs_quadric *q = s->type == RS_SHAPE_CYLINDER ? &s->u.cylinder : &s->u.cone;
+        rs_step_vec(o, "base", q->B);
+        rs_step_vec(o, "axis", q->A);
+        rs_step_num(o, "radius", q->r);
+        rs_step_num(o, "height", q->h);
+        /* The top disc's centre, or the cone's apex: B + h·A. */
+        rs_step_vec(o, s->type == RS_SHAPE_CYLINDER ? "top" : "apex", rs_ray_at(q->B, q->A, q->h));
+        rs_step_vec(o, "U", q->U);
+        rs_step_vec(o, "W", rs_cross(q->A, q->U));
+        break;
+    }
+    case RS_SHAPE_ELLIPSOID:
+        rs_step_vec(o, "center", s->u.ellipsoid.C);
+        rs_step_vec(o, "radii", s->u.ellipsoid.R);
+        break;
+    case RS_SHAPE_POLYGON: {
+        const rs_polygon *p = &s->u.polygon;
+        for (int v = 0; v < p->n; v++) rs_step_push_vec(o, "vertices", p->T[v]);
+        rs_step_vec(o, "N", p->N);
+        rs_step_num(o, "d", p->d);
+        rs_step_num(o, "area", p->area);
+        rs_step_bool(o, "convex", p->convex);
+        rs_step_str(o, "method", p->convex ? "edges" : "crossings");
+        break;
+    }
     case RS_SHAPE_TRIANGLE:
     case RS_SHAPE_COUNT:
         break;
@@ -65,7 +96,7 @@ void rs_trace_describe_scene(rs_trace *tr, const rs_scene *scene)
         const rs_object *obj = &scene->objects[k];
         rs_step *o = rs_step_push(h, "objects");
         rs_step_int(o, "id", k);
-        rs_step_str(o, "type", rs_shape_type_name(obj->type));
+        rs_step_str(o, "type", obj->is_mesh ? "mesh" : rs_shape_type_name(obj->type));
         rs_step_str(o, "name", obj->name);
         rs_step_str(o, "material", scene->materials[obj->material].name);
         rs_step_int(o, "first_prim", obj->first_prim);

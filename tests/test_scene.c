@@ -108,11 +108,73 @@ static const bad_scene bad_scenes[] = {
     {SCENE("{\"type\": \"triangle\", \"vertices\": [[0, 0, 0], [1, 0, 0], [0, 1]]}"),
      "bad.json: objects[0].vertices[2]: expected an array of 3 numbers, got 2 elements"},
     {SCENE("{\"type\": \"torus\"}"),
-     "bad.json: objects[0].type: unknown object type \"torus\" (expected sphere, plane or triangle)"},
+     "bad.json: objects[0].type: unknown object type \"torus\" (expected sphere, plane, triangle, box, cylinder, "
+     "cone, ellipsoid, polygon or mesh)"},
     {SCENE("{\"type\": \"tor\\nus\xff\"}"),
-     "bad.json: objects[0].type: unknown object type \"tor?us?\" (expected sphere, plane or triangle)"},
-    {SCENE("{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [1, 1, 1]}"),
-     "bad.json: objects[0].type: type \"box\" is not supported yet"},
+     "bad.json: objects[0].type: unknown object type \"tor?us?\" (expected sphere, plane, triangle, box, cylinder, "
+     "cone, ellipsoid, polygon or mesh)"},
+    /* Meshes: the file must be readable (relative to the scene file), the transform sane. */
+    {SCENE("{\"type\": \"mesh\", \"file\": \"bunny.obj\"}"),
+     "bad.json: objects[0].file: cannot read mesh \"bunny.obj\": No such file or directory"},
+    {SCENE("{\"type\": \"mesh\"}"), "bad.json: objects[0].file: missing required field"},
+    {SCENE("{\"type\": \"mesh\", \"file\": 3}"), "bad.json: objects[0].file: expected a string, got a number"},
+    {SCENE("{\"type\": \"mesh\", \"file\": \"x.obj\", \"transform\": {\"scale\": 0}}"),
+     "bad.json: objects[0].transform.scale: must not be zero (the mesh would collapse flat)"},
+    {SCENE("{\"type\": \"mesh\", \"file\": \"x.obj\", \"transform\": {\"scale\": \"big\"}}"),
+     "bad.json: objects[0].transform.scale: expected a number or an array of 3 numbers, got a string"},
+    {SCENE("{\"type\": \"mesh\", \"file\": \"x.obj\", \"transform\": {\"rotate\": [0, 90]}}"),
+     "bad.json: objects[0].transform.rotate: expected an array of 3 numbers, got 2 elements"},
+    {SCENE("{\"type\": \"mesh\", \"file\": \"x.obj\", \"transform\": [1, 2, 3]}"),
+     "bad.json: objects[0].transform: expected an object, got an array"},
+    /* Box: min < max on every axis. */
+    {SCENE("{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [1, 0, 1]}"),
+     "bad.json: objects[0].max[1]: must be greater than min[1] = 0, got 0"},
+    {SCENE("{\"type\": \"box\", \"min\": [0, 0, 2], \"max\": [1, 1, 1.5]}"),
+     "bad.json: objects[0].max[2]: must be greater than min[2] = 2, got 1.5"},
+    {SCENE("{\"type\": \"box\", \"min\": [0, 0, 0]}"), "bad.json: objects[0].max: missing required field"},
+    {SCENE("{\"type\": \"box\", \"min\": [0, 0, 1e999], \"max\": [1, 1, 1]}"),
+     "bad.json: objects[0].min[2]: must be finite"},
+    /* Cylinder and cone: positive radius and height, a non-zero axis. */
+    {SCENE("{\"type\": \"cylinder\", \"base\": [0, 0, 0], \"axis\": [0, 1, 0], \"radius\": -1, \"height\": 2}"),
+     "bad.json: objects[0].radius: must be positive, got -1"},
+    {SCENE("{\"type\": \"cylinder\", \"base\": [0, 0, 0], \"axis\": [0, 0, 0], \"radius\": 1, \"height\": 2}"),
+     "bad.json: objects[0].axis: must not be the zero vector"},
+    {SCENE("{\"type\": \"cylinder\", \"axis\": [0, 1, 0], \"radius\": 1, \"height\": 2}"),
+     "bad.json: objects[0].base: missing required field"},
+    {SCENE("{\"type\": \"cylinder\", \"base\": [0, 0, 0], \"axis\": [0, 1, 0], \"radius\": 1, \"height\": \"2\"}"),
+     "bad.json: objects[0].height: expected a number, got a string"},
+    {SCENE("{\"type\": \"cone\", \"base\": [0, 0, 0], \"axis\": [0, 1, 0], \"radius\": 1, \"height\": 0}"),
+     "bad.json: objects[0].height: must be positive, got 0"},
+    {SCENE("{\"type\": \"cone\", \"base\": [0, 0, 0], \"axis\": [0, 1, 0], \"height\": 1}"),
+     "bad.json: objects[0].radius: missing required field"},
+    {SCENE("{\"type\": \"cone\", \"base\": [0, 1e308, 0], \"axis\": [0, 1, 0], \"radius\": 1, \"height\": 1e308}"),
+     "bad.json: objects[0].height: too large: base + height\xc2\xb7" "axis overflows, got 1e+308"},
+    /* Ellipsoid: three positive radii. */
+    {SCENE("{\"type\": \"ellipsoid\", \"center\": [0, 0, 0], \"radii\": [1, 2, -0.5]}"),
+     "bad.json: objects[0].radii[2]: must be positive, got -0.5"},
+    {SCENE("{\"type\": \"ellipsoid\", \"center\": [0, 0, 0], \"radii\": [1, 2]}"),
+     "bad.json: objects[0].radii: expected an array of 3 numbers, got 2 elements"},
+    /* Polygon: at least 3 vertices, planar, not degenerate, not self-intersecting. */
+    {SCENE("{\"type\": \"polygon\", \"vertices\": [[0, 0, 0], [1, 0, 0]]}"),
+     "bad.json: objects[0].vertices: expected an array of at least 3 vertices, got 2 elements"},
+    {SCENE("{\"type\": \"polygon\", \"vertices\": {}}"),
+     "bad.json: objects[0].vertices: expected an array of at least 3 vertices, got an object"},
+    {SCENE("{\"type\": \"polygon\"}"), "bad.json: objects[0].vertices: missing required field"},
+    {SCENE("{\"type\": \"polygon\", \"vertices\": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1]]}"),
+     "bad.json: objects[0].vertices[3]: expected an array of 3 numbers, got 2 elements"},
+    {SCENE("{\"type\": \"polygon\", \"vertices\": [[0, 0, 0], [1, 0, 0], [1, 1, 0.5], [0, 1, 0]]}"),
+     "bad.json: objects[0].vertices[3]: not planar: this vertex is 0.447 off the polygon's plane (at most 1.5e-09, "
+     "1e-9 \xc3\x97 its size)"},
+    {SCENE("{\"type\": \"polygon\", \"vertices\": [[0, 0, 0], [1, 1, 0], [1, 0, 0], [0, 1, 0]]}"),
+     "bad.json: objects[0].vertices: self-intersecting polygon: edge vertices[0]-vertices[1] meets edge "
+     "vertices[2]-vertices[3]"},
+    {SCENE("{\"type\": \"polygon\", \"vertices\": [[0, 0, 0], [1, 1, 1], [2, 2, 2], [3, 3, 3]]}"),
+     "bad.json: objects[0].vertices: degenerate polygon (its vertices are collinear: zero area)"},
+    {SCENE("{\"type\": \"polygon\", \"vertices\": [[0, 0, 0], [1, 0, 0], [1, 0, 0], [0, 1, 0]]}"),
+     "bad.json: objects[0].vertices[2]: repeats vertices[1] (a zero-length edge)"},
+    {SCENE("{\"type\": \"polygon\", \"vertices\": [[0, 0, 0], [2, 0, 0], [2, 2, 0], [1, 0, 0], [0, 2, 0]]}"),
+     "bad.json: objects[0].vertices: self-intersecting polygon: edge vertices[0]-vertices[1] meets edge "
+     "vertices[2]-vertices[3]"},
     {SCENE("{\"center\": [0, 0, 0], \"radius\": 1}"), "bad.json: objects[0].type: missing required field"},
     {SCENE("{\"type\": true}"), "bad.json: objects[0].type: expected a string, got true"},
     {SCENE("{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 1, \"material\": \"steel\"}"),
@@ -299,6 +361,74 @@ static void each_object_is_one_primitive_with_its_shape(void **state)
     rs_scene_destroy(s);
 }
 
+/* The lecture's other primitives load with their resolved fields: the axis normalised
+ * and a frame perpendicular to it; a polygon's vertices in the scene's store, its plane
+ * and the inside test it will run. */
+static void other_primitives_load_with_their_resolved_fields(void **state)
+{
+    (void)state;
+    rs_scene *s = parse_ok(SCENE("{\"type\": \"box\", \"min\": [-1, -2, -3], \"max\": [1, 2, 3]},"
+                                 "{\"type\": \"cylinder\", \"base\": [0, 0, 0], \"axis\": [0, 0, 2], \"radius\": 0.5, \"height\": 3},"
+                                 "{\"type\": \"cone\", \"base\": [1, 1, 1], \"axis\": [3, 0, 4], \"radius\": 2, \"height\": 1},"
+                                 "{\"type\": \"ellipsoid\", \"center\": [0, 1, 0], \"radii\": [1, 2, 3]},"
+                                 "{\"type\": \"polygon\", \"vertices\": [[0, 0, 0], [2, 0, 0], [2, 1, 0], [1, 1, 0], [1, 2, 0], [0, 2, 0]]},"
+                                 "{\"type\": \"polygon\", \"name\": \"quad\", \"vertices\": [[0, 0, 5], [1, 0, 5], [1, 1, 5], [0, 1, 5]]}"));
+    assert_int_equal(s->n_objects, 6);
+    assert_int_equal(s->n_prims, 6);
+    const rs_shape_type types[6] = {RS_SHAPE_BOX, RS_SHAPE_CYLINDER, RS_SHAPE_CONE, RS_SHAPE_ELLIPSOID,
+                                    RS_SHAPE_POLYGON, RS_SHAPE_POLYGON};
+    for (int k = 0; k < 6; k++) {
+        assert_int_equal(s->objects[k].type, types[k]);
+        assert_int_equal(rs_scene_shape(s, k)->type, types[k]);
+    }
+    RS_ASSERT_VEC_NEAR(rs_scene_shape(s, 0)->u.box.max, 1, 2, 3, 0);
+    const rs_quadric *cyl = &rs_scene_shape(s, 1)->u.cylinder;
+    RS_ASSERT_VEC_NEAR(cyl->A, 0, 0, 1, 0);
+    RS_ASSERT_VEC_NEAR(cyl->U, 1, 0, 0, 0);   /* A along z: the world's own frame */
+    RS_ASSERT_NEAR(cyl->h, 3, 0);
+    const rs_quadric *cone = &rs_scene_shape(s, 2)->u.cone;
+    RS_ASSERT_VEC_NEAR(cone->A, 0.6, 0, 0.8, 1e-15);
+    RS_ASSERT_NEAR(rs_dot(cone->U, cone->A), 0, 1e-15);
+    RS_ASSERT_NEAR(rs_length(cone->U), 1, 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_scene_shape(s, 3)->u.ellipsoid.R, 1, 2, 3, 0);
+    assert_int_equal(s->n_poly_vertices, 10);
+    const rs_polygon *ell = &rs_scene_shape(s, 4)->u.polygon, *quad = &rs_scene_shape(s, 5)->u.polygon;
+    assert_int_equal(ell->n, 6);
+    assert_true(ell->T == s->poly_vertices);
+    assert_false(ell->convex);
+    RS_ASSERT_NEAR(ell->area, 3, 1e-15);
+    assert_int_equal(quad->first, 6);
+    assert_true(quad->T == s->poly_vertices + 6);
+    RS_ASSERT_VEC_NEAR(quad->T[2], 1, 1, 5, 0);
+    assert_true(quad->convex);
+    RS_ASSERT_VEC_NEAR(quad->N, 0, 0, 1, 0);
+    RS_ASSERT_NEAR(quad->d, -5, 0);
+    assert_string_equal(s->objects[5].name, "quad");
+    rs_scene_destroy(s);
+}
+
+/* Many polygons: the vertex store grows and moves while loading; every polygon still
+ * points at its own vertices afterwards. */
+static void polygons_keep_their_vertices_when_the_store_grows(void **state)
+{
+    (void)state;
+    enum { N = 200 };
+    static char json[N * 120 + 256];
+    size_t n = (size_t)snprintf(json, sizeof json, "{" CAM ", \"objects\": [");
+    for (int k = 0; k < N; k++)
+        n += (size_t)snprintf(json + n, sizeof json - n, "%s{\"type\": \"polygon\", \"vertices\": [[%d, 0, 0], [%d, 1, 0], [%d, 1, 1], [%d, 0, 1]]}",
+                              k > 0 ? ", " : "", k, k, k, k);
+    snprintf(json + n, sizeof json - n, "]}");
+    rs_scene *s = parse_ok(json);
+    assert_int_equal(s->n_poly_vertices, 4 * N);
+    for (int k = 0; k < N; k++) {
+        const rs_polygon *p = &rs_scene_shape(s, k)->u.polygon;
+        RS_ASSERT_VEC_NEAR(p->T[2], k, 1, 1, 0);
+        RS_ASSERT_NEAR(p->d, -k, 0);
+    }
+    rs_scene_destroy(s);
+}
+
 static void materials_follow_default_in_file_order_and_objects_resolve_them(void **state)
 {
     (void)state;
@@ -386,6 +516,32 @@ static void unknown_keys_warn_with_the_nearest_known_key_and_loading_goes_on(voi
                         "raystep: bad.json: objects[0].raduis: warning: unknown key (did you mean \"radius\"?)\n"
                         "raystep: bad.json: objects[0].colour: warning: unknown key\n");
     free(out);
+    rs_scene_destroy(s);
+}
+
+static void unknown_keys_of_the_other_primitives_warn_with_their_own_keys(void **state)
+{
+    (void)state;
+    FILE *w = tmpfile();
+    assert_non_null(w);
+    rs_error err;
+    rs_scene *s = rs_scene_parse(SCENE("{\"type\": \"cylinder\", \"base\": [0, 0, 0], \"axis\": [0, 1, 0],"
+                                       " \"radius\": 1, \"heigth\": 1, \"height\": 2},"
+                                       "{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [1, 1, 1], \"center\": [0, 0, 0]},"
+                                       "{\"type\": \"ellipsoid\", \"center\": [0, 0, 0], \"radii\": [1, 1, 1], \"radius\": 1},"
+                                       "{\"type\": \"polygon\", \"vertices\": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], \"vertex\": []}"),
+                                 "bad.json", w, &err);
+    assert_non_null(s);
+    char buf[1024] = "";
+    rewind(w);
+    size_t n = fread(buf, 1, sizeof buf - 1, w);
+    buf[n] = '\0';
+    fclose(w);
+    assert_string_equal(buf,
+                        "raystep: bad.json: objects[0].heigth: warning: unknown key (did you mean \"height\"?)\n"
+                        "raystep: bad.json: objects[1].center: warning: unknown key\n"
+                        "raystep: bad.json: objects[2].radius: warning: unknown key (did you mean \"radii\"?)\n"
+                        "raystep: bad.json: objects[3].vertex: warning: unknown key\n");
     rs_scene_destroy(s);
 }
 
@@ -514,6 +670,46 @@ static void a_file_over_64_mib_is_refused_with_status_2(void **state)
     assert_string_equal(err.msg, "file is larger than 64 MiB");
 }
 
+/* The same for the other primitives: every prefix fails cleanly, every one-byte change
+ * loads or fails with status 2 (under `make asan`: no leak of the polygon store). */
+static void truncated_and_mutated_primitives_never_crash(void **state)
+{
+    (void)state;
+    static const char good[] =
+        "{\"camera\": {\"eye\": [0, 0, 0], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]},"
+        " \"objects\": [{\"type\": \"box\", \"min\": [-1, -1, -4], \"max\": [1, 1, -3]},"
+        " {\"type\": \"cylinder\", \"base\": [0, 0, -5], \"axis\": [0, 1, 0], \"radius\": 1, \"height\": 2},"
+        " {\"type\": \"cone\", \"base\": [2, 0, -5], \"axis\": [0, 1, 1], \"radius\": 1, \"height\": 2},"
+        " {\"type\": \"ellipsoid\", \"center\": [0, 0, -9], \"radii\": [1, 2, 3]},"
+        " {\"type\": \"polygon\", \"vertices\": [[0, 0, -2], [2, 0, -2], [2, 1, -2], [1, 1, -2], [1, 2, -2], [0, 2, -2]]}]}";
+    static const char subst[] = "\"{}[],:0-e.x \\";
+    char text[sizeof good];
+    rs_scene *s = parse_ok(good);
+    rs_scene_destroy(s);
+    for (size_t n = 0; n + 1 < sizeof good; n++) {
+        memcpy(text, good, n);
+        text[n] = '\0';
+        rs_error err;
+        memset(&err, 0, sizeof err);
+        assert_null(rs_scene_parse(text, "bad.json", NULL, &err));
+        assert_int_equal(err.status, 2);
+    }
+    for (size_t n = 0; n + 1 < sizeof good; n++) {
+        for (const char *c = subst; *c != '\0'; c++) {
+            memcpy(text, good, sizeof good);
+            text[n] = *c;
+            rs_error err;
+            memset(&err, 0, sizeof err);
+            s = rs_scene_parse(text, "bad.json", NULL, &err);
+            if (s == NULL) {
+                assert_int_equal(err.status, 2);
+                assert_true(err.msg[0] != '\0');
+            }
+            rs_scene_destroy(s);
+        }
+    }
+}
+
 static void destroying_null_does_nothing(void **state)
 {
     (void)state;
@@ -579,12 +775,15 @@ int main(void)
         cmocka_unit_test(plane_normal_is_normalised_and_d_divided_by_its_length),
         cmocka_unit_test(tiny_and_huge_plane_normals_normalise_without_underflow_or_overflow),
         cmocka_unit_test(each_object_is_one_primitive_with_its_shape),
+        cmocka_unit_test(other_primitives_load_with_their_resolved_fields),
+        cmocka_unit_test(polygons_keep_their_vertices_when_the_store_grows),
         cmocka_unit_test(materials_follow_default_in_file_order_and_objects_resolve_them),
         cmocka_unit_test(a_scene_material_named_default_replaces_the_built_in_one),
         cmocka_unit_test(lights_keep_their_order_and_directions_are_normalised),
         cmocka_unit_test(the_largest_allowed_image_loads),
         cmocka_unit_test(unknown_keys_warn_with_the_nearest_known_key_and_loading_goes_on),
         cmocka_unit_test(unknown_keys_in_camera_image_lights_and_materials_warn_too),
+        cmocka_unit_test(unknown_keys_of_the_other_primitives_warn_with_their_own_keys),
         cmocka_unit_test(loading_a_missing_file_is_a_runtime_error_naming_the_file),
         cmocka_unit_test(loading_a_directory_is_a_runtime_error),
         cmocka_unit_test(loading_a_file_with_a_syntax_error_gives_its_line_and_column),
@@ -593,6 +792,7 @@ int main(void)
         cmocka_unit_test(a_file_over_64_mib_is_refused_with_status_2),
         cmocka_unit_test(destroying_null_does_nothing),
         cmocka_unit_test(truncated_and_mutated_scenes_never_crash),
+        cmocka_unit_test(truncated_and_mutated_primitives_never_crash),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -78,8 +78,8 @@ size_t rs_accel_memory(const rs_accel *accel)
 
 void rs_accel_describe(const rs_accel *accel, rs_step *out)
 {
+    /* No build time here: traces must be the same on every run. */
     rs_step_str(out, "kind", rs_accel_kind_name(accel->kind));
-    rs_step_num(out, "build_ms", accel->build_ms);
     if (accel->bounds != NULL) rs_bounds_describe(accel->bounds, out);
     if (accel->bvh != NULL) rs_bvh_describe(accel->bvh, out);
 }

@@ -54,7 +54,7 @@ bool rs_accel_intersect(const rs_accel *accel, const rs_ray *ray, double t_max, 
 double rs_accel_build_ms(const rs_accel *accel);
 size_t rs_accel_memory(const rs_accel *accel);
 
-/* Adds the structure's summary (kind, build time, node count, depth, SAH cost...) to out. */
+/* Adds the structure's summary (kind, node count, depth, SAH cost...) to out. */
 void rs_accel_describe(const rs_accel *accel, rs_step *out);
 
 const char *rs_accel_kind_name(rs_accel_kind kind);

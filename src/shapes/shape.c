@@ -8,6 +8,11 @@ static const char *const type_names[RS_SHAPE_COUNT] = {
     [RS_SHAPE_SPHERE] = "sphere",
     [RS_SHAPE_PLANE] = "plane",
     [RS_SHAPE_TRIANGLE] = "triangle",
+    [RS_SHAPE_BOX] = "box",
+    [RS_SHAPE_CYLINDER] = "cylinder",
+    [RS_SHAPE_CONE] = "cone",
+    [RS_SHAPE_ELLIPSOID] = "ellipsoid",
+    [RS_SHAPE_POLYGON] = "polygon",
 };
 
 const char *rs_shape_type_name(rs_shape_type type)
@@ -21,6 +26,11 @@ bool rs_shape_intersect(const rs_shape *s, const rs_ray *ray, const rs_methods *
     switch (s->type) {
     case RS_SHAPE_SPHERE: return rs_sphere_intersect(&s->u.sphere, ray, m->sphere, id, out, tr);
     case RS_SHAPE_PLANE: return rs_plane_intersect(&s->u.plane, ray, id, out, tr);
+    case RS_SHAPE_BOX: return rs_box_intersect(&s->u.box, ray, id, out, tr);
+    case RS_SHAPE_CYLINDER: return rs_cylinder_intersect(&s->u.cylinder, ray, id, out, tr);
+    case RS_SHAPE_CONE: return rs_cone_intersect(&s->u.cone, ray, id, out, tr);
+    case RS_SHAPE_ELLIPSOID: return rs_ellipsoid_intersect(&s->u.ellipsoid, ray, id, out, tr);
+    case RS_SHAPE_POLYGON: return rs_polygon_intersect(&s->u.polygon, ray, id, out, tr);
     case RS_SHAPE_TRIANGLE:   /* triangles go through rs_prim_intersect */
     case RS_SHAPE_COUNT: break;
     }
@@ -29,11 +39,15 @@ bool rs_shape_intersect(const rs_shape *s, const rs_ray *ray, const rs_methods *
 
 rs_vec3 rs_shape_normal(const rs_shape *s, rs_vec3 P, const rs_isect *is)
 {
-    (void)is;
     switch (s->type) {
     /* N = (P − O) / |P − O| */
     case RS_SHAPE_SPHERE: return rs_normalize(rs_sub(P, s->u.sphere.O));
     case RS_SHAPE_PLANE: return s->u.plane.N;
+    case RS_SHAPE_BOX: return rs_box_normal(&s->u.box, is->part);
+    case RS_SHAPE_CYLINDER: return rs_cylinder_normal(&s->u.cylinder, P, is->part);
+    case RS_SHAPE_CONE: return rs_cone_normal(&s->u.cone, P, is->part);
+    case RS_SHAPE_ELLIPSOID: return rs_ellipsoid_normal(&s->u.ellipsoid, P);
+    case RS_SHAPE_POLYGON: return s->u.polygon.N;
     case RS_SHAPE_TRIANGLE:
     case RS_SHAPE_COUNT: break;
     }
@@ -49,6 +63,17 @@ void rs_shape_bounds(const rs_shape *s, rs_vec3 *min, rs_vec3 *max)
         *max = rs_add(s->u.sphere.O, r);
         return;
     }
+    case RS_SHAPE_BOX:
+        *min = s->u.box.min;
+        *max = s->u.box.max;
+        return;
+    case RS_SHAPE_CYLINDER: rs_cylinder_bounds(&s->u.cylinder, min, max); return;
+    case RS_SHAPE_CONE: rs_cone_bounds(&s->u.cone, min, max); return;
+    case RS_SHAPE_ELLIPSOID:
+        *min = rs_sub(s->u.ellipsoid.C, s->u.ellipsoid.R);
+        *max = rs_add(s->u.ellipsoid.C, s->u.ellipsoid.R);
+        return;
+    case RS_SHAPE_POLYGON: rs_polygon_bounds(&s->u.polygon, min, max); return;
     case RS_SHAPE_TRIANGLE:
     case RS_SHAPE_PLANE:
     case RS_SHAPE_COUNT:
@@ -75,3 +100,14 @@ void rs_note_self_hit(rs_step *s, const char *name, double t)
                      "rounding; roots with t ≤ ε = %g are passed over, or the surface would shadow itself.",
                      name, t, RS_T_EPS);
 }
+
+void rs_note_grazing(rs_step *s, double discriminant, double b)
+{
+    if (b != 0.0 && fabs(discriminant) <= 1e-6 * (b * b))
+        rs_step_note(s, "quadric.grazing",
+                     "discriminant = %.6g ≈ 0 next to b² = %.6g: the ray grazes the surface and its two roots "
+                     "(nearly) coincide; rounding alone decides between a hit and a miss here, on the outline.",
+                     discriminant, b * b);
+}
+
+_Static_assert(sizeof(rs_shape) <= 96, "rs_shape must stay small: the accelerators copy and index it");

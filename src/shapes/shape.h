@@ -21,6 +21,11 @@ typedef enum rs_shape_type {
     RS_SHAPE_SPHERE,
     RS_SHAPE_PLANE,
     RS_SHAPE_TRIANGLE,
+    RS_SHAPE_BOX,
+    RS_SHAPE_CYLINDER,
+    RS_SHAPE_CONE,
+    RS_SHAPE_ELLIPSOID,
+    RS_SHAPE_POLYGON,
     RS_SHAPE_COUNT
 } rs_shape_type;
 
@@ -50,6 +55,42 @@ typedef struct rs_triangle {
     double area;   /* area of T1 T2 T3, > 0 */
 } rs_triangle;
 
+typedef struct rs_box {
+    rs_vec3 min;   /* the corner with the smallest coordinates */
+    rs_vec3 max;   /* the opposite corner: min < max on every axis */
+} rs_box;
+
+/* A closed cylinder or cone in its own frame (U, A × U, A): the base disc is
+ * centred on B, the axis A runs up to the top at B + h·A. The cone's radius goes
+ * from r at the base to 0 at its apex B + h·A. */
+typedef struct rs_quadric {
+    rs_vec3 B;     /* centre of the base disc */
+    rs_vec3 A;     /* unit axis */
+    rs_vec3 U;     /* unit, perpendicular to A: the frame's x (its y is A × U) */
+    double r;      /* radius (of the base, for a cone), > 0 */
+    double h;      /* height along A, > 0 */
+} rs_quadric;
+
+typedef struct rs_ellipsoid {
+    rs_vec3 C;     /* centre */
+    rs_vec3 R;     /* semi-axes along x, y, z (the "radii"), each > 0 */
+} rs_ellipsoid;
+
+/* Which inside test a polygon runs, decided at load from its vertices. */
+typedef enum rs_polygon_method { RS_POLYGON_EDGES, RS_POLYGON_CROSSINGS } rs_polygon_method;
+
+/* A planar polygon; its vertices live in the scene (scene->poly_vertices). */
+typedef struct rs_polygon {
+    const rs_vec3 *T;  /* n vertices in order (owned by the scene) */
+    int n;             /* at least 3 */
+    int first;         /* index of T[0] in scene->poly_vertices */
+    rs_vec3 N;         /* unit normal (Newell's), counter-clockwise seen from its side */
+    double d;          /* plane: P·N + d = 0 */
+    double area;       /* > 0 */
+    int drop_axis;     /* the axis of N's largest component, dropped to go 2D */
+    bool convex;       /* every turn has the same sense: the edge test applies */
+} rs_polygon;
+
 /* A primitive other than a triangle (triangles live in the scene's triangle store,
  * see scene.h, so that meshes stay compact). */
 typedef struct rs_shape {
@@ -57,6 +98,11 @@ typedef struct rs_shape {
     union {
         rs_sphere sphere;
         rs_plane plane;
+        rs_box box;
+        rs_quadric cylinder;
+        rs_quadric cone;
+        rs_ellipsoid ellipsoid;
+        rs_polygon polygon;
     } u;
 } rs_shape;
 
@@ -65,8 +111,13 @@ typedef struct rs_isect {
     double t;      /* the ray parameter: nearest root in front of P0, else the last behind */
     double alpha;  /* barycentric weight of T2 (triangles) */
     double beta;   /* barycentric weight of T3 (triangles) */
-    int part;      /* which face or surface was hit (0 for one-part shapes) */
+    int part;      /* which face or surface was hit (0 for one-part shapes): a box's face
+                      2·axis + (1 for max, 0 for min); RS_PART_BODY/BASE/TOP for
+                      cylinders and cones */
 } rs_isect;
+
+/* The parts of a cylinder or cone (rs_isect.part). */
+enum { RS_PART_BODY = 0, RS_PART_BASE = 1, RS_PART_TOP = 2 };
 
 /* Intersects the ray's line with a shape. Returns false when the line misses;
  * otherwise true with out->t the nearest intersection with t > RS_T_EPS, or, when
@@ -83,7 +134,8 @@ void rs_shape_bounds(const rs_shape *s, rs_vec3 *min, rs_vec3 *max);
 
 const char *rs_shape_type_name(rs_shape_type type);
 
-/* One file per primitive (sphere.c, plane.c, triangle.c). */
+/* One file per primitive (sphere.c, plane.c, triangle.c, box.c, cylinder.c, cone.c,
+ * ellipsoid.c, polygon.c). Each returns what rs_shape_intersect says. */
 bool rs_sphere_intersect(const rs_sphere *s, const rs_ray *ray, rs_sphere_method method, long id,
                          rs_isect *out, rs_trace *tr);
 bool rs_plane_intersect(const rs_plane *p, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
@@ -91,11 +143,61 @@ bool rs_triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_triangl
                            long id, rs_isect *out, rs_trace *tr);
 /* Fills the triangle's N, d and area from its vertices; false when degenerate. */
 bool rs_triangle_setup(rs_triangle *tri);
+bool rs_box_intersect(const rs_box *b, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
+bool rs_cylinder_intersect(const rs_quadric *c, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
+bool rs_cone_intersect(const rs_quadric *c, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
+bool rs_ellipsoid_intersect(const rs_ellipsoid *e, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
+bool rs_polygon_intersect(const rs_polygon *p, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
+
+/* Completes a cylinder or cone from B, A (unit) r and h: picks the frame's U. */
+void rs_quadric_setup(rs_quadric *q);
+
+/* Each primitive's unit outward normal at P on the part hit, and its bounds. */
+rs_vec3 rs_box_normal(const rs_box *b, int part);
+rs_vec3 rs_cylinder_normal(const rs_quadric *c, rs_vec3 P, int part);
+rs_vec3 rs_cone_normal(const rs_quadric *c, rs_vec3 P, int part);
+rs_vec3 rs_ellipsoid_normal(const rs_ellipsoid *e, rs_vec3 P);
+void rs_cylinder_bounds(const rs_quadric *c, rs_vec3 *min, rs_vec3 *max);
+void rs_cone_bounds(const rs_quadric *c, rs_vec3 *min, rs_vec3 *max);
+void rs_polygon_bounds(const rs_polygon *p, rs_vec3 *min, rs_vec3 *max);
+
+/* Names of parts in traces: a box's "xmin" ... "zmax"; "body", "base", "top". */
+const char *rs_box_part_name(int part);
+const char *rs_quadric_part_name(int part);
+
+/* Why a polygon's vertices are refused (rs_polygon_setup). */
+typedef enum rs_polygon_problem {
+    RS_POLYGON_OK,
+    RS_POLYGON_TOO_FEW,          /* fewer than 3 vertices */
+    RS_POLYGON_TOO_MANY,         /* more than RS_POLYGON_MAX_VERTICES */
+    RS_POLYGON_TOO_LARGE,        /* its coordinates overflow the area or normal */
+    RS_POLYGON_REPEATED,         /* vertex i repeats vertex i − 1 (a zero-length edge) */
+    RS_POLYGON_DEGENERATE,       /* zero area: every vertex on one line */
+    RS_POLYGON_NOT_PLANAR,       /* vertex i lies `distance` off the plane */
+    RS_POLYGON_SELF_INTERSECTING /* edges i and j cross or touch */
+} rs_polygon_problem;
+
+#define RS_POLYGON_MAX_VERTICES 4096   /* the self-intersection check is O(n²) */
+
+typedef struct rs_polygon_check {
+    rs_polygon_problem problem;
+    int i, j;            /* the vertex (i) or the two edges (i, j; edge k runs T[k] → T[k+1]) */
+    double distance;     /* NOT_PLANAR: the vertex's distance from the plane */
+    double tolerance;    /* NOT_PLANAR: what was allowed (1e-9 × the polygon's size) */
+} rs_polygon_check;
+
+/* Validates n vertices T and fills p's plane, area, drop axis and convexity (p->T
+ * and p->n are set to T and n, p->first to 0; the scene sets first and re-points T
+ * when its vertex store moves).
+ * Returns the first problem found, RS_POLYGON_OK when none. */
+rs_polygon_check rs_polygon_setup(rs_polygon *p, const rs_vec3 *T, int n);
 
 /* Common trace pitfall notes on an intersection step: a direction that is not unit
  * length; a root t ≈ 0 that the test passed over (a returned t ≈ 0 is flagged by
  * the closest-hit loop when it rejects it). */
 void rs_note_direction(rs_step *s, const rs_ray *ray);
 void rs_note_self_hit(rs_step *s, const char *name, double t);
+/* A quadratic's grazing ray: discriminant ≈ 0 next to b² (quadric.grazing). */
+void rs_note_grazing(rs_step *s, double discriminant, double b);
 
 #endif

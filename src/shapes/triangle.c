@@ -2,6 +2,7 @@
  * Lessons 06 (edge normals) and 07 (barycentric areas). */
 #include "shape.h"
 
+#include <float.h>
 #include <math.h>
 
 bool rs_triangle_setup(rs_triangle *tri)
@@ -40,16 +41,27 @@ static void record_plane(rs_step *st, const rs_triangle *tri, double P0dotN, dou
 RS_TWIN bool inside_by_edges(const rs_triangle *tri, const rs_ray *ray, double t, rs_step *st)
 {
     bool all_pos = true, all_neg = true;
+    const double len_V = rs_length(ray->V);
     for (int k = 0; k < 3; k++) {
         const rs_vec3 V1 = rs_sub(tri->T[k], ray->P0);
         const rs_vec3 V2 = rs_sub(tri->T[(k + 1) % 3], ray->P0);
-        const rs_vec3 N1 = rs_normalize(rs_cross(V2, V1));
+        const rs_vec3 c = rs_cross(V2, V1);
+        const double len_c = rs_length(c);
+        const rs_vec3 N1 = rs_normalize(c);
         /* (P − P0)·N1, computed as t (V·N1): the same number without the rounding of
          * P − P0, so that two triangles sharing an edge (whose N1 are exact opposites)
          * never both reject a ray through it. */
         const double dot = t * rs_dot(ray->V, N1);
-        all_pos = all_pos && dot >= 0.0;
-        all_neg = all_neg && dot <= 0.0;
+        /* A ray through a vertex meets every edge ending there with a dot that is 0 up
+         * to rounding, of either sign; if all came out alike, every triangle around the
+         * vertex would reject the ray: a hole. So a dot within its rounding bound is
+         * taken as 0, on the edge, inside for both triangles sharing it (their bounds
+         * are equal). The bound: |Δc| ≤ 4ε|V1||V2| from the subtractions and the
+         * cross product, and 3ε|V| from the dot, with room to spare. */
+        const double tol = fabs(t) * (16.0 * DBL_EPSILON) * len_V * rs_length(V1) * rs_length(V2) / len_c;
+        const bool on_edge = fabs(dot) <= tol;
+        all_pos = all_pos && (dot >= 0.0 || on_edge);
+        all_neg = all_neg && (dot <= 0.0 || on_edge);
         if (st != NULL) {
             rs_step *e = rs_step_push(st, "edges");
             rs_step_vec(e, "V1", V1);
@@ -57,6 +69,7 @@ RS_TWIN bool inside_by_edges(const rs_triangle *tri, const rs_ray *ray, double t
             rs_step_vec(e, "N1", N1);
             rs_step_num(e, "dot", dot);
             rs_step_bool(e, "inside", dot >= 0.0);
+            rs_step_bool(e, "on_edge", on_edge);
         }
     }
     return all_pos || all_neg;
@@ -64,7 +77,8 @@ RS_TWIN bool inside_by_edges(const rs_triangle *tri, const rs_ray *ray, double t
 
 /* The barycentric test: P = T1 + α(T2 − T1) + β(T3 − T1) with α = area(T1 P T3) / area
  * and β = area(T1 T2 P) / area (signed areas); inside when α ≥ 0, β ≥ 0, α + β ≤ 1. */
-RS_TWIN bool inside_by_areas(const rs_triangle *tri, rs_vec3 P, double *alpha, double *beta, rs_step *st)
+RS_TWIN bool inside_by_areas(const rs_triangle *tri, const rs_ray *ray, double t, rs_vec3 P, double *alpha,
+                             double *beta, rs_step *st)
 {
     const rs_vec3 *T = tri->T;
     const double area_alpha = signed_area(T[0], P, T[2], tri->N);
@@ -72,7 +86,17 @@ RS_TWIN bool inside_by_areas(const rs_triangle *tri, rs_vec3 P, double *alpha, d
     *alpha = area_alpha / tri->area;
     *beta = area_beta / tri->area;
     const double gamma = 1.0 - *alpha - *beta;
-    const bool inside = *alpha >= 0.0 && *beta >= 0.0 && gamma >= 0.0;
+    /* On an edge a weight is 0 up to the rounding of P (about ε·S, S the size of the
+     * coordinates involved) spread over the triangle's height to that edge; within
+     * that bound it counts as 0, so neighbours never both miss a ray through their
+     * shared edge or vertex. */
+    const double S = rs_length(ray->P0) + (fabs(t) * rs_length(ray->V)) +
+                     fmax(rs_length(T[0]), fmax(rs_length(T[1]), rs_length(T[2])));
+    const double unit = (16.0 * DBL_EPSILON) * S / tri->area;
+    const double tol_alpha = unit * rs_length(rs_sub(T[2], T[0]));
+    const double tol_beta = unit * rs_length(rs_sub(T[1], T[0]));
+    const double tol_gamma = (unit * rs_length(rs_sub(T[2], T[1]))) + tol_alpha + tol_beta;
+    const bool inside = *alpha >= -tol_alpha && *beta >= -tol_beta && gamma >= -tol_gamma;
     if (st != NULL) {
         rs_step_num(st, "area", tri->area);
         rs_step_num(st, "area_alpha", area_alpha);
@@ -80,6 +104,7 @@ RS_TWIN bool inside_by_areas(const rs_triangle *tri, rs_vec3 P, double *alpha, d
         rs_step_num(st, "alpha", *alpha);
         rs_step_num(st, "beta", *beta);
         rs_step_num(st, "gamma", gamma);
+        rs_step_num(st, "tolerance", fmax(tol_alpha, fmax(tol_beta, tol_gamma)));
     }
     return inside;
 }
@@ -125,7 +150,7 @@ RS_TWIN bool triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_tr
     if (method == RS_TRIANGLE_EDGES) {
         inside = inside_by_edges(tri, ray, t, st);
     } else {
-        inside = inside_by_areas(tri, P, &alpha, &beta, st);
+        inside = inside_by_areas(tri, ray, t, P, &alpha, &beta, st);
     }
     if (st != NULL) {
         rs_step_bool(st, "inside", inside);

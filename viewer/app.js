@@ -1,0 +1,106 @@
+/* app.js: boots the viewer. Where traces come from:
+ *
+ * 1. window.RS_EMBEDDED_TRACE: a standalone page (`raystep trace ... --html OUT.html`)
+ *    inlines every file of viewer/index.html and defines, in a <script> placed before
+ *    this one,
+ *        window.RS_EMBEDDED_TRACE = { ...the whole trace... };
+ *    optionally with window.RS_EMBEDDED_META = {name: "...", lesson: "...",
+ *    title: {pt, en}, text: {pt, en}}. The page opens it directly. (Whoever inlines
+ *    JSON into a <script> must write "<\/" for every "<" + "/", so a name holding a closing
+ *    script tag cannot end the script early; JSON.stringify output plus that
+ *    replacement is enough.)
+ *
+ * 2. window.RS_TRACES, defined by ../traces/index.js (written by `make traces`
+ *    through lessons/make_traces.js from lessons/<name>/lesson.json):
+ *        window.RS_TRACES = [
+ *          { lesson: "01-first-image",                 // folder under lessons/
+ *            title: {pt: "...", en: "..."},            // from lesson.json, else the name
+ *            text:  {pt: [...], en: [...]},            // optional lesson text beside the trace:
+ *                                                      //   a list of paragraphs, or one string
+ *                                                      //   with blank lines between paragraphs
+ *            name:  "centre",                          // optional: this trace within the lesson
+ *            caption: {pt: "...", en: "..."},          // optional: what this trace shows
+ *            file:  "01-first-image.centre.json",      // the file under traces/
+ *            trace: { ...the whole trace... } },
+ *          ...
+ *        ];
+ *    file:// pages cannot fetch files, hence a script. When the file is missing the
+ *    page still works (the list is simply empty).
+ *
+ * 3. A file the user picks (Open trace…) or drops on the page.
+ *
+ * The address keeps the place: #step=N, plus &lesson=NAME&file=FILE for a lesson of
+ * the list when there are several. */
+(function (RS) {
+  'use strict';
+
+  /* Parses and checks a trace; returns the trace or throws an Error with a message. */
+  function parseTrace(text) {
+    var data;
+    try { data = JSON.parse(text); }
+    catch (e) { throw new Error('JSON: ' + e.message); }
+    return checkTrace(data);
+  }
+  function checkTrace(data) {
+    if (!data || typeof data !== 'object' || Array.isArray(data)) throw new Error('not a raystep trace (no JSON object)');
+    if (data.format !== undefined && data.format !== 'raystep-trace') throw new Error('not a raystep trace (format "' + String(data.format) + '")');
+    if (!Array.isArray(data.steps)) throw new Error('not a raystep trace (no "steps" array)');
+    if (data.version !== undefined && data.version !== 1 && window.console) {
+      window.console.warn('raystep: trace version ' + data.version + ', this viewer knows version 1');
+    }
+    return data;
+  }
+
+  function lessonList() {
+    var list = window.RS_TRACES;
+    if (!Array.isArray(list)) return [];
+    return list.filter(function (l) { return l && typeof l === 'object' && l.trace && Array.isArray(l.trace.steps); });
+  }
+
+  function boot() {
+    var root = document.getElementById('raystep');
+    if (!root) {
+      root = document.createElement('div');
+      root.id = 'raystep';
+      document.body.appendChild(root);
+    }
+    var lessons = lessonList();
+    var player = new RS.Player(root, {
+      lessons: lessons,
+      onFile: function (file) {
+        var reader = new FileReader();
+        reader.onload = function () {
+          try {
+            var tr = parseTrace(String(reader.result));
+            player.open(tr, {name: file.name});
+          } catch (e) {
+            player.showError(player.t('app.error') + ' ' + file.name + ': ' + e.message);
+          }
+        };
+        reader.onerror = function () { player.showError(player.t('app.error') + ' ' + file.name); };
+        reader.readAsText(file);
+      }
+    });
+    RS.app.player = player;
+
+    var embedded = window.RS_EMBEDDED_TRACE;
+    if (embedded !== undefined && embedded !== null) {
+      try {
+        var tr = typeof embedded === 'string' ? parseTrace(embedded) : checkTrace(embedded);
+        var meta = window.RS_EMBEDDED_META || {};
+        player.open(tr, {name: meta.name || RS.i18n.t('app.embedded', player.lang), lesson: meta.lesson, title: meta.title, text: meta.text,
+                         caption: meta.caption, traceName: meta.traceName});
+      } catch (e) {
+        player.showError(player.t('app.error') + ': ' + e.message);
+      }
+      return player;
+    }
+    if (lessons.length) player.openLesson(Math.max(0, player.lessonFromHash()));
+    return player;
+  }
+
+  RS.app = {parseTrace: parseTrace, checkTrace: checkTrace, boot: boot, player: null};
+
+  if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', boot);
+  else boot();
+})(window.RS = window.RS || {});

@@ -1,0 +1,85 @@
+/* diagrams/plane.js: a plane P·N + d = 0 as its line of intersection with the drawing
+ * plane (the side N points away from is shaded), and the ray–plane step: the line, N,
+ * the ray and its hit P = P0 + tV. */
+(function (RS) {
+  'use strict';
+  var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
+  RS.diagrams = RS.diagrams || {};
+  RS.formulas = RS.formulas || {};
+  RS.shapes = RS.shapes || {};
+
+  /* The visible segment of the plane's section line, in SVG pixels, or null. */
+  function sectionSegment(view, N, d) {
+    if (!G.finite(N) || !isFinite(d)) return null;
+    var sec = G.planeSection(view.frame, N, d);
+    if (!sec) return null;
+    var r = view.clip2(sec.p, sec.dir, 40);
+    if (!r) return null;
+    var a = [sec.p[0] + sec.dir[0] * r[0], sec.p[1] + sec.dir[1] * r[0]];
+    var b = [sec.p[0] + sec.dir[0] * r[1], sec.p[1] + sec.dir[1] * r[1]];
+    return {a: view.s2(a), b: view.s2(b), n2: sec.n2};
+  }
+
+  function drawPlane(view, N, d, name, cls) {
+    var g = S.g('rs-obj rs-obj-plane ' + (cls || ''));
+    var seg = sectionSegment(view, N, d);
+    if (!seg) return g;
+    /* A band on the back side (against N), so the two sides read apart. */
+    var nx = seg.n2[0], ny = seg.n2[1], w = 9;
+    g.appendChild(S.poly([seg.a, seg.b, [seg.b[0] - nx * w, seg.b[1] - ny * w], [seg.a[0] - nx * w, seg.a[1] - ny * w]], true, 'rs-plane-back'));
+    g.appendChild(S.line(seg.a, seg.b, 'rs-shape rs-plane-line'));
+    if (name) {
+      /* The label near the end of the segment that is on screen. */
+      var t = 0.1;
+      var p = [seg.a[0] + (seg.b[0] - seg.a[0]) * t, seg.a[1] + (seg.b[1] - seg.a[1]) * t];
+      var q = [Math.min(view.width - 80, Math.max(12, p[0] + nx * 12 + 6)), Math.min(view.height - 64, Math.max(40, p[1] + ny * 12 + 4))];
+      g.appendChild(S.text(q, name, 'rs-label rs-label-obj'));
+    }
+    return g;
+  }
+
+  RS.shapes.plane = function (obj, view, cls) {
+    return drawPlane(view, G.vec(obj.normal || obj.N), G.num(obj.d), D.objectName(view, obj.id), cls);
+  };
+  RS.plane = {drawPlane: drawPlane, sectionSegment: sectionSegment};
+
+  RS.diagrams.plane = function (step, view) {
+    var g = S.g('rs-step rs-step-plane');
+    var N = G.vec(step.N), d = G.num(step.d), P0 = G.vec(step.P0), V = G.vec(step.V), t = G.num(step.t);
+    g.appendChild(drawPlane(view, N, d, D.objectName(view, step.object), 'rs-focus'));
+    g.appendChild(D.ray(view, P0, V, {cls: 'rs-ray-active', ticks: true}));
+    if (!sectionSegment(view, N, d)) g.appendChild(D.caption(view, RS.i18n.t('view.noline', view.lang), 1));
+    if (!G.finite(P0) || !G.finite(V) || !G.finite(N)) return g;
+    var foot;
+    if (isFinite(t)) {
+      var P = G.rayAt(P0, V, t);
+      if (t < 0) g.appendChild(D.segment(view, P0, P, 'rs-behind'));
+      g.appendChild(D.dimension(view, P0, P, 't = ' + F.num(t), 'rs-measure', -18));
+      g.appendChild(D.point(view, P, 'P', step.hit ? 'rs-root-chosen' : 'rs-root rs-missed', 9, 17, 5.5));
+      foot = P;
+    } else {
+      foot = G.sub(P0, G.scale(N, G.dot(P0, N) + d));
+    }
+    g.appendChild(D.vecArrow(view, foot, N, 54, 'N', 'rs-vec-n'));
+    return g;
+  };
+
+  RS.formulas.plane = function (step, ctx) {
+    var f = F.formula, out = [];
+    var v = Object.assign({}, step, {name: {text: ctx.objectName(step.object)}});
+    out.push(f('P_0\u00b7N = {P0}\u00b7{N} = {P0dotN}', v));
+    out.push(f('V\u00b7N = {V}\u00b7{N} = {VdotN}', v));
+    if (step.t === null || step.t === undefined) {
+      out.push({node: f(ctx.t('word.parallel'), v), tone: 'miss'});
+      return out;
+    }
+    out.push(f('t = \u2212(P_0\u00b7N + d) / (V\u00b7N) = \u2212({P0dotN} + {d}) / {VdotN} = {t}', v));
+    var P0 = G.vec(step.P0), V = G.vec(step.V), t = G.num(step.t);
+    if (P0 && V && isFinite(t)) {
+      v.P = G.rayAt(P0, V, t);
+      out.push(f('P = P_0 + tV = {P}', v));
+    }
+    out.push({node: f('\u2192  ' + (step.hit ? ctx.t('res.hit') : ctx.t('res.miss')) + ' {name}' + (step.hit ? '' : '  (t \u2264 \u03b5)'), v), tone: step.hit ? 'hit' : 'miss'});
+    return out;
+  };
+})(window.RS = window.RS || {});

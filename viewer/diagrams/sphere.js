@@ -1,0 +1,236 @@
+/* diagrams/sphere.js: a sphere's exact cross-section with the drawing plane, and the
+ * lecture's two ray–sphere tests:
+ *   sphere.algebraic  the roots t0, t1 on the ray, and an inset plot of a t² + b t + c;
+ *   sphere.geometric  O, L, t_ca, d and t_hc drawn as labelled segments. */
+(function (RS) {
+  'use strict';
+  var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
+  RS.diagrams = RS.diagrams || {};
+  RS.formulas = RS.formulas || {};
+  RS.shapes = RS.shapes || {};
+
+  function drawSphere(view, O, r, name, cls) {
+    var g = S.g('rs-obj rs-obj-sphere ' + (cls || ''));
+    if (!G.finite(O) || !(r > 0)) return g;
+    var c, rr, projected = false;
+    var sec = view.mode === 'top' ? null : G.sphereSection(view.frame, O, r);
+    if (view.mode === 'top') { c = view.to2(O); rr = r; }
+    else if (sec) { c = sec.c; rr = sec.r; }
+    else { c = view.to2(O); rr = r; projected = true; }
+    var sc = view.s2(c), R = view.len(rr);
+    g.appendChild(S.circle(sc, R, projected ? 'rs-shape rs-projected' : 'rs-shape'));
+    if (sec && Math.abs(sec.off) > 1e-9 && /rs-focus/.test(cls || '')) {
+      /* The silhouette, for a sense of the whole sphere behind its slice. */
+      g.appendChild(S.circle(view.s2(view.to2(O)), view.len(r), 'rs-silhouette'));
+    }
+    if (name) {
+      var RL = sec && /rs-focus/.test(cls || '') ? Math.max(R, view.len(r)) : R;
+      var p = [sc[0] + RL * 0.71 + 4, sc[1] - RL * 0.71 - 4];
+      g.appendChild(S.text(p, name, 'rs-label rs-label-obj'));
+    }
+    return g;
+  }
+
+  RS.shapes.sphere = function (obj, view, cls) {
+    return drawSphere(view, G.vec(obj.center), G.num(obj.radius), D.objectName(view, obj.id), cls);
+  };
+
+  function offPlaneCaption(view, g, O, key) {
+    if (view.mode === 'top' || !G.finite(O)) return;
+    var off = view.off(O);
+    if (Math.abs(off) > view.world(1.5)) {
+      g.appendChild(D.caption(view, RS.i18n.t(key || 'view.offplane', view.lang).replace('{d}', F.num(Math.abs(off))), 1));
+    }
+  }
+
+  /* ---- sphere.algebraic ----------------------------------------------------- */
+
+  function quadraticInset(view, step) {
+    var a = G.num(step.a), b = G.num(step.b), c = G.num(step.c);
+    var t0 = G.num(step.t0), t1 = G.num(step.t1);
+    var box = D.inset(view, 240, 178, RS.i18n.t('view.quadratic', view.lang));
+    if (!(isFinite(a) && isFinite(b) && isFinite(c)) || a === 0) return box.g;
+    var vertex = -b / (2 * a);
+    var lo, hi;
+    if (isFinite(t0) && isFinite(t1)) {
+      var span = Math.max(t1 - t0, 1e-6);
+      lo = Math.min(t0 - span * 0.6, 0 > t0 - span * 2 ? 0 : t0 - span * 0.6);
+      hi = t1 + span * 0.6;
+    } else {
+      var w = Math.max(1, Math.sqrt(Math.abs(c / a)) * 0.35, Math.abs(vertex) * 0.25);
+      lo = vertex - w; hi = vertex + w;
+    }
+    var fx = function (t) { return a * t * t + b * t + c; };
+    var n = 64, pts = [], ymin = Math.min(0, fx(vertex)), ymax = 0;
+    for (var i = 0; i <= n; i++) {
+      var t = lo + (hi - lo) * i / n, y = fx(t);
+      ymin = Math.min(ymin, y); ymax = Math.max(ymax, y);
+      pts.push([t, y]);
+    }
+    if (ymax - ymin < 1e-12) ymax = ymin + 1;
+    var px0 = 16, px1 = 228, py0 = 34, py1 = 150;
+    var X = function (t) { return px0 + (t - lo) / (hi - lo) * (px1 - px0); };
+    var Y = function (y) { return py1 - (y - ymin) / (ymax - ymin) * (py1 - py0); };
+    var axisY = Y(0);
+    box.g.appendChild(S.line([px0, axisY], [px1, axisY], 'rs-plot-axis'));
+    box.g.appendChild(S.text([px1 - 2, axisY - 5], 't', 'rs-label rs-label-small', {'text-anchor': 'end'}));
+    if (lo < 0 && hi > 0) box.g.appendChild(S.line([X(0), py0], [X(0), py1], 'rs-plot-axis rs-plot-axis-v'));
+    box.g.appendChild(S.poly(pts.map(function (p) { return [X(p[0]), Y(p[1])]; }), false, 'rs-plot-curve'));
+    box.g.appendChild(S.line([X(vertex), axisY], [X(vertex), Y(fx(vertex))], 'rs-plot-vertex'));
+    if (isFinite(t0) && isFinite(t1)) {
+      [[t0, '0'], [t1, '1']].forEach(function (r, k) {
+        var chosen = G.num(step.t) === r[0] && step.hit;
+        box.g.appendChild(S.circle([X(r[0]), axisY], chosen ? 5 : 4, chosen ? 'rs-root rs-root-chosen' : 'rs-root'));
+        var lbl = S.rich([X(r[0]), axisY + (k ? 16 : 16)], ['t', {sub: r[1]}, ' = ' + F.num(r[0], 3)], 'rs-label rs-label-small');
+        lbl.setAttribute('text-anchor', k ? 'start' : 'end');
+        box.g.appendChild(lbl);
+      });
+    } else {
+      box.g.appendChild(S.text([px0 + 4, py0 + 14], '\u0394 = ' + F.num(step.discriminant) + ' < 0: ' + RS.i18n.t('res.miss', view.lang), 'rs-label rs-label-small rs-miss-text'));
+    }
+    box.g.appendChild(S.text([px0, 168], 'a = ' + F.num(a, 3) + '   b = ' + F.num(b, 3) + '   c = ' + F.num(c, 3), 'rs-caption'));
+    return box.g;
+  }
+
+  RS.diagrams['sphere.algebraic'] = function (step, view) {
+    var g = S.g('rs-step rs-step-sphere');
+    var O = G.vec(step.O), r = G.num(step.r), P0 = G.vec(step.P0), V = G.vec(step.V);
+    g.appendChild(drawSphere(view, O, r, D.objectName(view, step.object), 'rs-focus'));
+    g.appendChild(D.point(view, O, 'O', 'rs-center', 7, -7, 3));
+    g.appendChild(D.ray(view, P0, V, {cls: 'rs-ray-active', ticks: true}));
+    var t0 = G.num(step.t0), t1 = G.num(step.t1), t = G.num(step.t);
+    if (G.finite(P0) && G.finite(V) && isFinite(t0) && isFinite(t1)) {
+      [[t0, '0', -1], [t1, '1', 1]].forEach(function (rt) {
+        var chosen = rt[0] === t && step.hit;
+        var P = G.rayAt(P0, V, rt[0]);
+        g.appendChild(D.point(view, P, ['t', {sub: rt[1]}], chosen ? 'rs-root-chosen' : 'rs-root', rt[2] < 0 ? -22 : 9, rt[2] < 0 ? -9 : 17, chosen ? 5.5 : 4.5));
+      });
+    }
+    g.appendChild(quadraticInset(view, step));
+    offPlaneCaption(view, g, O, 'view.offplane.slice');
+    return g;
+  };
+
+  RS.formulas['sphere.algebraic'] = function (step, ctx) {
+    var f = F.formula, out = [];
+    var P0 = G.vec(step.P0), O = G.vec(step.O);
+    var P0mO = P0 && O ? G.sub(P0, O) : null;
+    var v = Object.assign({}, step, {P0mO: P0mO, name: {text: ctx.objectName(step.object)}});
+    out.push(f('a = V\u00b7V = {V}\u00b7{V} = {a}', v));
+    out.push(f('b = 2 V\u00b7(P_0 \u2212 O) = 2 \u00b7 {V}\u00b7{P0mO} = {b}', v));
+    out.push(f('c = |P_0 \u2212 O|^2 \u2212 r^2 = |{P0mO}|^2 \u2212 {r}^2 = {c}', v));
+    out.push(f('\u0394 = b^2 \u2212 4ac = ({b})^2 \u2212 4 \u00b7 {a} \u00b7 {c} = {discriminant}', v));
+    var disc = G.num(step.discriminant);
+    if (disc >= 0) {
+      v.mb = -G.num(step.b); v.sq = Math.sqrt(disc); v.a2 = 2 * G.num(step.a);
+      out.push(f('t_{0,1} = (\u2212b \u2213 \u221a\u0394) / 2a = ({mb} \u2213 {sq}) / {a2} = {t0}, {t1}', v));
+      out.push({node: f('t = {t}  \u2192  ' + (step.hit ? ctx.t('res.hit') : ctx.t('res.miss')) + ' {name}', v), tone: step.hit ? 'hit' : 'miss'});
+    } else {
+      out.push({node: f(ctx.t('word.noroot'), v), tone: 'miss'});
+    }
+    return out;
+  };
+
+  /* ---- sphere.geometric ----------------------------------------------------- */
+
+  /* The geometric construction drawn in view v: L, t_ca, d (with its right angle),
+   * t_hc on both sides, r, the roots, O. */
+  function construction(v, step, g, full) {
+    var O = G.vec(step.O), P0 = G.vec(step.P0), V = G.vec(step.V);
+    var Vn = G.norm(V);
+    var t_ca = G.num(step.t_ca), t_hc = G.num(step.t_hc);
+    if (full) {
+      g.appendChild(D.segment(v, P0, O, 'rs-L'));
+      var mid = v.pt(G.lerpPoint(P0, O, 0.55));
+      g.appendChild(S.text([mid[0] + 6, mid[1] - 6], 'L', 'rs-label rs-label-L'));
+    }
+    if (isFinite(t_ca)) {
+      var C = G.rayAt(P0, Vn, t_ca);
+      var above = v.to2(O)[1] > v.to2(C)[1];
+      if (full) {
+        g.appendChild(D.dimension(v, P0, C, ['t', {sub: 'ca'}], 'rs-tca', above ? -16 : 16));
+        g.appendChild(D.segment(v, C, O, 'rs-d'));
+        var m = v.pt(G.lerpPoint(C, O, 0.5));
+        g.appendChild(S.text([m[0] + 7, m[1] + 4], 'd', 'rs-label rs-label-d'));
+        var c2 = v.pt(C), vd = v.dir2(Vn), od = G.sub(v.pt(O), c2);
+        var ol = Math.hypot(od[0], od[1]), vl = Math.hypot(vd[0], vd[1]);
+        if (ol > 12 && vl > 1e-9) {
+          var sz = 8, u = [vd[0] / vl * sz, vd[1] / vl * sz], w = [od[0] / ol * sz, od[1] / ol * sz];
+          g.appendChild(S.poly([[c2[0] + u[0], c2[1] + u[1]], [c2[0] + u[0] + w[0], c2[1] + u[1] + w[1]], [c2[0] + w[0], c2[1] + w[1]]], false, 'rs-right-angle'));
+        }
+        g.appendChild(D.point(v, C, '', 'rs-closest', 0, 0, 3));
+      }
+      if (isFinite(t_hc)) {
+        var A = G.rayAt(P0, Vn, t_ca - t_hc), B = G.rayAt(P0, Vn, t_ca + t_hc);
+        var chosen1 = G.num(step.t) === G.num(step.t1);
+        if (full) {
+          var side = above ? 14 : -14;
+          g.appendChild(D.dimension(v, A, C, ['t', {sub: 'hc'}], 'rs-thc', side));
+          g.appendChild(D.dimension(v, C, B, ['t', {sub: 'hc'}], 'rs-thc', side));
+          g.appendChild(D.segment(v, O, step.hit && chosen1 ? B : A, 'rs-r'));
+        }
+        g.appendChild(D.point(v, A, ['t', {sub: '0'}], step.hit && !chosen1 ? 'rs-root-chosen' : 'rs-root', -20, -9, 4.5));
+        g.appendChild(D.point(v, B, ['t', {sub: '1'}], step.hit && chosen1 ? 'rs-root-chosen' : 'rs-root', 8, -9, 4.5));
+      }
+    }
+    g.appendChild(D.point(v, O, 'O', 'rs-center', 7, 15, 3.5));
+  }
+
+  /* Inset: the construction in its own plane (through P0, containing V and O), where
+   * every length is true and the circle is the sphere's great circle. */
+  function geometricInset(step, view) {
+    var O = G.vec(step.O), P0 = G.vec(step.P0), V = G.vec(step.V), r = G.num(step.r);
+    var w = 260, hh = 200;
+    var box = D.inset(view, w, hh, RS.i18n.t('view.geoPlane', view.lang));
+    var ex = G.norm(V), L = G.sub(O, P0);
+    var ey = G.sub(L, G.scale(ex, G.dot(L, ex)));
+    if (!(G.len(ey) > 1e-9 * Math.max(1, G.len(L)))) ey = Math.abs(ex[1]) < 0.9 ? G.cross(ex, [0, 1, 0]) : G.cross(ex, [1, 0, 0]);
+    ey = G.norm(ey);
+    var frame = {mode: 'ray', Q: P0, ex: ex, ey: ey, n: G.cross(ex, ey)};
+    var o2 = G.to2(frame, O);
+    var b = {a0: Math.min(0, o2[0] - r), a1: Math.max(0, o2[0] + r), b0: Math.min(0, o2[1] - r), b1: Math.max(0, o2[1] + r)};
+    var v2 = new G.View(frame, {width: w, height: hh, bounds: b, pad: 0.08, margin: [36, 26, 22, 30]});
+    v2.trace = view.trace; v2.lang = view.lang;
+    var g = S.g('rs-detail');
+    g.appendChild(S.g('rs-obj rs-focus', [S.circle(v2.pt(O), v2.len(r), 'rs-shape')]));
+    var rr = v2.rayRange(P0, ex, 0, Infinity, -6);
+    if (rr) g.appendChild(S.g('rs-ray rs-ray-active', [S.arrow(v2.pt(P0), v2.pt(G.rayAt(P0, ex, rr[1])), 'rs-ray-line', 8)]));
+    construction(v2, step, g, true);
+    g.appendChild(D.point(v2, P0, ['P', {sub: '0'}], 'rs-eye', -8, -9, 3.5));
+    box.g.appendChild(g);
+    return box.g;
+  }
+
+  RS.diagrams['sphere.geometric'] = function (step, view) {
+    var g = S.g('rs-step rs-step-sphere');
+    var O = G.vec(step.O), r = G.num(step.r), P0 = G.vec(step.P0), V = G.vec(step.V);
+    g.appendChild(drawSphere(view, O, r, D.objectName(view, step.object), 'rs-focus'));
+    g.appendChild(D.ray(view, P0, V, {cls: 'rs-ray-active', ticks: false}));
+    if (!G.finite(P0) || !G.finite(V) || !G.finite(O)) return g;
+    /* The whole construction in the main view only when it lies in the drawing plane. */
+    var planar = view.inPlane(P0, V) && Math.abs(view.off(O)) < view.world(1.5);
+    construction(view, step, g, planar);
+    g.appendChild(geometricInset(step, view));
+    return g;
+  };
+
+  RS.formulas['sphere.geometric'] = function (step, ctx) {
+    var f = F.formula, out = [];
+    var v = Object.assign({}, step, {name: {text: ctx.objectName(step.object)}});
+    out.push(f('L = O \u2212 P_0 = {O} \u2212 {P0} = {L}', v));
+    out.push(f('t_{ca} = L\u00b7V = {L}\u00b7{V} = {t_ca}', v));
+    if (step.exit === 't_ca<0') {
+      out.push({node: f(ctx.t('word.exit.tca'), v), tone: 'miss'});
+      return out;
+    }
+    out.push(f('d^2 = L\u00b7L \u2212 t_{ca}^2 = {L2} \u2212 ({t_ca})^2 = {d2}     r^2 = {r2}', v));
+    if (step.exit === 'd2>r2') {
+      out.push({node: f(ctx.t('word.exit.d2'), v), tone: 'miss'});
+      return out;
+    }
+    out.push(f('t_{hc} = \u221a(r^2 \u2212 d^2) = \u221a({r2} \u2212 {d2}) = {t_hc}', v));
+    out.push(f('t_{0,1} = t_{ca} \u2213 t_{hc} = {t_ca} \u2213 {t_hc} = {t0}, {t1}', v));
+    out.push({node: f('t = {t}  \u2192  ' + (step.hit ? ctx.t('res.hit') : ctx.t('res.miss')) + ' {name}', v), tone: step.hit ? 'hit' : 'miss'});
+    return out;
+  };
+})(window.RS = window.RS || {});
