@@ -43,6 +43,26 @@ static char *random_scene(rs_rng *rng, int n_spheres, int n_strips, int n_planes
             sep = ",";
         }
     }
+    /* One of each other kind, at random places: boxes, cylinders, cones, ellipsoids,
+     * a convex and a non-convex polygon. */
+    for (int k = 0; k < 3; k++) {
+        double x = rs_rng_range(rng, -5, 4), y = rs_rng_range(rng, -5, 4), z = rs_rng_range(rng, -5, 4);
+        double ax = rs_rng_range(rng, -1, 1), ay = rs_rng_range(rng, -1, 1), az = rs_rng_range(rng, 0.2, 1);
+        len += (size_t)snprintf(s + len, cap - len,
+            "%s{\"type\": \"box\", \"min\": [%.17g, %.17g, %.17g], \"max\": [%.17g, %.17g, %.17g]}"
+            ",{\"type\": \"cylinder\", \"base\": [%.17g, %.17g, %.17g], \"axis\": [%.17g, %.17g, %.17g], \"radius\": %.17g, \"height\": %.17g}"
+            ",{\"type\": \"cone\", \"base\": [%.17g, %.17g, %.17g], \"axis\": [%.17g, %.17g, %.17g], \"radius\": %.17g, \"height\": %.17g}"
+            ",{\"type\": \"ellipsoid\", \"center\": [%.17g, %.17g, %.17g], \"radii\": [%.17g, %.17g, %.17g]}"
+            ",{\"type\": \"polygon\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}"
+            ",{\"type\": \"polygon\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}",
+            sep, x, y, z, x + 0.5 + rs_rng_uniform(rng), y + 0.5 + rs_rng_uniform(rng), z + 0.5 + rs_rng_uniform(rng),
+            -x, y, z, ax, ay, az, rs_rng_range(rng, 0.2, 1), rs_rng_range(rng, 0.3, 2),
+            x, -y, z, ay, az, ax, rs_rng_range(rng, 0.2, 1), rs_rng_range(rng, 0.3, 2),
+            x, y, -z, rs_rng_range(rng, 0.2, 1.2), rs_rng_range(rng, 0.2, 1.2), rs_rng_range(rng, 0.2, 1.2),
+            x, z, y, x + 1, z, y, x + 1.3, z + 1, y, x - 0.2, z + 0.8, y,
+            z, x, y, z + 2, x, y, z + 2, x + 2, y, z + 1.5, x + 2, y, z + 1.5, x + 0.5, y, z, x + 0.5, y);
+        sep = ",";
+    }
     for (int k = 0; k < n_planes; k++) {
         len += (size_t)snprintf(s + len, cap - len, "%s{\"type\": \"plane\", \"normal\": [%.17g, %.17g, %.17g], \"d\": %.17g}", sep,
                                 rs_rng_range(rng, -1, 1), rs_rng_range(rng, -1, 1), rs_rng_range(rng, -1, 1), rs_rng_range(rng, 6, 9));
@@ -66,7 +86,14 @@ static rs_vec3 aim_point(const rs_scene *scene, int k, rs_rng *rng)
 {
     const rs_shape *s = rs_scene_shape(scene, k);
     if (s != NULL && s->type == RS_SHAPE_SPHERE) return s->u.sphere.O;
-    if (s != NULL) return rs_v3(0, 0, 0);
+    if (s != NULL) {
+        /* The corners and centre of its box: edges and vertices of boxes and polygons. */
+        rs_vec3 lo, hi;
+        rs_prim_bounds(scene, k, &lo, &hi);
+        if (!rs_vfinite(lo) || !rs_vfinite(hi)) return rs_v3(0, 0, 0);
+        const double u = rs_rng_uniform(rng);
+        return u < 0.3 ? lo : u < 0.6 ? hi : rs_scale(rs_add(lo, hi), 0.5);
+    }
     const rs_tri *t = &scene->tris[rs_prim_index(scene->prims[k])];
     const rs_vec3 A = scene->vertices[t->v[0]], B = scene->vertices[t->v[1]], C = scene->vertices[t->v[2]];
     switch ((int)(rs_rng_uniform(rng) * 4)) {
@@ -204,7 +231,9 @@ static void lesson_images_are_byte_identical_for_every_accelerator(void **state)
 {
     (void)state;
     const char *scenes[] = {"lessons/01-first-image/scene.json", "lessons/08-closest-hit/scene.json",
-                            "lessons/07-triangle-barycentric/scene.json"};
+                            "lessons/07-triangle-barycentric/scene.json", "lessons/10-box/scene.json",
+                            "lessons/11-quadrics/scene.json", "lessons/12-polygons/scene.json",
+                            "lessons/13-triangle-mesh/scene.json"};
     for (size_t s = 0; s < sizeof scenes / sizeof scenes[0]; s++) {
         rs_error err = {0};
         rs_scene *scene = rs_scene_load(scenes[s], NULL, &err);
@@ -227,12 +256,44 @@ static void lesson_images_are_byte_identical_for_every_accelerator(void **state)
     }
 }
 
+/* A real mesh, the lesson's torus (2304 triangles): bvh and bounds against list on
+ * rays through its vertices and edges and at random. */
+static void accelerators_match_brute_force_on_a_mesh(void **state)
+{
+    (void)state;
+    rs_error err = {0};
+    rs_scene *scene = rs_scene_load("lessons/13-triangle-mesh/scene.json", NULL, &err);
+    if (scene == NULL) fail_msg("%s", err.msg);
+    rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
+    rs_rng rng = {2024};
+    const rs_methods m = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
+    int hits = 0;
+    for (int a = 0; a < N_KINDS; a++) {
+        rs_accel *acc = rs_accel_build(scene, kinds[a], &err);
+        for (int k = 0; k < 6000; k++) {
+            const rs_ray ray = random_ray(scene, &rng, k);
+            rs_hit want, got;
+            rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
+            rs_accel_intersect(acc, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
+            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0)
+                fail_msg("ray %d: %s prim %d t %.17g, list prim %d t %.17g", k, rs_accel_kind_name(kinds[a]), got.prim,
+                         got.t, want.prim, want.t);
+            hits += want.prim >= 0 && want.prim < scene->n_prims - 1;
+        }
+        rs_accel_destroy(acc);
+    }
+    assert_true(hits > 2000);
+    rs_accel_destroy(list);
+    rs_scene_destroy(scene);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(accelerators_match_brute_force_on_spheres_and_triangles),
         cmocka_unit_test(accelerators_match_brute_force_with_the_other_methods),
         cmocka_unit_test(ties_at_equal_t_go_to_the_lower_index_everywhere),
+        cmocka_unit_test(accelerators_match_brute_force_on_a_mesh),
         cmocka_unit_test(lesson_images_are_byte_identical_for_every_accelerator),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
