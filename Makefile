@@ -31,7 +31,7 @@ LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/viewer_assets.o
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
-.PHONY: notrace traces test-traces test-js all test test-c test-js asan demo traces bench install clean
+.PHONY: heatmaps figures notrace traces test-traces test-js all test test-c test-js asan demo traces bench install clean
 all: $(BUILD)/raystep
 
 $(BUILD)/raystep: $(LIB_OBJ) $(BUILD)/src/main.o
@@ -66,6 +66,15 @@ test-c: $(TEST_BIN) $(BUILD)/raystep
 traces: $(BUILD)/raystep
 	node lessons/make_traces.js --raystep $(BUILD)/raystep
 
+# Cost maps of the accelerator lessons (list is slow: a minute or more).
+heatmaps: $(BUILD)/raystep
+	RAYSTEP=$(BUILD)/raystep bash lessons/make_heatmaps.sh 14-bounding-volumes 2000
+	RAYSTEP=$(BUILD)/raystep bash lessons/make_heatmaps.sh 15-bvh 7000
+
+# SVG and PNG figures of every step of every lesson trace, for slides (headless chromium).
+figures: $(BUILD)/raystep
+	node tests/viewer/figures.js
+
 test-traces: $(BUILD)/raystep
 	node lessons/make_traces.js --check --raystep $(BUILD)/raystep
 
@@ -83,8 +92,9 @@ asan:
 DEMO_SCENE := lessons/01-first-image/scene.json
 demo: $(BUILD)/raystep
 	$(BUILD)/raystep render $(DEMO_SCENE) -o $(BUILD)/demo.png --size 640x480
-	$(BUILD)/raystep trace $(DEMO_SCENE) --pixel 120,110 -o $(BUILD)/demo-trace.json
-	@echo "wrote $(BUILD)/demo.png and $(BUILD)/demo-trace.json"
+	$(BUILD)/raystep trace $(DEMO_SCENE) --pixel 120,110 -o $(BUILD)/demo-trace.json --html $(BUILD)/demo.html
+	@echo "wrote $(BUILD)/demo.png (the render), $(BUILD)/demo-trace.json (pixel 120,110 traced)"
+	@echo "and $(BUILD)/demo.html (that trace in the viewer: open it in a browser)"
 
 # The same code with every trace block compiled out, to measure the recorder's cost.
 notrace:

@@ -54,17 +54,22 @@ static int draw_number(rs_image *img, int x, int y, unsigned long v, int scale, 
     return cx - x;
 }
 
-bool rs_heatmap_image(const uint32_t *cost, int W, int H, rs_image *img)
+bool rs_heatmap_image(const uint32_t *cost, int W, int H, uint32_t max, rs_image *img)
 {
-    uint32_t max = 1;
-    for (long k = 0; k < (long)W * H; k++) max = cost[k] > max ? cost[k] : max;
+    if (max == 0) {
+        max = 1;
+        for (long k = 0; k < (long)W * H; k++) max = cost[k] > max ? cost[k] : max;
+    }
     const int scale = W >= 320 ? 2 : 1;
     const int legend = (14 * scale) + 4;
     if (!rs_image_init(img, W, H + legend)) return false;
+    /* A logarithmic scale: brute force costs thousands of tests a pixel where a BVH
+     * costs tens, and both must stay readable on one scale. */
+    const double top = log1p((double)max);
     for (int j = 0; j < H; j++)
         for (int i = 0; i < W; i++) {
             uint8_t rgb[3];
-            rs_heatmap_color((double)cost[((long)j * W) + i] / max, rgb);
+            rs_heatmap_color(log1p((double)cost[((long)j * W) + i]) / top, rgb);
             put_pixel(img, i, j, rgb);
         }
     /* Legend: a gradient bar from 0 to max across the width, the two ends labelled. */
@@ -77,10 +82,19 @@ bool rs_heatmap_image(const uint32_t *cost, int W, int H, rs_image *img)
         rs_heatmap_color((double)(x - margin) / (double)(W - (2 * margin) - 1), rgb);
         for (int y = bar_top; y < bar_top + bar_h; y++) put_pixel(img, x, y, rgb);
     }
-    const int text_y = bar_top + bar_h + 1 + scale;
+    /* Ticks and labels at 0, the powers of ten below max, and max. */
+    const int text_y = bar_top + bar_h + 1 + scale, span = W - (2 * margin) - 1;
     draw_number(img, margin, text_y, 0, scale, ink);
     char text[24];
     const int n_digits = snprintf(text, sizeof text, "%lu", (unsigned long)max);
-    draw_number(img, W - margin - (n_digits * 4 * scale), text_y, max, scale, ink);
+    const int max_x = W - margin - (n_digits * 4 * scale);
+    draw_number(img, max_x, text_y, max, scale, ink);
+    for (unsigned long p = 10; p < max; p *= 10) {
+        const int x = margin + (int)lround(span * log1p((double)p) / top);
+        for (int y = bar_top; y < bar_top + bar_h; y++) put_pixel(img, x, y, ink);
+        const int n = snprintf(text, sizeof text, "%lu", p);
+        const int lx = x - ((n * 4 * scale) / 2);
+        if (lx > margin + (6 * scale) && lx + (n * 4 * scale) < max_x - (2 * scale)) draw_number(img, lx, text_y, p, scale, ink);
+    }
     return true;
 }

@@ -40,6 +40,7 @@ static const char usage_text[] =
     "  --quiet                 no progress bar\n"
     "  --stats FILE.json       write rays, primitive tests and node visits per ray, build and cast time\n"
     "  --heatmap OUT.png       write each pixel's cost (primitive tests + node visits), with a legend\n"
+    "  --heatmap-max N         the cost at the top of the heatmap's scale, to compare images (default: the maximum)\n"
     "trace:\n"
     "  --pixel I,J             the pixel to trace: column I from the left, row J from the top\n"
     "  -o, --output TRACE.json where to write the trace (default: standard output)\n"
@@ -60,6 +61,7 @@ typedef struct cli {
     const char *html;         /* trace: standalone viewer page */
     const char *stats;        /* render: statistics file */
     const char *heatmap;      /* render: cost image */
+    long heatmap_max;         /* render: the cost at the top of the scale (0: the image's maximum) */
     const char *rays;         /* bench: rays file */
     const char *dump_hits;    /* bench: hits file */
     int reps;                 /* bench: timed passes */
@@ -109,7 +111,8 @@ static bool takes_value(const char *opt)
 {
     static const char *const with_value[] = {"-o", "--output", "--size", "--accel", "--sphere", "--triangle",
                                              "--spp", "--threads", "--pixel", "--max-steps", "--html",
-                                             "--stats", "--heatmap", "--rays", "--dump-hits", "--reps"};
+                                             "--stats", "--heatmap", "--heatmap-max", "--rays", "--dump-hits",
+                                             "--reps"};
     for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
         if (strcmp(opt, with_value[k]) == 0) return true;
     return false;
@@ -177,6 +180,9 @@ static int parse_args(int argc, char **argv, cli *c)
             c->stats = v;
         } else if (strcmp(a, "--heatmap") == 0) {
             c->heatmap = v;
+        } else if (strcmp(a, "--heatmap-max") == 0) {
+            if (!parse_long(v, 1, 1000000000, &x)) return usage_error("--heatmap-max wants a positive number, got '%s'", v);
+            c->heatmap_max = x;
         } else if (strcmp(a, "--rays") == 0) {
             c->rays = v;
         } else if (strcmp(a, "--dump-hits") == 0) {
@@ -259,7 +265,7 @@ static int run_render(const cli *c, const rs_scene *scene, const rs_accel *accel
     rs_image_free(&img);
     if (ok && c->heatmap != NULL) {
         rs_image map = {0, 0, NULL};
-        ok = rs_heatmap_image(opt.cost, opt.width, opt.height, &map);
+        ok = rs_heatmap_image(opt.cost, opt.width, opt.height, (uint32_t)c->heatmap_max, &map);
         if (!ok) rs_error_set(&err, 1, NULL, NULL, "out of memory for the heatmap");
         if (ok) ok = rs_png_write(c->heatmap, &map, &err);
         if (map.rgb != NULL) rs_image_free(&map);

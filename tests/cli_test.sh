@@ -65,5 +65,38 @@ grep -q '"format":	"raystep-trace"' "$TMP/trace1.json" && ok || bad "trace has i
 expect 0 "" -- "$RAYSTEP" trace "$SCENE" --pixel 100,150 --max-steps 3 -o "$TMP/short.json"
 grep -q '"truncated":	true' "$TMP/short.json" && ok || bad "--max-steps marks the trace truncated"
 
+# Accelerators: byte-identical images; --stats and --heatmap written.
+for accel in bounds bvh; do
+    expect 0 "" -- "$RAYSTEP" render "$SCENE" -o "$TMP/acc-$accel.png" --size 160x120 --accel "$accel" \
+        --stats "$TMP/stats-$accel.json" --heatmap "$TMP/heat-$accel.png"
+    cmp -s "$TMP/t1.png" "$TMP/acc-$accel.png" && ok || bad "--accel $accel changes the image"
+    grep -q '"primitive_tests_per_ray"' "$TMP/stats-$accel.json" && ok || bad "--stats file for $accel"
+    [ "$(head -c 8 "$TMP/heat-$accel.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] && ok || bad "heatmap is a PNG"
+done
+expect 2 "--accel grid is not implemented yet" -- "$RAYSTEP" render "$SCENE" -o "$TMP/g.png" --accel grid
+
+# bench prints one JSON object with the contract's fields.
+expect 0 "" -- "$RAYSTEP" bench "$SCENE" --accel bvh --size 64x48 --reps 2 --threads 2
+for key in accel threads rays build_ms mrays_best mrays_median primitive_tests_per_ray node_visits_per_ray; do
+    grep -q "\"$key\":" "$TMP/out" && ok || bad "bench output lacks $key"
+done
+grep -q '"rays": 3072' "$TMP/out" && ok || bad "bench casts one ray per pixel"
+# --rays FILE (float32 records) and --dump-hits: one ray straight down the camera axis.
+printf '\x00\x00\x00\x00\xcd\xcc\x99\x3f\x00\x00\xc0\x40\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x80\xbf' > "$TMP/one.rays"
+expect 0 "" -- "$RAYSTEP" bench "$SCENE" --rays "$TMP/one.rays" --dump-hits "$TMP/hits.bin" --reps 1
+[ "$(wc -c < "$TMP/hits.bin")" -eq 8 ] && ok || bad "--dump-hits writes 8 bytes per ray"
+printf 'abc' > "$TMP/bad.rays"
+expect 2 "24-byte records" -- "$RAYSTEP" bench "$SCENE" --rays "$TMP/bad.rays"
+
+# --html: one self-contained page, the trace inlined, nothing fetched.
+expect 0 "" -- "$RAYSTEP" trace "$SCENE" --pixel 100,150 --html "$TMP/page.html"
+grep -q 'window.RS_EMBEDDED_TRACE = {' "$TMP/page.html" && ok || bad "the page embeds the trace"
+grep -q '<script src=' "$TMP/page.html" && bad "the page still loads scripts from files" || ok
+[ ! -s "$TMP/out" ] && ok || bad "--html alone prints no trace"
+
+# A mesh that cannot be read is an invalid scene (2), naming the field.
+printf '{"camera": {"eye": [0,0,5], "towards": [0,0,-1], "up": [0,1,0]}, "objects": [{"type": "mesh", "file": "gone.obj"}]}' > "$TMP/mesh.json"
+expect 2 "raystep: $TMP/mesh.json: objects[0].file: cannot read mesh \"gone.obj\"" -- "$RAYSTEP" render "$TMP/mesh.json" -o "$TMP/m.png"
+
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -15,12 +15,16 @@
 //
 //   node lessons/13-triangle-mesh/make_mesh.js            writes torus.obj beside this script
 //   node lessons/13-triangle-mesh/make_mesh.js --check    exits 1 when torus.obj is out of date
+//   ... --segments 12x6 --out FILE                          a coarser torus elsewhere (lesson 14's rings)
 'use strict';
 const fs = require('fs');
 const path = require('path');
 
 const R = 1, r = 0.4;      // ring and tube radii
-const NU = 48, NV = 24;    // segments around the ring and around the tube: 2·NU·NV triangles
+const argValue = (name) => { const k = process.argv.indexOf(name); return k > 0 ? process.argv[k + 1] : null; };
+// Segments around the ring and around the tube: 2·NU·NV triangles.
+const [NU, NV] = (argValue('--segments') || '48x24').split('x').map(Number);
+if (!(NU >= 3 && NV >= 3)) throw new Error('--segments wants NUxNV, each at least 3');
 
 // sin and cos with the quarter turns exact (cos(π/2) would print as 6.123233995736766e-17).
 function sincos(k, n) {
@@ -73,7 +77,7 @@ function check({ vertices, normals, faces }) {
 
 function format({ vertices, normals, faces }) {
   const lines = [
-    '# torus.obj: lesson 13\'s triangle mesh, written by make_mesh.js (do not edit; rerun it).',
+    `# ${path.basename(out)}: a triangle mesh written by lessons/13-triangle-mesh/make_mesh.js (do not edit; rerun it).`,
     `# Torus about the y axis: R = ${R}, r = ${r}, ${NU} x ${NV} segments;`,
     `# ${vertices.length} vertices, ${normals.length} unit vertex normals, ${faces.length} triangles.`,
     'o torus',
@@ -84,10 +88,10 @@ function format({ vertices, normals, faces }) {
   return lines.join('\n') + '\n';
 }
 
+const out = argValue('--out') ? path.resolve(argValue('--out')) : path.join(__dirname, 'torus.obj');
 const mesh = build();
 check(mesh);
 const text = format(mesh);
-const out = path.join(__dirname, 'torus.obj');
 if (process.argv.includes('--check')) {
   const old = fs.existsSync(out) ? fs.readFileSync(out, 'utf8') : '';
   if (old !== text) {
