@@ -1,6 +1,7 @@
 /* test_box.c: ray–box by the lecture's front faces (src/shapes/box.c), its trace step
  * and notes. Lesson 10. */
-#include "test_util.h"
+#define TRACE_DUMP_NAME "test_box"
+#include "trace_util.h"
 
 #include <cJSON.h>
 #include <stdio.h>
@@ -19,99 +20,6 @@ static const rs_box B = {{-1, -1, -5}, {1, 1, -3}};
 static bool hit_box(rs_ray ray, rs_isect *is)
 {
     return rs_box_intersect(&B, &ray, 0, is, NULL);
-}
-
-/* ---- traces ------------------------------------------------------------------------ */
-
-/* With RS_TRACE_DUMP set (make test-c does), every trace made here is also written
- * to that folder, and the schema test validates them all. */
-static void dump_for_schema_test(const char *text)
-{
-    static int count;
-    const char *dir = getenv("RS_TRACE_DUMP");
-    if (dir == NULL) return;
-    char path[512];
-    snprintf(path, sizeof path, "%s/test_box-%02d.json", dir, count++);
-    rs_error err = {0};
-    if (!rs_write_text_file(path, text, &err)) fail_msg("cannot dump %s: %s", path, err.msg);
-}
-
-/* Traces the one pixel of a 1×1 image whose camera sits at P0 looking along V: that
- * pixel's ray is P0 + tV. Returns the parsed trace (cJSON_Delete it). */
-static cJSON *trace_ray(const char *objects, rs_vec3 P0, rs_vec3 V)
-{
-    char json[4096];
-    const rs_vec3 up = fabs(V.y) > 0.9 * rs_length(V) ? rs_v3(1, 0, 0) : rs_v3(0, 1, 0);
-    snprintf(json, sizeof json,
-             "{\"camera\": {\"eye\": [%.17g, %.17g, %.17g], \"towards\": [%.17g, %.17g, %.17g], \"up\": [%g, %g, %g]},"
-             " \"image\": {\"width\": 1, \"height\": 1}, \"objects\": [%s]}",
-             P0.x, P0.y, P0.z, V.x, V.y, V.z, up.x, up.y, up.z, objects);
-    rs_error err = {0};
-    rs_scene *scene = rs_scene_parse(json, "test.json", NULL, &err);
-    if (scene == NULL) fail_msg("scene: %s (%s)", err.msg, err.path);
-    rs_accel *accel = rs_accel_build(scene, RS_ACCEL_LIST, &err);
-    assert_non_null(accel);
-    rs_render_options opt = {.width = 1, .height = 1, .spp = 1, .threads = 1,
-                             .methods = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES}};
-    rs_trace *tr = rs_trace_create(1000);
-    rs_trace_describe_run(tr, "test.json", scene, &opt, RS_ACCEL_LIST, 0, 0);
-    rs_sample first;
-    rs_vec3 color = rs_render_pixel(scene, accel, &opt, 0, 0, &first, NULL, tr);
-    rs_trace_describe_hit(tr, &first, color);
-    char *text = rs_trace_print(tr);
-    dump_for_schema_test(text);
-    cJSON *doc = cJSON_Parse(text);
-    assert_non_null(doc);
-    free(text);
-    rs_trace_destroy(tr);
-    rs_accel_destroy(accel);
-    rs_scene_destroy(scene);
-    return doc;
-}
-
-static cJSON *nth_step(const cJSON *doc, const char *kind, int n)
-{
-    cJSON *step;
-    cJSON_ArrayForEach(step, cJSON_GetObjectItemCaseSensitive(doc, "steps")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(step, "kind")->valuestring, kind) == 0 && n-- == 0) return step;
-    }
-    return NULL;
-}
-
-static double num(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsNumber(v)) fail_msg("field %s is not a number", key);
-    return v->valuedouble;
-}
-
-static rs_vec3 vec(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (cJSON_GetArraySize(v) != 3) fail_msg("field %s is not a vec3", key);
-    return rs_v3(cJSON_GetArrayItem(v, 0)->valuedouble, cJSON_GetArrayItem(v, 1)->valuedouble,
-                 cJSON_GetArrayItem(v, 2)->valuedouble);
-}
-
-static const char *str(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsString(v)) fail_msg("field %s is not a string", key);
-    return v->valuestring;
-}
-
-static bool is_true(const cJSON *obj, const char *key)
-{
-    return cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(obj, key));
-}
-
-static bool has_note(const cJSON *step, const char *id)
-{
-    const cJSON *note;
-    cJSON_ArrayForEach(note, cJSON_GetObjectItemCaseSensitive(step, "notes")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(note, "id")->valuestring, id) == 0) return true;
-    }
-    return false;
 }
 
 /* ---- hand cases -------------------------------------------------------------------- */
@@ -357,43 +265,43 @@ static void front_faces_agree_with_slabs_on_random_rays(void **state)
 static void box_step_records_each_front_face_and_the_face_hit(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(BOX_JSON, rs_v3(-4, 0.5, -1), rs_v3(1, 0, -1));
-    cJSON *s = nth_step(doc, "box", 0);
+    cJSON *doc = rs_t_trace_camera_ray(BOX_JSON, rs_v3(-4, 0.5, -1), rs_v3(1, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "box", 0);
     assert_non_null(s);
-    RS_ASSERT_NEAR(num(s, "object"), 0.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "min"), -1.0, -1.0, -5.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "max"), 1.0, 1.0, -3.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "P0"), -4.0, 0.5, -1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "object"), 0.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "min"), -1.0, -1.0, -5.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "max"), 1.0, 1.0, -3.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P0"), -4.0, 0.5, -1.0, 0.0);
     const double r = sqrt(0.5);
-    RS_ASSERT_VEC_NEAR(vec(s, "V"), r, 0.0, -r, 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "V"), r, 0.0, -r, 1e-15);
     cJSON *faces = cJSON_GetObjectItemCaseSensitive(s, "faces");
     assert_int_equal(cJSON_GetArraySize(faces), 2);
     cJSON *fx = cJSON_GetArrayItem(faces, 0), *fz = cJSON_GetArrayItem(faces, 1);
-    assert_string_equal(str(fx, "axis"), "x");
-    assert_string_equal(str(fx, "side"), "min");
-    assert_true(is_true(fx, "front"));
+    assert_string_equal(rs_t_str(fx, "axis"), "x");
+    assert_string_equal(rs_t_str(fx, "side"), "min");
+    assert_true(rs_t_true(fx, "front"));
     /* x = −1 as P·N + d = 0: N = (−1, 0, 0), d = −1; V·N = −s. */
     cJSON *plane = cJSON_GetObjectItemCaseSensitive(fx, "plane");
-    RS_ASSERT_VEC_NEAR(vec(plane, "N"), -1.0, 0.0, 0.0, 0.0);
-    RS_ASSERT_NEAR(num(plane, "d"), -1.0, 0.0);
-    RS_ASSERT_NEAR(num(fx, "VdotN"), -r, 1e-15);
-    RS_ASSERT_NEAR(num(fx, "t"), 3.0 * sqrt(2.0), 1e-14);
-    RS_ASSERT_VEC_NEAR(vec(fx, "P"), -1.0, 0.5, -4.0, 1e-14);
-    assert_true(is_true(fx, "inside"));
-    assert_string_equal(str(fz, "axis"), "z");
-    assert_string_equal(str(fz, "side"), "max");
-    RS_ASSERT_NEAR(num(fz, "t"), 2.0 * sqrt(2.0), 1e-14);
-    RS_ASSERT_VEC_NEAR(vec(fz, "P"), -2.0, 0.5, -3.0, 1e-14);
-    assert_false(is_true(fz, "inside"));
-    assert_false(is_true(s, "exit"));
-    RS_ASSERT_NEAR(num(s, "t"), 3.0 * sqrt(2.0), 1e-14);
-    assert_true(is_true(s, "hit"));
-    assert_string_equal(str(s, "part"), "xmin");
-    assert_true(has_note(s, "box.axis_parallel"));
-    assert_false(has_note(s, "box.origin_inside"));
+    RS_ASSERT_VEC_NEAR(rs_t_vec(plane, "N"), -1.0, 0.0, 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(plane, "d"), -1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(fx, "VdotN"), -r, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(fx, "t"), 3.0 * sqrt(2.0), 1e-14);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(fx, "P"), -1.0, 0.5, -4.0, 1e-14);
+    assert_true(rs_t_true(fx, "inside"));
+    assert_string_equal(rs_t_str(fz, "axis"), "z");
+    assert_string_equal(rs_t_str(fz, "side"), "max");
+    RS_ASSERT_NEAR(rs_t_num(fz, "t"), 2.0 * sqrt(2.0), 1e-14);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(fz, "P"), -2.0, 0.5, -3.0, 1e-14);
+    assert_false(rs_t_true(fz, "inside"));
+    assert_false(rs_t_true(s, "exit"));
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 3.0 * sqrt(2.0), 1e-14);
+    assert_true(rs_t_true(s, "hit"));
+    assert_string_equal(rs_t_str(s, "part"), "xmin");
+    assert_true(rs_t_has_note(s, "box.axis_parallel"));
+    assert_false(rs_t_has_note(s, "box.origin_inside"));
     /* The trace's hit: the normal of the face x = min.x. */
     cJSON *hit = cJSON_GetObjectItemCaseSensitive(doc, "hit");
-    RS_ASSERT_VEC_NEAR(vec(hit, "N"), -1.0, 0.0, 0.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(hit, "N"), -1.0, 0.0, 0.0, 0.0);
     cJSON_Delete(doc);
 }
 
@@ -402,23 +310,23 @@ static void box_step_records_each_front_face_and_the_face_hit(void **state)
 static void origin_inside_box_step_uses_the_far_faces_and_says_so(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(BOX_JSON, rs_v3(0, 0, -4), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "box", 0);
+    cJSON *doc = rs_t_trace_camera_ray(BOX_JSON, rs_v3(0, 0, -4), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "box", 0);
     cJSON *faces = cJSON_GetObjectItemCaseSensitive(s, "faces");
     assert_int_equal(cJSON_GetArraySize(faces), 2);
     cJSON *front = cJSON_GetArrayItem(faces, 0), *far = cJSON_GetArrayItem(faces, 1);
-    assert_true(is_true(front, "front"));
-    assert_string_equal(str(front, "side"), "max");
-    RS_ASSERT_NEAR(num(front, "t"), -1.0, 0.0);
-    assert_true(is_true(front, "inside"));
-    assert_false(is_true(far, "front"));
-    assert_string_equal(str(far, "side"), "min");
-    RS_ASSERT_NEAR(num(far, "t"), 1.0, 0.0);
-    assert_true(is_true(s, "exit"));
-    RS_ASSERT_NEAR(num(s, "t"), 1.0, 0.0);
-    assert_string_equal(str(s, "part"), "zmin");
-    assert_true(has_note(s, "box.origin_inside"));
-    RS_ASSERT_NEAR(num(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "t"), 1.0, 0.0);
+    assert_true(rs_t_true(front, "front"));
+    assert_string_equal(rs_t_str(front, "side"), "max");
+    RS_ASSERT_NEAR(rs_t_num(front, "t"), -1.0, 0.0);
+    assert_true(rs_t_true(front, "inside"));
+    assert_false(rs_t_true(far, "front"));
+    assert_string_equal(rs_t_str(far, "side"), "min");
+    RS_ASSERT_NEAR(rs_t_num(far, "t"), 1.0, 0.0);
+    assert_true(rs_t_true(s, "exit"));
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 1.0, 0.0);
+    assert_string_equal(rs_t_str(s, "part"), "zmin");
+    assert_true(rs_t_has_note(s, "box.origin_inside"));
+    RS_ASSERT_NEAR(rs_t_num(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "t"), 1.0, 0.0);
     cJSON_Delete(doc);
 }
 
@@ -426,11 +334,11 @@ static void origin_inside_box_step_uses_the_far_faces_and_says_so(void **state)
 static void missed_box_step_has_null_t_and_part(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(BOX_JSON, rs_v3(0, 3, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "box", 0);
+    cJSON *doc = rs_t_trace_camera_ray(BOX_JSON, rs_v3(0, 3, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "box", 0);
     assert_true(cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(s, "t")));
     assert_true(cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(s, "part")));
-    assert_false(is_true(s, "hit"));
+    assert_false(rs_t_true(s, "hit"));
     assert_true(cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(doc, "hit")));
     cJSON_Delete(doc);
 }

@@ -1,6 +1,7 @@
 /* test_cone.c: ray–cone, closed by its base (src/shapes/cone.c), its trace step and
  * notes. Lesson 11. */
-#include "test_util.h"
+#define TRACE_DUMP_NAME "test_cone"
+#include "trace_util.h"
 
 #include <cJSON.h>
 #include <stdio.h>
@@ -36,102 +37,6 @@ static const rs_quadric *K(void)
 static bool hit_cone(rs_ray ray, rs_isect *is)
 {
     return rs_cone_intersect(K(), &ray, 0, is, NULL);
-}
-
-/* ---- traces ------------------------------------------------------------------------ */
-
-static void dump_for_schema_test(const char *text)
-{
-    static int count;
-    const char *dir = getenv("RS_TRACE_DUMP");
-    if (dir == NULL) return;
-    char path[512];
-    snprintf(path, sizeof path, "%s/test_cone-%02d.json", dir, count++);
-    rs_error err = {0};
-    if (!rs_write_text_file(path, text, &err)) fail_msg("cannot dump %s: %s", path, err.msg);
-}
-
-/* Traces the one pixel of a 1×1 image whose camera sits at P0 looking along V: that
- * pixel's ray is P0 + tV. Returns the parsed trace (cJSON_Delete it). */
-static cJSON *trace_ray(const char *objects, rs_vec3 P0, rs_vec3 V)
-{
-    char json[4096];
-    const rs_vec3 up = fabs(V.y) > 0.9 * rs_length(V) ? rs_v3(1, 0, 0) : rs_v3(0, 1, 0);
-    snprintf(json, sizeof json,
-             "{\"camera\": {\"eye\": [%.17g, %.17g, %.17g], \"towards\": [%.17g, %.17g, %.17g], \"up\": [%g, %g, %g]},"
-             " \"image\": {\"width\": 1, \"height\": 1}, \"objects\": [%s]}",
-             P0.x, P0.y, P0.z, V.x, V.y, V.z, up.x, up.y, up.z, objects);
-    rs_error err = {0};
-    rs_scene *scene = rs_scene_parse(json, "test.json", NULL, &err);
-    if (scene == NULL) fail_msg("scene: %s (%s)", err.msg, err.path);
-    rs_accel *accel = rs_accel_build(scene, RS_ACCEL_LIST, &err);
-    assert_non_null(accel);
-    rs_render_options opt = {.width = 1, .height = 1, .spp = 1, .threads = 1,
-                             .methods = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES}};
-    rs_trace *tr = rs_trace_create(1000);
-    rs_trace_describe_run(tr, "test.json", scene, &opt, RS_ACCEL_LIST, 0, 0);
-    rs_sample first;
-    rs_vec3 color = rs_render_pixel(scene, accel, &opt, 0, 0, &first, NULL, tr);
-    rs_trace_describe_hit(tr, &first, color);
-    char *text = rs_trace_print(tr);
-    dump_for_schema_test(text);
-    cJSON *doc = cJSON_Parse(text);
-    assert_non_null(doc);
-    free(text);
-    rs_trace_destroy(tr);
-    rs_accel_destroy(accel);
-    rs_scene_destroy(scene);
-    return doc;
-}
-
-static cJSON *nth_step(const cJSON *doc, const char *kind, int n)
-{
-    cJSON *step;
-    cJSON_ArrayForEach(step, cJSON_GetObjectItemCaseSensitive(doc, "steps")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(step, "kind")->valuestring, kind) == 0 && n-- == 0) return step;
-    }
-    return NULL;
-}
-
-static double num(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsNumber(v)) fail_msg("field %s is not a number", key);
-    return v->valuedouble;
-}
-
-static rs_vec3 vec(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (cJSON_GetArraySize(v) != 3) fail_msg("field %s is not a vec3", key);
-    return rs_v3(cJSON_GetArrayItem(v, 0)->valuedouble, cJSON_GetArrayItem(v, 1)->valuedouble,
-                 cJSON_GetArrayItem(v, 2)->valuedouble);
-}
-
-static const char *str(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsString(v)) fail_msg("field %s is not a string", key);
-    return v->valuestring;
-}
-
-static bool is_true(const cJSON *obj, const char *key)
-{
-    return cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(obj, key));
-}
-
-static bool is_null(const cJSON *obj, const char *key)
-{
-    return cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(obj, key));
-}
-
-static bool has_note(const cJSON *step, const char *id)
-{
-    const cJSON *note;
-    cJSON_ArrayForEach(note, cJSON_GetObjectItemCaseSensitive(step, "notes")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(note, "id")->valuestring, id) == 0) return true;
-    }
-    return false;
 }
 
 /* ---- hand cases -------------------------------------------------------------------- */
@@ -352,25 +257,25 @@ static void cone_hits_agree_with_samples_and_lie_on_the_surface(void **state)
 static void cone_step_has_the_apex_k_and_the_quadratic(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(CONE_JSON, rs_v3(0, 0, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "cone", 0);
+    cJSON *doc = rs_t_trace_camera_ray(CONE_JSON, rs_v3(0, 0, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "cone", 0);
     assert_non_null(s);
-    RS_ASSERT_VEC_NEAR(vec(s, "apex"), 0.0, 1.0, -5.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "k"), 0.5, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "P0_local"), 5.0, 0.0, 1.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "V_local"), -1.0, 0.0, 0.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "a"), 1.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "b"), -10.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "c"), 24.75, 0.0);
-    RS_ASSERT_NEAR(num(s, "discriminant"), 1.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t0"), 4.5, 1e-15);
-    RS_ASSERT_NEAR(num(s, "t1"), 5.5, 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "apex"), 0.0, 1.0, -5.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "k"), 0.5, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P0_local"), 5.0, 0.0, 1.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "V_local"), -1.0, 0.0, 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "a"), 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "b"), -10.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "c"), 24.75, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "discriminant"), 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t0"), 4.5, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "t1"), 5.5, 1e-15);
     cJSON *caps = cJSON_GetObjectItemCaseSensitive(s, "caps");
     assert_int_equal(cJSON_GetArraySize(caps), 1);
-    assert_string_equal(str(cJSON_GetArrayItem(caps, 0), "part"), "base");
-    RS_ASSERT_NEAR(num(s, "t"), 4.5, 1e-15);
-    assert_string_equal(str(s, "part"), "body");
-    RS_ASSERT_VEC_NEAR(vec(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "N"), 0.0, 1.0 / sqrt(5.0), 2.0 / sqrt(5.0), 1e-15);
+    assert_string_equal(rs_t_str(cJSON_GetArrayItem(caps, 0), "part"), "base");
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 4.5, 1e-15);
+    assert_string_equal(rs_t_str(s, "part"), "body");
+    RS_ASSERT_VEC_NEAR(rs_t_vec(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "N"), 0.0, 1.0 / sqrt(5.0), 2.0 / sqrt(5.0), 1e-15);
     cJSON_Delete(doc);
 }
 
@@ -381,28 +286,28 @@ static void cone_step_has_the_apex_k_and_the_quadratic(void **state)
 static void base_hit_gets_the_cap_missed_by_body_note(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(CONE_JSON, rs_v3(0.3, -2, -5), rs_v3(0, 1, 0));
-    cJSON *s = nth_step(doc, "cone", 0);
-    RS_ASSERT_VEC_NEAR(vec(s, "P0_local"), 0.0, 0.3, -1.0, 1e-15);
-    RS_ASSERT_NEAR(num(s, "a"), -0.25, 1e-15);
-    RS_ASSERT_NEAR(num(s, "b"), 1.5, 1e-15);
-    RS_ASSERT_NEAR(num(s, "c"), -2.16, 1e-15);
-    RS_ASSERT_NEAR(num(s, "discriminant"), 0.09, 1e-14);
-    RS_ASSERT_NEAR(num(s, "t0"), 2.4, 1e-14);
-    RS_ASSERT_NEAR(num(s, "t1"), 3.6, 1e-14);
+    cJSON *doc = rs_t_trace_camera_ray(CONE_JSON, rs_v3(0.3, -2, -5), rs_v3(0, 1, 0));
+    cJSON *s = rs_t_nth_step(doc, "cone", 0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P0_local"), 0.0, 0.3, -1.0, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "a"), -0.25, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "b"), 1.5, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "c"), -2.16, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "discriminant"), 0.09, 1e-14);
+    RS_ASSERT_NEAR(rs_t_num(s, "t0"), 2.4, 1e-14);
+    RS_ASSERT_NEAR(rs_t_num(s, "t1"), 3.6, 1e-14);
     cJSON *roots = cJSON_GetObjectItemCaseSensitive(s, "roots");
-    RS_ASSERT_NEAR(num(cJSON_GetArrayItem(roots, 0), "h"), 1.4, 1e-14);
-    assert_true(is_true(cJSON_GetArrayItem(roots, 0), "within"));
-    RS_ASSERT_NEAR(num(cJSON_GetArrayItem(roots, 1), "h"), 2.6, 1e-14);
-    assert_false(is_true(cJSON_GetArrayItem(roots, 1), "within"));
+    RS_ASSERT_NEAR(rs_t_num(cJSON_GetArrayItem(roots, 0), "h"), 1.4, 1e-14);
+    assert_true(rs_t_true(cJSON_GetArrayItem(roots, 0), "within"));
+    RS_ASSERT_NEAR(rs_t_num(cJSON_GetArrayItem(roots, 1), "h"), 2.6, 1e-14);
+    assert_false(rs_t_true(cJSON_GetArrayItem(roots, 1), "within"));
     cJSON *base = cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(s, "caps"), 0);
-    RS_ASSERT_NEAR(num(base, "t"), 1.0, 0.0);
-    RS_ASSERT_NEAR(num(base, "d2"), 0.09, 1e-15);
-    assert_true(is_true(base, "inside"));
-    RS_ASSERT_NEAR(num(s, "t"), 1.0, 0.0);
-    assert_string_equal(str(s, "part"), "base");
-    assert_true(has_note(s, "quadric.cap_missed_by_body"));
-    RS_ASSERT_VEC_NEAR(vec(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "N"), 0.0, -1.0, 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(base, "t"), 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(base, "d2"), 0.09, 1e-15);
+    assert_true(rs_t_true(base, "inside"));
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 1.0, 0.0);
+    assert_string_equal(rs_t_str(s, "part"), "base");
+    assert_true(rs_t_has_note(s, "quadric.cap_missed_by_body"));
+    RS_ASSERT_VEC_NEAR(rs_t_vec(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "N"), 0.0, -1.0, 0.0, 0.0);
     cJSON_Delete(doc);
 }
 
@@ -410,12 +315,12 @@ static void base_hit_gets_the_cap_missed_by_body_note(void **state)
 static void root_on_the_mirrored_cone_gets_the_beyond_height_note(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(CONE_JSON, rs_v3(0, 2, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "cone", 0);
-    RS_ASSERT_NEAR(num(cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(s, "roots"), 0), "h"), 3.0, 0.0);
-    assert_true(has_note(s, "quadric.beyond_height"));
-    assert_true(is_null(s, "t"));
-    assert_false(is_true(s, "hit"));
+    cJSON *doc = rs_t_trace_camera_ray(CONE_JSON, rs_v3(0, 2, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "cone", 0);
+    RS_ASSERT_NEAR(rs_t_num(cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(s, "roots"), 0), "h"), 3.0, 0.0);
+    assert_true(rs_t_has_note(s, "quadric.beyond_height"));
+    assert_true(rs_t_null(s, "t"));
+    assert_false(rs_t_true(s, "hit"));
     cJSON_Delete(doc);
 }
 
@@ -423,12 +328,12 @@ static void root_on_the_mirrored_cone_gets_the_beyond_height_note(void **state)
 static void ray_parallel_to_a_generator_gets_the_a_zero_note(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(CONE_JSON, rs_v3(0, 1, -6.5), rs_v3(0, -2, 1));
-    cJSON *s = nth_step(doc, "cone", 0);
+    cJSON *doc = rs_t_trace_camera_ray(CONE_JSON, rs_v3(0, 1, -6.5), rs_v3(0, -2, 1));
+    cJSON *s = rs_t_nth_step(doc, "cone", 0);
     /* The camera's V is unit: (0, −2, 1)/√5, so a = 0 up to rounding and t = 0.75 √5. */
-    RS_ASSERT_NEAR(num(s, "a"), 0.0, 1e-15);
-    RS_ASSERT_NEAR(num(s, "t"), 0.75 * sqrt(5.0), 1e-9);
-    assert_string_equal(str(s, "part"), "body");
+    RS_ASSERT_NEAR(rs_t_num(s, "a"), 0.0, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 0.75 * sqrt(5.0), 1e-9);
+    assert_string_equal(rs_t_str(s, "part"), "body");
     cJSON_Delete(doc);
     /* With V exactly (0, −2, 1) the step is recorded straight from the test. */
     rs_trace *tr = rs_trace_create(10);
@@ -437,13 +342,13 @@ static void ray_parallel_to_a_generator_gets_the_a_zero_note(void **state)
     assert_true(rs_cone_intersect(K(), &ray, 0, &is, tr));
     char *text = rs_trace_print(tr);
     cJSON *d2 = cJSON_Parse(text);
-    cJSON *s2 = nth_step(d2, "cone", 0);
-    RS_ASSERT_NEAR(num(s2, "a"), 0.0, 0.0);
-    RS_ASSERT_NEAR(num(s2, "t0"), 0.75, 0.0);
-    RS_ASSERT_NEAR(num(s2, "t1"), 0.75, 0.0);
+    cJSON *s2 = rs_t_nth_step(d2, "cone", 0);
+    RS_ASSERT_NEAR(rs_t_num(s2, "a"), 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s2, "t0"), 0.75, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s2, "t1"), 0.75, 0.0);
     assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(s2, "roots")), 1);
-    assert_true(has_note(s2, "quadric.a_zero"));
-    assert_true(has_note(s2, "ray.not_unit"));
+    assert_true(rs_t_has_note(s2, "quadric.a_zero"));
+    assert_true(rs_t_has_note(s2, "ray.not_unit"));
     cJSON_Delete(d2);
     free(text);
     rs_trace_destroy(tr);
@@ -453,12 +358,12 @@ static void ray_parallel_to_a_generator_gets_the_a_zero_note(void **state)
 static void ray_up_the_axis_grazes_the_apex(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(CONE_JSON, rs_v3(0, -3, -5), rs_v3(0, 1, 0));
-    cJSON *s = nth_step(doc, "cone", 0);
-    RS_ASSERT_NEAR(num(s, "discriminant"), 0.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t0"), 4.0, 0.0);
-    assert_true(has_note(s, "quadric.grazing"));
-    assert_string_equal(str(s, "part"), "base");
+    cJSON *doc = rs_t_trace_camera_ray(CONE_JSON, rs_v3(0, -3, -5), rs_v3(0, 1, 0));
+    cJSON *s = rs_t_nth_step(doc, "cone", 0);
+    RS_ASSERT_NEAR(rs_t_num(s, "discriminant"), 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t0"), 4.0, 0.0);
+    assert_true(rs_t_has_note(s, "quadric.grazing"));
+    assert_string_equal(rs_t_str(s, "part"), "base");
     cJSON_Delete(doc);
 }
 

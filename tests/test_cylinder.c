@@ -1,6 +1,7 @@
 /* test_cylinder.c: ray–cylinder, closed by two caps (src/shapes/cylinder.c), its trace
  * step and notes. Lesson 11. */
-#include "test_util.h"
+#define TRACE_DUMP_NAME "test_cylinder"
+#include "trace_util.h"
 
 #include <cJSON.h>
 #include <stdio.h>
@@ -28,102 +29,6 @@ static bool hit_cyl(rs_ray ray, rs_isect *is)
 {
     const rs_quadric C = cylinder(rs_v3(0, -1, -5), rs_v3(0, 1, 0), 1.0, 2.0);
     return rs_cylinder_intersect(&C, &ray, 0, is, NULL);
-}
-
-/* ---- traces ------------------------------------------------------------------------ */
-
-static void dump_for_schema_test(const char *text)
-{
-    static int count;
-    const char *dir = getenv("RS_TRACE_DUMP");
-    if (dir == NULL) return;
-    char path[512];
-    snprintf(path, sizeof path, "%s/test_cylinder-%02d.json", dir, count++);
-    rs_error err = {0};
-    if (!rs_write_text_file(path, text, &err)) fail_msg("cannot dump %s: %s", path, err.msg);
-}
-
-/* Traces the one pixel of a 1×1 image whose camera sits at P0 looking along V: that
- * pixel's ray is P0 + tV. Returns the parsed trace (cJSON_Delete it). */
-static cJSON *trace_ray(const char *objects, rs_vec3 P0, rs_vec3 V)
-{
-    char json[4096];
-    const rs_vec3 up = fabs(V.y) > 0.9 * rs_length(V) ? rs_v3(1, 0, 0) : rs_v3(0, 1, 0);
-    snprintf(json, sizeof json,
-             "{\"camera\": {\"eye\": [%.17g, %.17g, %.17g], \"towards\": [%.17g, %.17g, %.17g], \"up\": [%g, %g, %g]},"
-             " \"image\": {\"width\": 1, \"height\": 1}, \"objects\": [%s]}",
-             P0.x, P0.y, P0.z, V.x, V.y, V.z, up.x, up.y, up.z, objects);
-    rs_error err = {0};
-    rs_scene *scene = rs_scene_parse(json, "test.json", NULL, &err);
-    if (scene == NULL) fail_msg("scene: %s (%s)", err.msg, err.path);
-    rs_accel *accel = rs_accel_build(scene, RS_ACCEL_LIST, &err);
-    assert_non_null(accel);
-    rs_render_options opt = {.width = 1, .height = 1, .spp = 1, .threads = 1,
-                             .methods = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES}};
-    rs_trace *tr = rs_trace_create(1000);
-    rs_trace_describe_run(tr, "test.json", scene, &opt, RS_ACCEL_LIST, 0, 0);
-    rs_sample first;
-    rs_vec3 color = rs_render_pixel(scene, accel, &opt, 0, 0, &first, NULL, tr);
-    rs_trace_describe_hit(tr, &first, color);
-    char *text = rs_trace_print(tr);
-    dump_for_schema_test(text);
-    cJSON *doc = cJSON_Parse(text);
-    assert_non_null(doc);
-    free(text);
-    rs_trace_destroy(tr);
-    rs_accel_destroy(accel);
-    rs_scene_destroy(scene);
-    return doc;
-}
-
-static cJSON *nth_step(const cJSON *doc, const char *kind, int n)
-{
-    cJSON *step;
-    cJSON_ArrayForEach(step, cJSON_GetObjectItemCaseSensitive(doc, "steps")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(step, "kind")->valuestring, kind) == 0 && n-- == 0) return step;
-    }
-    return NULL;
-}
-
-static double num(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsNumber(v)) fail_msg("field %s is not a number", key);
-    return v->valuedouble;
-}
-
-static rs_vec3 vec(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (cJSON_GetArraySize(v) != 3) fail_msg("field %s is not a vec3", key);
-    return rs_v3(cJSON_GetArrayItem(v, 0)->valuedouble, cJSON_GetArrayItem(v, 1)->valuedouble,
-                 cJSON_GetArrayItem(v, 2)->valuedouble);
-}
-
-static const char *str(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsString(v)) fail_msg("field %s is not a string", key);
-    return v->valuestring;
-}
-
-static bool is_true(const cJSON *obj, const char *key)
-{
-    return cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(obj, key));
-}
-
-static bool is_null(const cJSON *obj, const char *key)
-{
-    return cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(obj, key));
-}
-
-static bool has_note(const cJSON *step, const char *id)
-{
-    const cJSON *note;
-    cJSON_ArrayForEach(note, cJSON_GetObjectItemCaseSensitive(step, "notes")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(note, "id")->valuestring, id) == 0) return true;
-    }
-    return false;
 }
 
 /* ---- hand cases -------------------------------------------------------------------- */
@@ -366,40 +271,40 @@ static void cylinder_agrees_with_intervals_and_hits_its_surface_on_random_rays(v
 static void cylinder_step_has_the_local_ray_the_quadratic_and_its_roots(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(CYL_JSON, rs_v3(0, 0, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "cylinder", 0);
+    cJSON *doc = rs_t_trace_camera_ray(CYL_JSON, rs_v3(0, 0, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "cylinder", 0);
     assert_non_null(s);
-    RS_ASSERT_VEC_NEAR(vec(s, "base"), 0.0, -1.0, -5.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "axis"), 0.0, 1.0, 0.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "radius"), 1.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "height"), 2.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "P0_local"), 5.0, 0.0, 1.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "V_local"), -1.0, 0.0, 0.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "a"), 1.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "b"), -10.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "c"), 24.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "discriminant"), 4.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t0"), 4.0, 1e-15);
-    RS_ASSERT_NEAR(num(s, "t1"), 6.0, 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "base"), 0.0, -1.0, -5.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "axis"), 0.0, 1.0, 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "radius"), 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "height"), 2.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P0_local"), 5.0, 0.0, 1.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "V_local"), -1.0, 0.0, 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "a"), 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "b"), -10.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "c"), 24.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "discriminant"), 4.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t0"), 4.0, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "t1"), 6.0, 1e-15);
     cJSON *roots = cJSON_GetObjectItemCaseSensitive(s, "roots");
     assert_int_equal(cJSON_GetArraySize(roots), 2);
     for (int k = 0; k < 2; k++) {
-        RS_ASSERT_NEAR(num(cJSON_GetArrayItem(roots, k), "h"), 1.0, 0.0);
-        assert_true(is_true(cJSON_GetArrayItem(roots, k), "within"));
+        RS_ASSERT_NEAR(rs_t_num(cJSON_GetArrayItem(roots, k), "h"), 1.0, 0.0);
+        assert_true(rs_t_true(cJSON_GetArrayItem(roots, k), "within"));
     }
     cJSON *caps = cJSON_GetObjectItemCaseSensitive(s, "caps");
     assert_int_equal(cJSON_GetArraySize(caps), 2);
-    assert_string_equal(str(cJSON_GetArrayItem(caps, 0), "part"), "base");
-    assert_string_equal(str(cJSON_GetArrayItem(caps, 1), "part"), "top");
-    RS_ASSERT_VEC_NEAR(vec(cJSON_GetArrayItem(caps, 1), "center"), 0.0, 1.0, -5.0, 0.0);
-    assert_true(is_null(cJSON_GetArrayItem(caps, 0), "t"));
-    assert_false(is_true(cJSON_GetArrayItem(caps, 0), "inside"));
-    RS_ASSERT_NEAR(num(s, "t"), 4.0, 1e-15);
-    assert_true(is_true(s, "hit"));
-    assert_string_equal(str(s, "part"), "body");
-    assert_false(has_note(s, "quadric.grazing"));
-    assert_false(has_note(s, "quadric.cap_missed_by_body"));
-    RS_ASSERT_VEC_NEAR(vec(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "N"), 0.0, 0.0, 1.0, 1e-15);
+    assert_string_equal(rs_t_str(cJSON_GetArrayItem(caps, 0), "part"), "base");
+    assert_string_equal(rs_t_str(cJSON_GetArrayItem(caps, 1), "part"), "top");
+    RS_ASSERT_VEC_NEAR(rs_t_vec(cJSON_GetArrayItem(caps, 1), "center"), 0.0, 1.0, -5.0, 0.0);
+    assert_true(rs_t_null(cJSON_GetArrayItem(caps, 0), "t"));
+    assert_false(rs_t_true(cJSON_GetArrayItem(caps, 0), "inside"));
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 4.0, 1e-15);
+    assert_true(rs_t_true(s, "hit"));
+    assert_string_equal(rs_t_str(s, "part"), "body");
+    assert_false(rs_t_has_note(s, "quadric.grazing"));
+    assert_false(rs_t_has_note(s, "quadric.cap_missed_by_body"));
+    RS_ASSERT_VEC_NEAR(rs_t_vec(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "N"), 0.0, 0.0, 1.0, 1e-15);
     cJSON_Delete(doc);
 }
 
@@ -409,36 +314,36 @@ static void cylinder_step_has_the_local_ray_the_quadratic_and_its_roots(void **s
 static void cap_hit_gets_the_cap_missed_by_body_note(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(CYL_JSON, rs_v3(0, 2, -5), rs_v3(0.6, -0.8, 0));
-    cJSON *s = nth_step(doc, "cylinder", 0);
-    RS_ASSERT_VEC_NEAR(vec(s, "P0_local"), 0.0, 0.0, 3.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "V_local"), 0.0, 0.6, -0.8, 1e-15);
-    RS_ASSERT_NEAR(num(s, "a"), 0.36, 1e-15);
-    RS_ASSERT_NEAR(num(s, "b"), 0.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "c"), -1.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "discriminant"), 1.44, 1e-15);
-    RS_ASSERT_NEAR(num(s, "t0"), -5.0 / 3.0, 1e-14);
-    RS_ASSERT_NEAR(num(s, "t1"), 5.0 / 3.0, 1e-14);
+    cJSON *doc = rs_t_trace_camera_ray(CYL_JSON, rs_v3(0, 2, -5), rs_v3(0.6, -0.8, 0));
+    cJSON *s = rs_t_nth_step(doc, "cylinder", 0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P0_local"), 0.0, 0.0, 3.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "V_local"), 0.0, 0.6, -0.8, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "a"), 0.36, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "b"), 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "c"), -1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "discriminant"), 1.44, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "t0"), -5.0 / 3.0, 1e-14);
+    RS_ASSERT_NEAR(rs_t_num(s, "t1"), 5.0 / 3.0, 1e-14);
     cJSON *roots = cJSON_GetObjectItemCaseSensitive(s, "roots");
-    RS_ASSERT_NEAR(num(cJSON_GetArrayItem(roots, 0), "h"), 13.0 / 3.0, 1e-14);
-    assert_false(is_true(cJSON_GetArrayItem(roots, 0), "within"));
-    RS_ASSERT_NEAR(num(cJSON_GetArrayItem(roots, 1), "h"), 5.0 / 3.0, 1e-14);
-    assert_true(is_true(cJSON_GetArrayItem(roots, 1), "within"));
+    RS_ASSERT_NEAR(rs_t_num(cJSON_GetArrayItem(roots, 0), "h"), 13.0 / 3.0, 1e-14);
+    assert_false(rs_t_true(cJSON_GetArrayItem(roots, 0), "within"));
+    RS_ASSERT_NEAR(rs_t_num(cJSON_GetArrayItem(roots, 1), "h"), 5.0 / 3.0, 1e-14);
+    assert_true(rs_t_true(cJSON_GetArrayItem(roots, 1), "within"));
     cJSON *caps = cJSON_GetObjectItemCaseSensitive(s, "caps");
     cJSON *base = cJSON_GetArrayItem(caps, 0), *top = cJSON_GetArrayItem(caps, 1);
-    RS_ASSERT_NEAR(num(base, "t"), 3.75, 1e-14);
-    RS_ASSERT_NEAR(num(base, "d2"), 2.25 * 2.25, 1e-13);
-    RS_ASSERT_NEAR(num(base, "r2"), 1.0, 0.0);
-    assert_false(is_true(base, "inside"));
-    RS_ASSERT_NEAR(num(top, "t"), 1.25, 1e-15);
-    RS_ASSERT_VEC_NEAR(vec(top, "P"), 0.75, 1.0, -5.0, 1e-15);
-    RS_ASSERT_NEAR(num(top, "d2"), 0.5625, 1e-15);
-    assert_true(is_true(top, "inside"));
-    RS_ASSERT_NEAR(num(s, "t"), 1.25, 1e-15);
-    assert_string_equal(str(s, "part"), "top");
-    assert_true(has_note(s, "quadric.cap_missed_by_body"));
-    assert_false(has_note(s, "quadric.beyond_height"));   /* t0 lies behind */
-    RS_ASSERT_VEC_NEAR(vec(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "N"), 0.0, 1.0, 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(base, "t"), 3.75, 1e-14);
+    RS_ASSERT_NEAR(rs_t_num(base, "d2"), 2.25 * 2.25, 1e-13);
+    RS_ASSERT_NEAR(rs_t_num(base, "r2"), 1.0, 0.0);
+    assert_false(rs_t_true(base, "inside"));
+    RS_ASSERT_NEAR(rs_t_num(top, "t"), 1.25, 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(top, "P"), 0.75, 1.0, -5.0, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(top, "d2"), 0.5625, 1e-15);
+    assert_true(rs_t_true(top, "inside"));
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 1.25, 1e-15);
+    assert_string_equal(rs_t_str(s, "part"), "top");
+    assert_true(rs_t_has_note(s, "quadric.cap_missed_by_body"));
+    assert_false(rs_t_has_note(s, "quadric.beyond_height"));   /* t0 lies behind */
+    RS_ASSERT_VEC_NEAR(rs_t_vec(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "N"), 0.0, 1.0, 0.0, 0.0);
     cJSON_Delete(doc);
 }
 
@@ -446,15 +351,15 @@ static void cap_hit_gets_the_cap_missed_by_body_note(void **state)
 static void ray_along_the_axis_gets_the_a_zero_and_cap_notes(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(CYL_JSON, rs_v3(0, 5, -5), rs_v3(0, -1, 0));
-    cJSON *s = nth_step(doc, "cylinder", 0);
-    RS_ASSERT_NEAR(num(s, "a"), 0.0, 0.0);
-    assert_true(is_null(s, "t0"));
+    cJSON *doc = rs_t_trace_camera_ray(CYL_JSON, rs_v3(0, 5, -5), rs_v3(0, -1, 0));
+    cJSON *s = rs_t_nth_step(doc, "cylinder", 0);
+    RS_ASSERT_NEAR(rs_t_num(s, "a"), 0.0, 0.0);
+    assert_true(rs_t_null(s, "t0"));
     assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(s, "roots")), 0);
-    RS_ASSERT_NEAR(num(s, "t"), 4.0, 0.0);
-    assert_string_equal(str(s, "part"), "top");
-    assert_true(has_note(s, "quadric.a_zero"));
-    assert_true(has_note(s, "quadric.cap_missed_by_body"));
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 4.0, 0.0);
+    assert_string_equal(rs_t_str(s, "part"), "top");
+    assert_true(rs_t_has_note(s, "quadric.a_zero"));
+    assert_true(rs_t_has_note(s, "quadric.cap_missed_by_body"));
     cJSON_Delete(doc);
 }
 
@@ -462,13 +367,13 @@ static void ray_along_the_axis_gets_the_a_zero_and_cap_notes(void **state)
 static void tangent_ray_gets_the_grazing_note(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(CYL_JSON, rs_v3(1, 0, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "cylinder", 0);
-    RS_ASSERT_NEAR(num(s, "discriminant"), 0.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t0"), 5.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t1"), 5.0, 0.0);
-    assert_true(has_note(s, "quadric.grazing"));
-    assert_true(is_true(s, "hit"));
+    cJSON *doc = rs_t_trace_camera_ray(CYL_JSON, rs_v3(1, 0, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "cylinder", 0);
+    RS_ASSERT_NEAR(rs_t_num(s, "discriminant"), 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t0"), 5.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t1"), 5.0, 0.0);
+    assert_true(rs_t_has_note(s, "quadric.grazing"));
+    assert_true(rs_t_true(s, "hit"));
     cJSON_Delete(doc);
 }
 
@@ -476,15 +381,15 @@ static void tangent_ray_gets_the_grazing_note(void **state)
 static void root_above_the_top_gets_the_beyond_height_note(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(CYL_JSON, rs_v3(0, 1.5, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "cylinder", 0);
+    cJSON *doc = rs_t_trace_camera_ray(CYL_JSON, rs_v3(0, 1.5, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "cylinder", 0);
     cJSON *roots = cJSON_GetObjectItemCaseSensitive(s, "roots");
-    RS_ASSERT_NEAR(num(cJSON_GetArrayItem(roots, 0), "h"), 2.5, 0.0);
-    assert_false(is_true(cJSON_GetArrayItem(roots, 0), "within"));
-    assert_true(is_null(s, "t"));
-    assert_true(is_null(s, "part"));
-    assert_true(has_note(s, "quadric.beyond_height"));
-    assert_true(is_null(doc, "hit"));
+    RS_ASSERT_NEAR(rs_t_num(cJSON_GetArrayItem(roots, 0), "h"), 2.5, 0.0);
+    assert_false(rs_t_true(cJSON_GetArrayItem(roots, 0), "within"));
+    assert_true(rs_t_null(s, "t"));
+    assert_true(rs_t_null(s, "part"));
+    assert_true(rs_t_has_note(s, "quadric.beyond_height"));
+    assert_true(rs_t_null(doc, "hit"));
     cJSON_Delete(doc);
 }
 

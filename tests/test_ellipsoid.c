@@ -1,6 +1,7 @@
 /* test_ellipsoid.c: ray–ellipsoid, the sphere's quadratic in the scaled frame
  * (src/shapes/ellipsoid.c), its trace step and notes. Lesson 11. */
-#include "test_util.h"
+#define TRACE_DUMP_NAME "test_ellipsoid"
+#include "trace_util.h"
 
 #include <cJSON.h>
 #include <stdio.h>
@@ -19,102 +20,6 @@ static const rs_ellipsoid E = {{0, 0, -5}, {2, 1, 0.5}};
 static bool hit_ell(rs_ray ray, rs_isect *is)
 {
     return rs_ellipsoid_intersect(&E, &ray, 0, is, NULL);
-}
-
-/* ---- traces ------------------------------------------------------------------------ */
-
-static void dump_for_schema_test(const char *text)
-{
-    static int count;
-    const char *dir = getenv("RS_TRACE_DUMP");
-    if (dir == NULL) return;
-    char path[512];
-    snprintf(path, sizeof path, "%s/test_ellipsoid-%02d.json", dir, count++);
-    rs_error err = {0};
-    if (!rs_write_text_file(path, text, &err)) fail_msg("cannot dump %s: %s", path, err.msg);
-}
-
-/* Traces the one pixel of a 1×1 image whose camera sits at P0 looking along V: that
- * pixel's ray is P0 + tV. Returns the parsed trace (cJSON_Delete it). */
-static cJSON *trace_ray(const char *objects, rs_vec3 P0, rs_vec3 V)
-{
-    char json[4096];
-    const rs_vec3 up = fabs(V.y) > 0.9 * rs_length(V) ? rs_v3(1, 0, 0) : rs_v3(0, 1, 0);
-    snprintf(json, sizeof json,
-             "{\"camera\": {\"eye\": [%.17g, %.17g, %.17g], \"towards\": [%.17g, %.17g, %.17g], \"up\": [%g, %g, %g]},"
-             " \"image\": {\"width\": 1, \"height\": 1}, \"objects\": [%s]}",
-             P0.x, P0.y, P0.z, V.x, V.y, V.z, up.x, up.y, up.z, objects);
-    rs_error err = {0};
-    rs_scene *scene = rs_scene_parse(json, "test.json", NULL, &err);
-    if (scene == NULL) fail_msg("scene: %s (%s)", err.msg, err.path);
-    rs_accel *accel = rs_accel_build(scene, RS_ACCEL_LIST, &err);
-    assert_non_null(accel);
-    rs_render_options opt = {.width = 1, .height = 1, .spp = 1, .threads = 1,
-                             .methods = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES}};
-    rs_trace *tr = rs_trace_create(1000);
-    rs_trace_describe_run(tr, "test.json", scene, &opt, RS_ACCEL_LIST, 0, 0);
-    rs_sample first;
-    rs_vec3 color = rs_render_pixel(scene, accel, &opt, 0, 0, &first, NULL, tr);
-    rs_trace_describe_hit(tr, &first, color);
-    char *text = rs_trace_print(tr);
-    dump_for_schema_test(text);
-    cJSON *doc = cJSON_Parse(text);
-    assert_non_null(doc);
-    free(text);
-    rs_trace_destroy(tr);
-    rs_accel_destroy(accel);
-    rs_scene_destroy(scene);
-    return doc;
-}
-
-static cJSON *nth_step(const cJSON *doc, const char *kind, int n)
-{
-    cJSON *step;
-    cJSON_ArrayForEach(step, cJSON_GetObjectItemCaseSensitive(doc, "steps")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(step, "kind")->valuestring, kind) == 0 && n-- == 0) return step;
-    }
-    return NULL;
-}
-
-static double num(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsNumber(v)) fail_msg("field %s is not a number", key);
-    return v->valuedouble;
-}
-
-static rs_vec3 vec(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (cJSON_GetArraySize(v) != 3) fail_msg("field %s is not a vec3", key);
-    return rs_v3(cJSON_GetArrayItem(v, 0)->valuedouble, cJSON_GetArrayItem(v, 1)->valuedouble,
-                 cJSON_GetArrayItem(v, 2)->valuedouble);
-}
-
-static const char *str(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsString(v)) fail_msg("field %s is not a string", key);
-    return v->valuestring;
-}
-
-static bool is_true(const cJSON *obj, const char *key)
-{
-    return cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(obj, key));
-}
-
-static bool is_null(const cJSON *obj, const char *key)
-{
-    return cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(obj, key));
-}
-
-static bool has_note(const cJSON *step, const char *id)
-{
-    const cJSON *note;
-    cJSON_ArrayForEach(note, cJSON_GetObjectItemCaseSensitive(step, "notes")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(note, "id")->valuestring, id) == 0) return true;
-    }
-    return false;
 }
 
 /* ---- hand cases -------------------------------------------------------------------- */
@@ -312,43 +217,43 @@ static void ellipsoid_hits_lie_on_the_surface_on_random_rays(void **state)
 static void ellipsoid_step_has_the_scaled_ray_and_the_spheres_quadratic(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(ELL_JSON, rs_v3(0, 0, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "ellipsoid", 0);
+    cJSON *doc = rs_t_trace_camera_ray(ELL_JSON, rs_v3(0, 0, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "ellipsoid", 0);
     assert_non_null(s);
-    RS_ASSERT_VEC_NEAR(vec(s, "center"), 0.0, 0.0, -5.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "radii"), 2.0, 1.0, 0.5, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "P0_local"), 0.0, 0.0, 10.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "V_local"), 0.0, 0.0, -2.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "a"), 4.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "b"), -40.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "c"), 99.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "discriminant"), 16.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t0"), 4.5, 1e-15);
-    RS_ASSERT_NEAR(num(s, "t1"), 5.5, 1e-15);
-    RS_ASSERT_NEAR(num(s, "t"), 4.5, 1e-15);
-    assert_true(is_true(s, "hit"));
-    assert_string_equal(str(s, "part"), "body");
-    assert_false(has_note(s, "quadric.grazing"));
-    RS_ASSERT_VEC_NEAR(vec(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "N"), 0.0, 0.0, 1.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "center"), 0.0, 0.0, -5.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "radii"), 2.0, 1.0, 0.5, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P0_local"), 0.0, 0.0, 10.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "V_local"), 0.0, 0.0, -2.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "a"), 4.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "b"), -40.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "c"), 99.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "discriminant"), 16.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t0"), 4.5, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "t1"), 5.5, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 4.5, 1e-15);
+    assert_true(rs_t_true(s, "hit"));
+    assert_string_equal(rs_t_str(s, "part"), "body");
+    assert_false(rs_t_has_note(s, "quadric.grazing"));
+    RS_ASSERT_VEC_NEAR(rs_t_vec(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "N"), 0.0, 0.0, 1.0, 0.0);
     cJSON_Delete(doc);
 }
 
 static void tangent_ray_gets_the_grazing_note_and_a_miss_has_null_roots(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(ELL_JSON, rs_v3(0, 1, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "ellipsoid", 0);
-    RS_ASSERT_NEAR(num(s, "discriminant"), 0.0, 0.0);
-    assert_true(has_note(s, "quadric.grazing"));
-    RS_ASSERT_NEAR(num(s, "t"), 5.0, 0.0);
+    cJSON *doc = rs_t_trace_camera_ray(ELL_JSON, rs_v3(0, 1, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "ellipsoid", 0);
+    RS_ASSERT_NEAR(rs_t_num(s, "discriminant"), 0.0, 0.0);
+    assert_true(rs_t_has_note(s, "quadric.grazing"));
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 5.0, 0.0);
     cJSON_Delete(doc);
-    doc = trace_ray(ELL_JSON, rs_v3(0, 1.5, 0), rs_v3(0, 0, -1));
-    s = nth_step(doc, "ellipsoid", 0);
-    assert_true(num(s, "discriminant") < 0.0);
-    assert_true(is_null(s, "t0"));
-    assert_true(is_null(s, "t"));
-    assert_true(is_null(s, "part"));
-    assert_false(is_true(s, "hit"));
+    doc = rs_t_trace_camera_ray(ELL_JSON, rs_v3(0, 1.5, 0), rs_v3(0, 0, -1));
+    s = rs_t_nth_step(doc, "ellipsoid", 0);
+    assert_true(rs_t_num(s, "discriminant") < 0.0);
+    assert_true(rs_t_null(s, "t0"));
+    assert_true(rs_t_null(s, "t"));
+    assert_true(rs_t_null(s, "part"));
+    assert_false(rs_t_true(s, "hit"));
     cJSON_Delete(doc);
 }
 

@@ -1,7 +1,8 @@
 /* test_polygon.c: ray–polygon: the plane, then the edge-normal test (convex) or the
  * 2D crossing count (non-convex) (src/shapes/polygon.c); validation; the trace step.
  * Lesson 12. */
-#include "test_util.h"
+#define TRACE_DUMP_NAME "test_polygon"
+#include "trace_util.h"
 
 #include <cJSON.h>
 #include <stdio.h>
@@ -33,102 +34,6 @@ static rs_polygon make(const rs_vec3 *T, int n)
 static bool hit_with(const rs_polygon *p, rs_ray ray, rs_polygon_method m, rs_isect *is)
 {
     return rs_polygon_intersect_with(p, &ray, m, 0, is, NULL);
-}
-
-/* ---- traces ------------------------------------------------------------------------ */
-
-static void dump_for_schema_test(const char *text)
-{
-    static int count;
-    const char *dir = getenv("RS_TRACE_DUMP");
-    if (dir == NULL) return;
-    char path[512];
-    snprintf(path, sizeof path, "%s/test_polygon-%02d.json", dir, count++);
-    rs_error err = {0};
-    if (!rs_write_text_file(path, text, &err)) fail_msg("cannot dump %s: %s", path, err.msg);
-}
-
-/* Traces the one pixel of a 1×1 image whose camera sits at P0 looking along V: that
- * pixel's ray is P0 + tV. Returns the parsed trace (cJSON_Delete it). */
-static cJSON *trace_ray(const char *objects, rs_vec3 P0, rs_vec3 V)
-{
-    char json[4096];
-    const rs_vec3 up = fabs(V.y) > 0.9 * rs_length(V) ? rs_v3(1, 0, 0) : rs_v3(0, 1, 0);
-    snprintf(json, sizeof json,
-             "{\"camera\": {\"eye\": [%.17g, %.17g, %.17g], \"towards\": [%.17g, %.17g, %.17g], \"up\": [%g, %g, %g]},"
-             " \"image\": {\"width\": 1, \"height\": 1}, \"objects\": [%s]}",
-             P0.x, P0.y, P0.z, V.x, V.y, V.z, up.x, up.y, up.z, objects);
-    rs_error err = {0};
-    rs_scene *scene = rs_scene_parse(json, "test.json", NULL, &err);
-    if (scene == NULL) fail_msg("scene: %s (%s)", err.msg, err.path);
-    rs_accel *accel = rs_accel_build(scene, RS_ACCEL_LIST, &err);
-    assert_non_null(accel);
-    rs_render_options opt = {.width = 1, .height = 1, .spp = 1, .threads = 1,
-                             .methods = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES}};
-    rs_trace *tr = rs_trace_create(1000);
-    rs_trace_describe_run(tr, "test.json", scene, &opt, RS_ACCEL_LIST, 0, 0);
-    rs_sample first;
-    rs_vec3 color = rs_render_pixel(scene, accel, &opt, 0, 0, &first, NULL, tr);
-    rs_trace_describe_hit(tr, &first, color);
-    char *text = rs_trace_print(tr);
-    dump_for_schema_test(text);
-    cJSON *doc = cJSON_Parse(text);
-    assert_non_null(doc);
-    free(text);
-    rs_trace_destroy(tr);
-    rs_accel_destroy(accel);
-    rs_scene_destroy(scene);
-    return doc;
-}
-
-static cJSON *nth_step(const cJSON *doc, const char *kind, int n)
-{
-    cJSON *step;
-    cJSON_ArrayForEach(step, cJSON_GetObjectItemCaseSensitive(doc, "steps")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(step, "kind")->valuestring, kind) == 0 && n-- == 0) return step;
-    }
-    return NULL;
-}
-
-static double num(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsNumber(v)) fail_msg("field %s is not a number", key);
-    return v->valuedouble;
-}
-
-static rs_vec3 vec(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (cJSON_GetArraySize(v) != 3) fail_msg("field %s is not a vec3", key);
-    return rs_v3(cJSON_GetArrayItem(v, 0)->valuedouble, cJSON_GetArrayItem(v, 1)->valuedouble,
-                 cJSON_GetArrayItem(v, 2)->valuedouble);
-}
-
-static const char *str(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsString(v)) fail_msg("field %s is not a string", key);
-    return v->valuestring;
-}
-
-static bool is_true(const cJSON *obj, const char *key)
-{
-    return cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(obj, key));
-}
-
-static bool is_null(const cJSON *obj, const char *key)
-{
-    return cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(obj, key));
-}
-
-static bool has_note(const cJSON *step, const char *id)
-{
-    const cJSON *note;
-    cJSON_ArrayForEach(note, cJSON_GetObjectItemCaseSensitive(step, "notes")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(note, "id")->valuestring, id) == 0) return true;
-    }
-    return false;
 }
 
 /* ---- setup ------------------------------------------------------------------------- */
@@ -484,36 +389,36 @@ static void crossings_agree_with_a_triangle_fan_on_random_star_polygons(void **s
 static void convex_polygon_step_has_each_edges_dot(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(SQUARE_JSON, rs_v3(0, 0, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "polygon", 0);
+    cJSON *doc = rs_t_trace_camera_ray(SQUARE_JSON, rs_v3(0, 0, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "polygon", 0);
     assert_non_null(s);
-    assert_true(is_true(s, "convex"));
-    assert_string_equal(str(s, "method"), "edges");
+    assert_true(rs_t_true(s, "convex"));
+    assert_string_equal(rs_t_str(s, "method"), "edges");
     assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(s, "vertices")), 4);
     cJSON *plane = cJSON_GetObjectItemCaseSensitive(s, "plane");
-    RS_ASSERT_VEC_NEAR(vec(plane, "N"), 0.0, 0.0, 1.0, 0.0);
-    RS_ASSERT_NEAR(num(plane, "d"), 2.0, 0.0);
-    RS_ASSERT_NEAR(num(plane, "VdotN"), -1.0, 0.0);
-    RS_ASSERT_NEAR(num(plane, "t"), 2.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "P"), 0.0, 0.0, -2.0, 0.0);
-    assert_true(is_true(s, "facing"));
+    RS_ASSERT_VEC_NEAR(rs_t_vec(plane, "N"), 0.0, 0.0, 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(plane, "d"), 2.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(plane, "VdotN"), -1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(plane, "t"), 2.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P"), 0.0, 0.0, -2.0, 0.0);
+    assert_true(rs_t_true(s, "facing"));
     cJSON *edges = cJSON_GetObjectItemCaseSensitive(s, "edges");
     assert_int_equal(cJSON_GetArraySize(edges), 4);
     cJSON *e0 = cJSON_GetArrayItem(edges, 0);
-    RS_ASSERT_VEC_NEAR(vec(e0, "V1"), -1.0, -1.0, -2.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(e0, "V2"), 1.0, -1.0, -2.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(e0, "N1"), 0.0, 2.0 / sqrt(5.0), -1.0 / sqrt(5.0), 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(e0, "V1"), -1.0, -1.0, -2.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(e0, "V2"), 1.0, -1.0, -2.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(e0, "N1"), 0.0, 2.0 / sqrt(5.0), -1.0 / sqrt(5.0), 1e-15);
     for (int k = 0; k < 4; k++) {
-        RS_ASSERT_NEAR(num(cJSON_GetArrayItem(edges, k), "dot"), 2.0 / sqrt(5.0), 1e-15);
-        assert_true(is_true(cJSON_GetArrayItem(edges, k), "inside"));
+        RS_ASSERT_NEAR(rs_t_num(cJSON_GetArrayItem(edges, k), "dot"), 2.0 / sqrt(5.0), 1e-15);
+        assert_true(rs_t_true(cJSON_GetArrayItem(edges, k), "inside"));
     }
     assert_null(cJSON_GetObjectItemCaseSensitive(s, "drop_axis"));   /* only the crossings have it */
-    assert_true(is_true(s, "inside"));
-    assert_true(is_true(s, "hit"));
+    assert_true(rs_t_true(s, "inside"));
+    assert_true(rs_t_true(s, "hit"));
     /* The object as resolved in the trace's header. */
     cJSON *obj = cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(doc, "objects"), 0);
-    assert_string_equal(str(obj, "method"), "edges");
-    RS_ASSERT_NEAR(num(obj, "area"), 4.0, 0.0);
+    assert_string_equal(rs_t_str(obj, "method"), "edges");
+    RS_ASSERT_NEAR(rs_t_num(obj, "area"), 4.0, 0.0);
     cJSON_Delete(doc);
 }
 
@@ -522,11 +427,11 @@ static void convex_polygon_step_has_each_edges_dot(void **state)
 static void non_convex_polygon_step_counts_crossings_edge_by_edge(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(ELL_JSON, rs_v3(0.5, 1.5, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "polygon", 0);
-    assert_false(is_true(s, "convex"));
-    assert_string_equal(str(s, "method"), "crossings");
-    assert_string_equal(str(s, "drop_axis"), "z");
+    cJSON *doc = rs_t_trace_camera_ray(ELL_JSON, rs_v3(0.5, 1.5, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "polygon", 0);
+    assert_false(rs_t_true(s, "convex"));
+    assert_string_equal(rs_t_str(s, "method"), "crossings");
+    assert_string_equal(rs_t_str(s, "drop_axis"), "z");
     const cJSON *P2d = cJSON_GetObjectItemCaseSensitive(s, "P2d");
     RS_ASSERT_NEAR(cJSON_GetArrayItem(P2d, 0)->valuedouble, 0.5, 0.0);
     RS_ASSERT_NEAR(cJSON_GetArrayItem(P2d, 1)->valuedouble, 1.5, 0.0);
@@ -536,16 +441,16 @@ static void non_convex_polygon_step_counts_crossings_edge_by_edge(void **state)
     const bool parity[6] = {false, false, false, true, true, true};
     for (int k = 0; k < 6; k++) {
         cJSON *e = cJSON_GetArrayItem(edges, k);
-        assert_int_equal(is_true(e, "crossed"), crossed[k]);
-        assert_int_equal(is_true(e, "parity"), parity[k]);
+        assert_int_equal(rs_t_true(e, "crossed"), crossed[k]);
+        assert_int_equal(rs_t_true(e, "parity"), parity[k]);
     }
     cJSON *e3 = cJSON_GetArrayItem(edges, 3);
     RS_ASSERT_NEAR(cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(e3, "A"), 0)->valuedouble, 1.0, 0.0);
     RS_ASSERT_NEAR(cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(e3, "B"), 1)->valuedouble, 2.0, 0.0);
-    assert_true(is_true(s, "inside"));
-    assert_true(has_note(s, "polygon.edges_would_fail"));
-    assert_false(has_note(s, "polygon.vertex_on_half_line"));
-    RS_ASSERT_NEAR(num(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "t"), 2.0, 0.0);
+    assert_true(rs_t_true(s, "inside"));
+    assert_true(rs_t_has_note(s, "polygon.edges_would_fail"));
+    assert_false(rs_t_has_note(s, "polygon.vertex_on_half_line"));
+    RS_ASSERT_NEAR(rs_t_num(cJSON_GetObjectItemCaseSensitive(doc, "hit"), "t"), 2.0, 0.0);
     cJSON_Delete(doc);
 }
 
@@ -553,22 +458,22 @@ static void non_convex_polygon_step_counts_crossings_edge_by_edge(void **state)
 static void notch_step_is_outside_with_even_parity(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(ELL_JSON, rs_v3(1.5, 1.5, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "polygon", 0);
-    assert_false(is_true(s, "inside"));
-    assert_false(is_true(s, "hit"));
-    assert_false(has_note(s, "polygon.edges_would_fail"));
-    assert_true(is_null(doc, "hit"));
+    cJSON *doc = rs_t_trace_camera_ray(ELL_JSON, rs_v3(1.5, 1.5, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "polygon", 0);
+    assert_false(rs_t_true(s, "inside"));
+    assert_false(rs_t_true(s, "hit"));
+    assert_false(rs_t_has_note(s, "polygon.edges_would_fail"));
+    assert_true(rs_t_null(doc, "hit"));
     cJSON_Delete(doc);
 }
 
 static void half_line_through_a_vertex_gets_its_note(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(ELL_JSON, rs_v3(0.5, 1, 0), rs_v3(0, 0, -1));
-    cJSON *s = nth_step(doc, "polygon", 0);
-    assert_true(has_note(s, "polygon.vertex_on_half_line"));
-    assert_true(is_true(s, "inside"));
+    cJSON *doc = rs_t_trace_camera_ray(ELL_JSON, rs_v3(0.5, 1, 0), rs_v3(0, 0, -1));
+    cJSON *s = rs_t_nth_step(doc, "polygon", 0);
+    assert_true(rs_t_has_note(s, "polygon.vertex_on_half_line"));
+    assert_true(rs_t_true(s, "inside"));
     cJSON_Delete(doc);
 }
 
@@ -577,18 +482,18 @@ static void half_line_through_a_vertex_gets_its_note(void **state)
 static void parallel_and_back_facing_polygons_get_their_notes(void **state)
 {
     (void)state;
-    cJSON *doc = trace_ray(SQUARE_JSON, rs_v3(-5, 0, -2), rs_v3(1, 0, 0));
-    cJSON *s = nth_step(doc, "polygon", 0);
-    assert_true(is_null(cJSON_GetObjectItemCaseSensitive(s, "plane"), "t"));
-    assert_true(is_null(s, "P"));
-    assert_true(has_note(s, "plane.parallel"));
+    cJSON *doc = rs_t_trace_camera_ray(SQUARE_JSON, rs_v3(-5, 0, -2), rs_v3(1, 0, 0));
+    cJSON *s = rs_t_nth_step(doc, "polygon", 0);
+    assert_true(rs_t_null(cJSON_GetObjectItemCaseSensitive(s, "plane"), "t"));
+    assert_true(rs_t_null(s, "P"));
+    assert_true(rs_t_has_note(s, "plane.parallel"));
     cJSON_Delete(doc);
-    doc = trace_ray("{\"type\": \"polygon\", \"vertices\": [[-1,1,-2],[1,1,-2],[1,-1,-2],[-1,-1,-2]]}",
+    doc = rs_t_trace_camera_ray("{\"type\": \"polygon\", \"vertices\": [[-1,1,-2],[1,1,-2],[1,-1,-2],[-1,-1,-2]]}",
                     rs_v3(0, 0, 0), rs_v3(0, 0, -1));
-    s = nth_step(doc, "polygon", 0);
-    assert_false(is_true(s, "facing"));
-    assert_true(is_true(s, "hit"));
-    assert_true(has_note(s, "polygon.back_facing"));
+    s = rs_t_nth_step(doc, "polygon", 0);
+    assert_false(rs_t_true(s, "facing"));
+    assert_true(rs_t_true(s, "hit"));
+    assert_true(rs_t_has_note(s, "polygon.back_facing"));
     cJSON_Delete(doc);
 }
 

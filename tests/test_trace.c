@@ -1,6 +1,7 @@
 /* test_trace.c: trace contents (src/trace.c and every traced function) on
  * hand-computed cases: the lecture's numbers, the pitfall notes, min_t bookkeeping. */
-#include "test_util.h"
+#define TRACE_DUMP_NAME "test_trace"
+#include "trace_util.h"
 
 #include <cJSON.h>
 #include <stdlib.h>
@@ -14,19 +15,6 @@
 
 /* Eye at the origin looking down −z, Θ = 45°, a 3×1 image (the lecture's 2D example). */
 #define CAMERA "\"camera\": {\"eye\": [0,0,0], \"towards\": [0,0,-1], \"up\": [0,1,0], \"half_angle\": 45}"
-
-/* With RS_TRACE_DUMP set (make test does), every trace made here is also written
- * to that folder, and the schema test validates them all. */
-static void dump_for_schema_test(const char *text)
-{
-    static int count;
-    const char *dir = getenv("RS_TRACE_DUMP");
-    if (dir == NULL) return;
-    char path[512];
-    snprintf(path, sizeof path, "%s/test_trace-%02d.json", dir, count++);
-    rs_error err = {0};
-    if (!rs_write_text_file(path, text, &err)) fail_msg("cannot dump %s: %s", path, err.msg);
-}
 
 typedef struct traced {
     rs_scene *scene;
@@ -57,7 +45,7 @@ static traced trace_pixel(const char *json, int W, int H, int i, int j, rs_metho
     r.color = rs_render_pixel(r.scene, accel, &opt, i, j, &r.first, NULL, tr);
     rs_trace_describe_hit(tr, &r.first, r.color);
     char *text = rs_trace_print(tr);
-    dump_for_schema_test(text);
+    rs_t_dump(text);
     r.doc = cJSON_Parse(text);
     assert_non_null(r.doc);
     free(text);
@@ -75,62 +63,21 @@ static void release(traced *r)
 static const rs_methods algebraic_edges = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
 static const rs_methods geometric_barycentric = {RS_SPHERE_GEOMETRIC, RS_TRIANGLE_BARYCENTRIC};
 
-/* The n-th step (0-based) of the given kind, or NULL. */
-static cJSON *nth_step(const cJSON *doc, const char *kind, int n)
-{
-    cJSON *step;
-    cJSON_ArrayForEach(step, cJSON_GetObjectItemCaseSensitive(doc, "steps")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(step, "kind")->valuestring, kind) == 0 && n-- == 0) return step;
-    }
-    return NULL;
-}
-
-static double num(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsNumber(v)) fail_msg("field %s is not a number", key);
-    return v->valuedouble;
-}
-
-static rs_vec3 vec(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (cJSON_GetArraySize(v) != 3) fail_msg("field %s is not a vec3", key);
-    return rs_v3(cJSON_GetArrayItem(v, 0)->valuedouble, cJSON_GetArrayItem(v, 1)->valuedouble,
-                 cJSON_GetArrayItem(v, 2)->valuedouble);
-}
-
-static bool has_note(const cJSON *step, const char *id)
-{
-    const cJSON *note;
-    cJSON_ArrayForEach(note, cJSON_GetObjectItemCaseSensitive(step, "notes")) {
-        if (strcmp(cJSON_GetObjectItemCaseSensitive(note, "id")->valuestring, id) == 0) return true;
-    }
-    return false;
-}
-
-static const char *str(const cJSON *obj, const char *key)
-{
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
-    if (!cJSON_IsString(v)) fail_msg("field %s is not a string", key);
-    return v->valuestring;
-}
-
 /* Lecture 2D example, middle pixel of 3: P1 = (−1, 0, −1), P2 = (1, 0, −1), P = (0, 0, −1). */
 static void camera_step_records_P1_P2_P_and_V(void **state)
 {
     (void)state;
     traced r = trace_pixel("{" CAMERA ", \"objects\": []}", 3, 1, 1, 0, algebraic_edges);
-    cJSON *s = nth_step(r.doc, "camera.ray", 0);
+    cJSON *s = rs_t_nth_step(r.doc, "camera.ray", 0);
     assert_non_null(s);
     assert_true(cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(s, "parent")));
-    RS_ASSERT_VEC_NEAR(vec(s, "P0"), 0.0, 0.0, 0.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(s, "P1"), -1.0, 0.0, -1.0, 1e-15);
-    RS_ASSERT_VEC_NEAR(vec(s, "P2"), 1.0, 0.0, -1.0, 1e-15);
-    RS_ASSERT_VEC_NEAR(vec(s, "P"), 0.0, 0.0, -1.0, 1e-15);
-    RS_ASSERT_VEC_NEAR(vec(s, "V"), 0.0, 0.0, -1.0, 1e-15);
-    RS_ASSERT_NEAR(num(s, "d"), 1.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "theta"), 45.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P0"), 0.0, 0.0, 0.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P1"), -1.0, 0.0, -1.0, 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P2"), 1.0, 0.0, -1.0, 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P"), 0.0, 0.0, -1.0, 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "V"), 0.0, 0.0, -1.0, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "d"), 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "theta"), 45.0, 0.0);
     /* A miss: the trace's hit is null and the colour is the background (default black). */
     assert_true(cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(r.doc, "hit")));
     release(&r);
@@ -143,25 +90,25 @@ static void algebraic_sphere_step_has_the_lecture_numbers(void **state)
     (void)state;
     traced r = trace_pixel("{" CAMERA ", \"objects\": [{\"type\": \"sphere\", \"center\": [0,0,-5], \"radius\": 1}]}",
                            3, 1, 1, 0, algebraic_edges);
-    cJSON *s = nth_step(r.doc, "sphere.algebraic", 0);
+    cJSON *s = rs_t_nth_step(r.doc, "sphere.algebraic", 0);
     assert_non_null(s);
-    RS_ASSERT_NEAR(num(s, "a"), 1.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "b"), -10.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "c"), 24.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "discriminant"), 4.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t0"), 4.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t1"), 6.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t"), 4.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "a"), 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "b"), -10.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "c"), 24.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "discriminant"), 4.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t0"), 4.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t1"), 6.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 4.0, 0.0);
     assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(s, "hit")));
     /* Nested in the primary scene.intersect, which reports the hit. */
-    cJSON *loop = nth_step(r.doc, "scene.intersect", 0);
-    RS_ASSERT_NEAR(num(s, "parent"), num(loop, "id"), 0.0);
-    assert_string_equal(str(loop, "purpose"), "primary");
-    RS_ASSERT_NEAR(num(loop, "t"), 4.0, 0.0);
+    cJSON *loop = rs_t_nth_step(r.doc, "scene.intersect", 0);
+    RS_ASSERT_NEAR(rs_t_num(s, "parent"), rs_t_num(loop, "id"), 0.0);
+    assert_string_equal(rs_t_str(loop, "purpose"), "primary");
+    RS_ASSERT_NEAR(rs_t_num(loop, "t"), 4.0, 0.0);
     cJSON *hit = cJSON_GetObjectItemCaseSensitive(r.doc, "hit");
-    RS_ASSERT_NEAR(num(hit, "t"), 4.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(hit, "P"), 0.0, 0.0, -4.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(hit, "N"), 0.0, 0.0, 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(hit, "t"), 4.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(hit, "P"), 0.0, 0.0, -4.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(hit, "N"), 0.0, 0.0, 1.0, 0.0);
     release(&r);
 }
 
@@ -171,16 +118,16 @@ static void geometric_sphere_step_has_L_t_ca_d2_t_hc(void **state)
     (void)state;
     traced r = trace_pixel("{" CAMERA ", \"objects\": [{\"type\": \"sphere\", \"center\": [0,0,-5], \"radius\": 1}]}",
                            3, 1, 1, 0, geometric_barycentric);
-    cJSON *s = nth_step(r.doc, "sphere.geometric", 0);
+    cJSON *s = rs_t_nth_step(r.doc, "sphere.geometric", 0);
     assert_non_null(s);
-    RS_ASSERT_VEC_NEAR(vec(s, "L"), 0.0, 0.0, -5.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t_ca"), 5.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "d2"), 0.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "r2"), 1.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t_hc"), 1.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t"), 4.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "L"), 0.0, 0.0, -5.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t_ca"), 5.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "d2"), 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "r2"), 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t_hc"), 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 4.0, 0.0);
     assert_true(cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(s, "exit")));
-    assert_null(nth_step(r.doc, "sphere.algebraic", 0));
+    assert_null(rs_t_nth_step(r.doc, "sphere.algebraic", 0));
     release(&r);
 }
 
@@ -192,12 +139,12 @@ static void geometric_sphere_step_names_its_early_exit(void **state)
     traced r = trace_pixel("{" CAMERA ", \"objects\": [{\"type\": \"sphere\", \"center\": [0,0,5], \"radius\": 1},"
                            "{\"type\": \"sphere\", \"center\": [3,0,-5], \"radius\": 1}]}",
                            3, 1, 1, 0, geometric_barycentric);
-    cJSON *behind = nth_step(r.doc, "sphere.geometric", 0);
-    cJSON *beside = nth_step(r.doc, "sphere.geometric", 1);
-    assert_string_equal(str(behind, "exit"), "t_ca<0");
-    RS_ASSERT_NEAR(num(behind, "t_ca"), -5.0, 0.0);
-    assert_string_equal(str(beside, "exit"), "d2>r2");
-    RS_ASSERT_NEAR(num(beside, "d2"), 9.0, 1e-12);
+    cJSON *behind = rs_t_nth_step(r.doc, "sphere.geometric", 0);
+    cJSON *beside = rs_t_nth_step(r.doc, "sphere.geometric", 1);
+    assert_string_equal(rs_t_str(behind, "exit"), "t_ca<0");
+    RS_ASSERT_NEAR(rs_t_num(behind, "t_ca"), -5.0, 0.0);
+    assert_string_equal(rs_t_str(beside, "exit"), "d2>r2");
+    RS_ASSERT_NEAR(rs_t_num(beside, "d2"), 9.0, 1e-12);
     assert_true(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(beside, "hit")));
     release(&r);
 }
@@ -211,13 +158,13 @@ static void origin_inside_sphere_gets_the_t_ca_note_and_the_far_root(void **stat
     (void)state;
     traced r = trace_pixel("{" CAMERA ", \"objects\": [{\"type\": \"sphere\", \"center\": [0,0,2], \"radius\": 10}]}",
                            3, 1, 1, 0, geometric_barycentric);
-    cJSON *s = nth_step(r.doc, "sphere.geometric", 0);
-    RS_ASSERT_NEAR(num(s, "t_ca"), -2.0, 0.0);
+    cJSON *s = rs_t_nth_step(r.doc, "sphere.geometric", 0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t_ca"), -2.0, 0.0);
     assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(s, "inside")));
-    assert_true(has_note(s, "sphere.t_ca_negative_inside"));
-    RS_ASSERT_NEAR(num(s, "t"), 8.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t0"), -12.0, 0.0);
-    RS_ASSERT_NEAR(num(cJSON_GetObjectItemCaseSensitive(r.doc, "hit"), "t"), 8.0, 0.0);
+    assert_true(rs_t_has_note(s, "sphere.t_ca_negative_inside"));
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 8.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t0"), -12.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(cJSON_GetObjectItemCaseSensitive(r.doc, "hit"), "t"), 8.0, 0.0);
     release(&r);
 }
 
@@ -228,11 +175,11 @@ static void plane_step_has_VdotN_and_t(void **state)
     (void)state;
     traced r = trace_pixel("{" CAMERA ", \"objects\": [{\"type\": \"plane\", \"normal\": [0,0,1], \"d\": 2}]}",
                            3, 1, 1, 0, algebraic_edges);
-    cJSON *s = nth_step(r.doc, "plane", 0);
-    RS_ASSERT_NEAR(num(s, "VdotN"), -1.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "P0dotN"), 0.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "t"), 2.0, 0.0);
-    assert_false(has_note(s, "plane.parallel"));
+    cJSON *s = rs_t_nth_step(r.doc, "plane", 0);
+    RS_ASSERT_NEAR(rs_t_num(s, "VdotN"), -1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "P0dotN"), 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "t"), 2.0, 0.0);
+    assert_false(rs_t_has_note(s, "plane.parallel"));
     release(&r);
 }
 
@@ -243,12 +190,12 @@ static void plane_parallel_to_the_ray_gets_its_note(void **state)
     (void)state;
     traced r = trace_pixel("{" CAMERA ", \"objects\": [{\"type\": \"plane\", \"normal\": [1,0,0], \"d\": -5}]}",
                            3, 1, 1, 0, algebraic_edges);
-    cJSON *s = nth_step(r.doc, "plane", 0);
-    RS_ASSERT_NEAR(num(s, "VdotN"), 0.0, 0.0);
+    cJSON *s = rs_t_nth_step(r.doc, "plane", 0);
+    RS_ASSERT_NEAR(rs_t_num(s, "VdotN"), 0.0, 0.0);
     assert_true(cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(s, "t")));
-    assert_true(has_note(s, "plane.parallel"));
-    cJSON *c = nth_step(r.doc, "scene.closest", 0);
-    assert_string_equal(str(c, "reason"), "miss");
+    assert_true(rs_t_has_note(s, "plane.parallel"));
+    cJSON *c = rs_t_nth_step(r.doc, "scene.closest", 0);
+    assert_string_equal(rs_t_str(c, "reason"), "miss");
     release(&r);
 }
 
@@ -263,26 +210,26 @@ static void triangle_edges_step_has_each_sides_dot(void **state)
 {
     (void)state;
     traced r = trace_pixel("{" CAMERA ", \"objects\": [" TRIANGLE_FRONT "]}", 3, 1, 1, 0, algebraic_edges);
-    cJSON *s = nth_step(r.doc, "triangle.edges", 0);
+    cJSON *s = rs_t_nth_step(r.doc, "triangle.edges", 0);
     assert_non_null(s);
-    RS_ASSERT_VEC_NEAR(vec(s, "P"), 0.0, 0.0, -2.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(s, "P"), 0.0, 0.0, -2.0, 0.0);
     assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(s, "facing")));
     cJSON *edges = cJSON_GetObjectItemCaseSensitive(s, "edges");
     assert_int_equal(cJSON_GetArraySize(edges), 3);
     cJSON *e0 = cJSON_GetArrayItem(edges, 0);
-    RS_ASSERT_VEC_NEAR(vec(e0, "V1"), -1.0, -1.0, -2.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(e0, "V2"), 1.0, -1.0, -2.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(e0, "N1"), 0.0, 2.0 / sqrt(5.0), -1.0 / sqrt(5.0), 1e-15);
-    RS_ASSERT_NEAR(num(e0, "dot"), 2.0 / sqrt(5.0), 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(e0, "V1"), -1.0, -1.0, -2.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(e0, "V2"), 1.0, -1.0, -2.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(e0, "N1"), 0.0, 2.0 / sqrt(5.0), -1.0 / sqrt(5.0), 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(e0, "dot"), 2.0 / sqrt(5.0), 1e-15);
     /* Side T2T3: V1 = (1, −1, −2), V2 = (0, 1, −2): V2 × V1 = (−4, −2, −1), |·| = √21;
      * (P − P0)·N1 = 2/√21. Side T3T1 mirrors it: (4, −2, −1)/√21, dot 2/√21. */
     cJSON *e1 = cJSON_GetArrayItem(edges, 1), *e2 = cJSON_GetArrayItem(edges, 2);
-    RS_ASSERT_VEC_NEAR(vec(e1, "N1"), -4.0 / sqrt(21.0), -2.0 / sqrt(21.0), -1.0 / sqrt(21.0), 1e-15);
-    RS_ASSERT_NEAR(num(e1, "dot"), 2.0 / sqrt(21.0), 1e-15);
-    RS_ASSERT_NEAR(num(e2, "dot"), 2.0 / sqrt(21.0), 1e-15);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(e1, "N1"), -4.0 / sqrt(21.0), -2.0 / sqrt(21.0), -1.0 / sqrt(21.0), 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(e1, "dot"), 2.0 / sqrt(21.0), 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(e2, "dot"), 2.0 / sqrt(21.0), 1e-15);
     for (int k = 0; k < 3; k++) assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(edges, k), "inside")));
     assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(s, "inside")));
-    assert_false(has_note(s, "triangle.back_facing"));
+    assert_false(rs_t_has_note(s, "triangle.back_facing"));
     release(&r);
 }
 
@@ -290,16 +237,16 @@ static void back_facing_triangle_gets_the_one_sided_note(void **state)
 {
     (void)state;
     traced r = trace_pixel("{" CAMERA ", \"objects\": [" TRIANGLE_BACK "]}", 3, 1, 1, 0, algebraic_edges);
-    cJSON *s = nth_step(r.doc, "triangle.edges", 0);
+    cJSON *s = rs_t_nth_step(r.doc, "triangle.edges", 0);
     assert_true(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(s, "facing")));
     cJSON *edges = cJSON_GetObjectItemCaseSensitive(s, "edges");
     for (int k = 0; k < 3; k++) {
-        assert_true(num(cJSON_GetArrayItem(edges, k), "dot") < 0.0);
+        assert_true(rs_t_num(cJSON_GetArrayItem(edges, k), "dot") < 0.0);
         assert_true(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(edges, k), "inside")));
     }
     assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(s, "inside")));
-    assert_true(has_note(s, "triangle.back_facing"));
-    RS_ASSERT_NEAR(num(cJSON_GetObjectItemCaseSensitive(r.doc, "hit"), "t"), 2.0, 0.0);
+    assert_true(rs_t_has_note(s, "triangle.back_facing"));
+    RS_ASSERT_NEAR(rs_t_num(cJSON_GetObjectItemCaseSensitive(r.doc, "hit"), "t"), 2.0, 0.0);
     release(&r);
 }
 
@@ -309,14 +256,14 @@ static void barycentric_step_has_alpha_and_beta(void **state)
 {
     (void)state;
     traced r = trace_pixel("{" CAMERA ", \"objects\": [" TRIANGLE_FRONT "]}", 3, 1, 1, 0, geometric_barycentric);
-    cJSON *s = nth_step(r.doc, "triangle.barycentric", 0);
+    cJSON *s = rs_t_nth_step(r.doc, "triangle.barycentric", 0);
     assert_non_null(s);
-    RS_ASSERT_NEAR(num(s, "area"), 2.0, 0.0);
-    RS_ASSERT_NEAR(num(s, "alpha"), 0.25, 1e-15);
-    RS_ASSERT_NEAR(num(s, "beta"), 0.5, 1e-15);
-    RS_ASSERT_NEAR(num(s, "gamma"), 0.25, 1e-15);
-    RS_ASSERT_NEAR(num(s, "area_alpha"), 0.5, 1e-15);
-    RS_ASSERT_NEAR(num(s, "area_beta"), 1.0, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "area"), 2.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(s, "alpha"), 0.25, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "beta"), 0.5, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "gamma"), 0.25, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "area_alpha"), 0.5, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "area_beta"), 1.0, 1e-15);
     assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(s, "inside")));
     release(&r);
 }
@@ -337,23 +284,23 @@ static void closest_hit_records_each_candidate_and_min_t(void **state)
                            3, 1, 1, 0, algebraic_edges);
     const char *reasons[5] = {"behind", "hit", "miss", "hit", "farther"};
     const double min_t[5] = {INFINITY, 9, 9, 4, 4};
-    cJSON *loop = nth_step(r.doc, "scene.intersect", 0);
+    cJSON *loop = rs_t_nth_step(r.doc, "scene.intersect", 0);
     for (int k = 0; k < 5; k++) {
-        cJSON *c = nth_step(r.doc, "scene.closest", k);
+        cJSON *c = rs_t_nth_step(r.doc, "scene.closest", k);
         assert_non_null(c);
-        RS_ASSERT_NEAR(num(c, "object"), (double)k, 0.0);
-        RS_ASSERT_NEAR(num(c, "parent"), num(loop, "id"), 0.0);
-        assert_string_equal(str(c, "reason"), reasons[k]);
+        RS_ASSERT_NEAR(rs_t_num(c, "object"), (double)k, 0.0);
+        RS_ASSERT_NEAR(rs_t_num(c, "parent"), rs_t_num(loop, "id"), 0.0);
+        assert_string_equal(rs_t_str(c, "reason"), reasons[k]);
         assert_int_equal(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(c, "accepted")), strcmp(reasons[k], "hit") == 0);
-        if (isinf(min_t[k])) assert_string_equal(str(c, "min_t"), "inf");
-        else RS_ASSERT_NEAR(num(c, "min_t"), min_t[k], 0.0);
+        if (isinf(min_t[k])) assert_string_equal(rs_t_str(c, "min_t"), "inf");
+        else RS_ASSERT_NEAR(rs_t_num(c, "min_t"), min_t[k], 0.0);
         /* Each candidate's decision directly follows its own test. */
-        cJSON *test = nth_step(r.doc, k < 4 ? "sphere.algebraic" : "plane", k < 4 ? k : 0);
-        RS_ASSERT_NEAR(num(c, "id"), num(test, "id") + 1.0, 0.0);
+        cJSON *test = rs_t_nth_step(r.doc, k < 4 ? "sphere.algebraic" : "plane", k < 4 ? k : 0);
+        RS_ASSERT_NEAR(rs_t_num(c, "id"), rs_t_num(test, "id") + 1.0, 0.0);
     }
-    RS_ASSERT_NEAR(num(nth_step(r.doc, "scene.closest", 0), "t"), -4.0, 0.0);
-    RS_ASSERT_NEAR(num(nth_step(r.doc, "scene.closest", 4), "t"), 20.0, 0.0);
-    RS_ASSERT_NEAR(num(cJSON_GetObjectItemCaseSensitive(r.doc, "hit"), "object"), 3.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(rs_t_nth_step(r.doc, "scene.closest", 0), "t"), -4.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(rs_t_nth_step(r.doc, "scene.closest", 4), "t"), 20.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(cJSON_GetObjectItemCaseSensitive(r.doc, "hit"), "object"), 3.0, 0.0);
     release(&r);
 }
 
@@ -369,28 +316,28 @@ static void shade_step_nests_the_shadow_ray_search(void **state)
                            "\"objects\": [{\"type\": \"sphere\", \"center\": [0,0,-5], \"radius\": 1},"
                            "              {\"type\": \"sphere\", \"center\": [0,0,3], \"radius\": 0.5}]}",
                            3, 1, 1, 0, algebraic_edges);
-    cJSON *shade = nth_step(r.doc, "shade", 0);
+    cJSON *shade = rs_t_nth_step(r.doc, "shade", 0);
     assert_non_null(shade);
-    RS_ASSERT_VEC_NEAR(vec(shade, "N"), 0.0, 0.0, 1.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(shade, "N"), 0.0, 0.0, 1.0, 0.0);
     cJSON *lights = cJSON_GetObjectItemCaseSensitive(shade, "lights");
     assert_int_equal(cJSON_GetArraySize(lights), 2);
     cJSON *l0 = cJSON_GetArrayItem(lights, 0), *l1 = cJSON_GetArrayItem(lights, 1);
-    RS_ASSERT_VEC_NEAR(vec(l0, "L"), 0.0, 0.0, 1.0, 0.0);
-    RS_ASSERT_NEAR(num(l0, "NdotL"), 1.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(l0, "L"), 0.0, 0.0, 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(l0, "NdotL"), 1.0, 0.0);
     assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(l0, "shadowed")));
-    RS_ASSERT_NEAR(num(l0, "blocker"), 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(l0, "blocker"), 1.0, 0.0);
     /* The shadow ray for light 0 starts at P = (0, 0, −4) toward L and stops at the light (t_max = 9). */
-    cJSON *shadow = nth_step(r.doc, "scene.intersect", 1);
-    RS_ASSERT_NEAR(num(l0, "shadow_step"), num(shadow, "id"), 0.0);
-    RS_ASSERT_NEAR(num(shadow, "parent"), num(shade, "id"), 0.0);
-    assert_string_equal(str(shadow, "purpose"), "shadow");
-    RS_ASSERT_NEAR(num(shadow, "t_max"), 9.0, 0.0);
-    RS_ASSERT_NEAR(num(shadow, "t"), 6.5, 1e-15);
+    cJSON *shadow = rs_t_nth_step(r.doc, "scene.intersect", 1);
+    RS_ASSERT_NEAR(rs_t_num(l0, "shadow_step"), rs_t_num(shadow, "id"), 0.0);
+    RS_ASSERT_NEAR(rs_t_num(shadow, "parent"), rs_t_num(shade, "id"), 0.0);
+    assert_string_equal(rs_t_str(shadow, "purpose"), "shadow");
+    RS_ASSERT_NEAR(rs_t_num(shadow, "t_max"), 9.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(shadow, "t"), 6.5, 1e-15);
     /* The directional light shines along −z, L = (0, 0, 1): also blocked by the small sphere. */
     assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(l1, "shadowed")));
     /* Both lights blocked: only the ambient term, 0.1 · kd (0.8 default) = 0.08
      * (one rounding of 0.1 × 0.8). */
-    RS_ASSERT_VEC_NEAR(vec(shade, "color"), 0.08, 0.08, 0.08, 2e-17);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(shade, "color"), 0.08, 0.08, 0.08, 2e-17);
     RS_ASSERT_VEC_NEAR(r.color, 0.08, 0.08, 0.08, 2e-17);
     release(&r);
 }
@@ -403,15 +350,15 @@ static void shade_step_has_diffuse_and_reflected_R(void **state)
                            "\"materials\": {\"shiny\": {\"diffuse\": [0.5, 0.5, 0.5], \"specular\": [0.25, 0.25, 0.25], \"shininess\": 8}},"
                            "\"objects\": [{\"type\": \"sphere\", \"center\": [0,0,-5], \"radius\": 1, \"material\": \"shiny\"}]}",
                            3, 1, 1, 0, algebraic_edges);
-    cJSON *shade = nth_step(r.doc, "shade", 0);
+    cJSON *shade = rs_t_nth_step(r.doc, "shade", 0);
     cJSON *l0 = cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(shade, "lights"), 0);
     assert_true(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(l0, "shadowed")));
-    RS_ASSERT_VEC_NEAR(vec(l0, "diffuse"), 0.5, 0.5, 0.5, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(l0, "R"), 0.0, 0.0, 1.0, 0.0);
-    RS_ASSERT_NEAR(num(l0, "RdotE"), 1.0, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(l0, "specular"), 0.25, 0.25, 0.25, 0.0);
-    RS_ASSERT_VEC_NEAR(vec(shade, "color"), 0.75, 0.75, 0.75, 0.0);
-    assert_string_equal(str(shade, "material"), "shiny");
+    RS_ASSERT_VEC_NEAR(rs_t_vec(l0, "diffuse"), 0.5, 0.5, 0.5, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(l0, "R"), 0.0, 0.0, 1.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(l0, "RdotE"), 1.0, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(l0, "specular"), 0.25, 0.25, 0.25, 0.0);
+    RS_ASSERT_VEC_NEAR(rs_t_vec(shade, "color"), 0.75, 0.75, 0.75, 0.0);
+    assert_string_equal(rs_t_str(shade, "material"), "shiny");
     release(&r);
 }
 
@@ -430,11 +377,11 @@ static void self_hit_and_non_unit_notes_appear_where_they_happen(void **state)
     RS_ASSERT_NEAR(is.t, 2.0, 0.0);
     char *text = rs_trace_print(tr);
     cJSON *doc = cJSON_Parse(text);
-    cJSON *alg = nth_step(doc, "sphere.algebraic", 0), *geo = nth_step(doc, "sphere.geometric", 0);
-    assert_true(has_note(alg, "ray.self_hit"));
-    assert_false(has_note(alg, "ray.not_unit"));
-    assert_true(has_note(geo, "ray.not_unit"));
-    RS_ASSERT_NEAR(num(alg, "object"), 7.0, 0.0);
+    cJSON *alg = rs_t_nth_step(doc, "sphere.algebraic", 0), *geo = rs_t_nth_step(doc, "sphere.geometric", 0);
+    assert_true(rs_t_has_note(alg, "ray.self_hit"));
+    assert_false(rs_t_has_note(alg, "ray.not_unit"));
+    assert_true(rs_t_has_note(geo, "ray.not_unit"));
+    RS_ASSERT_NEAR(rs_t_num(alg, "object"), 7.0, 0.0);
     cJSON_Delete(doc);
     free(text);
     rs_trace_destroy(tr);
@@ -499,7 +446,7 @@ static void max_steps_truncates_the_trace(void **state)
     char *text = rs_trace_print(tr);
     cJSON *doc = cJSON_Parse(text);
     assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(doc, "truncated")));
-    RS_ASSERT_NEAR(num(nth_step(doc, "shade", 0), "parent"), 0.0, 0.0);
+    RS_ASSERT_NEAR(rs_t_num(rs_t_nth_step(doc, "shade", 0), "parent"), 0.0, 0.0);
     cJSON_Delete(doc);
     free(text);
     rs_trace_destroy(tr);

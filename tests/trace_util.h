@@ -3,13 +3,22 @@
 #define RS_TRACE_UTIL_H
 
 #include <cJSON.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "test_util.h"
 #include "../src/accel/accel.h"
 #include "../src/render.h"
 #include "../src/scene.h"
+#include "../src/fileio.h"
 #include "../src/trace.h"
+#include "../src/trace_scene.h"
+
+/* Each test file names its dumped traces: #define TRACE_DUMP_NAME "test_box" before
+ * including this header. */
+#ifndef TRACE_DUMP_NAME
+#define TRACE_DUMP_NAME "trace"
+#endif
 
 /* The n-th step (0-based) of the given kind, or NULL. */
 static inline cJSON *rs_t_nth_step(const cJSON *doc, const char *kind, int n)
@@ -33,6 +42,75 @@ static inline double rs_t_num(const cJSON *obj, const char *key)
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
     if (!cJSON_IsNumber(v)) fail_msg("field %s is not a number", key);
     return v->valuedouble;
+}
+
+static inline rs_vec3 rs_t_vec(const cJSON *obj, const char *key)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
+    if (cJSON_GetArraySize(v) != 3) fail_msg("field %s is not a vec3", key);
+    return rs_v3(cJSON_GetArrayItem(v, 0)->valuedouble, cJSON_GetArrayItem(v, 1)->valuedouble,
+                 cJSON_GetArrayItem(v, 2)->valuedouble);
+}
+
+static inline bool rs_t_null(const cJSON *obj, const char *key)
+{
+    return cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(obj, key));
+}
+
+static inline bool rs_t_has_note(const cJSON *step, const char *id)
+{
+    const cJSON *note;
+    cJSON_ArrayForEach(note, cJSON_GetObjectItemCaseSensitive(step, "notes")) {
+        if (strcmp(cJSON_GetObjectItemCaseSensitive(note, "id")->valuestring, id) == 0) return true;
+    }
+    return false;
+}
+
+/* With RS_TRACE_DUMP set (make test does), every whole trace a test makes is also
+ * written to that folder, and the schema test validates them all. */
+static inline void rs_t_dump(const char *text)
+{
+    static int count;
+    const char *dir = getenv("RS_TRACE_DUMP");
+    if (dir == NULL) return;
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s-%02d.json", dir, TRACE_DUMP_NAME, count++);
+    rs_error err = {0};
+    if (!rs_write_text_file(path, text, &err)) fail_msg("cannot dump %s: %s", path, err.msg);
+}
+
+/* Traces the one pixel of a 1×1 image whose camera sits at P0 looking along V: that
+ * pixel's ray is P0 + tV, through the whole pipeline (closest hit, shading), with
+ * `objects` the JSON of the scene's objects. Returns the parsed trace (cJSON_Delete it). */
+static inline cJSON *rs_t_trace_camera_ray(const char *objects, rs_vec3 P0, rs_vec3 V)
+{
+    char json[4096];
+    const rs_vec3 up = fabs(V.y) > 0.9 * rs_length(V) ? rs_v3(1, 0, 0) : rs_v3(0, 1, 0);
+    snprintf(json, sizeof json,
+             "{\"camera\": {\"eye\": [%.17g, %.17g, %.17g], \"towards\": [%.17g, %.17g, %.17g], \"up\": [%g, %g, %g]},"
+             " \"image\": {\"width\": 1, \"height\": 1}, \"objects\": [%s]}",
+             P0.x, P0.y, P0.z, V.x, V.y, V.z, up.x, up.y, up.z, objects);
+    rs_error err = {0};
+    rs_scene *scene = rs_scene_parse(json, "test.json", NULL, &err);
+    if (scene == NULL) fail_msg("scene: %s (%s)", err.msg, err.path);
+    rs_accel *accel = rs_accel_build(scene, RS_ACCEL_LIST, &err);
+    assert_non_null(accel);
+    rs_render_options opt = {.width = 1, .height = 1, .spp = 1, .threads = 1,
+                             .methods = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES}};
+    rs_trace *tr = rs_trace_create(1000);
+    rs_trace_describe_run(tr, "test.json", scene, &opt, RS_ACCEL_LIST, 0, 0);
+    rs_sample first;
+    rs_vec3 color = rs_render_pixel(scene, accel, &opt, 0, 0, &first, NULL, tr);
+    rs_trace_describe_hit(tr, &first, color);
+    char *text = rs_trace_print(tr);
+    rs_t_dump(text);
+    cJSON *doc = cJSON_Parse(text);
+    assert_non_null(doc);
+    free(text);
+    rs_trace_destroy(tr);
+    rs_accel_destroy(accel);
+    rs_scene_destroy(scene);
+    return doc;
 }
 
 static inline const char *rs_t_str(const cJSON *obj, const char *key)
