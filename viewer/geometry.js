@@ -106,8 +106,7 @@
       } else if (Array.isArray(o.vertices) && o.vertices.length <= 64) {
         for (var k = 0; k < o.vertices.length; k++) addP(vec(o.vertices[k]));
       } else if (o.bounds && finite(vec(o.bounds.min)) && finite(vec(o.bounds.max))) {
-        var lo = vec(o.bounds.min), hi = vec(o.bounds.max);
-        addP(lo); addP(hi); addP([lo[0], hi[1], lo[2]]); addP([hi[0], lo[1], hi[2]]);
+        boxCorners(vec(o.bounds.min), vec(o.bounds.max)).forEach(function (C) { addP(C); });
       }
     }
     if (trace && trace.hit && finite(vec(trace.hit.P))) addP(vec(trace.hit.P));
@@ -155,6 +154,167 @@
     }
     if (pts.length < 2) return null;
     return [pts[0], pts[pts.length - 1]];
+  }
+
+  /* The segments where the planar polygon P[0..n-1] cuts the frame's plane (2D pairs;
+   * several for a non-convex polygon): the edges' crossings sorted along the line of
+   * intersection, taken in pairs (in, out, in, out, ...). */
+  function polygonSection(frame, P) {
+    var n = P.length;
+    if (n < 3) return [];
+    var offs = P.map(function (Q) { return dot(sub(Q, frame.Q), frame.n); });
+    var pts = [];
+    for (var k = 0; k < n; k++) {
+      var oa = offs[k], ob = offs[(k + 1) % n];
+      /* Half-open at the far end, so a vertex on the plane counts once. */
+      if ((oa <= 0 && ob > 0) || (oa > 0 && ob <= 0)) {
+        var s = oa / (oa - ob);
+        pts.push(to2(frame, lerpPoint(P[k], P[(k + 1) % n], s)));
+      }
+    }
+    if (pts.length < 2) return [];
+    var dx = pts[1][0] - pts[0][0], dy = pts[1][1] - pts[0][1];
+    for (var i = 2; i < pts.length && Math.hypot(dx, dy) < 1e-12; i++) { dx = pts[i][0] - pts[0][0]; dy = pts[i][1] - pts[0][1]; }
+    pts.sort(function (a, b) { return (a[0] * dx + a[1] * dy) - (b[0] * dx + b[1] * dy); });
+    var out = [];
+    for (var j = 0; j + 1 < pts.length; j += 2) out.push([pts[j], pts[j + 1]]);
+    return out;
+  }
+
+  /* Convex hull of 2D points (monotone chain), counter-clockwise in y-up terms. */
+  function hull2(points) {
+    var pts = points.slice().sort(function (a, b) { return a[0] - b[0] || a[1] - b[1]; });
+    if (pts.length < 3) return pts;
+    function cr(o, a, b) { return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]); }
+    var lower = [], upper = [];
+    for (var i = 0; i < pts.length; i++) {
+      while (lower.length >= 2 && cr(lower[lower.length - 2], lower[lower.length - 1], pts[i]) <= 0) lower.pop();
+      lower.push(pts[i]);
+    }
+    for (var j = pts.length - 1; j >= 0; j--) {
+      while (upper.length >= 2 && cr(upper[upper.length - 2], upper[upper.length - 1], pts[j]) <= 0) upper.pop();
+      upper.push(pts[j]);
+    }
+    return lower.slice(0, -1).concat(upper.slice(0, -1));
+  }
+
+  /* The polygon pts clipped to the rectangle [x0, x1] × [y0, y1] (Sutherland–Hodgman). */
+  function clipPolygon(pts, x0, y0, x1, y1) {
+    var out = pts;
+    var edges = [[0, x0, 1], [0, x1, -1], [1, y0, 1], [1, y1, -1]];
+    for (var e = 0; e < 4 && out.length; e++) {
+      var ax = edges[e][0], lim = edges[e][1], sg = edges[e][2], inp = out;
+      out = [];
+      for (var i = 0; i < inp.length; i++) {
+        var P = inp[i], Q = inp[(i + 1) % inp.length];
+        var pin = (P[ax] - lim) * sg >= 0, qin = (Q[ax] - lim) * sg >= 0;
+        if (pin) out.push(P);
+        if (pin !== qin) {
+          var s = (lim - P[ax]) / (Q[ax] - P[ax]);
+          out.push([P[0] + (Q[0] - P[0]) * s, P[1] + (Q[1] - P[1]) * s]);
+        }
+      }
+    }
+    return out;
+  }
+  /* The segment a–b clipped to the rectangle (Liang–Barsky), or null. */
+  function clipSegment(a, b, x0, y0, x1, y1) {
+    var t0 = 0, t1 = 1, dx = b[0] - a[0], dy = b[1] - a[1];
+    var p = [-dx, dx, -dy, dy], q = [a[0] - x0, x1 - a[0], a[1] - y0, y1 - a[1]];
+    for (var i = 0; i < 4; i++) {
+      if (p[i] === 0) { if (q[i] < 0) return null; continue; }
+      var r = q[i] / p[i];
+      if (p[i] < 0) { if (r > t1) return null; if (r > t0) t0 = r; }
+      else { if (r < t0) return null; if (r < t1) t1 = r; }
+    }
+    return [[a[0] + dx * t0, a[1] + dy * t0], [a[0] + dx * t1, a[1] + dy * t1]];
+  }
+
+  /* The 8 corners of the box lo..hi. */
+  function boxCorners(lo, hi) {
+    var c = [];
+    for (var m = 0; m < 8; m++) c.push([m & 1 ? hi[0] : lo[0], m & 2 ? hi[1] : lo[1], m & 4 ? hi[2] : lo[2]]);
+    return c;
+  }
+  var BOX_EDGES = [[0, 1], [2, 3], [4, 5], [6, 7], [0, 2], [1, 3], [4, 6], [5, 7], [0, 4], [1, 5], [2, 6], [3, 7]];
+
+  /* The convex polygon (2D, in order) where the box lo..hi cuts the frame's plane, or null. */
+  function boxSection(frame, lo, hi) {
+    var C = boxCorners(lo, hi);
+    var offs = C.map(function (P) { return dot(sub(P, frame.Q), frame.n); });
+    var pts = [];
+    for (var k = 0; k < 8; k++) if (offs[k] === 0) pts.push(to2(frame, C[k]));
+    for (var e = 0; e < 12; e++) {
+      var a = BOX_EDGES[e][0], b = BOX_EDGES[e][1], oa = offs[a], ob = offs[b];
+      if ((oa < 0 && ob > 0) || (oa > 0 && ob < 0)) pts.push(to2(frame, lerpPoint(C[a], C[b], oa / (oa - ob))));
+    }
+    if (pts.length < 3) return null;
+    var h = hull2(pts);
+    return h.length >= 3 ? h : null;
+  }
+
+  /* Marching squares: the curves fn(x, y) = 0 over [x0, x1] × [y0, y1] sampled on an
+   * nx × ny grid, as polylines ({pts, closed}). Negative values are inside; saddles
+   * are resolved by the value at the cell's centre. */
+  function contour(fn, x0, x1, y0, y1, nx, ny) {
+    var dx = (x1 - x0) / nx, dy = (y1 - y0) / ny, W = nx + 1;
+    var v = new Float64Array(W * (ny + 1));
+    for (var j = 0; j <= ny; j++) for (var i = 0; i <= nx; i++) {
+      var f = fn(x0 + i * dx, y0 + j * dy);
+      v[j * W + i] = isFinite(f) ? f : 1e30;
+    }
+    var nH = nx * (ny + 1);
+    var pt = new Map(), adj = new Map(), segs = [];
+    function edgePoint(id, ia, ib, xa, ya, xb, yb) {
+      if (!pt.has(id)) {
+        var a = v[ia], b = v[ib], s = a / (a - b);
+        pt.set(id, [xa + (xb - xa) * s, ya + (yb - ya) * s]);
+      }
+      return id;
+    }
+    function link(e1, e2) {
+      var s = segs.length;
+      segs.push([e1, e2]);
+      (adj.get(e1) || adj.set(e1, []).get(e1)).push(s);
+      (adj.get(e2) || adj.set(e2, []).get(e2)).push(s);
+    }
+    for (var cj = 0; cj < ny; cj++) for (var ci = 0; ci < nx; ci++) {
+      var i00 = cj * W + ci, i10 = i00 + 1, i01 = i00 + W, i11 = i01 + 1;
+      var c = (v[i00] < 0 ? 1 : 0) | (v[i10] < 0 ? 2 : 0) | (v[i11] < 0 ? 4 : 0) | (v[i01] < 0 ? 8 : 0);
+      if (c === 0 || c === 15) continue;
+      var X0 = x0 + ci * dx, Y0 = y0 + cj * dy, X1 = X0 + dx, Y1 = Y0 + dy;
+      var E = {};
+      if ((c & 1) !== ((c & 2) >> 1)) E.b = edgePoint(cj * nx + ci, i00, i10, X0, Y0, X1, Y0);
+      if (((c & 2) >> 1) !== ((c & 4) >> 2)) E.r = edgePoint(nH + cj * W + ci + 1, i10, i11, X1, Y0, X1, Y1);
+      if (((c & 8) >> 3) !== ((c & 4) >> 2)) E.t = edgePoint((cj + 1) * nx + ci, i01, i11, X0, Y1, X1, Y1);
+      if ((c & 1) !== ((c & 8) >> 3)) E.l = edgePoint(nH + cj * W + ci, i00, i01, X0, Y0, X0, Y1);
+      if (c === 5 || c === 10) {
+        var centre = (v[i00] + v[i10] + v[i11] + v[i01]) / 4 < 0;
+        if ((c === 5) === centre) { link(E.b, E.r); link(E.t, E.l); }
+        else { link(E.b, E.l); link(E.r, E.t); }
+      } else {
+        var ks = [E.b, E.r, E.t, E.l].filter(function (x) { return x !== undefined; });
+        link(ks[0], ks[1]);
+      }
+    }
+    /* Chain the segments: open curves from the grid's border first, then loops. */
+    var used = new Uint8Array(segs.length), out = [];
+    function walk(startEdge, s0) {
+      var pts = [pt.get(startEdge)], e = startEdge, s = s0;
+      while (s !== undefined && !used[s]) {
+        used[s] = 1;
+        var seg = segs[s], next = seg[0] === e ? seg[1] : seg[0];
+        pts.push(pt.get(next));
+        e = next;
+        var list = adj.get(e), ns;
+        for (var q = 0; q < list.length; q++) if (!used[list[q]]) { ns = list[q]; break; }
+        s = ns;
+      }
+      return {pts: pts, closed: e === startEdge && pts.length > 3};
+    }
+    adj.forEach(function (list, e) { if (list.length === 1 && !used[list[0]]) out.push(walk(e, list[0])); });
+    for (var s = 0; s < segs.length; s++) if (!used[s]) out.push(walk(segs[s][0], s));
+    return out;
   }
 
   /* The view: a frame fitted into a width × height viewport, zoomed and panned. */
@@ -230,6 +390,7 @@
     lerpPoint: lerpPoint, rayAt: rayAt, niceStep: niceStep,
     cameraInfo: cameraInfo, makeFrame: makeFrame, to2: to2, contextBounds: contextBounds,
     sphereSection: sphereSection, planeSection: planeSection, triangleSection: triangleSection,
+    polygonSection: polygonSection, hull2: hull2, clipPolygon: clipPolygon, clipSegment: clipSegment, boxCorners: boxCorners, boxSection: boxSection, contour: contour,
     View: View
   };
 })(window.RS = window.RS || {});

@@ -19,13 +19,15 @@
   };
 
   /* Family of a kind, for colours: camera, intersect, closest, sphere, plane, triangle,
-   * shade, accel, other. */
+   * box, quadric, polygon, shade, accel, other. */
   function family(kind) {
     if (typeof kind !== 'string') return 'other';
     if (kind === 'scene.intersect') return 'intersect';
     if (kind === 'scene.closest') return 'closest';
     var head = kind.split('.')[0];
-    if (head === 'camera' || head === 'sphere' || head === 'plane' || head === 'triangle' || head === 'shade') return head;
+    if (head === 'camera' || head === 'sphere' || head === 'plane' || head === 'triangle' || head === 'shade' ||
+        head === 'box' || head === 'polygon') return head;
+    if (head === 'cylinder' || head === 'cone' || head === 'ellipsoid') return 'quadric';
     if (/^(bounds|bvh|grid|octree|bsp)$/.test(head)) return 'accel';
     return 'other';
   }
@@ -47,7 +49,7 @@
       var p = posOf.get(id);
       return p === undefined ? -1 : p;
     }
-    var parent = new Int32Array(n), depth = new Uint16Array(n);
+    var parent = new Int32Array(n), depth = new Uint16Array(n), loop = new Int32Array(n);
     var children = new Array(n), roots = [];
     var closest = new Map();
     for (var k = 0; k < n; k++) {
@@ -60,15 +62,18 @@
         depth[k] = Math.min(65535, depth[p] + 1);
         (children[p] || (children[p] = [])).push(k);
       }
-      if (s.kind === 'scene.closest' && p >= 0) {
-        var key = steps[p].id;
+      /* The loop a step belongs to: its nearest scene.intersect ancestor (an
+       * accelerator nests the candidates inside its own steps: bounds.visit, bvh.node). */
+      loop[k] = p < 0 ? -1 : (steps[p] && steps[p].kind === 'scene.intersect' ? p : loop[p]);
+      if (s.kind === 'scene.closest' && loop[k] >= 0) {
+        var key = steps[loop[k]].id;
         var list = closest.get(key);
         if (!list) closest.set(key, list = []);
         list.push(k);
       }
     }
     return {
-      steps: steps, n: n, parent: parent, depth: depth, children: children, roots: roots,
+      steps: steps, n: n, parent: parent, depth: depth, children: children, roots: roots, loop: loop,
       pos: function (id) { return pos(id); },
       byId: function (id) { var q = pos(id); return q < 0 ? null : steps[q]; },
       closestOf: function (id) { return closest.get(id) || []; }
@@ -120,6 +125,7 @@
     this.expanded = null;
     this.ctxCache = null;
     this.lastError = null;
+    this.sub = null;           /* the current sub-step (an edge of a polygon test), or null */
     this._build();
     this._bindGlobal();
   }
@@ -189,13 +195,19 @@
     E.stepHead = h('div', {'class': 'rs-step-head'});
     E.stepTitle = h('h2', {'class': 'rs-step-title'});
     E.explain = h('p', {'class': 'rs-explain'});
+    E.subBar = h('div', {'class': 'rs-subbar', hidden: true}, [
+      E.subPrev = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-sub-prev', text: '\u2039', on: {click: function () { self.subStep(-1); }}}),
+      E.subText = h('span', {'class': 'rs-sub-text'}),
+      E.subNext = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-sub-next', text: '\u203a', on: {click: function () { self.subStep(1); }}}),
+      E.subAll = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-sub-all', on: {click: function () { self.setSub(null); }}})
+    ]);
     E.formulaHead = h('h3', {'class': 'rs-h3'});
     E.formulas = h('div', {'class': 'rs-formulas'});
     E.notes = h('div', {'class': 'rs-notes'});
     E.valuesHead = h('h3', {'class': 'rs-h3'});
     E.values = h('table', {'class': 'rs-values'});
     E.summary = h('div', {'class': 'rs-trace-summary'});
-    E.panel = h('aside', {'class': 'rs-panel'}, [E.lesson, E.caption, E.stepHead, E.stepTitle, E.explain, E.formulaHead, E.formulas, E.notes, E.valuesHead, E.values, E.summary]);
+    E.panel = h('aside', {'class': 'rs-panel'}, [E.lesson, E.caption, E.stepHead, E.stepTitle, E.explain, E.subBar, E.formulaHead, E.formulas, E.notes, E.valuesHead, E.values, E.summary]);
 
     /* tree */
     E.treeHead = h('h3', {'class': 'rs-h3 rs-tree-head'});
@@ -344,6 +356,7 @@
     if (typeof this.meta.lessonIndex === 'number') this.el.lessonSelect.value = String(this.meta.lessonIndex);
     this._renderEmpty();
     this._treeH = 0;
+    this._wrapSize = null;
     this._renderSource();
     this._renderLesson();
     this._buildTimeline();
@@ -360,14 +373,33 @@
     var bits = [];
     if (m.name) bits.push(String(m.name));
     if (Array.isArray(tr.pixel)) bits.push(this.t('app.pixel') + ' ' + tr.pixel.join(','));
-    if (tr.accel) bits.push(String(tr.accel));
+    var info = tr.accel_info && typeof tr.accel_info === 'object' ? tr.accel_info : null;
+    var infoAt = bits.length;
+    if (tr.accel && !info) bits.push(String(tr.accel));
     if (tr.methods && typeof tr.methods === 'object') {
       for (var k in tr.methods) if (Object.prototype.hasOwnProperty.call(tr.methods, k)) bits.push(k + ': ' + tr.methods[k]);
     }
-    bits.forEach(function (b, i) {
+    var parts = bits.map(function (b) { return h('span', {text: b}); });
+    /* The accelerator's summary right after the pixel, before the methods. */
+    if (info) parts.splice(infoAt, 0, h('span', {'class': 'rs-accel-info', title: this._accelTitle(info), text: this._accelText(info, tr.accel)}));
+    parts.forEach(function (node, i) {
       if (i) E.source.appendChild(h('span', {'class': 'rs-sep', text: '\u00b7'}));
-      E.source.appendChild(h('span', {text: b}));
+      E.source.appendChild(node);
     });
+  };
+  /* The accelerator in one line: kind, then nodes, depth and SAH cost (bvh) or volumes (bounds). */
+  Player.prototype._accelText = function (info, kind) {
+    var parts = [String(info.kind || kind || '?')];
+    if (typeof info.nodes === 'number') parts.push(info.nodes + ' ' + this.t('accel.nodes'));
+    if (typeof info.depth === 'number') parts.push(this.t('accel.depth') + ' ' + info.depth);
+    if (info.sah_cost !== undefined) parts.push(this.t('accel.sah') + ' ' + F.num(info.sah_cost));
+    if (typeof info.volumes === 'number') parts.push(info.volumes + ' ' + this.t('accel.volumes'));
+    return parts.join(' \u00b7 ');
+  };
+  Player.prototype._accelTitle = function (info) {
+    var out = [];
+    for (var k in info) if (Object.prototype.hasOwnProperty.call(info, k)) out.push(k + ': ' + F.full(info[k]));
+    return out.join('\n');
   };
 
   /* The lesson's text (a string with blank lines between paragraphs, or a list of
@@ -447,6 +479,7 @@
     var k = Math.max(0, Math.min(this.ix.n - 1, Math.floor(Number(n) || 0)));
     var changed = k !== this.index;
     this.index = k;
+    if (changed) this.sub = null;
     this._setHash(k);
     if (changed || (opt && opt.replace)) this._render();
     if (this.playing && k >= this.ix.n - 1 && !(opt && opt.fromPlay)) this.stop();
@@ -498,6 +531,8 @@
         case 'Home': self.go(0); break;
         case 'End': self.go(self.ix.n - 1); break;
         case ' ': case 'Spacebar': if (!ev.repeat) self.togglePlay(); break;
+        case 'ArrowDown': handled = self.subStep(1); break;
+        case 'ArrowUp': handled = self.subStep(-1); break;
         default: handled = false;
       }
       if (handled) ev.preventDefault();
@@ -520,6 +555,7 @@
         if (!self.trace) return;
         self.ctxCache = null;
         self._treeH = 0;
+        self._wrapSize = null;
         self._buildTimeline();
         self._renderDiagram();
         self._treeRendered = null;
@@ -545,6 +581,30 @@
       if (dt.files && dt.files.length) return true;
       return Array.prototype.indexOf.call(dt.types || [], 'Files') >= 0;
     }
+  };
+
+  /* ---- sub-steps: a step whose diagram walks through parts of it (RS.substeps[kind]) ---- */
+
+  Player.prototype.subCount = function () {
+    var step = this.step(), fn = step && RS.substeps && RS.substeps[step.kind];
+    if (!fn) return 0;
+    try { return Math.max(0, fn(step) | 0); } catch (e) { return 0; }
+  };
+  /* null: the whole step; 0..n-1: one part. */
+  Player.prototype.setSub = function (k) {
+    var n = this.subCount();
+    var v = typeof k === 'number' && n > 0 ? Math.max(0, Math.min(n - 1, k)) : null;
+    if (v === this.sub) return;
+    this.sub = v;
+    if (this.trace) { this._renderDiagram(); this._renderPanel(); }
+  };
+  /* Moves through the parts: whole → 0 → 1 → … → n−1 (and back); false when the step has none. */
+  Player.prototype.subStep = function (d) {
+    var n = this.subCount();
+    if (!n) return false;
+    if (d > 0) this.setSub(this.sub === null ? 0 : Math.min(n - 1, this.sub + 1));
+    else this.setSub(this.sub === null || this.sub === 0 ? null : this.sub - 1);
+    return true;
   };
 
   Player.prototype.setLang = function (l) {
@@ -601,7 +661,10 @@
     var drag = null;
     E.svg.addEventListener('pointerdown', function (ev) {
       if (ev.button !== 0) return;
-      drag = {x: ev.clientX, y: ev.clientY, pan: self.pan.slice()};
+      /* A part of the step drawn with data-sub (a cell of a polygon's edge strip) is
+       * selected by a click that does not move: remember it before the capture. */
+      var part = ev.target && ev.target.closest ? ev.target.closest('[data-sub]') : null;
+      drag = {x: ev.clientX, y: ev.clientY, pan: self.pan.slice(), part: part};
       try { E.svg.setPointerCapture(ev.pointerId); } catch (e) { /* ignore */ }
       E.svg.classList.add('rs-dragging');
     });
@@ -611,7 +674,14 @@
       self._queueDiagram();
     });
     function end() { drag = null; E.svg.classList.remove('rs-dragging'); }
-    E.svg.addEventListener('pointerup', end);
+    E.svg.addEventListener('pointerup', function (ev) {
+      var d = drag;
+      end();
+      if (!d || !d.part || Math.hypot(ev.clientX - d.x, ev.clientY - d.y) > 4) return;
+      self.pan = d.pan;
+      var k = parseInt(d.part.getAttribute('data-sub'), 10);
+      if (isFinite(k)) self.setSub(k === self.sub ? null : k);
+    });
     E.svg.addEventListener('pointercancel', end);
     E.svg.addEventListener('wheel', function (ev) {
       if (!self.view) return;
@@ -637,7 +707,9 @@
 
   Player.prototype._makeView = function () {
     var E = this.el;
-    var w = Math.round(E.svgWrap.clientWidth) || 820, hgt = Math.round(E.svgWrap.clientHeight) || 560;
+    /* The stage's size, measured once per size (reading it would force a layout). */
+    if (!this._wrapSize) this._wrapSize = [Math.round(E.svgWrap.clientWidth) || 820, Math.round(E.svgWrap.clientHeight) || 560];
+    var w = this._wrapSize[0], hgt = this._wrapSize[1];
     if (!this._frame || this._frameKey !== this.mode || this._frameTrace !== this.trace) {
       this._frame = G.makeFrame(this.trace, this.mode);
       this._bounds = G.contextBounds(this.trace, this._frame);
@@ -649,6 +721,7 @@
     view.ix = this.ix;
     view.lang = this.lang;
     view.index = this.index;
+    view.sub = this.sub;
     return view;
   };
 
@@ -717,7 +790,7 @@
   Player.prototype._ctx = function () {
     var self = this;
     return {
-      lang: this.lang, ix: this.ix, trace: this.trace,
+      lang: this.lang, ix: this.ix, trace: this.trace, sub: this.sub,
       t: function (key) { return I.t(key, self.lang); },
       objectName: function (id) { return RS.draw.objectName({trace: self.trace}, id); }
     };
@@ -736,6 +809,17 @@
       E.stepHead.appendChild(h('button', {type: 'button', 'class': 'rs-link', text: '\u2191 ' + this.t('panel.parent') + ' #' + pp + ' ' + ps.kind, on: {click: function () { self.go(pp); }}}));
     }
     E.stepTitle.textContent = I.kindTitle(step, this.lang);
+    var nSub = this.subCount();
+    E.subBar.hidden = nSub === 0;
+    if (nSub) {
+      E.subText.textContent = this.sub === null ? this.t('panel.sub.all').replace('{n}', nSub)
+        : this.t('panel.sub.one').replace('{k}', this.sub + 1).replace('{n}', nSub);
+      E.subAll.textContent = this.t('panel.sub.whole');
+      E.subAll.hidden = this.sub === null;
+      E.subPrev.disabled = this.sub === null;
+      E.subNext.disabled = this.sub === nSub - 1;
+      E.subPrev.title = this.t('panel.sub.prev'); E.subNext.title = this.t('panel.sub.next');
+    }
     while (E.explain.firstChild) E.explain.removeChild(E.explain.firstChild);
     E.explain.appendChild(F.formula(I.kindExplain(step, this.lang), {}));
 
@@ -929,6 +1013,13 @@
       case 'scene.intersect': return (s.purpose ? this.t('word.' + s.purpose) + ' ' : '') + '\u2192 ' + (s.t === null || s.t === undefined ? this.t('word.nothing') : name(s.object) + ' t=' + F.num(s.t, 3));
       case 'scene.closest': return name(s.object) + ' \u00b7 ' + (s.reason || '');
       case 'shade': return name(s.object);
+      case 'bounds.test': return name(s.object) + (s.hit ? ' \u2713 bv_t=' + F.num(s.bv_t, 3) : ' \u2717');
+      case 'bounds.sort': return (Array.isArray(s.order) ? s.order : []).map(name).join(' < ');
+      case 'bounds.visit': return name(s.object) + ' \u00b7 ' + (s.decision === 'break' ? 'break' : this.t('word.search'));
+      case 'bvh.node':
+        if (s.hit === false) return this.t('res.miss');
+        return '#' + s.node + ' d' + s.depth + (s.pruned ? ' \u00b7 ' + this.t('word.pruned') : s.leaf ? ' \u00b7 ' + this.t('word.leaf') : '') +
+          ' [' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']';
       default:
         if (s.object !== undefined) {
           var t = s.t !== undefined ? s.t : (s.plane && s.plane.t);

@@ -126,13 +126,62 @@
     return g;
   }
 
-  /* A card in the top-right corner (fixed size, not panned or zoomed). */
-  function inset(view, w, h, title, slot) {
-    var x = view.width - w - 14, y = 14 + (slot || 0);
+  /* A card in the top-right corner (fixed size, not panned or zoomed); corner 'br'
+   * puts it at the bottom right instead, above the scale bar, `slot` px higher. */
+  function inset(view, w, h, title, slot, corner) {
+    var x = view.width - w - 14, y = corner === 'br' ? view.height - h - 70 - (slot || 0) : 14 + (slot || 0);
     var g = S.g('rs-inset', null, {transform: 'translate(' + S.f(x) + ' ' + S.f(y) + ')'});
     g.appendChild(S.rect(0, 0, w, h, 'rs-inset-card', {rx: 8, ry: 8}));
     if (title) g.appendChild(S.text([12, 20], title, 'rs-inset-title'));
     return {g: g, w: w, h: h, x: x, y: y};
+  }
+
+  /* A small table inside a card: rows [{cells: [text or rich parts, ...], cls}] at
+   * columns [{x, anchor}], from y (the first baseline), `lh` px apart. Row classes:
+   * rs-row-now (highlighted), rs-row-off (greyed). Returns the y after the last row. */
+  function table(parent, x0, y, width, cols, rows, lh) {
+    var h = lh || 17;
+    rows.forEach(function (r) {
+      var g = S.g('rs-trow ' + (r.cls || ''));
+      if (/rs-row-now/.test(r.cls || '')) g.appendChild(S.rect(x0 - 6, y - h + 5, width + 12, h, 'rs-trow-bg', {rx: 4, ry: 4}));
+      r.cells.forEach(function (c, k) {
+        if (c === null || c === undefined || c === '') return;
+        var col = cols[k] || cols[cols.length - 1];
+        var p = [x0 + col.x, y];
+        var t = Array.isArray(c) ? S.rich(p, c, 'rs-tcell') : S.text(p, c, 'rs-tcell');
+        if (col.anchor) t.setAttribute('text-anchor', col.anchor);
+        if (col.cls) t.setAttribute('class', 'rs-tcell ' + col.cls);
+        g.appendChild(t);
+      });
+      parent.appendChild(g);
+      y += h;
+    });
+    return y;
+  }
+
+  /* A box lo..hi as drawn in the view: its exact section with the drawing plane when
+   * there is one (ray view), else the outline of its projection (dashed in the ray
+   * view; solid in the top view, where it is the box's true silhouette).
+   * Returns {pts (SVG px), section: bool, projected: bool} or null. */
+  function boxPoints(view, lo, hi) {
+    if (!G.finite(lo) || !G.finite(hi)) return null;
+    if (view.mode !== 'top') {
+      var sec = G.boxSection(view.frame, lo, hi);
+      if (sec) return {pts: sec.map(function (p) { return view.s2(p); }), section: true, projected: false};
+    }
+    var hull = G.hull2(G.boxCorners(lo, hi).map(function (C) { return view.pt(C); }));
+    return {pts: hull, section: false, projected: view.mode !== 'top'};
+  }
+  function boxShape(view, lo, hi, cls) {
+    var b = boxPoints(view, lo, hi);
+    if (!b || b.pts.length < 2) return null;
+    return S.poly(b.pts, true, (cls || '') + (b.projected ? ' rs-projected' : ''));
+  }
+  /* The top-left-most corner of a drawn outline (for a label). */
+  function topLeft(pts) {
+    var best = pts[0];
+    for (var i = 1; i < pts.length; i++) if (pts[i][0] + pts[i][1] < best[0] + best[1]) best = pts[i];
+    return best;
   }
 
   /* One object of the scene, drawn by its type's drawer (or the generic one). */
@@ -227,6 +276,7 @@
   RS.draw = {
     tr: tr, objectName: objectName, objectById: objectById, vecArrow: vecArrow, tMark: tMark, ray: ray,
     point: point, segment: segment, dimension: dimension, inset: inset, object: object,
+    boxPoints: boxPoints, boxShape: boxShape, topLeft: topLeft, table: table,
     focusObject: focusObject, lightGlyph: lightGlyph, camera: camera, context: context,
     caption: caption, scaleBar: scaleBar
   };

@@ -2,8 +2,7 @@
  * looks like: a labelled card, and whatever the step holds that can be drawn
  * without knowing it (a ray P0 + tV, a box min..max, a point P). Never an exception:
  * the viewer stays "ductile" when the C side adds kinds (bvh.node, grid.cell, ...).
- * Also the drawers for objects the diagrams do not know yet: box and polygon outlines,
- * and the bounds of anything else (cylinder, cone, ellipsoid, mesh, ...). */
+ * Also the drawer for objects no diagram file knows: the outline of their bounds. */
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, D = RS.draw;
@@ -12,25 +11,7 @@
 
   /* The outline of the projected box min..max (the hull of its 8 corners). */
   function boxOutline(view, lo, hi, cls) {
-    var pts = [];
-    for (var m = 0; m < 8; m++) {
-      pts.push(view.pt([m & 1 ? hi[0] : lo[0], m & 2 ? hi[1] : lo[1], m & 4 ? hi[2] : lo[2]]));
-    }
-    /* Convex hull (monotone chain) of the 8 projected corners. */
-    pts.sort(function (a, b) { return a[0] - b[0] || a[1] - b[1]; });
-    function cross(o, a, b) { return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]); }
-    var lower = [], upper = [];
-    pts.forEach(function (p) {
-      while (lower.length >= 2 && cross(lower[lower.length - 2], lower[lower.length - 1], p) <= 0) lower.pop();
-      lower.push(p);
-    });
-    for (var i = pts.length - 1; i >= 0; i--) {
-      var p = pts[i];
-      while (upper.length >= 2 && cross(upper[upper.length - 2], upper[upper.length - 1], p) <= 0) upper.pop();
-      upper.push(p);
-    }
-    var hull = lower.slice(0, -1).concat(upper.slice(0, -1));
-    return S.poly(hull, true, cls);
+    return S.poly(G.hull2(G.boxCorners(lo, hi).map(function (C) { return view.pt(C); })), true, cls);
   }
 
   RS.shapes._generic = function (obj, view, cls) {
@@ -41,29 +22,6 @@
     g.appendChild(boxOutline(view, lo, hi, 'rs-shape rs-projected'));
     var c = view.pt(G.lerpPoint(lo, hi, 0.5));
     g.appendChild(S.text([c[0] + 6, c[1] - 6], D.objectName(view, obj.id), 'rs-label rs-label-obj'));
-    return g;
-  };
-
-  /* A box min..max: its outline, solid (its faces are what the ray meets). */
-  RS.shapes.box = function (obj, view, cls) {
-    var lo = G.vec(obj.min) || (obj.bounds && G.vec(obj.bounds.min)), hi = G.vec(obj.max) || (obj.bounds && G.vec(obj.bounds.max));
-    var g = S.g('rs-obj rs-obj-box ' + (cls || ''));
-    if (!G.finite(lo) || !G.finite(hi)) return g;
-    g.appendChild(boxOutline(view, lo, hi, 'rs-shape'));
-    var c = view.pt(G.lerpPoint(lo, hi, 0.5));
-    g.appendChild(S.text([c[0] + 6, c[1] - 6], D.objectName(view, obj.id), 'rs-label rs-label-obj'));
-    return g;
-  };
-
-  /* A planar polygon: its projected outline (dashed), like a triangle's. */
-  RS.shapes.polygon = function (obj, view, cls) {
-    var g = S.g('rs-obj rs-obj-polygon ' + (cls || ''));
-    var V = (Array.isArray(obj.vertices) ? obj.vertices : []).map(G.vec);
-    if (V.length < 3 || !V.every(G.finite)) return RS.shapes._generic(obj, view, cls);
-    var pts = V.map(function (P) { return view.pt(P); });
-    g.appendChild(S.poly(pts, true, 'rs-shape' + (view.mode === 'top' ? '' : ' rs-projected')));
-    var top = pts.reduce(function (a, p) { return p[1] < a[1] ? p : a; }, pts[0]);
-    g.appendChild(S.text([top[0] + 6, top[1] - 8], D.objectName(view, obj.id), 'rs-label rs-label-obj'));
     return g;
   };
 

@@ -11,11 +11,18 @@
 
   var MAX_LABELLED = 12;
 
-  /* The ray a step of the loop is about: its scene.intersect parent's, else the
-   * step's own (or the test step just before it). */
+  /* The loop a step belongs to: its nearest scene.intersect ancestor (the parent, or
+   * an accelerator's bounds.visit / bvh.node in between), or null. */
+  function loopOf(ix, step) {
+    if (!ix || !ix.loop) return ix && step.parent !== null && step.parent !== undefined ? ix.byId(step.parent) : null;
+    var p = ix.pos(step.id);
+    return p >= 0 && ix.loop[p] >= 0 ? ix.steps[ix.loop[p]] : null;
+  }
+  /* The ray a step of the loop is about: its loop's, else the step's own (or the
+   * test step just before it). */
   function loopRay(step, view) {
     var ix = view.ix;
-    var parent = ix && step.parent !== null && step.parent !== undefined ? ix.byId(step.parent) : null;
+    var parent = loopOf(ix, step);
     var src = parent && G.vec(parent.P0) && G.vec(parent.V) ? parent : null;
     if (!src && G.vec(step.P0) && G.vec(step.V)) src = step;
     if (!src && ix) {
@@ -70,6 +77,10 @@
     return parts.length ? S.path(parts.join(''), cls) : null;
   }
 
+  D.flag = flag;
+  D.loopRay = loopRay;
+  D.loopOf = loopOf;
+
   RS.diagrams['scene.intersect'] = function (step, view) {
     var shadow = step.purpose === 'shadow';
     var g = S.g('rs-step rs-step-intersect' + (shadow ? ' rs-shadow' : ''));
@@ -111,8 +122,9 @@
   /* The candidates of the same loop before this one, and min_t before this one. */
   function loopState(step, view) {
     var ix = view.ix;
-    if (!ix || step.parent === null || step.parent === undefined) return {before: {length: 0, at: function () { return null; }}, prevMin: NaN};
-    var sib = ix.closestOf(step.parent);
+    var loop = loopOf(ix, step);
+    if (!loop) return {before: {length: 0, at: function () { return null; }}, prevMin: NaN};
+    var sib = ix.closestOf(loop.id);
     var pos = ix.pos(step.id);
     /* Binary search: the siblings are in step order. */
     var lo = 0, hi = sib.length;
@@ -121,9 +133,8 @@
     var prevMin;
     if (lo > 0) prevMin = G.num(ix.steps[sib[lo - 1]].min_t);
     else {
-      var parent = ix.byId(step.parent);
-      prevMin = parent ? G.num(parent.t_max) : NaN;
-      if (parent && parent.t_max === undefined) prevMin = Infinity;
+      prevMin = G.num(loop.t_max);
+      if (loop.t_max === undefined) prevMin = Infinity;
     }
     return {before: before, prevMin: prevMin};
   }

@@ -45,10 +45,13 @@
 
   /* ---- sphere.algebraic ----------------------------------------------------- */
 
-  function quadraticInset(view, step) {
+  /* opts (optional, for the other quadrics): slot (px below the top), rootCls(k, t)
+   * giving each root's class ('rs-root', 'rs-root rs-root-chosen', 'rs-root rs-beyond'). */
+  function quadraticInset(view, step, opts) {
+    opts = opts || {};
     var a = G.num(step.a), b = G.num(step.b), c = G.num(step.c);
     var t0 = G.num(step.t0), t1 = G.num(step.t1);
-    var box = D.inset(view, 240, 178, RS.i18n.t('view.quadratic', view.lang));
+    var box = D.inset(view, 240, 178, RS.i18n.t('view.quadratic', view.lang), opts.slot);
     if (!(isFinite(a) && isFinite(b) && isFinite(c)) || a === 0) return box.g;
     var vertex = -b / (2 * a);
     var lo, hi;
@@ -79,8 +82,10 @@
     box.g.appendChild(S.line([X(vertex), axisY], [X(vertex), Y(fx(vertex))], 'rs-plot-vertex'));
     if (isFinite(t0) && isFinite(t1)) {
       [[t0, '0'], [t1, '1']].forEach(function (r, k) {
+        if (k === 1 && t1 === t0 && opts.rootCls) return;
         var chosen = G.num(step.t) === r[0] && step.hit;
-        box.g.appendChild(S.circle([X(r[0]), axisY], chosen ? 5 : 4, chosen ? 'rs-root rs-root-chosen' : 'rs-root'));
+        var cls = opts.rootCls ? opts.rootCls(k, r[0]) : (chosen ? 'rs-root rs-root-chosen' : 'rs-root');
+        box.g.appendChild(S.circle([X(r[0]), axisY], /chosen/.test(cls) ? 5 : 4, cls));
         var lbl = S.rich([X(r[0]), axisY + (k ? 16 : 16)], ['t', {sub: r[1]}, ' = ' + F.num(r[0], 3)], 'rs-label rs-label-small');
         lbl.setAttribute('text-anchor', k ? 'start' : 'end');
         box.g.appendChild(lbl);
@@ -91,6 +96,8 @@
     box.g.appendChild(S.text([px0, 168], 'a = ' + F.num(a, 3) + '   b = ' + F.num(b, 3) + '   c = ' + F.num(c, 3), 'rs-caption'));
     return box.g;
   }
+
+  D.quadraticInset = quadraticInset;
 
   RS.diagrams['sphere.algebraic'] = function (step, view) {
     var g = S.g('rs-step rs-step-sphere');

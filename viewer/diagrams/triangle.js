@@ -34,6 +34,59 @@
     return drawTriangle(view, T, D.objectName(view, obj.id), cls);
   };
 
+  /* A mesh: the trace's objects[] holds only its bounds and n_prims, so it is drawn as
+   * its bounds' section (dashed) and, near the ray, the triangles whose tests appear
+   * in the trace (each step carries its vertices T): their sections with the drawing
+   * plane solid, their projections faint. */
+  var MESH_MAX_TRIANGLES = 4000;
+  /* Memo per trace (keyed by its steps array): the same input always gives the same list. */
+  var meshMemo = new WeakMap();
+  function meshTriangles(view, id) {
+    var steps = (view.ix && view.ix.steps) || (view.trace && view.trace.steps) || [];
+    var memo = meshMemo.get(steps);
+    if (!memo) meshMemo.set(steps, memo = new Map());
+    if (!memo.has(id)) memo.set(id, collectTriangles(steps, id));
+    return memo.get(id);
+  }
+  function collectTriangles(steps, id) {
+    var seen = new Set(), out = [];
+    for (var i = 0; i < steps.length && out.length < MESH_MAX_TRIANGLES; i++) {
+      var s = steps[i];
+      if (!s || s.object !== id || (s.kind !== 'triangle.edges' && s.kind !== 'triangle.barycentric') || !Array.isArray(s.T)) continue;
+      var key = JSON.stringify(s.T);
+      if (seen.has(key)) continue;
+      seen.add(key);
+      var T = s.T.map(G.vec);
+      if (T.length === 3 && T.every(G.finite)) out.push(T);
+    }
+    return out;
+  }
+
+  RS.shapes.mesh = function (obj, view, cls) {
+    var g = S.g('rs-obj rs-obj-mesh ' + (cls || ''));
+    var b = obj.bounds || {};
+    var bp = D.boxPoints(view, G.vec(b.min), G.vec(b.max));
+    if (bp && bp.pts.length >= 2) g.appendChild(S.poly(bp.pts, true, 'rs-mesh-bounds'));
+    var tris = meshTriangles(view, obj.id);
+    var proj = '', sec = '';
+    tris.forEach(function (T) {
+      var p = T.map(function (P) { return view.pt(P); });
+      proj += 'M' + S.f(p[0][0]) + ' ' + S.f(p[0][1]) + 'L' + S.f(p[1][0]) + ' ' + S.f(p[1][1]) + 'L' + S.f(p[2][0]) + ' ' + S.f(p[2][1]) + 'Z';
+      if (view.mode !== 'top') {
+        var s2 = G.triangleSection(view.frame, T);
+        if (s2) { var a = view.s2(s2[0]), c = view.s2(s2[1]); sec += 'M' + S.f(a[0]) + ' ' + S.f(a[1]) + 'L' + S.f(c[0]) + ' ' + S.f(c[1]); }
+      }
+    });
+    if (proj) g.appendChild(S.path(proj, 'rs-mesh-tris' + (view.mode === 'top' ? '' : ' rs-projected')));
+    if (sec) g.appendChild(S.path(sec, 'rs-shape rs-mesh-section'));
+    if (bp && bp.pts.length >= 2) {
+      var tl = D.topLeft(bp.pts);
+      var label = D.objectName(view, obj.id) + (typeof obj.n_prims === 'number' ? ' \u00b7 ' + obj.n_prims + ' \u25b3' : '');
+      g.appendChild(S.text([tl[0] + 6, tl[1] - 7], label, 'rs-label rs-label-obj'));
+    }
+    return g;
+  };
+
   /* 2D coordinates in the triangle's plane, seen from the side N points to. */
   function planeFrame(T, N) {
     var e1 = G.norm(G.sub(T[1], T[0]));

@@ -1,0 +1,155 @@
+/* diagrams/box.js: an axis-aligned box min..max as its section with the drawing plane
+ * (a convex polygon; the outline of its projection when the plane misses it), and the
+ * lecture's ray–box test:
+ *   box  the three faces that face the ray (chosen by the signs of V), each as its
+ *        plane's line and, solid, the part of it that is the face; the candidate point
+ *        P = P0 + tV of each on the ray, inside its face or not; the far faces too when
+ *        the origin is inside the box (the exit). An inset lists the faces' numbers. */
+(function (RS) {
+  'use strict';
+  var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
+  RS.diagrams = RS.diagrams || {};
+  RS.formulas = RS.formulas || {};
+  RS.shapes = RS.shapes || {};
+
+  var AXES = {x: 0, y: 1, z: 2};
+
+  function tr(view, key) { return RS.i18n.t(key, view.lang); }
+
+  function drawBox(view, lo, hi, name, cls) {
+    var g = S.g('rs-obj rs-obj-box ' + (cls || ''));
+    var b = D.boxPoints(view, lo, hi);
+    if (!b || b.pts.length < 2) return g;
+    g.appendChild(S.poly(b.pts, true, 'rs-shape' + (b.projected ? ' rs-projected' : '')));
+    if (name) {
+      var p = D.topLeft(b.pts);
+      g.appendChild(S.text([p[0] + 6, p[1] - 7], name, 'rs-label rs-label-obj'));
+    }
+    return g;
+  }
+
+  RS.shapes.box = function (obj, view, cls) {
+    var lo = G.vec(obj.min) || (obj.bounds && G.vec(obj.bounds.min)), hi = G.vec(obj.max) || (obj.bounds && G.vec(obj.bounds.max));
+    return drawBox(view, lo, hi, D.objectName(view, obj.id), cls);
+  };
+  RS.box = {draw: drawBox};
+
+  /* The face x_axis = min or max of the box, as its 4 corners. */
+  function faceCorners(lo, hi, axis, side) {
+    var a = AXES[axis], u = (a + 1) % 3, w = (a + 2) % 3, val = side === 'min' ? lo[a] : hi[a];
+    return [[lo[u], lo[w]], [hi[u], lo[w]], [hi[u], hi[w]], [lo[u], hi[w]]].map(function (q) {
+      var P = [0, 0, 0];
+      P[a] = val; P[u] = q[0]; P[w] = q[1];
+      return P;
+    });
+  }
+
+  function faceName(face) { return face.axis + ' ' + face.side; }
+
+  RS.diagrams.box = function (step, view) {
+    var g = S.g('rs-step rs-step-box');
+    var lo = G.vec(step.min), hi = G.vec(step.max), P0 = G.vec(step.P0), V = G.vec(step.V);
+    var name = D.objectName(view, step.object);
+    g.appendChild(drawBox(view, lo, hi, name, 'rs-focus'));
+    var faces = Array.isArray(step.faces) ? step.faces : [];
+    var t = G.num(step.t);
+    var chosenIdx = -1;
+    faces.forEach(function (fc, k) { if (step.hit && chosenIdx < 0 && fc.axis + fc.side === step.part) chosenIdx = k; });
+    faces.forEach(function (fc, k) { if (step.hit && chosenIdx < 0 && G.num(fc.t) === t && fc.inside) chosenIdx = k; });
+    var planar = view.mode !== 'top' && G.finite(lo) && G.finite(hi);
+    /* The faces tried: far faces (the exit) only when the step needed them. */
+    faces.forEach(function (fc, k) {
+      var N = G.vec(fc.plane && fc.plane.N), d = G.num(fc.plane && fc.plane.d);
+      var fg = S.g('rs-face ' + (fc.front === false ? 'rs-face-far ' : '') + (k === chosenIdx ? 'rs-face-chosen' : fc.inside ? 'rs-face-in' : 'rs-face-out'));
+      if (planar && RS.plane) {
+        var seg = RS.plane.sectionSegment(view, N, d);
+        if (seg) fg.appendChild(S.line(seg.a, seg.b, 'rs-face-plane'));
+      }
+      if (G.finite(lo) && G.finite(hi) && AXES[fc.axis] !== undefined) {
+        var C = faceCorners(lo, hi, fc.axis, fc.side);
+        if (planar) {
+          G.polygonSection(view.frame, C).forEach(function (s2) { fg.appendChild(S.line(view.s2(s2[0]), view.s2(s2[1]), 'rs-face-part')); });
+        } else {
+          fg.appendChild(S.poly(C.map(function (P) { return view.pt(P); }), true, 'rs-face-part rs-face-proj'));
+        }
+      }
+      g.appendChild(fg);
+    });
+    g.appendChild(D.ray(view, P0, V, {cls: 'rs-ray-active', ticks: true}));
+    if (!G.finite(P0) || !G.finite(V)) return g;
+    if (!view.inPlane(P0, V)) g.appendChild(D.caption(view, tr(view, 'view.rayoff'), 1));
+    /* Each face's candidate point on the ray, labelled by the face; far faces faint. */
+    var order = faces.map(function (fc, k) { return k; }).filter(function (k) { return isFinite(G.num(faces[k].t)); })
+      .sort(function (a, b) { return G.num(faces[a].t) - G.num(faces[b].t); });
+    order.forEach(function (k, i) {
+      var fc = faces[k], tk = G.num(fc.t), P = G.rayAt(P0, V, tk);
+      var up = i % 2 === 0;
+      var cls = k === chosenIdx ? 'rs-root-chosen' : fc.inside ? 'rs-root' : 'rs-root rs-missed';
+      if (fc.front === false) cls += ' rs-far';
+      if (tk < 0) g.appendChild(D.segment(view, P0, P, 'rs-behind'));
+      g.appendChild(D.point(view, P, faceName(fc) + (fc.inside ? ' \u2713' : ' \u2717'), cls, up ? -16 : 8, up ? -12 : 19, k === chosenIdx ? 5.5 : 4.5));
+    });
+    if (chosenIdx >= 0) {
+      var fc = faces[chosenIdx], Pc = G.vec(fc.P) || G.rayAt(P0, V, t);
+      g.appendChild(D.vecArrow(view, Pc, G.vec(fc.plane && fc.plane.N), 44, 'N', 'rs-vec-n'));
+    }
+    g.appendChild(faceTable(view, step, faces, chosenIdx));
+    return g;
+  };
+
+  function faceTable(view, step, faces, chosenIdx) {
+    var rows = [];
+    var far = false;
+    faces.forEach(function (fc, k) {
+      if (fc.front === false && !far) {
+        far = true;
+        rows.push({cells: [tr(view, 'word.farfaces')], cls: 'rs-row-head'});
+      }
+      var mark = k === chosenIdx ? '\u2713 ' + tr(view, 'word.nearest') : fc.inside ? '\u2713' : '\u2717';
+      rows.push({cells: [faceName(fc), F.num(fc.VdotN, 3), F.num(fc.t, 4), mark],
+                 cls: k === chosenIdx ? 'rs-row-now rs-row-hit' : (fc.inside ? '' : 'rs-row-off')});
+    });
+    var box = D.inset(view, 250, 44 + rows.length * 17, tr(view, 'view.box.faces'));
+    box.g.appendChild(S.text([12, 38], tr(view, 'word.face'), 'rs-caption'));
+    box.g.appendChild(S.text([104, 38], 'V\u00b7N', 'rs-caption', {'text-anchor': 'end'}));
+    box.g.appendChild(S.text([166, 38], 't', 'rs-caption', {'text-anchor': 'end'}));
+    box.g.appendChild(S.text([238, 38], tr(view, 'word.insideface'), 'rs-caption', {'text-anchor': 'end'}));
+    D.table(box.g, 12, 56, 226, [{x: 0}, {x: 92, anchor: 'end'}, {x: 154, anchor: 'end'}, {x: 226, anchor: 'end'}], rows, 17);
+    return box.g;
+  }
+
+  RS.formulas.box = function (step, ctx) {
+    var f = F.formula, out = [];
+    var faces = Array.isArray(step.faces) ? step.faces : [];
+    var V = G.vec(step.V), P0 = G.vec(step.P0);
+    var front = faces.filter(function (fc) { return fc.front !== false; });
+    if (front.length) {
+      var parts = front.map(function (fc) {
+        var a = AXES[fc.axis];
+        var sign = V && V[a] < 0 ? '< 0' : '> 0';
+        return 'V_' + fc.axis + ' ' + sign + ' \u2192 ' + fc.axis + ' = ' + fc.side;
+      });
+      out.push(f(ctx.t('word.frontfaces') + ':  ' + parts.join(',  '), step));
+    }
+    var farShown = false;
+    faces.forEach(function (fc) {
+      if (fc.front === false && !farShown) {
+        farShown = true;
+        out.push({node: f(ctx.t('word.exitfaces'), step), tone: 'note'});
+      }
+      var N = G.vec(fc.plane && fc.plane.N);
+      var v = Object.assign({}, fc, {d: fc.plane && fc.plane.d, P0dotN: P0 && N ? G.dot(P0, N) : null});
+      if (fc.t === null || fc.t === undefined) {
+        out.push({node: f(fc.axis + ' = ' + fc.side + ':  V\u00b7N = 0, ' + ctx.t('word.parallel.face'), v), tone: 'bad'});
+        return;
+      }
+      var line = fc.axis + ' = ' + fc.side + ':  t = \u2212(P_0\u00b7N + d) / (V\u00b7N) = \u2212({P0dotN} + {d}) / {VdotN} = {t},  P = {P}  ' +
+        (fc.inside ? '\u2713 ' + ctx.t('res.inside') : '\u2717 ' + ctx.t('res.outside'));
+      out.push({node: f(line, v), tone: fc.inside ? 'ok' : 'bad'});
+    });
+    var v2 = {name: {text: ctx.objectName(step.object)}, t: step.t, part: {text: step.part ? String(step.part) : ''}};
+    if (step.hit) out.push({node: f('\u2192  t = {t}: ' + ctx.t('res.hit') + ' {name}, ' + ctx.t('word.face') + ' {part}', v2), tone: 'hit'});
+    else out.push({node: f('\u2192  ' + ctx.t('res.miss') + ' {name}', v2), tone: 'miss'});
+    return out;
+  };
+})(window.RS = window.RS || {});

@@ -1,0 +1,322 @@
+/* diagrams/quadric.js: cylinder, cone and ellipsoid, "similar to the sphere".
+ * Each is drawn as the exact contour of its implicit solid in the drawing plane
+ * (marching squares on a grid of a few pixels; in the top view, and when the plane
+ * misses it, the contour of its silhouette, the minimum of the solid's function along
+ * the view's normal, which is convex along any line). The steps:
+ *   cylinder, cone  the closed solid, the infinite surface the quadratic solves (faint),
+ *                   the roots t0 and t1 (greyed when beyond the height), the caps' hits,
+ *                   an inset plot of a t² + b t + c and a table of the candidates;
+ *   ellipsoid       the same without height and caps. */
+(function (RS) {
+  'use strict';
+  var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
+  RS.diagrams = RS.diagrams || {};
+  RS.formulas = RS.formulas || {};
+  RS.shapes = RS.shapes || {};
+
+  function tr(view, key) { return RS.i18n.t(key, view.lang); }
+
+  /* The solid from an object or a step: {kind, solid(X), body(X) or null, lo, hi}.
+   * solid < 0 inside the closed solid; body < 0 inside the infinite surface. */
+  function model(src) {
+    var kind = src.type || src.kind;
+    if (kind === 'ellipsoid') {
+      var C = G.vec(src.center), Rr = G.vec(src.radii);
+      if (!G.finite(C) || !G.finite(Rr) || !(Rr[0] > 0 && Rr[1] > 0 && Rr[2] > 0)) return null;
+      var m = Math.min(Rr[0], Rr[1], Rr[2]);
+      return {
+        kind: kind, C: C, radii: Rr, lo: G.sub(C, Rr), hi: G.add(C, Rr), body: null,
+        solid: function (X) {
+          var q0 = (X[0] - C[0]) / Rr[0], q1 = (X[1] - C[1]) / Rr[1], q2 = (X[2] - C[2]) / Rr[2];
+          return (Math.sqrt(q0 * q0 + q1 * q1 + q2 * q2) - 1) * m;
+        }
+      };
+    }
+    var B = G.vec(src.base), A0 = G.vec(src.axis), R = G.num(src.radius), H = G.num(src.height);
+    if (!G.finite(B) || !G.finite(A0) || !(G.len(A0) > 0) || !(R > 0) || !(H > 0)) return null;
+    var A = G.norm(A0), T = G.rayAt(B, A, H);
+    var ext = A.map(function (a) { return R * Math.sqrt(Math.max(0, 1 - a * a)); });
+    var lo = [0, 1, 2].map(function (i) { return Math.min(B[i], T[i]) - ext[i]; });
+    var hi = [0, 1, 2].map(function (i) { return Math.max(B[i], T[i]) + ext[i]; });
+    function rh(X) {
+      var r0 = X[0] - B[0], r1 = X[1] - B[1], r2 = X[2] - B[2];
+      var h = r0 * A[0] + r1 * A[1] + r2 * A[2];
+      return [Math.sqrt(Math.max(0, r0 * r0 + r1 * r1 + r2 * r2 - h * h)), h];
+    }
+    if (kind === 'cone') {
+      var k = R / H;
+      return {
+        kind: kind, B: B, A: A, R: R, H: H, top: T, lo: lo, hi: hi,
+        solid: function (X) { var q = rh(X); return Math.max(q[0] - k * (H - q[1]), -q[1]); },
+        /* The double cone x² + y² = (k (h − z))²: its upper nappe is where the
+         * roots beyond the height lie. */
+        body: function (X) { var q = rh(X); return q[0] - k * Math.abs(H - q[1]); }
+      };
+    }
+    return {
+      kind: 'cylinder', B: B, A: A, R: R, H: H, top: T, lo: lo, hi: hi,
+      solid: function (X) { var q = rh(X); return Math.max(q[0] - R, -q[1], q[1] - H); },
+      body: function (X) { return rh(X)[0] - R; }
+    };
+  }
+
+  /* The region of plane coordinates worth sampling for the box lo..hi, or null. */
+  function region(view, lo, hi, growPx) {
+    var b = {a0: Infinity, a1: -Infinity, b0: Infinity, b1: -Infinity};
+    G.boxCorners(lo, hi).forEach(function (C) {
+      var p = view.to2(C);
+      b.a0 = Math.min(b.a0, p[0]); b.a1 = Math.max(b.a1, p[0]); b.b0 = Math.min(b.b0, p[1]); b.b1 = Math.max(b.b1, p[1]);
+    });
+    var pad = Math.max(b.a1 - b.a0, b.b1 - b.b0) * 0.03 + view.world(2);
+    var v = view.visible, g = view.world(growPx || 20);
+    var r = {a0: Math.max(b.a0 - pad, v.a0 - g), a1: Math.min(b.a1 + pad, v.a1 + g),
+             b0: Math.max(b.b0 - pad, v.b0 - g), b1: Math.min(b.b1 + pad, v.b1 + g)};
+    return r.a1 > r.a0 && r.b1 > r.b0 ? r : null;
+  }
+
+  function grid(view, r, cellPx, max) {
+    var nx = Math.max(6, Math.min(max, Math.ceil(view.len(r.a1 - r.a0) / cellPx)));
+    var ny = Math.max(6, Math.min(max, Math.ceil(view.len(r.b1 - r.b0) / cellPx)));
+    return [nx, ny];
+  }
+
+  /* The chains as one path; box (optional) collects their screen extent. */
+  function chainsPath(view, chains, box) {
+    var d = '';
+    chains.forEach(function (c) {
+      for (var i = 0; i < c.pts.length; i++) {
+        var q = view.s2(c.pts[i]);
+        d += (i ? 'L' : 'M') + S.f(q[0]) + ' ' + S.f(q[1]);
+        if (box) { box.x0 = Math.min(box.x0, q[0]); box.x1 = Math.max(box.x1, q[0]); box.y0 = Math.min(box.y0, q[1]); box.y1 = Math.max(box.y1, q[1]); }
+      }
+      if (c.closed) d += 'Z';
+    });
+    return d;
+  }
+
+  /* The function f of a world point, as a function of the plane's (a, b). */
+  function inPlane(view, f) {
+    var fr = view.frame, Q = fr.Q, ex = fr.ex, ey = fr.ey;
+    return function (a, b) {
+      return f([Q[0] + a * ex[0] + b * ey[0], Q[1] + a * ex[1] + b * ey[1], Q[2] + a * ex[2] + b * ey[2]]);
+    };
+  }
+  /* min over s of f(point + s n): the silhouette seen along the view's normal. */
+  function alongNormal(view, f, lo, hi) {
+    var fr = view.frame, Q = fr.Q, ex = fr.ex, ey = fr.ey, n = fr.n;
+    var s0 = Infinity, s1 = -Infinity;
+    G.boxCorners(lo, hi).forEach(function (C) { var s = view.off(C); s0 = Math.min(s0, s); s1 = Math.max(s1, s); });
+    return function (a, b) {
+      var P = [Q[0] + a * ex[0] + b * ey[0], Q[1] + a * ex[1] + b * ey[1], Q[2] + a * ex[2] + b * ey[2]];
+      var at = function (s) { return f([P[0] + s * n[0], P[1] + s * n[1], P[2] + s * n[2]]); };
+      var l = s0, h = s1;
+      for (var i = 0; i < 22; i++) {   /* ternary search: f is convex along the line */
+        var m1 = l + (h - l) / 3, m2 = h - (h - l) / 3;
+        if (at(m1) < at(m2)) h = m2; else l = m1;
+      }
+      return at((l + h) / 2);
+    };
+  }
+
+  /* The solid's outline in the view: {d, projected, box} (d may be ''; box is its
+   * extent on screen). */
+  function outline(view, m) {
+    var box = {x0: Infinity, x1: -Infinity, y0: Infinity, y1: -Infinity};
+    var r = region(view, m.lo, m.hi, 20);
+    if (!r) return {d: '', projected: false, box: box};
+    if (view.mode !== 'top') {
+      var n = grid(view, r, 2.5, 170);
+      var ch = G.contour(inPlane(view, m.solid), r.a0, r.a1, r.b0, r.b1, n[0], n[1]);
+      if (ch.length) return {d: chainsPath(view, ch, box), projected: false, box: box};
+    }
+    var n2 = grid(view, r, 3.5, 110);
+    var sil = G.contour(alongNormal(view, m.solid, m.lo, m.hi), r.a0, r.a1, r.b0, r.b1, n2[0], n2[1]);
+    return {d: chainsPath(view, sil, box), projected: view.mode !== 'top', box: box};
+  }
+
+  function drawQuadric(view, m, name, cls) {
+    var g = S.g('rs-obj rs-obj-quadric ' + (cls || ''));
+    if (!m) return g;
+    var o = outline(view, m);
+    if (o.d) g.appendChild(S.path(o.d, 'rs-shape' + (o.projected ? ' rs-projected' : '')));
+    if (name && o.d && isFinite(o.box.x0)) {
+      /* The label just off the top right of the outline, like a sphere's. */
+      var b = o.box, cx = (b.x0 + b.x1) / 2, cy = (b.y0 + b.y1) / 2;
+      g.appendChild(S.text([cx + (b.x1 - cx) * 0.71 + 4, cy - (cy - b.y0) * 0.71 - 4], name, 'rs-label rs-label-obj'));
+    }
+    return g;
+  }
+
+  ['cylinder', 'cone', 'ellipsoid'].forEach(function (kind) {
+    RS.shapes[kind] = function (obj, view, cls) {
+      var m = model(Object.assign({}, obj, {type: kind}));
+      if (!m) return RS.shapes._generic(obj, view, cls);
+      return drawQuadric(view, m, D.objectName(view, obj.id), cls);
+    };
+  });
+
+  /* ---- the step ------------------------------------------------------------- */
+
+  /* Every candidate of the step: the body's roots and the caps' plane hits. */
+  function candidates(step) {
+    var out = [], t = G.num(step.t);
+    var roots = Array.isArray(step.roots) ? step.roots : null;
+    if (roots) {
+      roots.forEach(function (r, k) {
+        out.push({t: G.num(r.t), name: ['t', {sub: String(k)}], k: k, root: true, h: G.num(r.h), ok: r.within !== false,
+                  chosen: step.hit && step.part === 'body' && G.num(r.t) === t});
+      });
+    } else {
+      [[step.t0, 0], [step.t1, 1]].forEach(function (r) {
+        var x = G.num(r[0]);
+        if (!isFinite(x) || (r[1] === 1 && x === G.num(step.t0))) return;
+        out.push({t: x, name: ['t', {sub: String(r[1])}], k: r[1], root: true, ok: true, chosen: step.hit && x === t});
+      });
+    }
+    (Array.isArray(step.caps) ? step.caps : []).forEach(function (c) {
+      out.push({t: G.num(c.t), cap: c, part: c.part, ok: c.inside === true, d2: G.num(c.d2), r2: G.num(c.r2),
+                chosen: step.hit && step.part === c.part && G.num(c.t) === t});
+    });
+    return out;
+  }
+
+  function partName(view, part) { return tr(view, 'part.' + part); }
+
+  function candidateTable(view, step, list, slot) {
+    var rows = list.map(function (c) {
+      var mark = c.ok ? '\u2713' : '\u2717';
+      var test;
+      if (c.root && isFinite(c.h)) test = 'h = ' + F.num(c.h, 3) + (c.ok ? ' \u2264 ' : ' > ') + F.num(step.height, 3);
+      else if (c.root) test = tr(view, 'word.body');
+      else if (isFinite(c.d2)) test = 'd\u00b2 = ' + F.num(c.d2, 3) + (c.ok ? ' \u2264 ' : ' > ') + 'r\u00b2';
+      else test = tr(view, 'word.parallel.short');
+      var cls = c.chosen ? 'rs-row-now rs-row-hit' : (c.ok ? '' : 'rs-row-off');
+      return {cells: [c.root ? c.name : partName(view, c.part), isFinite(c.t) ? F.num(c.t, 4) : '\u2014', test, mark], cls: cls};
+    });
+    if (!rows.length) rows.push({cells: ['\u0394 < 0', '', tr(view, 'word.noroots'), '\u2717'], cls: 'rs-row-off'});
+    var h = 44 + rows.length * 17;
+    var box = D.inset(view, 270, h, tr(view, 'view.candidates'), slot, 'br');
+    box.g.appendChild(S.text([82, 38], 't', 'rs-caption', {'text-anchor': 'end'}));
+    D.table(box.g, 12, 56, 246, [{x: 0, cls: 'rs-tcell-name'}, {x: 70, anchor: 'end'}, {x: 84}, {x: 246, anchor: 'end'}], rows, 17);
+    return box.g;
+  }
+
+  function quadricStep(step, view) {
+    var g = S.g('rs-step rs-step-quadric');
+    var m = model(step);
+    var name = D.objectName(view, step.object);
+    var P0 = G.vec(step.P0), V = G.vec(step.V);
+    if (m && m.body && view.mode !== 'top') {
+      /* The infinite surface whose equation the quadratic solves, faint, across the view. */
+      var v = view.visible, gr = view.world(30);
+      var r = {a0: v.a0 - gr, a1: v.a1 + gr, b0: v.b0 - gr, b1: v.b1 + gr};
+      var n = grid(view, r, 6, 200);
+      var ch = G.contour(inPlane(view, m.body), r.a0, r.a1, r.b0, r.b1, n[0], n[1]);
+      if (ch.length) g.appendChild(S.path(chainsPath(view, ch), 'rs-quadric-infinite'));
+    }
+    g.appendChild(drawQuadric(view, m, name, 'rs-focus'));
+    /* The axis, B and the apex (or C), when the solid is large enough on screen to hold them. */
+    var big = m && view.len(G.len(G.sub(m.hi, m.lo))) > 90;
+    if (m && m.B && big) {
+      g.appendChild(D.segment(view, m.B, m.top, 'rs-quadric-axis'));
+      g.appendChild(D.point(view, m.B, 'B', 'rs-center', 7, 14, 3));
+      if (m.kind === 'cone') g.appendChild(D.point(view, m.top, tr(view, 'word.apex'), 'rs-center', 7, -7, 3));
+    } else if (m && m.C && big) {
+      g.appendChild(D.point(view, m.C, 'C', 'rs-center', 7, 14, 3));
+    }
+    g.appendChild(D.ray(view, P0, V, {cls: 'rs-ray-active', ticks: true}));
+    if (!G.finite(P0) || !G.finite(V)) return g;
+    if (!view.inPlane(P0, V)) g.appendChild(D.caption(view, tr(view, 'view.rayoff'), 1));
+    var list = candidates(step);
+    var shown = list.filter(function (c) { return isFinite(c.t); }).sort(function (a, b) { return a.t - b.t; });
+    shown.forEach(function (c, i) {
+      var P = G.rayAt(P0, V, c.t), up = i % 2 === 0;
+      var cls = c.chosen ? 'rs-root-chosen' : c.ok ? 'rs-root' : (c.root ? 'rs-root rs-beyond' : 'rs-cap-miss');
+      var label = c.root ? c.name.concat(c.ok ? (c.chosen ? [' ' + partName(view, 'body') + ' \u2713'] : []) : [' \u2717'])
+        : [partName(view, c.part) + (c.ok ? ' \u2713' : ' \u2717')];
+      if (c.t < 0) g.appendChild(D.segment(view, P0, P, 'rs-behind'));
+      g.appendChild(D.point(view, P, label, cls, up ? -10 : 8, up ? -12 : 19, c.chosen ? 5.5 : 4.5));
+    });
+    var disc = G.num(step.discriminant);
+    if (isFinite(G.num(step.a)) && G.num(step.a) !== 0) {
+      g.appendChild(D.quadraticInset(view, step, {rootCls: function (k, t) {
+        var c = list.filter(function (x) { return x.root && x.t === t; })[0];
+        if (!c) return 'rs-root';
+        return c.chosen ? 'rs-root rs-root-chosen' : c.ok ? 'rs-root' : 'rs-root rs-beyond';
+      }}));
+    }
+    g.appendChild(candidateTable(view, step, list, 0));
+    return g;
+  }
+
+  RS.diagrams.cylinder = quadricStep;
+  RS.diagrams.cone = quadricStep;
+  RS.diagrams.ellipsoid = quadricStep;
+
+  /* ---- formulas ------------------------------------------------------------- */
+
+  function resultLine(step, ctx, f, out) {
+    var v = {name: {text: ctx.objectName(step.object)}, t: step.t, part: {text: step.part ? ctx.t('part.' + step.part) : ''}};
+    if (step.hit) out.push({node: f('\u2192  t = {t}: ' + ctx.t('res.hit') + ' {name}, ' + ctx.t('word.part') + ' {part}', v), tone: 'hit'});
+    else out.push({node: f('\u2192  ' + ctx.t('res.miss') + ' {name}', v), tone: 'miss'});
+  }
+
+  function rootsLines(step, ctx, f, out) {
+    var disc = G.num(step.discriminant);
+    if (!(disc >= 0) && G.num(step.a) !== 0) { out.push({node: f(ctx.t('word.noroot.quadric'), step), tone: 'miss'}); return; }
+    var v = Object.assign({}, step, {mb: -G.num(step.b), sq: Math.sqrt(Math.max(0, disc)), a2: 2 * G.num(step.a)});
+    if (G.num(step.a) !== 0) out.push(f('t_{0,1} = (\u2212b \u2213 \u221a\u0394) / 2a = ({mb} \u2213 {sq}) / {a2} = {t0}, {t1}', v));
+    (Array.isArray(step.roots) ? step.roots : []).forEach(function (r, k) {
+      var rv = Object.assign({}, r, {zl: G.vec(step.P0_local) ? G.vec(step.P0_local)[2] : null, vz: G.vec(step.V_local) ? G.vec(step.V_local)[2] : null, height: step.height});
+      var ok = r.within !== false;
+      out.push({node: f('t_' + k + ' = {t}:  h = P\u2032_{0z} + t V\u2032_z = {zl} + {t} \u00b7 {vz} = {h}  ' + (ok ? '\u2208' : '\u2209') + ' [0, {height}]  ' + (ok ? '\u2713' : '\u2717 ' + ctx.t('word.beyond')), rv), tone: ok ? 'ok' : 'bad'});
+    });
+  }
+
+  function capLines(step, ctx, f, out) {
+    (Array.isArray(step.caps) ? step.caps : []).forEach(function (c) {
+      var v = Object.assign({}, c, {part: {text: ctx.t('part.' + c.part)}});
+      if (c.t === null || c.t === undefined) { out.push({node: f('{part}: ' + ctx.t('word.parallel.cap'), v), tone: 'bad'}); return; }
+      out.push({node: f('{part}: t = {t},  d^2 = |P \u2212 C|^2 = {d2} ' + (c.inside ? '\u2264' : '>') + ' r^2 = {r2}  ' + (c.inside ? '\u2713' : '\u2717'), v), tone: c.inside ? 'ok' : 'bad'});
+    });
+  }
+
+  RS.formulas.cylinder = function (step, ctx) {
+    var f = F.formula, out = [];
+    out.push(f('P\u2032_0 = ((P_0 \u2212 B)\u00b7U, (P_0 \u2212 B)\u00b7W, (P_0 \u2212 B)\u00b7A) = {P0_local},   V\u2032 = {V_local}', step));
+    out.push(f('a = V\u2032_x^2 + V\u2032_y^2 = {a}', step));
+    out.push(f('b = 2 (P\u2032_{0x} V\u2032_x + P\u2032_{0y} V\u2032_y) = {b}', step));
+    out.push(f('c = P\u2032_{0x}^2 + P\u2032_{0y}^2 \u2212 r^2 = {c}', step));
+    out.push(f('\u0394 = b^2 \u2212 4ac = ({b})^2 \u2212 4 \u00b7 {a} \u00b7 {c} = {discriminant}', step));
+    rootsLines(step, ctx, f, out);
+    capLines(step, ctx, f, out);
+    resultLine(step, ctx, f, out);
+    return out;
+  };
+
+  RS.formulas.cone = function (step, ctx) {
+    var f = F.formula, out = [];
+    var v = Object.assign({}, step, {k2: G.num(step.k) * G.num(step.k)});
+    out.push(f('P\u2032_0 = {P0_local},   V\u2032 = {V_local},   k = r / h = {k}', v));
+    out.push(f('x^2 + y^2 = k^2 (h \u2212 z)^2:   a = V\u2032_x^2 + V\u2032_y^2 \u2212 k^2 V\u2032_z^2 = {a}', v));
+    out.push(f('b = 2 (P\u2032_{0x} V\u2032_x + P\u2032_{0y} V\u2032_y + k^2 (h \u2212 P\u2032_{0z}) V\u2032_z) = {b}', v));
+    out.push(f('c = P\u2032_{0x}^2 + P\u2032_{0y}^2 \u2212 k^2 (h \u2212 P\u2032_{0z})^2 = {c}', v));
+    out.push(f('\u0394 = b^2 \u2212 4ac = {discriminant}', v));
+    rootsLines(step, ctx, f, out);
+    capLines(step, ctx, f, out);
+    resultLine(step, ctx, f, out);
+    return out;
+  };
+
+  RS.formulas.ellipsoid = function (step, ctx) {
+    var f = F.formula, out = [];
+    out.push(f('P\u2032_0 = (P_0 \u2212 C) / radii = {P0_local},   V\u2032 = V / radii = {V_local}', step));
+    out.push(f('a = V\u2032\u00b7V\u2032 = {a},   b = 2 P\u2032_0\u00b7V\u2032 = {b},   c = P\u2032_0\u00b7P\u2032_0 \u2212 1 = {c}', step));
+    out.push(f('\u0394 = b^2 \u2212 4ac = ({b})^2 \u2212 4 \u00b7 {a} \u00b7 {c} = {discriminant}', step));
+    rootsLines(step, ctx, f, out);
+    resultLine(step, ctx, f, out);
+    return out;
+  };
+
+  RS.quadric = {model: model, outline: outline};
+})(window.RS = window.RS || {});
