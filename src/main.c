@@ -25,12 +25,21 @@
 static const char usage_text[] =
     "usage: raystep render SCENE.json -o OUT.png [options]\n"
     "       raystep trace  SCENE.json --pixel I,J [-o TRACE.json] [options]\n"
-    "       raystep bench  SCENE.json [--accel KIND] [--threads N] [--reps R] [--rays FILE] [--dump-hits FILE]\n"
+    "       raystep bench  SCENE.json [--accel KIND] [--grid-res ...] [--bsp-planes ...] [--threads N] [--reps R] [--rays FILE]\n"
+    "                      [--dump-hits FILE]\n"
+    "       raystep locate SCENE.json --point X,Y,Z [--accel bsp|octree|grid] [-o TRACE.json]\n"
     "       raystep --help | --version\n"
     "\n"
     "options (render and trace):\n"
     "  --size WxH              image size (default: the scene's \"image\")\n"
-    "  --accel KIND            list (brute force, default), bounds, bvh, grid, octree, bsp\n"
+    "  --accel KIND            list (brute force, default), bounds, bvh, grid, octree, bsp;\n"
+    "                          trace also takes all: the same pixel through all six, in one file\n"
+    "  --grid-res NX,NY,NZ     grid: cells along x, y, z (default: about 3 cells per primitive,\n"
+    "                          in proportion to the scene's extent)\n"
+    "  --bsp-planes axis|auto  bsp: axis-aligned planes by SAH (a kd-tree, default), or the planes\n"
+    "                          of the scene's polygons and triangles (auto-partition)\n"
+    "  --octree-depth N        octree: the deepest level, 1 to 16 (default 10)\n"
+    "  --octree-leaf N         octree: split cells holding more than N primitives (default 8)\n"
     "  --sphere METHOD         algebraic (default) or geometric: the lecture's two ray-sphere tests\n"
     "  --triangle METHOD       edges (default) or barycentric: the lecture's two inside tests\n"
     "  --spp N                 samples per pixel on a regular sub-grid; a square: 1, 4, 9, ... (default 1)\n"
@@ -46,6 +55,8 @@ static const char usage_text[] =
     "  -o, --output TRACE.json where to write the trace (default: standard output)\n"
     "  --max-steps N           stop recording after N steps (default 100000)\n"
     "  --html OUT.html         also write a self-contained viewer page with the trace inlined\n"
+    "locate (point location: the descent to the cell holding a point, traced):\n"
+    "  --point X,Y,Z           the point; --accel bsp (default here), octree or grid\n"
     "bench (closest hit only, no shading; prints one JSON object):\n"
     "  --reps R                timed passes (default 5)\n"
     "  --rays FILE             rays to cast: little-endian float32 records ox oy oz dx dy dz\n"
@@ -55,7 +66,7 @@ static const char usage_text[] =
     "Exit status: 0 success, 1 run-time failure (I/O), 2 bad usage or invalid scene.\n";
 
 typedef struct cli {
-    const char *command;      /* "render" or "trace" */
+    const char *command;      /* "render", "trace", "bench" or "locate" */
     const char *scene_path;
     const char *output;
     const char *html;         /* trace: standalone viewer page */
@@ -67,11 +78,16 @@ typedef struct cli {
     int reps;                 /* bench: timed passes */
     int width, height;        /* 0: from the scene */
     rs_accel_kind accel;
+    rs_accel_options accel_opt; /* --grid-res and the other build options */
     rs_methods methods;
     int spp;
     int threads;              /* 0: all cores */
     bool quiet;
     bool have_pixel;
+    bool accel_all;           /* trace --accel all */
+    bool have_accel;
+    bool have_point;          /* locate --point */
+    rs_vec3 point;
     int pixel_i, pixel_j;
     long max_steps;
 } cli;
@@ -107,12 +123,45 @@ static bool parse_pair(const char *s, char sep, long lo, long hi, long *a, long 
     return parse_long(first, lo, hi, a) && parse_long(mid + 1, lo, hi, b);
 }
 
+/* "A,B,C" as three whole numbers in [lo, hi]. */
+static bool parse_triple(const char *s, long lo, long hi, long out[3])
+{
+    const char *start = s;
+    for (int k = 0; k < 3; k++) {
+        const char *end = k < 2 ? strchr(start, ',') : start + strlen(start);
+        if (end == NULL || end - start >= 32) return false;
+        char part[32];
+        memcpy(part, start, (size_t)(end - start));
+        part[end - start] = '\0';
+        if (!parse_long(part, lo, hi, &out[k])) return false;
+        start = end + 1;
+    }
+    return true;
+}
+
+/* "X,Y,Z" as three finite numbers. */
+static bool parse_point(const char *s, rs_vec3 *out)
+{
+    double v[3];
+    const char *p = s;
+    for (int k = 0; k < 3; k++) {
+        char *end;
+        errno = 0;
+        v[k] = strtod(p, &end);
+        if (end == p || errno != 0 || !isfinite(v[k]) || *end != (k < 2 ? ',' : '\0')) return false;
+        p = end + 1;
+    }
+    *out = rs_v3(v[0], v[1], v[2]);
+    return true;
+}
+
 static bool takes_value(const char *opt)
 {
     static const char *const with_value[] = {"-o", "--output", "--size", "--accel", "--sphere", "--triangle",
                                              "--spp", "--threads", "--pixel", "--max-steps", "--html",
                                              "--stats", "--heatmap", "--heatmap-max", "--rays", "--dump-hits",
-                                             "--reps"};
+                                             "--reps", "--grid-res", "--bsp-planes",
+                                             "--octree-depth", "--octree-leaf", "--point"};
     for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
         if (strcmp(opt, with_value[k]) == 0) return true;
     return false;
@@ -149,8 +198,29 @@ static int parse_args(int argc, char **argv, cli *c)
             c->width = (int)x;
             c->height = (int)y;
         } else if (strcmp(a, "--accel") == 0) {
-            if (!rs_accel_kind_parse(v, &c->accel))
+            c->have_accel = true;
+            c->accel_all = strcmp(v, "all") == 0 && strcmp(c->command, "trace") == 0;
+            if (!c->accel_all && !rs_accel_kind_parse(v, &c->accel))
                 return usage_error("--accel wants list, bounds, bvh, grid, octree or bsp, got '%s'", v);
+        } else if (strcmp(a, "--grid-res") == 0) {
+            long n[3];
+            if (!parse_triple(v, 1, 65536, n))
+                return usage_error("--grid-res wants NX,NY,NZ (three whole numbers from 1 to 65536), got '%s'", v);
+            for (int q = 0; q < 3; q++) c->accel_opt.grid_res[q] = (int)n[q];
+        } else if (strcmp(a, "--bsp-planes") == 0) {
+            if (strcmp(v, "axis") == 0) c->accel_opt.bsp_planes = RS_BSP_AXIS;
+            else if (strcmp(v, "auto") == 0) c->accel_opt.bsp_planes = RS_BSP_AUTO;
+            else return usage_error("--bsp-planes wants axis or auto, got '%s'", v);
+        } else if (strcmp(a, "--point") == 0) {
+            if (!parse_point(v, &c->point)) return usage_error("--point wants X,Y,Z (three numbers), got '%s'", v);
+            c->have_point = true;
+        } else if (strcmp(a, "--octree-depth") == 0) {
+            if (!parse_long(v, 1, 16, &x)) return usage_error("--octree-depth wants a number from 1 to 16, got '%s'", v);
+            c->accel_opt.octree_max_depth = (int)x;
+        } else if (strcmp(a, "--octree-leaf") == 0) {
+            if (!parse_long(v, 1, 1000000, &x))
+                return usage_error("--octree-leaf wants a number from 1 to 1000000, got '%s'", v);
+            c->accel_opt.octree_leaf_prims = (int)x;
         } else if (strcmp(a, "--sphere") == 0) {
             if (strcmp(v, "algebraic") == 0) c->methods.sphere = RS_SPHERE_ALGEBRAIC;
             else if (strcmp(v, "geometric") == 0) c->methods.sphere = RS_SPHERE_GEOMETRIC;
@@ -197,6 +267,7 @@ static int parse_args(int argc, char **argv, cli *c)
         }
     }
     if (c->scene_path == NULL) return usage_error("%s needs a scene file", c->command);
+    if (strcmp(c->command, "locate") == 0 && !c->have_accel) c->accel = RS_ACCEL_BSP;
     return 0;
 }
 
@@ -294,35 +365,11 @@ static int run_bench(const cli *c, const rs_scene *scene, const rs_accel *accel)
     return 0;
 }
 
-static int run_trace(const cli *c, const rs_scene *scene, const rs_accel *accel)
+/* Prints the trace to -o (default: standard output) and/or the --html page, and
+ * destroys it. Returns the exit status. */
+static int emit_trace(const cli *c, rs_trace *tr)
 {
     rs_error err = {0};
-    rs_render_options opt;
-    fill_render_options(c, scene, &opt);
-    if (!c->have_pixel) return usage_error("%s", "trace needs --pixel I,J");
-    if (c->pixel_i >= opt.width || c->pixel_j >= opt.height) {
-        char buf[96];
-        snprintf(buf, sizeof buf, "%d,%d", c->pixel_i, c->pixel_j);
-        fprintf(stderr, "raystep: --pixel %s is outside the %dx%d image\n", buf, opt.width, opt.height);
-        return 2;
-    }
-    rs_trace *tr = rs_trace_create(c->max_steps);
-    if (tr == NULL) {
-        fprintf(stderr, "raystep: out of memory\n");
-        return 1;
-    }
-    rs_trace_describe_run(tr, c->scene_path, scene, &opt, rs_accel_get_kind(accel), c->pixel_i, c->pixel_j);
-    rs_accel_describe(accel, rs_step_obj(rs_trace_header(tr), "accel_info"));
-
-    rs_sample first;
-    rs_stats stats = {0};
-    const rs_vec3 color = rs_render_pixel(scene, accel, &opt, c->pixel_i, c->pixel_j, &first, &stats, tr);
-    rs_trace_describe_hit(tr, &first, color);
-    rs_step *st = rs_step_obj(rs_trace_footer(tr), "stats");
-    rs_step_int(st, "rays", (long)stats.rays);
-    rs_step_int(st, "primitive_tests", (long)stats.prim_tests);
-    rs_step_int(st, "node_visits", (long)stats.node_visits);
-
     char *text = rs_trace_print(tr);
     rs_trace_destroy(tr);
     if (text == NULL) {
@@ -350,6 +397,157 @@ static int run_trace(const cli *c, const rs_scene *scene, const rs_accel *accel)
     return status;
 }
 
+static int run_trace(const cli *c, const rs_scene *scene, const rs_accel *accel)
+{
+    rs_render_options opt;
+    fill_render_options(c, scene, &opt);
+    if (!c->have_pixel) return usage_error("%s", "trace needs --pixel I,J");
+    if (c->pixel_i >= opt.width || c->pixel_j >= opt.height) {
+        char buf[96];
+        snprintf(buf, sizeof buf, "%d,%d", c->pixel_i, c->pixel_j);
+        fprintf(stderr, "raystep: --pixel %s is outside the %dx%d image\n", buf, opt.width, opt.height);
+        return 2;
+    }
+    rs_trace *tr = rs_trace_create(c->max_steps);
+    if (tr == NULL) {
+        fprintf(stderr, "raystep: out of memory\n");
+        return 1;
+    }
+    rs_trace_describe_run(tr, c->scene_path, scene, &opt, rs_accel_get_kind(accel), c->pixel_i, c->pixel_j);
+    rs_accel_describe(accel, rs_step_obj(rs_trace_header(tr), "accel_info"));
+
+    rs_sample first;
+    rs_stats stats = {0};
+    const rs_vec3 color = rs_render_pixel(scene, accel, &opt, c->pixel_i, c->pixel_j, &first, &stats, tr);
+    rs_trace_describe_hit(tr, &first, color);
+    rs_step *st = rs_step_obj(rs_trace_footer(tr), "stats");
+    rs_step_int(st, "rays", (long)stats.rays);
+    rs_step_int(st, "primitive_tests", (long)stats.prim_tests);
+    rs_step_int(st, "node_visits", (long)stats.node_visits);
+    return emit_trace(c, tr);
+}
+
+/* The same pixel through every accelerator, in one trace: each run is an accel.run
+ * step holding that accelerator's camera ray, closest hit and shading; the document's
+ * own steps before and "hit" after are those of list, the reference. Each run's hit
+ * and colour must be list's, bit for bit; a disagreement is an error, recorded in
+ * "errors" and reported (exit status 1, after writing the trace). */
+static int run_trace_all(const cli *c, const rs_scene *scene)
+{
+    rs_render_options opt;
+    fill_render_options(c, scene, &opt);
+    if (!c->have_pixel) return usage_error("%s", "trace needs --pixel I,J");
+    if (c->pixel_i >= opt.width || c->pixel_j >= opt.height) {
+        char buf[96];
+        snprintf(buf, sizeof buf, "%d,%d", c->pixel_i, c->pixel_j);
+        fprintf(stderr, "raystep: --pixel %s is outside the %dx%d image\n", buf, opt.width, opt.height);
+        return 2;
+    }
+    rs_accel *accels[RS_ACCEL_COUNT] = {NULL};
+    rs_error err = {0};
+    for (int k = 0; k < RS_ACCEL_COUNT; k++) {
+        accels[k] = rs_accel_build_with(scene, (rs_accel_kind)k, &c->accel_opt, &err);
+        if (accels[k] == NULL) {
+            for (int q = 0; q < k; q++) rs_accel_destroy(accels[q]);
+            return fail(&err);
+        }
+    }
+    rs_trace *tr = rs_trace_create(c->max_steps);
+    if (tr == NULL) {
+        for (int k = 0; k < RS_ACCEL_COUNT; k++) rs_accel_destroy(accels[k]);
+        fprintf(stderr, "raystep: out of memory\n");
+        return 1;
+    }
+    rs_trace_describe_run_named(tr, c->scene_path, scene, &opt, "all", c->pixel_i, c->pixel_j);
+    rs_step *info = rs_step_obj(rs_trace_header(tr), "accel_info");
+    rs_step_str(info, "kind", "all");
+    rs_step_int(info, "runs", RS_ACCEL_COUNT);
+    rs_sample ref;
+    rs_vec3 ref_color = rs_v3(0, 0, 0);
+    bool agree = true;
+    for (int k = 0; k < RS_ACCEL_COUNT; k++) {
+        const char *name = rs_accel_kind_name((rs_accel_kind)k);
+        rs_step *run = rs_trace_open(tr, "accel.run");
+        rs_step_str(run, "accel", name);
+        rs_accel_describe(accels[k], rs_step_obj(run, "accel_info"));
+        rs_sample first;
+        rs_stats stats = {0};
+        const rs_vec3 color = rs_render_pixel(scene, accels[k], &opt, c->pixel_i, c->pixel_j, &first, &stats, tr);
+        rs_trace_close(tr);
+        if (k == 0) {
+            ref = first;
+            ref_color = color;
+        }
+        const bool same = first.hit.prim == ref.hit.prim && memcmp(&first.hit.t, &ref.hit.t, sizeof ref.hit.t) == 0 &&
+                          memcmp(&color, &ref_color, sizeof color) == 0;
+        if (first.hit.prim >= 0) {
+            rs_step_int(run, "prim", first.hit.prim);
+            rs_step_int(run, "object", first.hit.object);
+            rs_step_num(run, "t", first.hit.t);
+        } else {
+            rs_step_null(run, "prim");
+            rs_step_null(run, "object");
+            rs_step_null(run, "t");
+        }
+        rs_step_vec(run, "color", color);
+        rs_step_int(run, "rays", (long)stats.rays);
+        rs_step_int(run, "primitive_tests", (long)stats.prim_tests);
+        rs_step_int(run, "node_visits", (long)stats.node_visits);
+        rs_step_bool(run, "agrees", same);
+        rs_step *r = rs_step_push(rs_trace_footer(tr), "runs");
+        rs_step_str(r, "accel", name);
+        rs_step_int(r, "step", rs_step_id(run));
+        if (first.hit.prim >= 0) rs_step_int(r, "prim", first.hit.prim);
+        else rs_step_null(r, "prim");
+        if (first.hit.prim >= 0) rs_step_num(r, "t", first.hit.t);
+        else rs_step_null(r, "t");
+        rs_step_vec(r, "color", color);
+        rs_step_int(r, "rays", (long)stats.rays);
+        rs_step_int(r, "primitive_tests", (long)stats.prim_tests);
+        rs_step_int(r, "node_visits", (long)stats.node_visits);
+        rs_step_bool(r, "agrees", same);
+        if (!same) {
+            agree = false;
+            rs_step *e = rs_step_push(rs_trace_footer(tr), "errors");
+            rs_step_str(e, "accel", name);
+            rs_step_str(e, "message", "the hit or the colour differs from list's");
+            fprintf(stderr, "raystep: --accel all: %s disagrees with list on pixel %d,%d (prim %d t %.17g, list prim %d t %.17g)\n",
+                    name, c->pixel_i, c->pixel_j, first.hit.prim, first.hit.t, ref.hit.prim, ref.hit.t);
+        }
+    }
+    rs_trace_describe_hit(tr, &ref, ref_color);
+    rs_step_bool(rs_trace_footer(tr), "agree", agree);
+    for (int k = 0; k < RS_ACCEL_COUNT; k++) rs_accel_destroy(accels[k]);
+    const int status = emit_trace(c, tr);
+    return status != 0 ? status : agree ? 0 : 1;
+}
+
+/* Point location: the descent to the cell holding --point, as a trace. */
+static int run_locate(const cli *c, const rs_scene *scene, const rs_accel *accel)
+{
+    if (!c->have_point) return usage_error("%s", "locate needs --point X,Y,Z");
+    rs_trace *tr = rs_trace_create(c->max_steps);
+    if (tr == NULL) {
+        fprintf(stderr, "raystep: out of memory\n");
+        return 1;
+    }
+    rs_step *h = rs_trace_header(tr);
+    rs_step_str(h, "format", "raystep-trace");
+    rs_step_int(h, "version", 1);
+    rs_step_str(h, "scene", c->scene_path);
+    rs_step_str(h, "mode", "locate");
+    rs_step_vec(h, "point", c->point);
+    rs_step_str(h, "accel", rs_accel_kind_name(rs_accel_get_kind(accel)));
+    rs_trace_describe_scene(tr, scene);
+    rs_accel_describe(accel, rs_step_obj(h, "accel_info"));
+    rs_error err = {0};
+    if (rs_accel_locate(accel, c->point, rs_step_obj(rs_trace_footer(tr), "cell"), tr, &err) == -2) {
+        rs_trace_destroy(tr);
+        return fail(&err);
+    }
+    return emit_trace(c, tr);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -364,8 +562,9 @@ int main(int argc, char **argv)
         printf("raystep %s\n", RS_VERSION);
         return 0;
     }
-    if (strcmp(argv[1], "render") != 0 && strcmp(argv[1], "trace") != 0 && strcmp(argv[1], "bench") != 0)
-        return usage_error("unknown command '%s' (expected render, trace or bench)", argv[1]);
+    if (strcmp(argv[1], "render") != 0 && strcmp(argv[1], "trace") != 0 && strcmp(argv[1], "bench") != 0 &&
+        strcmp(argv[1], "locate") != 0)
+        return usage_error("unknown command '%s' (expected render, trace, bench or locate)", argv[1]);
     cli c;
     int status = parse_args(argc, argv, &c);
     if (status != 0) return status;
@@ -373,13 +572,19 @@ int main(int argc, char **argv)
     rs_error err = {0};
     rs_scene *scene = rs_scene_load(c.scene_path, stderr, &err);
     if (scene == NULL) return fail(&err);
-    rs_accel *accel = rs_accel_build(scene, c.accel, &err);
+    if (c.accel_all) {
+        status = run_trace_all(&c, scene);
+        rs_scene_destroy(scene);
+        return status;
+    }
+    rs_accel *accel = rs_accel_build_with(scene, c.accel, &c.accel_opt, &err);
     if (accel == NULL) {
         rs_scene_destroy(scene);
         return fail(&err);
     }
     if (strcmp(c.command, "render") == 0) status = run_render(&c, scene, accel);
     else if (strcmp(c.command, "bench") == 0) status = run_bench(&c, scene, accel);
+    else if (strcmp(c.command, "locate") == 0) status = run_locate(&c, scene, accel);
     else status = run_trace(&c, scene, accel);
     rs_accel_destroy(accel);
     rs_scene_destroy(scene);

@@ -229,6 +229,15 @@ void rs_step_push_vec(rs_step *s, const char *key, rs_vec3 v)
     if (arr != NULL) cJSON_AddItemToArray(arr, number_array(xyz, 3));
 }
 
+void rs_step_push_int(rs_step *s, const char *key, long v)
+{
+    if (s == NULL) return;
+    cJSON *arr = array_under(as_json(s), key);
+    char buf[32];
+    snprintf(buf, sizeof buf, "%ld", v);
+    if (arr != NULL) cJSON_AddItemToArray(arr, cJSON_CreateRaw(buf));
+}
+
 void rs_step_note(rs_step *s, const char *id, const char *fmt, ...)
 {
     if (s == NULL) return;

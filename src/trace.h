@@ -36,6 +36,33 @@
  *                       diffuse R RdotE specular}] color; each shadow ray's
  *                       scene.intersect nests inside, its id in shadow_step
  *
+ * Accelerators (inside scene.intersect; the primitive tests nest in the cell or leaf
+ * step that made them; see src/accel/):
+ *   grid.setup          min max resolution cell_size P0 V hit, and when hit: t_entry
+ *                       t_exit P cell step tMax tDelta (the 3D-DDA's start)
+ *   grid.cell           cell index t_entry t_exit tMax tDelta next_axis (x|y|z|null),
+ *                       prims tested skipped (by the mailbox), min_t closest
+ *                       hit_in_cell decision (next|stop|leave); one per cell walked
+ *   octree.cell         node depth cell min max t_entry t_exit exit_face,
+ *                       found{from (entry|neighbour) via_face lattice lattice_size
+ *                       ancestor ancestor_depth up down}, prims tested skipped min_t
+ *                       closest hit_in_cell decision; one per leaf walked
+ *   bsp.node            node depth; interior: leaf N d min max P0dotN VdotN dist
+ *                       near_child far_child near_side decision (near|far|both);
+ *                       leaf: leaf min max prims min_t_before, then closest min_t
+ *                       hit_in_cell; a far side popped beyond min_t: min max min_t pruned
+ *   accel.run           (trace --accel all) accel accel_info, then prim object t color
+ *                       rays primitive_tests node_visits agrees: one whole pixel per
+ *                       accelerator nests inside; the footer adds "runs" (one summary
+ *                       each), "agree" and, on a disagreement, "errors"
+ *
+ * Point location (raystep locate) writes the same document with "mode": "locate" and
+ * "point" in place of image, pixel, methods, spp, epsilon, hit and color, one
+ * bsp.locate (node depth N d P PdotN side child, or leaf prims), octree.locate
+ * (node depth cell min max P lattice leaf octant|prims) or grid.locate (P grid_min
+ * cell_size cell index min max prims) step per node, and "cell" {inside node|index
+ * depth prims} after the steps.
+ *
  * A step's "t" is the test's candidate: the nearest root in front of P0, else the
  * farthest behind; "hit" says whether it is in front (t > epsilon).
  *
@@ -117,6 +144,8 @@ rs_step *rs_step_obj(rs_step *s, const char *key);
 rs_step *rs_step_push(rs_step *s, const char *key);
 /* Appends a vec3 to the array under key. */
 void rs_step_push_vec(rs_step *s, const char *key, rs_vec3 v);
+/* Appends a whole number to the array under key (creating the array). */
+void rs_step_push_int(rs_step *s, const char *key, long v);
 /* Appends {"id": id, "text": ...} to the step's "notes". */
 void rs_step_note(rs_step *s, const char *id, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 bool rs_step_has_note(const rs_step *s, const char *id);

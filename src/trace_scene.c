@@ -119,6 +119,12 @@ void rs_trace_describe_scene(rs_trace *tr, const rs_scene *scene)
 void rs_trace_describe_run(rs_trace *tr, const char *scene_path, const rs_scene *scene,
                            const rs_render_options *opt, rs_accel_kind accel, int i, int j)
 {
+    rs_trace_describe_run_named(tr, scene_path, scene, opt, rs_accel_kind_name(accel), i, j);
+}
+
+void rs_trace_describe_run_named(rs_trace *tr, const char *scene_path, const rs_scene *scene,
+                                 const rs_render_options *opt, const char *accel, int i, int j)
+{
     rs_step *h = rs_trace_header(tr);
     rs_step_str(h, "format", "raystep-trace");
     rs_step_int(h, "version", 1);
@@ -126,7 +132,7 @@ void rs_trace_describe_run(rs_trace *tr, const char *scene_path, const rs_scene 
     const long image[2] = {opt->width, opt->height}, pixel[2] = {i, j};
     rs_step_ints(h, "image", image, 2);
     rs_step_ints(h, "pixel", pixel, 2);
-    rs_step_str(h, "accel", rs_accel_kind_name(accel));
+    rs_step_str(h, "accel", accel);
     rs_step *m = rs_step_obj(h, "methods");
     rs_step_str(m, "sphere", opt->methods.sphere == RS_SPHERE_GEOMETRIC ? "geometric" : "algebraic");
     rs_step_str(m, "triangle", opt->methods.triangle == RS_TRIANGLE_BARYCENTRIC ? "barycentric" : "edges");

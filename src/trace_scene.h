@@ -10,6 +10,9 @@
  * pixel, accel, methods, spp, epsilon, then everything rs_trace_describe_scene adds. */
 void rs_trace_describe_run(rs_trace *tr, const char *scene_path, const rs_scene *scene,
                            const rs_render_options *opt, rs_accel_kind accel, int i, int j);
+/* The same with the accelerator given by name ("all" for a trace of every one). */
+void rs_trace_describe_run_named(rs_trace *tr, const char *scene_path, const rs_scene *scene,
+                                 const rs_render_options *opt, const char *accel, int i, int j);
 
 /* Adds "camera", "lights", "materials" and the resolved "objects" (with ids and
  * bounds) to the trace's header. */

@@ -66,14 +66,47 @@ expect 0 "" -- "$RAYSTEP" trace "$SCENE" --pixel 100,150 --max-steps 3 -o "$TMP/
 grep -q '"truncated":	true' "$TMP/short.json" && ok || bad "--max-steps marks the trace truncated"
 
 # Accelerators: byte-identical images; --stats and --heatmap written.
-for accel in bounds bvh; do
+for accel in bounds bvh grid bsp octree; do
     expect 0 "" -- "$RAYSTEP" render "$SCENE" -o "$TMP/acc-$accel.png" --size 160x120 --accel "$accel" \
         --stats "$TMP/stats-$accel.json" --heatmap "$TMP/heat-$accel.png"
     cmp -s "$TMP/t1.png" "$TMP/acc-$accel.png" && ok || bad "--accel $accel changes the image"
     grep -q '"primitive_tests_per_ray"' "$TMP/stats-$accel.json" && ok || bad "--stats file for $accel"
     [ "$(head -c 8 "$TMP/heat-$accel.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] && ok || bad "heatmap is a PNG"
 done
-expect 2 "--accel grid is not implemented yet" -- "$RAYSTEP" render "$SCENE" -o "$TMP/g.png" --accel grid
+# Every kind is implemented: none answers "not implemented yet".
+"$RAYSTEP" render "$SCENE" -o "$TMP/o.png" --size 16x12 --accel octree 2>&1 | grep -q "not implemented" && bad "--accel octree is not implemented" || ok
+# Build options: --grid-res and --bsp-planes change the structure, never the image.
+expect 0 "" -- "$RAYSTEP" render "$SCENE" -o "$TMP/g111.png" --size 160x120 --accel grid --grid-res 1,1,1
+cmp -s "$TMP/t1.png" "$TMP/g111.png" && ok || bad "--grid-res 1,1,1 changes the image"
+expect 0 "" -- "$RAYSTEP" render "$SCENE" -o "$TMP/gfine.png" --size 160x120 --accel grid --grid-res 200,150,100
+cmp -s "$TMP/t1.png" "$TMP/gfine.png" && ok || bad "a fine --grid-res changes the image"
+expect 0 "" -- "$RAYSTEP" render "$SCENE" -o "$TMP/bauto.png" --size 160x120 --accel bsp --bsp-planes auto
+cmp -s "$TMP/t1.png" "$TMP/bauto.png" && ok || bad "--bsp-planes auto changes the image"
+expect 2 "--grid-res wants NX,NY,NZ" -- "$RAYSTEP" render "$SCENE" -o "$TMP/g.png" --accel grid --grid-res 4,4
+expect 2 "--grid-res wants NX,NY,NZ" -- "$RAYSTEP" render "$SCENE" -o "$TMP/g.png" --accel grid --grid-res 0,4,4
+expect 2 "is 1000000000000 cells, more than the 16777216 allowed" -- "$RAYSTEP" render "$SCENE" -o "$TMP/g.png" --accel grid --grid-res 10000,10000,10000
+expect 2 "--bsp-planes wants axis or auto" -- "$RAYSTEP" render "$SCENE" -o "$TMP/g.png" --accel bsp --bsp-planes diagonal
+expect 0 "" -- "$RAYSTEP" trace "$SCENE" --pixel 100,150 --accel grid --grid-res 8,6,4 -o "$TMP/gt1.json"
+expect 0 "" -- "$RAYSTEP" trace "$SCENE" --pixel 100,150 --accel grid --grid-res 8,6,4 -o "$TMP/gt2.json"
+cmp -s "$TMP/gt1.json" "$TMP/gt2.json" && ok || bad "repeated grid traces differ"
+grep -q '"resolution":	\[8, 6, 4\]' "$TMP/gt1.json" && ok || bad "the grid trace names its resolution"
+grep -q '"kind":	"grid.cell"' "$TMP/gt1.json" && ok || bad "the grid trace has grid.cell steps"
+# The same pixel through all six accelerators: one file, one run each, all agreeing.
+expect 0 "" -- "$RAYSTEP" trace lessons/12-polygons/scene.json --pixel 100,100 --accel all -o "$TMP/all.json"
+[ "$(grep -c '"kind":	"accel.run"' "$TMP/all.json")" -eq 6 ] && ok || bad "--accel all has six runs"
+grep -q '"agree":	true' "$TMP/all.json" && ok || bad "--accel all: the six agree"
+grep -q '"accel":	"all"' "$TMP/all.json" && ok || bad "--accel all names itself"
+expect 2 "--accel wants" -- "$RAYSTEP" render "$SCENE" -o "$TMP/g.png" --accel all
+# Point location.
+expect 0 "" -- "$RAYSTEP" locate lessons/12-polygons/scene.json --point 0,0.5,0 -o "$TMP/loc.json"
+grep -q '"kind":	"bsp.locate"' "$TMP/loc.json" && ok || bad "locate traces bsp.locate steps"
+grep -q '"mode":	"locate"' "$TMP/loc.json" && ok || bad "a locate trace says so"
+expect 0 "" -- "$RAYSTEP" locate lessons/12-polygons/scene.json --point 0,0.5,0 --accel octree
+expect 2 "locate needs --accel bsp, octree or grid" -- "$RAYSTEP" locate "$SCENE" --point 0,0,0 --accel bvh
+expect 2 "locate needs --point X,Y,Z" -- "$RAYSTEP" locate "$SCENE"
+expect 2 "--point wants X,Y,Z" -- "$RAYSTEP" locate "$SCENE" --point 1,2
+expect 0 "" -- "$RAYSTEP" trace "$SCENE" --pixel 100,150 --accel bsp -o "$TMP/bt.json"
+grep -q '"kind":	"bsp.node"' "$TMP/bt.json" && ok || bad "the bsp trace has bsp.node steps"
 
 # bench prints one JSON object with the contract's fields.
 expect 0 "" -- "$RAYSTEP" bench "$SCENE" --accel bvh --size 64x48 --reps 2 --threads 2

@@ -11,7 +11,7 @@
 #include "../src/render.h"
 #include "../src/scene.h"
 
-static const rs_accel_kind kinds[] = {RS_ACCEL_BOUNDS, RS_ACCEL_BVH};
+static const rs_accel_kind kinds[] = {RS_ACCEL_BOUNDS, RS_ACCEL_BVH, RS_ACCEL_GRID, RS_ACCEL_OCTREE, RS_ACCEL_BSP};
 #define N_KINDS ((int)(sizeof kinds / sizeof kinds[0]))
 
 /* A random scene as JSON: spheres, triangles (some sharing edges in strips), planes. */

@@ -143,4 +143,54 @@ static inline cJSON *rs_t_trace_ray(const rs_scene *scene, rs_accel_kind kind, r
     return doc;
 }
 
+/* Like rs_t_trace_ray, with build options, as a whole trace document (header,
+ * accel_info, steps, hit), dumped by rs_t_dump for the schema test. Checks that the hit is the
+ * same, bit for bit, with tracing off. */
+static inline cJSON *rs_t_trace_ray_with(const rs_scene *scene, rs_accel_kind kind, const rs_accel_options *opt,
+                                         rs_ray ray, rs_hit *hit)
+{
+    rs_error err = {0};
+    rs_accel *accel = rs_accel_build_with(scene, kind, opt, &err);
+    if (accel == NULL) fail_msg("%s", err.msg);
+    const rs_methods m = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
+    rs_trace *tr = rs_trace_create(100000);
+    const rs_render_options ropt = {1, 1, 1, 1, m, false, NULL};
+    rs_trace_describe_run(tr, "test.json", scene, &ropt, kind, 0, 0);
+    rs_accel_describe(accel, rs_step_obj(rs_trace_header(tr), "accel_info"));
+    rs_accel_intersect(accel, &ray, INFINITY, &m, "primary", hit, NULL, tr);
+    rs_hit untraced;
+    rs_accel_intersect(accel, &ray, INFINITY, &m, "primary", &untraced, NULL, NULL);
+    if (untraced.prim != hit->prim || memcmp(&untraced.t, &hit->t, sizeof hit->t) != 0)
+        fail_msg("traced hit prim %d t %.17g, untraced prim %d t %.17g", hit->prim, hit->t, untraced.prim, untraced.t);
+    rs_sample first;
+    memset(&first, 0, sizeof first);
+    first.ray = ray;
+    first.hit = *hit;
+    if (hit->prim >= 0) first.shading.P = rs_ray_at(ray.P0, ray.V, hit->t);
+    rs_trace_describe_hit(tr, &first, rs_v3(0, 0, 0));
+    char *text = rs_trace_print(tr);
+    rs_t_dump(text);
+    cJSON *doc = cJSON_Parse(text);
+    free(text);
+    rs_trace_destroy(tr);
+    rs_accel_destroy(accel);
+    return doc;
+}
+
+/* The n-th element of the array under key, as a number. */
+static inline double rs_t_at(const cJSON *obj, const char *key, int n)
+{
+    const cJSON *arr = cJSON_GetObjectItemCaseSensitive(obj, key);
+    const cJSON *v = cJSON_GetArrayItem(arr, n);
+    if (!cJSON_IsNumber(v)) fail_msg("%s[%d] is not a number", key, n);
+    return v->valuedouble;
+}
+
+/* The size of the array under key (-1 when it is not an array). */
+static inline int rs_t_len(const cJSON *obj, const char *key)
+{
+    const cJSON *arr = cJSON_GetObjectItemCaseSensitive(obj, key);
+    return cJSON_IsArray(arr) ? cJSON_GetArraySize(arr) : -1;
+}
+
 #endif

@@ -37,9 +37,16 @@ static double now_ms(void)
 
 rs_accel *rs_accel_build(const rs_scene *scene, rs_accel_kind kind, rs_error *err)
 {
-    if (kind != RS_ACCEL_LIST && kind != RS_ACCEL_BOUNDS && kind != RS_ACCEL_BVH) {
-        rs_error_set(err, 2, NULL, NULL, "--accel %s is not implemented yet (available: list, bounds, bvh)",
-                     rs_accel_kind_name(kind));
+    return rs_accel_build_with(scene, kind, NULL, err);
+}
+
+rs_accel *rs_accel_build_with(const rs_scene *scene, rs_accel_kind kind, const rs_accel_options *opt,
+                              rs_error *err)
+{
+    static const rs_accel_options defaults;
+    if (opt == NULL) opt = &defaults;
+    if (kind < 0 || kind >= RS_ACCEL_COUNT) {
+        rs_error_set(err, 2, NULL, NULL, "unknown accelerator %d", (int)kind);
         return NULL;
     }
     rs_accel *accel = calloc(1, sizeof *accel);
@@ -53,6 +60,10 @@ rs_accel *rs_accel_build(const rs_scene *scene, rs_accel_kind kind, rs_error *er
     bool ok = true;
     if (kind == RS_ACCEL_BOUNDS) ok = (accel->bounds = rs_bounds_build(scene, err)) != NULL;
     if (kind == RS_ACCEL_BVH) ok = (accel->bvh = rs_bvh_build(scene, err)) != NULL;
+    if (kind == RS_ACCEL_GRID) ok = (accel->grid = rs_grid_build(scene, opt->grid_res, err)) != NULL;
+    if (kind == RS_ACCEL_BSP) ok = (accel->bsp = rs_bsp_build(scene, opt->bsp_planes, err)) != NULL;
+    if (kind == RS_ACCEL_OCTREE)
+        ok = (accel->octree = rs_octree_build(scene, opt->octree_max_depth, opt->octree_leaf_prims, err)) != NULL;
     accel->build_ms = now_ms() - start;
     if (!ok) {
         rs_accel_destroy(accel);
@@ -66,6 +77,9 @@ void rs_accel_destroy(rs_accel *accel)
     if (accel == NULL) return;
     rs_bounds_destroy(accel->bounds);
     rs_bvh_destroy(accel->bvh);
+    rs_grid_destroy(accel->grid);
+    rs_bsp_destroy(accel->bsp);
+    rs_octree_destroy(accel->octree);
     free(accel);
 }
 
@@ -73,7 +87,11 @@ double rs_accel_build_ms(const rs_accel *accel) { return accel->build_ms; }
 
 size_t rs_accel_memory(const rs_accel *accel)
 {
-    return accel->bvh != NULL ? rs_bvh_memory(accel->bvh) : 0;
+    if (accel->bvh != NULL) return rs_bvh_memory(accel->bvh);
+    if (accel->grid != NULL) return rs_grid_memory(accel->grid);
+    if (accel->bsp != NULL) return rs_bsp_memory(accel->bsp);
+    if (accel->octree != NULL) return rs_octree_memory(accel->octree);
+    return 0;
 }
 
 void rs_accel_describe(const rs_accel *accel, rs_step *out)
@@ -82,6 +100,9 @@ void rs_accel_describe(const rs_accel *accel, rs_step *out)
     rs_step_str(out, "kind", rs_accel_kind_name(accel->kind));
     if (accel->bounds != NULL) rs_bounds_describe(accel->bounds, out);
     if (accel->bvh != NULL) rs_bvh_describe(accel->bvh, out);
+    if (accel->grid != NULL) rs_grid_describe(accel->grid, out);
+    if (accel->bsp != NULL) rs_bsp_describe(accel->bsp, out);
+    if (accel->octree != NULL) rs_octree_describe(accel->octree, out);
 }
 
 /* The structure's own search (the closest-hit loop over what it selects). */
@@ -91,11 +112,42 @@ RS_TWIN bool search(const rs_accel *accel, const rs_ray *ray, const rs_methods *
     switch (accel->kind) {
     case RS_ACCEL_BOUNDS: return rs_bounds_intersect(accel, ray, m, hit, stats, tr);
     case RS_ACCEL_BVH: return rs_bvh_intersect(accel, ray, m, hit, stats, tr);
+    case RS_ACCEL_GRID: return rs_grid_intersect(accel, ray, m, hit, stats, tr);
+    case RS_ACCEL_BSP: return rs_bsp_intersect(accel, ray, m, hit, stats, tr);
+    case RS_ACCEL_OCTREE: return rs_octree_intersect(accel, ray, m, hit, stats, tr);
     default: return rs_list_intersect(accel, ray, m, hit, stats, tr);
     }
 }
 
 rs_accel_kind rs_accel_get_kind(const rs_accel *accel) { return accel->kind; }
+
+int rs_accel_locate(const rs_accel *accel, rs_vec3 P, rs_step *cell, rs_trace *tr, rs_error *err)
+{
+    if (accel->bsp != NULL) return rs_bsp_locate(accel->bsp, P, cell, tr);
+    if (accel->octree != NULL) return rs_octree_locate(accel->octree, P, cell, tr);
+    if (accel->grid != NULL) return rs_grid_locate(accel->grid, P, cell, tr);
+    rs_error_set(err, 2, NULL, NULL, "locate needs --accel bsp, octree or grid (cells), not %s",
+                 rs_accel_kind_name(accel->kind));
+    return -2;
+}
+
+double rs_accel_scene_pad(rs_vec3 lo, rs_vec3 hi)
+{
+    const rs_vec3 ext = rs_sub(hi, lo);
+    const double scale = fmax(fmax(fmax(fabs(lo.x), fabs(hi.x)), fmax(fabs(lo.y), fabs(hi.y))),
+                              fmax(fmax(fabs(lo.z), fabs(hi.z)), fmax(ext.x, fmax(ext.y, ext.z))));
+    return 1e-9 * scale;
+}
+
+bool rs_accel_padded_bounds(const rs_scene *scene, int k, double pad, rs_vec3 *lo, rs_vec3 *hi)
+{
+    rs_prim_bounds(scene, k, lo, hi);
+    if (!rs_vfinite(*lo) || !rs_vfinite(*hi)) return false;
+    rs_pad_box(lo, hi);
+    *lo = rs_sub(*lo, rs_v3(pad, pad, pad));
+    *hi = rs_add(*hi, rs_v3(pad, pad, pad));
+    return true;
+}
 
 void rs_accel_record_candidate(rs_trace *tr, int k, int object, bool line_hits, double t, bool accepted,
                                const char *reason, double min_t)

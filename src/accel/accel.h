@@ -37,10 +37,28 @@ typedef struct rs_stats {
 
 typedef struct rs_accel rs_accel;
 
+/* How a BSP tree chooses its split planes. */
+typedef enum rs_bsp_planes {
+    RS_BSP_AXIS,        /* axis-aligned planes by SAH: a kd-tree (the default) */
+    RS_BSP_AUTO         /* the planes of the scene's polygons and triangles: the classic auto-partition */
+} rs_bsp_planes;
+
+/* Build options. A zeroed struct asks for every default. */
+typedef struct rs_accel_options {
+    int grid_res[3];          /* grid: cells along x, y, z; all 0: the resolution heuristic (grid.c) */
+    rs_bsp_planes bsp_planes; /* bsp: which planes split the space */
+    int octree_max_depth;     /* octree: deepest level (root 0); 0: the default, 10 */
+    int octree_leaf_prims;    /* octree: a cell holding at most this many is a leaf; 0: the default, 8 */
+} rs_accel_options;
+
 /* Builds the structure over the scene's primitives. Returns NULL and fills err
- * when the kind is unknown or out of memory. The scene must outlive it; it is
- * read-only afterwards and may be shared by threads. Free with rs_accel_destroy. */
+ * when the kind is unknown, the options are out of range (status 2) or memory
+ * runs out (status 1). The scene must outlive it; it is read-only afterwards and
+ * may be shared by threads. Free with rs_accel_destroy. */
 rs_accel *rs_accel_build(const rs_scene *scene, rs_accel_kind kind, rs_error *err);
+/* The same with options; opt may be NULL (every default). */
+rs_accel *rs_accel_build_with(const rs_scene *scene, rs_accel_kind kind, const rs_accel_options *opt,
+                              rs_error *err);
 void rs_accel_destroy(rs_accel *accel);
 rs_accel_kind rs_accel_get_kind(const rs_accel *accel);
 
@@ -53,6 +71,13 @@ bool rs_accel_intersect(const rs_accel *accel, const rs_ray *ray, double t_max, 
 /* Milliseconds the build took; bytes the structure holds beyond the scene. */
 double rs_accel_build_ms(const rs_accel *accel);
 size_t rs_accel_memory(const rs_accel *accel);
+
+/* Point location (lecture, BSP trees: "in which cell is the point?"): descends the
+ * structure to the cell holding P, recording one step per node visited, and adds
+ * the result (inside, node or cell index, its primitives) to `cell`. Returns the
+ * node or cell index, −1 when P lies outside the structure; −2 with err (status 2)
+ * for the kinds without cells (list, bounds, bvh). */
+int rs_accel_locate(const rs_accel *accel, rs_vec3 P, rs_step *cell, rs_trace *tr, rs_error *err);
 
 /* Adds the structure's summary (kind, node count, depth, SAH cost...) to out. */
 void rs_accel_describe(const rs_accel *accel, rs_step *out);

@@ -10,6 +10,9 @@
 
 typedef struct rs_bounds_accel rs_bounds_accel;
 typedef struct rs_bvh rs_bvh;
+typedef struct rs_grid rs_grid;
+typedef struct rs_octree rs_octree;
+typedef struct rs_bsp rs_bsp;
 
 struct rs_accel {
     rs_accel_kind kind;
@@ -17,6 +20,9 @@ struct rs_accel {
     double build_ms;          /* time spent building */
     rs_bounds_accel *bounds;  /* kind == RS_ACCEL_BOUNDS */
     rs_bvh *bvh;              /* kind == RS_ACCEL_BVH */
+    rs_grid *grid;            /* kind == RS_ACCEL_GRID */
+    rs_octree *octree;        /* kind == RS_ACCEL_OCTREE */
+    rs_bsp *bsp;              /* kind == RS_ACCEL_BSP */
 };
 
 /* The interval [t_in, t_out] of the ray inside the box [lo, hi], clipped to
@@ -115,5 +121,92 @@ bool rs_bvh_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods
                       rs_hit *hit, rs_stats *stats, rs_trace *tr);
 void rs_bvh_describe(const rs_bvh *bvh, rs_step *out);
 size_t rs_bvh_memory(const rs_bvh *bvh);
+
+/* A primitive's box for the cell-based structures (grid, octree, BSP): its bounds
+ * padded both relative to themselves (rs_pad_box) and by `pad`, an absolute margin
+ * from the scene's size. A primitive touching a cell boundary, or lying within
+ * rounding of it, is then listed on both sides, so that the rounding of a walk's
+ * cell boundaries never loses it. False for an unbounded primitive (a plane). */
+bool rs_accel_padded_bounds(const rs_scene *scene, int k, double pad, rs_vec3 *lo, rs_vec3 *hi);
+
+/* The absolute margin for rs_accel_padded_bounds: 1e-9 of the largest coordinate
+ * or extent of the bounded primitives' box [lo, hi]. */
+double rs_accel_scene_pad(rs_vec3 lo, rs_vec3 hi);
+
+/* grid.c: a uniform grid walked by 3D-DDA. res: cells per axis, or all 0 for the
+ * heuristic. NULL with err (status 2) when res asks for too many cells or
+ * references, (status 1) when out of memory. */
+rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], rs_error *err);
+void rs_grid_destroy(rs_grid *g);
+bool rs_grid_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m,
+                       rs_hit *hit, rs_stats *stats, rs_trace *tr);
+void rs_grid_describe(const rs_grid *g, rs_step *out);
+size_t rs_grid_memory(const rs_grid *g);
+/* Cells per axis; false when the grid holds no bounded primitive (and so no cells). */
+bool rs_grid_resolution(const rs_grid *g, int n[3]);
+/* The box of cell (i, j, k), with the very boundaries the walk computes:
+ * lo = min + i·size, hi = lo + size. */
+void rs_grid_cell_box(const rs_grid *g, int i, int j, int k, rs_vec3 *lo, rs_vec3 *hi);
+/* The primitives listed in cell (i, j, k): *count of them from the returned array. */
+const int32_t *rs_grid_cell_prims(const rs_grid *g, int i, int j, int k, int *count);
+
+/* bsp.c: a BSP tree (RayTreeIntersect), split planes from `planes`. NULL with err
+ * (status 1) when out of memory. */
+rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err);
+void rs_bsp_destroy(rs_bsp *t);
+bool rs_bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m,
+                      rs_hit *hit, rs_stats *stats, rs_trace *tr);
+void rs_bsp_describe(const rs_bsp *t, rs_step *out);
+size_t rs_bsp_memory(const rs_bsp *t);
+
+/* octree.c: an octree walked leaf to neighbouring leaf. max_depth 0 and leaf_prims
+ * 0 ask for the defaults (10 and 8). NULL with err (status 2) for values out of
+ * range, (status 1) when out of memory. */
+rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims, rs_error *err);
+void rs_octree_destroy(rs_octree *o);
+bool rs_octree_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m,
+                         rs_hit *hit, rs_stats *stats, rs_trace *tr);
+void rs_octree_describe(const rs_octree *o, rs_step *out);
+size_t rs_octree_memory(const rs_octree *o);
+
+/* Point location: the node or cell holding P (−1 when P is outside the structure),
+ * one step per node descended (bsp.locate, octree.locate, grid.locate); `cell`
+ * receives the result (inside, node or index, prims). */
+int rs_bsp_locate(const rs_bsp *t, rs_vec3 P, rs_step *cell, rs_trace *tr);
+int rs_octree_locate(const rs_octree *o, rs_vec3 P, rs_step *cell, rs_trace *tr);
+int rs_grid_locate(const rs_grid *g, rs_vec3 P, rs_step *cell, rs_trace *tr);
+
+/* The 3D-DDA walk (Amanatides & Woo), one cell per call:
+ *     rs_grid_walk w; rs_grid_cell c;
+ *     if (rs_grid_walk_begin(&w, grid, ray, tr)) while (rs_grid_walk_next(&w, &c, tr)) { ... }
+ * The cells come in the order the ray crosses them, from the one holding the entry
+ * point (P0 itself when it starts inside). */
+typedef struct rs_grid_walk {
+    const rs_grid *grid;
+    rs_vec3 P0, V;
+    int ijk[3];         /* the next cell to report */
+    int step[3];        /* +1, −1, or 0 when V's component is ±0 (that axis is never crossed) */
+    double tMax[3];     /* t where the ray crosses the next cell boundary along each axis (∞ for step 0) */
+    double tDelta[3];   /* t between two boundaries along each axis: size / |V| (∞ for step 0) */
+    double t;           /* where the next cell is entered */
+    double t_end;       /* where the ray leaves the grid's box (conservative) */
+    bool done;
+} rs_grid_walk;
+
+typedef struct rs_grid_cell {
+    int ijk[3];         /* i j k */
+    long index;         /* i + nx·(j + ny·k) */
+    double t_entry, t_exit;
+    double tMax[3];     /* the three crossings compared to choose the next axis */
+    int next_axis;      /* 0, 1, 2: the axis crossed into the next cell; −1: the ray leaves the grid */
+    rs_step *step;      /* traced: the open grid.cell step (the caller closes it); NULL otherwise */
+} rs_grid_cell;
+
+/* Starts the walk: false when the ray misses the grid (or it has no cells). Traced,
+ * it records the `grid.setup` step. */
+bool rs_grid_walk_begin(rs_grid_walk *w, const rs_grid *g, const rs_ray *ray, rs_trace *tr);
+/* The next cell along the ray, or false after the last one. Traced, it opens a
+ * `grid.cell` step left open in cell->step for the caller's primitive tests. */
+bool rs_grid_walk_next(rs_grid_walk *w, rs_grid_cell *cell, rs_trace *tr);
 
 #endif

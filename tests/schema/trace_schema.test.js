@@ -57,6 +57,26 @@ test('traces from the command line, with every method and a truncation, are vali
   fs.rmSync(tmp, { recursive: true, force: true });
 });
 
+test('traces of every accelerator, of --accel all and of locate are valid', () => {
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'raystep-schema-'));
+  const scene = 'lessons/12-polygons/scene.json';
+  const runs = [
+    ['trace', scene, '--pixel', '100,100', '--accel', 'grid'],
+    ['trace', scene, '--pixel', '100,100', '--accel', 'octree'],
+    ['trace', scene, '--pixel', '100,100', '--accel', 'bsp', '--bsp-planes', 'auto'],
+    ['trace', scene, '--pixel', '100,100', '--accel', 'all'],
+    ['locate', scene, '--point', '0,0.5,0'],
+    ['locate', scene, '--point', '0,0.5,0', '--accel', 'octree'],
+    ['locate', scene, '--point', '0,0.5,0', '--accel', 'grid'],
+  ];
+  runs.forEach((args, k) => {
+    const out = path.join(tmp, `a${k}.json`);
+    execFileSync(raystep, [...args, '-o', out], { cwd: root });
+    assertValid(out, JSON.parse(fs.readFileSync(out, 'utf8')));
+  });
+  fs.rmSync(tmp, { recursive: true, force: true });
+});
+
 test('the schema rejects broken traces', () => {
   const file = jsonFiles(path.join(root, 'traces'))[0];
   const good = JSON.parse(fs.readFileSync(file, 'utf8'));
