@@ -100,8 +100,23 @@ demo: $(BUILD)/raystep
 notrace:
 	$(MAKE) BUILD=$(BUILD)/notrace EXTRA_CFLAGS=-DRS_NO_TRACE all
 
+# Intel Embree 3 beside raystep in `make bench`, when installed (optional: raystep
+# itself never links it). pkg-config first; Debian's libembree-dev ships no .pc file,
+# so then a test link against -lembree3. Evaluated only by the bench recipes.
+EMBREE_CFLAGS = $(shell pkg-config --cflags embree3 2>/dev/null)
+EMBREE_LIBS = $(shell pkg-config --exists embree3 2>/dev/null && pkg-config --libs embree3 || \
+	{ printf '\043include <embree3/rtcore.h>\nint main(void) { return rtcGetDeviceError(0) != 0; }\n' | \
+	  $(CC) -x c - -lembree3 -o /dev/null 2>/dev/null && echo -lembree3; })
+
+$(BUILD)/bench/embree_bench: tests/bench/embree_bench.c $(LIB_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) $(EMBREE_CFLAGS) -o $@ $< $(LIB_OBJ) $(LDFLAGS_ALL) $(LDLIBS_ALL) $(EMBREE_LIBS)
+
 bench: $(BUILD)/raystep notrace
-	RAYSTEP=$(BUILD)/raystep NOTRACE=$(BUILD)/notrace/raystep bash tests/bench/run.sh
+	@if [ -n "$(EMBREE_LIBS)" ]; then $(MAKE) --no-print-directory $(BUILD)/bench/embree_bench; \
+	 else echo "bench: Embree 3 not found (apt-get install libembree-dev): raystep only"; rm -f $(BUILD)/bench/embree_bench; fi
+	RAYSTEP=$(BUILD)/raystep NOTRACE=$(BUILD)/notrace/raystep BENCH_OUT=$(BUILD)/bench \
+	EMBREE=$$(test -x $(BUILD)/bench/embree_bench && echo $(BUILD)/bench/embree_bench) bash tests/bench/run.sh
 
 install: $(BUILD)/raystep
 	install -d $(DESTDIR)$(PREFIX)/bin

@@ -357,7 +357,7 @@ static int run_bench(const cli *c, const rs_scene *scene, const rs_accel *accel)
     if (!rs_bench_run(scene, accel, &opt, &r, &err)) return fail(&err);
     const double rays = r.rays > 0 ? (double)r.rays : 1.0;
     printf("{\"accel\": \"%s\", \"threads\": %d, \"rays\": %ld, \"primitives\": %d, \"build_ms\": %.3f, "
-           "\"mrays_best\": %.4f, \"mrays_median\": %.4f, \"primitive_tests_per_ray\": %.4f, "
+           "\"mrays_best\": %.6g, \"mrays_median\": %.6g, \"primitive_tests_per_ray\": %.4f, "
            "\"node_visits_per_ray\": %.4f, \"accel_bytes\": %zu, \"reps\": %d}\n",
            rs_accel_kind_name(rs_accel_get_kind(accel)), opt.threads, r.rays, scene->n_prims, rs_accel_build_ms(accel),
            rays / r.best_s * 1e-6, rays / r.median_s * 1e-6, (double)r.stats.prim_tests / rays,

@@ -157,7 +157,9 @@ static void compare_on_random_rays(uint64_t seed, int n_spheres, int n_strips, i
         for (int a = 0; a < N_KINDS; a++) {
             rs_hit got;
             rs_accel_intersect(acc[a], &ray, INFINITY, &m, "primary", &got, NULL, NULL);
-            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0)
+            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0 ||
+                memcmp(&got.is.alpha, &want.is.alpha, sizeof got.is.alpha) != 0 ||
+                memcmp(&got.is.beta, &want.is.beta, sizeof got.is.beta) != 0)
                 fail_msg("seed %llu ray %d (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): %s hit prim %d t %.17g, "
                          "list prim %d t %.17g", (unsigned long long)seed, k, ray.P0.x, ray.P0.y, ray.P0.z, ray.V.x,
                          ray.V.y, ray.V.z, rs_accel_kind_name(kinds[a]), got.prim, got.t, want.prim, want.t);
@@ -223,6 +225,178 @@ static void ties_at_equal_t_go_to_the_lower_index_everywhere(void **state)
         }
         rs_accel_destroy(acc);
     }
+    rs_scene_destroy(scene);
+}
+
+/* The hit of brute force, bit for bit: primitive, t and the barycentric weights. */
+static void assert_same_hit(const rs_hit *got, const rs_hit *want, const char *what, const rs_ray *ray, long k)
+{
+    if (got->prim != want->prim || memcmp(&got->t, &want->t, sizeof got->t) != 0 ||
+        (want->prim >= 0 && (memcmp(&got->is.alpha, &want->is.alpha, sizeof got->is.alpha) != 0 ||
+                             memcmp(&got->is.beta, &want->is.beta, sizeof got->is.beta) != 0)))
+        fail_msg("%s ray %ld (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): bvh prim %d t %.17g alpha %.17g, "
+                 "list prim %d t %.17g alpha %.17g", what, k, ray->P0.x, ray->P0.y, ray->P0.z, ray->V.x, ray->V.y,
+                 ray->V.z, got->prim, got->t, got->is.alpha, want->prim, want->t, want->is.alpha);
+}
+
+/* A wavy height field of (n × n × 2) triangles sharing edges and vertices, scaled
+ * by `scale` about the origin: JSON triangle objects. *P (n + 1)² vertices, kept. */
+static char *grid_scene(int n, double scale, rs_vec3 *P)
+{
+    for (int j = 0; j <= n; j++)
+        for (int i = 0; i <= n; i++) {
+            const double x = (2.0 * i / n) - 1.0, y = (2.0 * j / n) - 1.0;
+            P[(j * (n + 1)) + i] = rs_scale(rs_v3(x, y, 0.25 * sin(3.0 * x) * cos(2.0 * y)), scale);
+        }
+    size_t cap = ((size_t)n * n * 800) + 1024, len = 0;
+    char *s = malloc(cap);
+    len += (size_t)snprintf(s + len, cap - len, "{\"camera\": {\"eye\": [0, 0, %.17g], \"towards\": [0, 0, -1], "
+                                                "\"up\": [0, 1, 0]}, \"objects\": [", 3.0 * scale);
+    const char *sep = "";
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++) {
+            const rs_vec3 a = P[(j * (n + 1)) + i], b = P[(j * (n + 1)) + i + 1], c = P[((j + 1) * (n + 1)) + i + 1],
+                          d = P[((j + 1) * (n + 1)) + i];
+            len += (size_t)snprintf(s + len, cap - len,
+                                    "%s{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, "
+                                    "%.17g], [%.17g, %.17g, %.17g]]},{\"type\": \"triangle\", \"vertices\": [[%.17g, "
+                                    "%.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}",
+                                    sep, a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, a.x, a.y, a.z, c.x, c.y, c.z, d.x,
+                                    d.y, d.z);
+            sep = ",";
+        }
+    snprintf(s + len, cap - len, "]}");
+    return s;
+}
+
+/* Rays at the grid's vertices, edge midpoints and cell centres (where the edge
+ * test's signs are exactly or nearly zero), from random origins and straight down
+ * with ±0 components; plus rays whose direction has a component of 1e-30 (untame:
+ * the BVH takes its double paths). */
+static rs_ray grid_ray(const rs_vec3 *P, int n, double scale, rs_rng *rng, long k)
+{
+    const int i = (int)(rs_rng_uniform(rng) * n), j = (int)(rs_rng_uniform(rng) * n);
+    const rs_vec3 a = P[(j * (n + 1)) + i], b = P[(j * (n + 1)) + i + 1], c = P[((j + 1) * (n + 1)) + i + 1];
+    rs_vec3 target;
+    switch (k % 5) {
+    case 0: target = a; break;
+    case 1: target = rs_scale(rs_add(a, b), 0.5); break;
+    case 2: target = rs_scale(rs_add(a, c), 0.5); break;   /* on the diagonal both triangles share */
+    case 3: target = rs_scale(rs_add(rs_add(a, b), c), 1.0 / 3.0); break;
+    default: target = rs_v3(rs_rng_range(rng, -scale, scale), rs_rng_range(rng, -scale, scale), 0.0); break;
+    }
+    rs_ray r;
+    if (k % 7 == 0) {
+        r.P0 = rs_v3(target.x, target.y, 2.0 * scale);
+        r.V = rs_v3((k % 14 == 0) ? -0.0 : 0.0, (k % 21 == 0) ? -0.0 : 0.0, -1.0);
+    } else if (k % 11 == 0) {
+        r.P0 = rs_v3(target.x, target.y, 2.0 * scale);
+        r.V = rs_normalize(rs_v3(1e-30, -1e-30, -1.0));
+    } else {
+        r.P0 = rs_v3(rs_rng_range(rng, -2, 2) * scale, rs_rng_range(rng, -2, 2) * scale, rs_rng_range(rng, 0.3, 3) * scale);
+        if (k % 13 == 0) {
+            /* Starting on a vertex, toward a point off the grid lines: a ray from a vertex
+             * along a grid line can lie in the plane of an edge and nearly in a triangle's
+             * plane, where the lecture's edge test accepts a t whose point is outside the
+             * triangle (two of its signs are 0), beyond any box (pinned: P0 = vertex
+             * (−1/6, −1/3, z)·10^12 along (0.87, 0, 0.49) on the 12×12 grid). */
+            r.P0 = a;
+            target = rs_v3(rs_rng_range(rng, -scale, scale), rs_rng_range(rng, -scale, scale), 0.0);
+        }
+        const rs_vec3 d = rs_sub(target, r.P0);
+        r.V = rs_length(d) > 0.0 ? rs_normalize(d) : rs_v3(0, 0, -1);
+    }
+    return r;
+}
+
+static void compare_on_grid(int n, double scale, int n_rays, uint64_t seed)
+{
+    rs_vec3 *P = malloc((size_t)(n + 1) * (n + 1) * sizeof *P);
+    char *json = grid_scene(n, scale, P);
+    rs_error err = {0};
+    rs_scene *scene = rs_scene_parse(json, "grid.json", NULL, &err);
+    if (scene == NULL) fail_msg("scale %g: %s: %s", scale, err.path, err.msg);
+    rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err), *bvh = rs_accel_build(scene, RS_ACCEL_BVH, &err);
+    assert_non_null(bvh);
+    const rs_methods m = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
+    rs_rng rng = {seed};
+    int hits = 0;
+    char what[64];
+    snprintf(what, sizeof what, "grid scale %g seed %llu", scale, (unsigned long long)seed);
+    for (long k = 0; k < n_rays; k++) {
+        const rs_ray ray = grid_ray(P, n, scale, &rng, k);
+        rs_hit want, got;
+        rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
+        rs_accel_intersect(bvh, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
+        assert_same_hit(&got, &want, what, &ray, k);
+        hits += want.prim >= 0;
+    }
+    /* Below RS_T_EPS everything is "behind": tiny scales agree on missing. */
+    if (scale >= 1e-3) assert_true(hits > n_rays / 2);
+    rs_accel_destroy(bvh);
+    rs_accel_destroy(list);
+    rs_scene_destroy(scene);
+    free(json);
+    free(P);
+}
+
+/* The BVH decides most triangle tests in float four at a time and falls back on the
+ * lecture's test only in doubt (bvh.c, edges4): on a mesh of shared edges and
+ * vertices, every hit is still brute force's, bit for bit, t and weights. */
+static void bvh_matches_brute_force_on_a_mesh_at_its_vertices_and_edges(void **state)
+{
+    (void)state;
+    compare_on_grid(40, 1.0, 40000, 17);
+}
+
+/* Coordinates beyond the float tests' tame range (|x| ≥ 2^40, or nonzero below
+ * 2^-60) take the double paths; near its edges the float paths must still agree. */
+static void bvh_matches_brute_force_at_every_scale(void **state)
+{
+    (void)state;
+    const double scales[] = {1e-30, 1e-17, 1e-6, 1e5, 1e11, 1e12, 1e13, 1e20};
+    for (size_t k = 0; k < sizeof scales / sizeof scales[0]; k++) compare_on_grid(12, scales[k], 6000, 100 + k);
+}
+
+/* The shared bunny, when the meshes are at hand (RS_MESH_DIR, or ../shared/data/meshes):
+ * camera rays and rays aimed at its vertices and edge midpoints. */
+static void bvh_matches_brute_force_on_the_bunny(void **state)
+{
+    (void)state;
+    const char *dir = getenv("RS_MESH_DIR") != NULL ? getenv("RS_MESH_DIR") : "../shared/data/meshes";
+    char obj[1024], json[2048];
+    snprintf(obj, sizeof obj, "%s/stanford-bunny.obj", dir);
+    FILE *fp = fopen(obj, "r");
+    if (fp == NULL) skip();
+    fclose(fp);
+    snprintf(json, sizeof json,
+             "{\"camera\": {\"eye\": [-0.016, 0.11, 0.27], \"towards\": [0, -0.03, -1], \"up\": [0, 1, 0], "
+             "\"half_angle\": 22}, \"image\": {\"width\": 64, \"height\": 48}, "
+             "\"objects\": [{\"type\": \"mesh\", \"file\": \"%s\"}]}", obj);
+    rs_error err = {0};
+    rs_scene *scene = rs_scene_parse(json, "bunny.json", NULL, &err);
+    if (scene == NULL) fail_msg("%s: %s", obj, err.msg);
+    rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err), *bvh = rs_accel_build(scene, RS_ACCEL_BVH, &err);
+    const rs_methods m = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
+    rs_rng rng = {99};
+    for (long k = 0; k < 1500; k++) {
+        rs_ray ray;
+        if (k % 2 == 0) {
+            ray.P0 = scene->camera.eye;
+            const rs_tri *t = &scene->tris[(int)(rs_rng_uniform(&rng) * scene->n_tris)];
+            const rs_vec3 A = scene->vertices[t->v[0]], B = scene->vertices[t->v[1]];
+            ray.V = rs_normalize(rs_sub((k % 4 == 0) ? A : rs_scale(rs_add(A, B), 0.5), ray.P0));
+        } else {
+            ray.P0 = rs_v3(rs_rng_range(&rng, -0.3, 0.3), rs_rng_range(&rng, -0.2, 0.4), rs_rng_range(&rng, -0.3, 0.3));
+            ray.V = rs_normalize(rs_v3(rs_rng_range(&rng, -1, 1), rs_rng_range(&rng, -1, 1), rs_rng_range(&rng, -1, 1)));
+        }
+        rs_hit want, got;
+        rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
+        rs_accel_intersect(bvh, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
+        assert_same_hit(&got, &want, "bunny", &ray, k);
+    }
+    rs_accel_destroy(bvh);
+    rs_accel_destroy(list);
     rs_scene_destroy(scene);
 }
 
@@ -294,6 +468,9 @@ int main(void)
         cmocka_unit_test(accelerators_match_brute_force_with_the_other_methods),
         cmocka_unit_test(ties_at_equal_t_go_to_the_lower_index_everywhere),
         cmocka_unit_test(accelerators_match_brute_force_on_a_mesh),
+        cmocka_unit_test(bvh_matches_brute_force_on_a_mesh_at_its_vertices_and_edges),
+        cmocka_unit_test(bvh_matches_brute_force_at_every_scale),
+        cmocka_unit_test(bvh_matches_brute_force_on_the_bunny),
         cmocka_unit_test(lesson_images_are_byte_identical_for_every_accelerator),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -78,18 +78,35 @@ RS_COLD void rs_accel_record_candidate(rs_trace *tr, int k, int object, bool lin
  * the lecture's "if (t < min_t) { min_t = t; min_primitive = k; }". Records one
  * `scene.closest` step with the decision. Returns true when it was accepted.
  * An RS_TWIN body: accelerators inline it into their traced and untraced loops. */
+/* The lecture's "if (t < min_t) { min_t = t; ... }", with t > ε for "in front".
+ * At equal t the lower primitive index wins, whatever order an accelerator visits
+ * them in, so every accelerator returns the hit of brute force. */
+static inline bool rs_accel_closer(double t, int k, const rs_hit *hit)
+{
+    return t > RS_T_EPS && (t < hit->t || (t == hit->t && hit->prim >= 0 && k < hit->prim));
+}
+
 RS_TWIN bool rs_accel_try_prim(const rs_scene *scene, int k, const rs_ray *ray, const rs_methods *m,
                       rs_hit *hit, rs_stats *stats, rs_trace *tr)
 {
     rs_isect is;
-    const int object = scene->prim_object[k];
     if (stats != NULL) stats->prim_tests++;
+    if (!RS_TRACING(tr)) {
+        /* A triangle whose plane is crossed behind the origin or beyond min_t cannot
+         * be accepted, inside or not: its t is the one the test computes (the same
+         * rs_triangle_plane_t), so skipping the inside test changes no decision.
+         * The trace keeps every test whole. */
+        const rs_prim p = scene->prims[k];
+        if (rs_prim_kind(p) == RS_SHAPE_TRIANGLE) {
+            const rs_tri *t3 = &scene->tris[rs_prim_index(p)];
+            double VdotN, P0dotN, t;
+            if (!rs_triangle_plane_t(t3->N, t3->d, ray, &VdotN, &P0dotN, &t) || !rs_accel_closer(t, k, hit))
+                return false;
+        }
+    }
+    const int object = scene->prim_object[k];
     const bool line_hits = rs_prim_intersect(scene, k, ray, m, object, &is, tr);
-    /* The lecture's "if (t < min_t) { min_t = t; ... }", with t > ε for "in front".
-     * At equal t the lower primitive index wins, whatever order an accelerator
-     * visits them in, so every accelerator returns the hit of brute force. */
-    const bool accepted = line_hits && is.t > RS_T_EPS &&
-                          (is.t < hit->t || (is.t == hit->t && hit->prim >= 0 && k < hit->prim));
+    const bool accepted = line_hits && rs_accel_closer(is.t, k, hit);
     if (RS_TRACING(tr)) {
         const char *reason = !line_hits ? "miss" : !(is.t > RS_T_EPS) ? "behind" : accepted ? "hit" : "farther";
         rs_accel_record_candidate(tr, k, object, line_hits, is.t, accepted, reason, accepted ? is.t : hit->t);

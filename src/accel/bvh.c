@@ -1,40 +1,129 @@
-/* bvh.c: a bounding volume hierarchy over primitives, built with binned SAH.
+/* bvh.c: a bounding volume hierarchy over primitives, built with binned SAH, four
+ * children per node.
  * Lesson 15: boxes inside boxes; a ray visits the nearer child first and skips any
- * node it enters beyond min_t. */
+ * node it enters beyond min_t.
+ *
+ * Layout. Each node holds the boxes of its (up to) four children side by side in
+ * float (structure of arrays), so that one ray is tested against all four at once
+ * with SSE; a child is another node or a leaf, a run of slots in bvh->prims. The
+ * tree is built top-down: a node's range is split in two by binned SAH, then the
+ * child with the largest surface is split again, until four children or none worth
+ * splitting (the binary SAH tree, collapsed as it is built).
+ *
+ * Node ids, as the trace names them: an interior node is its index in nodes (the
+ * root is 0); a leaf is n_nodes + its first slot in prims (unique, and stored
+ * nowhere).
+ *
+ * Exact: the hit is always list's, bit for bit. Boxes are conservative: primitive
+ * bounds are rounded outward to float, and every child box is padded as rs_pad_box
+ * pads and rounded outward again. The float slab test (box4) rounds the ray's
+ * origin away from each plane and scales 1/V by 1 ∓ 8u, so its t_in is below the
+ * exact one and its t_out above. In a leaf, edges4 settles most triangles four at
+ * a time in float with a proven error bound (sure miss, sure inside); only the
+ * doubtful ones run the lecture's test, and a sure inside still takes its t from
+ * the test's own plane step. Rays or scenes outside the ranges those bounds need
+ * (tame_point, tame_dir) take the double slab test and the lecture's test only.
+ * The trace runs the same traversal and records each node it reaches. */
 #include "accel_int.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-#define BVH_BINS 12
-#define BVH_MAX_DEPTH 60      /* deeper subtrees become leaves: the traversal stack is fixed */
-#define BVH_STACK (BVH_MAX_DEPTH + 2)
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#define BVH_SSE 1
+#else
+#define BVH_SSE 0
+#endif
+
+#define BVH_WIDTH 4
+#define BVH_BINS 16
+#define BVH_MAX_DEPTH 48      /* deeper subtrees become leaves: the traversal stack is fixed */
+#define BVH_STACK ((3 * BVH_MAX_DEPTH) + 8)
+#define BVH_LEAF_MIN 2        /* ranges of this many primitives or fewer are always leaves */
 #define BVH_LEAF_MAX 8        /* SAH may stop splitting at this many primitives or fewer */
 #define BVH_COST_TRAVERSE 1.0
 #define BVH_COST_INTERSECT 1.5
+#define BVH_EMPTY UINT32_MAX  /* child of an unused slot (its box is empty: lo = +inf, hi = -inf) */
+#define BVH_TAME 0x1p40       /* coordinates the float tests bound safely (see prepare_ray) */
 
-/* 32 bytes: bounds in float, rounded outward from padded double bounds. */
+/* 128 bytes, two cache lines. */
 typedef struct bvh_node {
-    float lo[3];
-    uint32_t first;     /* leaf: first slot in bvh->prims; interior: index of the left child (right = left + 1) */
-    float hi[3];
-    uint32_t count;     /* leaf: number of primitives (> 0); interior: 0 */
+    _Alignas(16) float box[6][BVH_WIDTH];   /* rows lo.x lo.y lo.z hi.x hi.y hi.z, one lane per child */
+    uint32_t child[BVH_WIDTH]; /* interior child: its index in nodes; leaf: its first slot in prims; BVH_EMPTY */
+    uint32_t count[BVH_WIDTH]; /* leaf: its number of primitives (> 0); interior child or empty slot: 0 */
 } bvh_node;
 
 struct rs_bvh {
     bvh_node *nodes;
     int n_nodes, n_leaves, depth;
+    bvh_node top;           /* slot 0: the root's box and reference; the other slots empty */
+    bool tame;              /* the root box lies within ±BVH_TAME: the float slab test applies */
+    bool tame_vertices;     /* every vertex coordinate is 0 or within [2^-60, 2^40): see edges4 */
     int32_t *prims;         /* primitive indices, leaf by leaf */
+    int32_t *tri_of;        /* per slot of prims: the triangle's index in scene->tris, or -1 */
     int n_prims;
     int32_t *unbounded;     /* primitives without bounds (planes): tested for every ray */
     int n_unbounded;
     double sah_cost;        /* the tree's SAH cost, relative to the root's area */
 };
 
+/* ---------------------------------------------------------------- build */
+
+/* Four floats, with SSE when there is SSE: the builder's bounds are x, y, z and an
+ * unused fourth lane. */
+#if BVH_SSE
+typedef __m128 v4;
+static inline v4 v4_load(const float *p) { return _mm_load_ps(p); }
+static inline void v4_store(float *p, v4 a) { _mm_store_ps(p, a); }
+static inline v4 v4_set1(float x) { return _mm_set1_ps(x); }
+static inline v4 v4_min(v4 a, v4 b) { return _mm_min_ps(a, b); }
+static inline v4 v4_max(v4 a, v4 b) { return _mm_max_ps(a, b); }
+static inline v4 v4_add(v4 a, v4 b) { return _mm_add_ps(a, b); }
+static inline v4 v4_sub(v4 a, v4 b) { return _mm_sub_ps(a, b); }
+static inline v4 v4_mul(v4 a, v4 b) { return _mm_mul_ps(a, b); }
+static inline void v4_trunc(v4 a, int32_t *out) { _mm_storeu_si128((__m128i *)out, _mm_cvttps_epi32(a)); }
+static inline v4 v4_abs(v4 a) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), a); }
+static inline v4 v4_neg(v4 a) { return _mm_xor_ps(_mm_set1_ps(-0.0f), a); }
+static inline unsigned v4_gt(v4 a, v4 b) { return (unsigned)_mm_movemask_ps(_mm_cmpgt_ps(a, b)); }
+#else
+typedef struct v4 { float f[4]; } v4;
+static inline v4 v4_load(const float *p) { v4 r; memcpy(r.f, p, sizeof r.f); return r; }
+static inline void v4_store(float *p, v4 a) { memcpy(p, a.f, sizeof a.f); }
+static inline v4 v4_set1(float x) { v4 r = {{x, x, x, x}}; return r; }
+#define V4_MAP(name, expr) \
+    static inline v4 name(v4 a, v4 b) { v4 r; for (int i = 0; i < 4; i++) r.f[i] = (expr); return r; }
+V4_MAP(v4_min, a.f[i] < b.f[i] ? a.f[i] : b.f[i])
+V4_MAP(v4_max, a.f[i] > b.f[i] ? a.f[i] : b.f[i])
+V4_MAP(v4_add, a.f[i] + b.f[i])
+V4_MAP(v4_sub, a.f[i] - b.f[i])
+V4_MAP(v4_mul, a.f[i] * b.f[i])
+static inline void v4_trunc(v4 a, int32_t *out) { for (int i = 0; i < 4; i++) out[i] = (int32_t)a.f[i]; }
+static inline v4 v4_abs(v4 a) { for (int i = 0; i < 4; i++) a.f[i] = fabsf(a.f[i]); return a; }
+static inline v4 v4_neg(v4 a) { for (int i = 0; i < 4; i++) a.f[i] = -a.f[i]; return a; }
+static inline unsigned v4_gt(v4 a, v4 b)
+{
+    unsigned m = 0;
+    for (int i = 0; i < 4; i++) m |= (a.f[i] > b.f[i] ? 1u : 0u) << i;
+    return m;
+}
+#endif
+
+/* A primitive as the builder sees it: bounds rounded outward from double. The
+ * centroid is lo + hi, twice the centre: the same order, one operation less. */
 typedef struct build_prim {
-    rs_vec3 lo, hi, c;      /* bounds and centroid */
-    int32_t index;
+    _Alignas(16) float lo[4];   /* x, y, z; lo[3] unused */
+    float hi[3];
+    int32_t index;              /* the primitive */
 } build_prim;
+
+/* A range of build prims under construction: its bounds and its centroids' bounds. */
+typedef struct range {
+    _Alignas(16) float lo[4];
+    float hi[4], clo[4], chi[4];
+    int begin, end;
+    bool leaf;              /* already known to stay a leaf */
+} range;
 
 typedef struct builder {
     rs_bvh *bvh;
@@ -43,150 +132,174 @@ typedef struct builder {
     bool oom;
 } builder;
 
-static float down(double x)
+
+/* x rounded to float toward −∞ (down) or +∞ (up): the next float when rounding to
+ * nearest went the wrong way, by stepping its bit pattern. */
+static inline float step_float(float f, bool toward_up)
 {
-    float f = (float)x;
-    return ((double)f > x) ? nextafterf(f, -INFINITY) : f;
+    if (f == 0.0f) return toward_up ? 0x1p-149f : -0x1p-149f;
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    u = ((f > 0.0f) == toward_up) ? u + 1 : u - 1;   /* away from zero, or toward it */
+    memcpy(&f, &u, sizeof f);
+    return f;
 }
 
-static float up(double x)
+static inline float down(double x)
 {
-    float f = (float)x;
-    return ((double)f < x) ? nextafterf(f, INFINITY) : f;
+    const float f = (float)x;
+    return __builtin_expect((double)f > x, 0) ? step_float(f, false) : f;
 }
 
-static double area(rs_vec3 lo, rs_vec3 hi)
+static inline float up(double x)
 {
-    const rs_vec3 e = rs_sub(hi, lo);
-    return 2.0 * ((e.x * e.y) + (e.y * e.z) + (e.z * e.x));
+    const float f = (float)x;
+    return __builtin_expect((double)f < x, 0) ? step_float(f, true) : f;
 }
 
-static int new_nodes(builder *b, int n)
+static inline v4 prim_lo(const build_prim *p) { return v4_load(p->lo); }
+static inline v4 prim_hi(const build_prim *p) { return v4_load(p->lo + 4); }   /* hi[3] and index: lane 3 unused */
+
+/* Surface area 2(ex·ey + ey·ez + ez·ex) of the box [lo, hi] (lanes x, y, z). */
+static inline float area4(v4 lo, v4 hi)
 {
-    if (b->bvh->n_nodes + n > b->cap_nodes) {
-        int cap = b->cap_nodes * 2 + n;
-        bvh_node *grown = realloc(b->bvh->nodes, (size_t)cap * sizeof *grown);
-        if (grown == NULL) {
-            b->oom = true;
-            return -1;
-        }
-        b->bvh->nodes = grown;
-        b->cap_nodes = cap;
+    _Alignas(16) float e[4];
+    v4_store(e, v4_sub(hi, lo));
+    return 2.0f * ((e[0] * e[1]) + (e[1] * e[2]) + (e[2] * e[0]));
+}
+
+static inline float range_area(const range *r) { return area4(v4_load(r->lo), v4_load(r->hi)); }
+
+/* Bounds and centroid bounds of bp[begin, end), by one pass. */
+static void measure(const build_prim *bp, range *r)
+{
+    v4 lo = v4_set1(INFINITY), hi = v4_set1(-INFINITY), clo = lo, chi = hi;
+    for (int k = r->begin; k < r->end; k++) {
+        const v4 plo = prim_lo(&bp[k]), phi = prim_hi(&bp[k]), c = v4_add(plo, phi);
+        lo = v4_min(lo, plo);
+        hi = v4_max(hi, phi);
+        clo = v4_min(clo, c);
+        chi = v4_max(chi, c);
     }
-    const int first = b->bvh->n_nodes;
-    b->bvh->n_nodes += n;
-    return first;
+    v4_store(r->lo, lo);
+    v4_store(r->hi, hi);
+    v4_store(r->clo, clo);
+    v4_store(r->chi, chi);
 }
 
-static void set_bounds(bvh_node *node, rs_vec3 lo, rs_vec3 hi)
+/* The bin of each axis for prim p: ⌊(c − cmin)·scale⌋, clamped to the bins. The
+ * binning and the partition both use this one computation, so they agree. */
+static inline void bins_of(const build_prim *p, v4 cmin, v4 scale, v4 last, int32_t *bin)
 {
-    rs_pad_box(&lo, &hi);
-    node->lo[0] = down(lo.x); node->lo[1] = down(lo.y); node->lo[2] = down(lo.z);
-    node->hi[0] = up(hi.x);   node->hi[1] = up(hi.y);   node->hi[2] = up(hi.z);
+    const v4 c = v4_add(prim_lo(p), prim_hi(p));
+    const v4 f = v4_min(v4_max(v4_mul(v4_sub(c, cmin), scale), v4_set1(0.0f)), last);
+    v4_trunc(f, bin);
 }
 
-static void make_leaf(builder *b, int ni, int begin, int end, rs_vec3 lo, rs_vec3 hi, int depth)
-{
-    bvh_node *node = &b->bvh->nodes[ni];
-    set_bounds(node, lo, hi);
-    node->first = (uint32_t)begin;
-    node->count = (uint32_t)(end - begin);
-    b->bvh->n_leaves++;
-    if (depth > b->bvh->depth) b->bvh->depth = depth;
-}
-
-/* Builds node ni over bp[begin, end); returns its SAH cost (unnormalised). */
-static double build_node(builder *b, int ni, int begin, int end, int depth)
+/* Splits r in two by binned SAH: for each axis, BVH_BINS bins over the centroids'
+ * extent, one pass for all three axes; the best of the BVH_BINS − 1 planes between
+ * bins (the first found on a tie). The halves' bounds come from the bins, their
+ * centroid bounds from the partition. Returns false when r should stay a leaf. */
+static bool split(builder *b, const range *r, range *left, range *right)
 {
     build_prim *bp = b->bp;
-    rs_vec3 lo = rs_v3(INFINITY, INFINITY, INFINITY), hi = rs_neg(lo), clo = lo, chi = hi;
-    for (int k = begin; k < end; k++) {
-        lo = rs_vmin(lo, bp[k].lo);
-        hi = rs_vmax(hi, bp[k].hi);
-        clo = rs_vmin(clo, bp[k].c);
-        chi = rs_vmax(chi, bp[k].c);
+    const int n = r->end - r->begin;
+    if (n <= BVH_LEAF_MIN) return false;
+    const double leaf_cost = BVH_COST_INTERSECT * n * range_area(r);
+    /* Small ranges get as many bins as primitives (at least 4): as good, and faster. */
+    const int n_bins = n < BVH_BINS ? (n < 4 ? 4 : n) : BVH_BINS;
+    _Alignas(16) float scale_f[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    bool live[3], any = false;
+    for (int a = 0; a < 3; a++) {
+        const float ext = r->chi[a] - r->clo[a];
+        live[a] = ext > 0.0f;
+        any = any || live[a];
+        scale_f[a] = live[a] ? (float)n_bins / ext : 0.0f;
     }
-    const int n = end - begin;
-    const double leaf_cost = BVH_COST_INTERSECT * n * area(lo, hi);
-    if (n <= 2 || depth >= BVH_MAX_DEPTH) {
-        make_leaf(b, ni, begin, end, lo, hi, depth);
-        return leaf_cost;
-    }
-    /* Binned SAH: for each axis, BVH_BINS bins of the centroids' extent; the best
-     * of the BVH_BINS − 1 planes between them. */
+    const v4 cmin = v4_load(r->clo), scale = v4_load(scale_f), last = v4_set1((float)(n_bins - 1));
     int best_axis = -1, best_split = 0;
     double best_cost = INFINITY;
-    for (int axis = 0; axis < 3; axis++) {
-        const double cmin = rs_vget(clo, axis), cext = rs_vget(chi, axis) - cmin;
-        if (!(cext > 0.0)) continue;
-        int count[BVH_BINS] = {0};
-        rs_vec3 blo[BVH_BINS], bhi[BVH_BINS];
-        for (int i = 0; i < BVH_BINS; i++) {
-            blo[i] = rs_v3(INFINITY, INFINITY, INFINITY);
-            bhi[i] = rs_neg(blo[i]);
-        }
-        const double scale = BVH_BINS / cext;
-        for (int k = begin; k < end; k++) {
-            int i = (int)((rs_vget(bp[k].c, axis) - cmin) * scale);
-            if (i >= BVH_BINS) i = BVH_BINS - 1;
-            count[i]++;
-            blo[i] = rs_vmin(blo[i], bp[k].lo);
-            bhi[i] = rs_vmax(bhi[i], bp[k].hi);
-        }
-        /* Sweep from the right to get each suffix's area and count. */
-        double right_area[BVH_BINS];
-        int right_count[BVH_BINS];
-        rs_vec3 rlo = rs_v3(INFINITY, INFINITY, INFINITY), rhi = rs_neg(rlo);
-        int rc = 0;
-        for (int i = BVH_BINS - 1; i > 0; i--) {
-            rc += count[i];
-            if (count[i] > 0) {
-                rlo = rs_vmin(rlo, blo[i]);
-                rhi = rs_vmax(rhi, bhi[i]);
+    v4 best_llo = cmin, best_lhi = cmin, best_rlo = cmin, best_rhi = cmin;
+    if (any) {
+        int count[3][BVH_BINS];
+        v4 blo[3][BVH_BINS], bhi[3][BVH_BINS];
+        memset(count, 0, sizeof count);
+        for (int a = 0; a < 3; a++)
+            for (int i = 0; i < n_bins; i++) {
+                blo[a][i] = v4_set1(INFINITY);
+                bhi[a][i] = v4_set1(-INFINITY);
             }
-            right_count[i] = rc;
-            right_area[i] = rc > 0 ? area(rlo, rhi) : 0.0;
-        }
-        rs_vec3 llo = rs_v3(INFINITY, INFINITY, INFINITY), lhi = rs_neg(llo);
-        int lc = 0;
-        for (int i = 0; i < BVH_BINS - 1; i++) {
-            lc += count[i];
-            if (count[i] > 0) {
-                llo = rs_vmin(llo, blo[i]);
-                lhi = rs_vmax(lhi, bhi[i]);
+        for (int k = r->begin; k < r->end; k++) {
+            _Alignas(16) int32_t bin[4];
+            bins_of(&bp[k], cmin, scale, last, bin);
+            const v4 plo = prim_lo(&bp[k]), phi = prim_hi(&bp[k]);
+            for (int a = 0; a < 3; a++) {
+                count[a][bin[a]]++;
+                blo[a][bin[a]] = v4_min(blo[a][bin[a]], plo);
+                bhi[a][bin[a]] = v4_max(bhi[a][bin[a]], phi);
             }
-            if (lc == 0 || right_count[i + 1] == 0) continue;
-            const double cost = (lc * area(llo, lhi)) + (right_count[i + 1] * right_area[i + 1]);
-            if (cost < best_cost) {
-                best_cost = cost;
-                best_axis = axis;
-                best_split = i;
+        }
+        for (int a = 0; a < 3; a++) {
+            if (!live[a]) continue;
+            /* Sweep from the right for each suffix's box and count, then from the left. */
+            v4 rlo[BVH_BINS], rhi[BVH_BINS];
+            float right_area[BVH_BINS];
+            int right_count[BVH_BINS];
+            v4 lo = v4_set1(INFINITY), hi = v4_set1(-INFINITY);
+            int rc = 0;
+            for (int i = n_bins - 1; i > 0; i--) {
+                rc += count[a][i];
+                lo = v4_min(lo, blo[a][i]);
+                hi = v4_max(hi, bhi[a][i]);
+                rlo[i] = lo;
+                rhi[i] = hi;
+                right_count[i] = rc;
+                right_area[i] = rc > 0 ? area4(lo, hi) : 0.0f;
+            }
+            lo = v4_set1(INFINITY);
+            hi = v4_set1(-INFINITY);
+            int lc = 0;
+            for (int i = 0; i < n_bins - 1; i++) {
+                lc += count[a][i];
+                lo = v4_min(lo, blo[a][i]);
+                hi = v4_max(hi, bhi[a][i]);
+                if (lc == 0 || right_count[i + 1] == 0) continue;
+                const double cost = ((double)lc * area4(lo, hi)) + ((double)right_count[i + 1] * right_area[i + 1]);
+                if (cost < best_cost) {
+                    best_cost = cost;
+                    best_axis = a;
+                    best_split = i;
+                    best_llo = lo;
+                    best_lhi = hi;
+                    best_rlo = rlo[i + 1];
+                    best_rhi = rhi[i + 1];
+                }
             }
         }
     }
     int mid;
     if (best_axis < 0) {
         /* All centroids coincide: split by position in the list when too many. */
-        if (n <= BVH_LEAF_MAX) {
-            make_leaf(b, ni, begin, end, lo, hi, depth);
-            return leaf_cost;
-        }
-        mid = begin + (n / 2);
+        if (n <= BVH_LEAF_MAX) return false;
+        mid = r->begin + (n / 2);
     } else {
-        const double split_cost = (BVH_COST_TRAVERSE * area(lo, hi)) + (BVH_COST_INTERSECT * best_cost);
-        if (split_cost >= leaf_cost && n <= BVH_LEAF_MAX) {
-            make_leaf(b, ni, begin, end, lo, hi, depth);
-            return leaf_cost;
-        }
-        /* Partition: bins 0..best_split to the left. */
-        const double cmin = rs_vget(clo, best_axis), scale = BVH_BINS / (rs_vget(chi, best_axis) - cmin);
-        int i = begin, j = end - 1;
+        const double split_cost = (BVH_COST_TRAVERSE * range_area(r)) + (BVH_COST_INTERSECT * best_cost);
+        if (split_cost >= leaf_cost && n <= BVH_LEAF_MAX) return false;
+        /* Partition: bins 0..best_split to the left, measuring the centroids on the way. */
+        const int a = best_axis;
+        v4 lclo = v4_set1(INFINITY), lchi = v4_set1(-INFINITY), rclo = lclo, rchi = lchi;
+        int i = r->begin, j = r->end - 1;
         while (i <= j) {
-            int bin = (int)((rs_vget(bp[i].c, best_axis) - cmin) * scale);
-            if (bin >= BVH_BINS) bin = BVH_BINS - 1;
-            if (bin <= best_split) {
+            _Alignas(16) int32_t bin[4];
+            bins_of(&bp[i], cmin, scale, last, bin);
+            const v4 c = v4_add(prim_lo(&bp[i]), prim_hi(&bp[i]));
+            if (bin[a] <= best_split) {
+                lclo = v4_min(lclo, c);
+                lchi = v4_max(lchi, c);
                 i++;
             } else {
+                rclo = v4_min(rclo, c);
+                rchi = v4_max(rchi, c);
                 const build_prim tmp = bp[i];
                 bp[i] = bp[j];
                 bp[j] = tmp;
@@ -194,17 +307,148 @@ static double build_node(builder *b, int ni, int begin, int end, int depth)
             }
         }
         mid = i;
-        if (mid == begin || mid == end) mid = begin + (n / 2);
+        if (mid > r->begin && mid < r->end) {
+            left->begin = r->begin;
+            left->end = mid;
+            right->begin = mid;
+            right->end = r->end;
+            v4_store(left->lo, best_llo);
+            v4_store(left->hi, best_lhi);
+            v4_store(left->clo, lclo);
+            v4_store(left->chi, lchi);
+            v4_store(right->lo, best_rlo);
+            v4_store(right->hi, best_rhi);
+            v4_store(right->clo, rclo);
+            v4_store(right->chi, rchi);
+            left->leaf = right->leaf = false;
+            return true;
+        }
+        mid = r->begin + (n / 2);
     }
-    const int left = new_nodes(b, 2);
-    if (left < 0) return 0.0;
+    left->begin = r->begin;
+    left->end = mid;
+    right->begin = mid;
+    right->end = r->end;
+    measure(bp, left);
+    measure(bp, right);
+    left->leaf = right->leaf = false;
+    return true;
+}
+
+static int new_node(builder *b)
+{
+    rs_bvh *bvh = b->bvh;
+    if (bvh->n_nodes == b->cap_nodes) {
+        const int cap = (b->cap_nodes * 2) + 16;
+        bvh_node *grown = aligned_alloc(64, (size_t)cap * sizeof *grown);
+        if (grown == NULL) {
+            b->oom = true;
+            return -1;
+        }
+        if (bvh->n_nodes > 0) memcpy(grown, bvh->nodes, (size_t)bvh->n_nodes * sizeof *grown);
+        free(bvh->nodes);
+        bvh->nodes = grown;
+        b->cap_nodes = cap;
+    }
+    return bvh->n_nodes++;
+}
+
+static inline double max2(double a, double b) { return a > b ? a : b; }
+
+/* Slot s of node gets r's box, padded as rs_pad_box pads (1e-9 of the box's largest
+ * coordinate or extent; fmax's NaN care is not needed here), then rounded outward. */
+static void set_box(bvh_node *node, int s, const range *r)
+{
+    const double lo[3] = {r->lo[0], r->lo[1], r->lo[2]}, hi[3] = {r->hi[0], r->hi[1], r->hi[2]};
+    double scale = 0.0;
+    for (int a = 0; a < 3; a++) scale = max2(scale, max2(max2(fabs(lo[a]), fabs(hi[a])), hi[a] - lo[a]));
+    const double pad = 1e-9 * scale;
+    for (int a = 0; a < 3; a++) {
+        node->box[a][s] = down(lo[a] - pad);
+        node->box[a + 3][s] = up(hi[a] + pad);
+    }
+}
+
+static void clear_slots(bvh_node *node)
+{
+    for (int s = 0; s < BVH_WIDTH; s++) {
+        for (int a = 0; a < 3; a++) {
+            node->box[a][s] = INFINITY;
+            node->box[a + 3][s] = -INFINITY;
+        }
+        node->child[s] = BVH_EMPTY;
+        node->count[s] = 0;
+    }
+}
+
+/* Builds the subtree over r and stores its reference in *child, *count; returns its
+ * SAH cost (unnormalised). */
+static double build_subtree(builder *b, range *r, int depth, uint32_t *child, uint32_t *count)
+{
+    range kids[BVH_WIDTH];
+    int n_kids = 0;
+    if (!r->leaf && depth < BVH_MAX_DEPTH && split(b, r, &kids[0], &kids[1])) n_kids = 2;
+    if (n_kids == 0) {
+        *child = (uint32_t)r->begin;
+        *count = (uint32_t)(r->end - r->begin);
+        b->bvh->n_leaves++;
+        if (depth > b->bvh->depth) b->bvh->depth = depth;
+        return BVH_COST_INTERSECT * (r->end - r->begin) * range_area(r);
+    }
+    /* Collapse: split the child with the largest surface again, up to four. */
+    while (n_kids < BVH_WIDTH) {
+        int pick = -1;
+        double pick_area = -1.0;
+        for (int k = 0; k < n_kids; k++) {
+            if (kids[k].leaf || kids[k].end - kids[k].begin <= BVH_LEAF_MIN) continue;
+            const double a = range_area(&kids[k]);
+            if (a > pick_area) {
+                pick = k;
+                pick_area = a;
+            }
+        }
+        if (pick < 0) break;
+        range l, rr;
+        if (!split(b, &kids[pick], &l, &rr)) {
+            kids[pick].leaf = true;
+            continue;
+        }
+        for (int k = n_kids; k > pick + 1; k--) kids[k] = kids[k - 1];
+        kids[pick] = l;
+        kids[pick + 1] = rr;
+        n_kids++;
+    }
+    const int ni = new_node(b);
+    if (ni < 0) return 0.0;
     bvh_node *node = &b->bvh->nodes[ni];
-    set_bounds(node, lo, hi);
-    node->first = (uint32_t)left;
-    node->count = 0;
-    const double cost_l = build_node(b, left, begin, mid, depth + 1);
-    const double cost_r = build_node(b, left + 1, mid, end, depth + 1);
-    return (BVH_COST_TRAVERSE * area(lo, hi)) + cost_l + cost_r;
+    clear_slots(node);
+    for (int k = 0; k < n_kids; k++) set_box(node, k, &kids[k]);
+    *child = (uint32_t)ni;
+    *count = 0;
+    double cost = BVH_COST_TRAVERSE * range_area(r);
+    for (int k = 0; k < n_kids; k++) {
+        /* Children are numbered depth first: recursion may move nodes, so store after. */
+        uint32_t c, n;
+        cost += build_subtree(b, &kids[k], depth + 1, &c, &n);
+        if (b->oom) return 0.0;
+        b->bvh->nodes[ni].child[k] = c;
+        b->bvh->nodes[ni].count[k] = n;
+    }
+    return cost;
+}
+
+/* The ranges within which the float tests' bounds hold (see prepare_ray, edges4):
+ * a coordinate 0 or within [2^-60, 2^40), a direction component 0 or within
+ * [2^-64, 2^20). */
+static inline bool tame_point(double x)
+{
+    const double a = fabs(x);
+    return (a == 0.0) | ((a >= 0x1p-60) & (a < BVH_TAME));
+}
+static inline bool tame_dir(double v)
+{
+    const double a = fabs(v);
+    return (a == 0.0) | ((a >= 0x1p-64) & (a < 0x1p20));
 }
 
 rs_bvh *rs_bvh_build(const rs_scene *scene, rs_error *err)
@@ -213,37 +457,79 @@ rs_bvh *rs_bvh_build(const rs_scene *scene, rs_error *err)
     builder b = {bvh, NULL, 0, false};
     const size_t n = (size_t)(scene->n_prims > 0 ? scene->n_prims : 1);
     if (bvh != NULL) {
-        b.bp = malloc(n * sizeof *b.bp);
+        b.bp = aligned_alloc(16, n * sizeof *b.bp);
+        /* About one node per three leaves of two: grown by new_node when short. */
+        b.cap_nodes = (int)(n / 4) + 16;
+        bvh->nodes = aligned_alloc(64, (size_t)b.cap_nodes * sizeof *bvh->nodes);
         bvh->prims = malloc(n * sizeof *bvh->prims);
+        bvh->tri_of = malloc(n * sizeof *bvh->tri_of);
         bvh->unbounded = malloc(n * sizeof *bvh->unbounded);
     }
-    if (bvh == NULL || b.bp == NULL || bvh->prims == NULL || bvh->unbounded == NULL) goto oom;
+    if (bvh == NULL || b.bp == NULL || bvh->prims == NULL || bvh->unbounded == NULL || bvh->nodes == NULL ||
+        bvh->tri_of == NULL)
+        goto oom;
+    clear_slots(&bvh->top);
     int bounded = 0;
     for (int k = 0; k < scene->n_prims; k++) {
         rs_vec3 lo, hi;
-        rs_prim_bounds(scene, k, &lo, &hi);
+        const rs_prim p = scene->prims[k];
+        if (rs_prim_kind(p) == RS_SHAPE_TRIANGLE) {
+            /* The triangle's box without fmin's NaN care: its corners are finite. */
+            const rs_tri *t = &scene->tris[rs_prim_index(p)];
+            const rs_vec3 A = scene->vertices[t->v[0]], B = scene->vertices[t->v[1]], C = scene->vertices[t->v[2]];
+            lo.x = A.x < B.x ? A.x : B.x; lo.x = C.x < lo.x ? C.x : lo.x;
+            lo.y = A.y < B.y ? A.y : B.y; lo.y = C.y < lo.y ? C.y : lo.y;
+            lo.z = A.z < B.z ? A.z : B.z; lo.z = C.z < lo.z ? C.z : lo.z;
+            hi.x = A.x > B.x ? A.x : B.x; hi.x = C.x > hi.x ? C.x : hi.x;
+            hi.y = A.y > B.y ? A.y : B.y; hi.y = C.y > hi.y ? C.y : hi.y;
+            hi.z = A.z > B.z ? A.z : B.z; hi.z = C.z > hi.z ? C.z : hi.z;
+        } else {
+            rs_prim_bounds(scene, k, &lo, &hi);
+        }
         if (!rs_vfinite(lo) || !rs_vfinite(hi)) {
             bvh->unbounded[bvh->n_unbounded++] = k;
             continue;
         }
-        b.bp[bounded].lo = lo;
-        b.bp[bounded].hi = hi;
-        b.bp[bounded].c = rs_scale(rs_add(lo, hi), 0.5);
-        b.bp[bounded].index = k;
-        bounded++;
+        build_prim *q = &b.bp[bounded++];
+        q->lo[0] = down(lo.x); q->lo[1] = down(lo.y); q->lo[2] = down(lo.z); q->lo[3] = 0.0f;
+        q->hi[0] = up(hi.x);   q->hi[1] = up(hi.y);   q->hi[2] = up(hi.z);
+        q->index = k;
     }
     bvh->n_prims = bounded;
     if (bounded > 0) {
-        b.cap_nodes = 2 * bounded;
-        bvh->nodes = malloc((size_t)b.cap_nodes * sizeof *bvh->nodes);
-        if (bvh->nodes == NULL) goto oom;
-        new_nodes(&b, 1);
-        const double cost = build_node(&b, 0, 0, bounded, 0);
+        range root;
+        memset(&root, 0, sizeof root);
+        root.begin = 0;
+        root.end = bounded;
+        measure(b.bp, &root);
+        const double cost = build_subtree(&b, &root, 0, &bvh->top.child[0], &bvh->top.count[0]);
         if (b.oom) goto oom;
-        rs_vec3 lo = rs_v3(bvh->nodes[0].lo[0], bvh->nodes[0].lo[1], bvh->nodes[0].lo[2]);
-        rs_vec3 hi = rs_v3(bvh->nodes[0].hi[0], bvh->nodes[0].hi[1], bvh->nodes[0].hi[2]);
-        bvh->sah_cost = cost / area(lo, hi);
-        for (int k = 0; k < bounded; k++) bvh->prims[k] = b.bp[k].index;
+        set_box(&bvh->top, 0, &root);
+        bvh->sah_cost = cost / range_area(&root);
+        bvh->tame = true;
+        for (int s = 0; s < 6; s++) bvh->tame = bvh->tame && fabsf(bvh->top.box[s][0]) <= BVH_TAME;
+        for (int k = 0; k < bounded; k++) {
+            const rs_prim p = scene->prims[b.bp[k].index];
+            bvh->prims[k] = b.bp[k].index;
+            bvh->tri_of[k] = rs_prim_kind(p) == RS_SHAPE_TRIANGLE ? (int32_t)rs_prim_index(p) : -1;
+        }
+        bvh->tame_vertices = true;
+        for (int v = 0; v < scene->n_vertices; v++) {
+            const rs_vec3 T = scene->vertices[v];
+            bvh->tame_vertices = bvh->tame_vertices && tame_point(T.x) && tame_point(T.y) && tame_point(T.z);
+        }
+        /* Shrink the nodes to their number, so that the memory reported is the memory held. */
+        if (bvh->n_nodes == 0) {
+            free(bvh->nodes);
+            bvh->nodes = NULL;
+        } else if (bvh->n_nodes < b.cap_nodes) {
+            bvh_node *fit = aligned_alloc(64, (size_t)bvh->n_nodes * sizeof *fit);
+            if (fit != NULL) {
+                memcpy(fit, bvh->nodes, (size_t)bvh->n_nodes * sizeof *fit);
+                free(bvh->nodes);
+                bvh->nodes = fit;
+            }
+        }
     }
     free(b.bp);
     return bvh;
@@ -259,55 +545,386 @@ void rs_bvh_destroy(rs_bvh *bvh)
     if (bvh == NULL) return;
     free(bvh->nodes);
     free(bvh->prims);
+    free(bvh->tri_of);
     free(bvh->unbounded);
     free(bvh);
 }
 
 size_t rs_bvh_memory(const rs_bvh *bvh)
 {
-    return sizeof *bvh + ((size_t)bvh->n_nodes * sizeof *bvh->nodes) + ((size_t)bvh->n_prims * sizeof *bvh->prims) +
+    return sizeof *bvh + ((size_t)bvh->n_nodes * sizeof *bvh->nodes) +
+           ((size_t)bvh->n_prims * (sizeof *bvh->prims + sizeof *bvh->tri_of)) +
            ((size_t)bvh->n_unbounded * sizeof *bvh->unbounded);
 }
 
 void rs_bvh_describe(const rs_bvh *bvh, rs_step *out)
 {
-    rs_step_int(out, "nodes", bvh->n_nodes);
+    rs_step_int(out, "nodes", bvh->n_nodes + bvh->n_leaves);
     rs_step_int(out, "leaves", bvh->n_leaves);
     rs_step_int(out, "depth", bvh->depth);
+    rs_step_int(out, "width", BVH_WIDTH);
     rs_step_num(out, "sah_cost", bvh->sah_cost);
     rs_step_int(out, "unbounded", bvh->n_unbounded);
     rs_step_int(out, "bytes", (long)rs_bvh_memory(bvh));
 }
 
-static rs_vec3 node_lo(const bvh_node *n) { return rs_v3(n->lo[0], n->lo[1], n->lo[2]); }
-static rs_vec3 node_hi(const bvh_node *n) { return rs_v3(n->hi[0], n->hi[1], n->hi[2]); }
+/* ------------------------------------------------------------ traversal */
+
+/* The ray, prepared once for the slab tests: per axis the rows of the near and far
+ * planes (by the sign of V, so no swaps), the origin rounded to float toward each
+ * (so that (plane − o) can only shrink for the near plane and grow for the far
+ * one), and 1/V scaled by 1 ∓ 8u (u = 2^-24) for each: the product then rounds
+ * below the exact t_in and above the exact t_out, whatever its three roundings. */
+typedef struct bvh_ray {
+    ptrdiff_t near[3], far[3];   /* byte offsets in a node of the rows: a (lo) or a + 3 (hi) */
+    bool wide;               /* the float test bounds this ray (else box4_double) */
+    bool edges;              /* edges4 may be used on this ray */
+#if BVH_SSE
+    __m128 o_near[3], o_far[3], inv_near[3], inv_far[3];
+#else
+    float o_near[3], o_far[3], inv_near[3], inv_far[3];
+#endif
+} bvh_ray;
+
+/* Below (side 0) or above (side 1) x in float, without a branch: x moved by
+ * 2^-22·|x| (and 2^-149) before the rounding to float, which moves it back by less. */
+static inline void prepare_axis(bvh_ray *r, int a, double P0, double V)
+{
+    const double inv = 1.0 / V;
+    const int negative = signbit(inv) ? 1 : 0;
+    r->near[a] = (ptrdiff_t)sizeof(float[BVH_WIDTH]) * (a + (3 * negative));
+    r->far[a] = (ptrdiff_t)sizeof(float[BVH_WIDTH]) * (a + 3 - (3 * negative));
+    const double slack = (fabs(P0) * 0x1p-22) + 0x1p-149;
+    const float side[2] = {(float)(P0 - slack), (float)(P0 + slack)};
+    const float o_near = side[1 - negative], o_far = side[negative];
+    const float inv_near = (float)(inv * (1.0 - 0x1p-21)), inv_far = (float)(inv * (1.0 + 0x1p-21));
+#if BVH_SSE
+    r->o_near[a] = _mm_set1_ps(o_near);
+    r->o_far[a] = _mm_set1_ps(o_far);
+    r->inv_near[a] = _mm_set1_ps(inv_near);
+    r->inv_far[a] = _mm_set1_ps(inv_far);
+#else
+    r->o_near[a] = o_near;
+    r->o_far[a] = o_far;
+    r->inv_near[a] = inv_near;
+    r->inv_far[a] = inv_far;
+#endif
+}
+
+static void prepare_ray(const rs_bvh *bvh, const rs_ray *ray, bvh_ray *r)
+{
+    /* Both float paths need a tame ray (tame_point, tame_dir): then every t of the
+     * slab test is below 2^105 and every 1/V a normal float. */
+#if BVH_SSE
+    /* tame_point and tame_dir, two components at a time. */
+    const __m128d sign = _mm_set1_pd(-0.0), zero = _mm_setzero_pd();
+    const __m128d p01 = _mm_andnot_pd(sign, _mm_loadu_pd(&ray->P0.x)), v01 = _mm_andnot_pd(sign, _mm_loadu_pd(&ray->V.x));
+    const __m128d p2v2 = _mm_andnot_pd(sign, _mm_set_pd(ray->V.z, ray->P0.z));
+    const __m128d plo = _mm_set1_pd(0x1p-60), phi = _mm_set1_pd(BVH_TAME), vlo = _mm_set1_pd(0x1p-64),
+                  vhi = _mm_set1_pd(0x1p20);
+    const __m128d okp = _mm_or_pd(_mm_cmpeq_pd(p01, zero), _mm_and_pd(_mm_cmpge_pd(p01, plo), _mm_cmplt_pd(p01, phi)));
+    const __m128d okv = _mm_or_pd(_mm_cmpeq_pd(v01, zero), _mm_and_pd(_mm_cmpge_pd(v01, vlo), _mm_cmplt_pd(v01, vhi)));
+    const __m128d ok2 = _mm_or_pd(_mm_cmpeq_pd(p2v2, zero), _mm_and_pd(_mm_cmpge_pd(p2v2, _mm_set_pd(0x1p-64, 0x1p-60)),
+                                                                       _mm_cmplt_pd(p2v2, _mm_set_pd(0x1p20, BVH_TAME))));
+    const bool tame = _mm_movemask_pd(_mm_and_pd(_mm_and_pd(okp, okv), ok2)) == 3;
+#else
+    const bool tame = tame_point(ray->P0.x) & tame_point(ray->P0.y) & tame_point(ray->P0.z) & tame_dir(ray->V.x) &
+                      tame_dir(ray->V.y) & tame_dir(ray->V.z);
+#endif
+    prepare_axis(r, 0, ray->P0.x, ray->V.x);
+    prepare_axis(r, 1, ray->P0.y, ray->V.y);
+    prepare_axis(r, 2, ray->P0.z, ray->V.z);
+    r->wide = tame && bvh->tame;
+    r->edges = tame && bvh->tame_vertices;
+}
+
+static inline const float *row(const bvh_node *node, ptrdiff_t offset)
+{
+    return (const float *)(const void *)((const char *)node->box + offset);
+}
+
+/* The slab test of the ray against the four boxes of a node: bit s of the result is
+ * set when the ray meets box s with t_in ≤ t_out, t_in ≥ 0 and t_in ≤ t_max; t0[s]
+ * and t1[s] receive t_in and t_out, below and above the exact values. Why: with the
+ * origin on the safe side of P0, (plane − o)/V is already on the safe side of the
+ * exact t; the subtraction, 1/V in float and the product round by (1 + δ),
+ * |δ| ≤ 1.0001u each, and (1 + 1.0001u)³·(1 − 8u) < 1 < (1 − 1.0001u)³·(1 + 8u). A
+ * negative t_in only meets the clamp at 0, a negative exact t_out is a miss either
+ * way, and tame rays keep every t below 2^105, so nothing overflows. A NaN from
+ * 0·∞ (a ray in a slab's plane, parallel to it) leaves the interval as it was: max
+ * and min return their second operand on NaN. */
+static inline unsigned box4(const bvh_node *node, const bvh_ray *r, float t_max, float *t0, float *t1)
+{
+#if BVH_SSE
+    const __m128 nx = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(row(node, r->near[0])), r->o_near[0]), r->inv_near[0]);
+    const __m128 ny = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(row(node, r->near[1])), r->o_near[1]), r->inv_near[1]);
+    const __m128 nz = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(row(node, r->near[2])), r->o_near[2]), r->inv_near[2]);
+    const __m128 fx = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(row(node, r->far[0])), r->o_far[0]), r->inv_far[0]);
+    const __m128 fy = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(row(node, r->far[1])), r->o_far[1]), r->inv_far[1]);
+    const __m128 fz = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(row(node, r->far[2])), r->o_far[2]), r->inv_far[2]);
+    const __m128 tn = _mm_max_ps(nz, _mm_max_ps(ny, _mm_max_ps(nx, _mm_setzero_ps())));
+    const __m128 tf = _mm_min_ps(fz, _mm_min_ps(fy, _mm_min_ps(fx, _mm_set1_ps(t_max))));
+    _mm_storeu_ps(t0, tn);
+    _mm_storeu_ps(t1, tf);
+    return (unsigned)_mm_movemask_ps(_mm_cmple_ps(tn, tf));
+#else
+    unsigned mask = 0;
+    for (int s = 0; s < BVH_WIDTH; s++) {
+        float tn = 0.0f, tf = t_max;
+        for (int a = 0; a < 3; a++) {
+            const float n = (row(node, r->near[a])[s] - r->o_near[a]) * r->inv_near[a];
+            const float f = (row(node, r->far[a])[s] - r->o_far[a]) * r->inv_far[a];
+            tn = n > tn ? n : tn;
+            tf = f < tf ? f : tf;
+        }
+        t0[s] = tn;
+        t1[s] = tf;
+        if (tn <= tf) mask |= 1u << s;
+    }
+    return mask;
+#endif
+}
+
+/* The same test in double, for rays the float test cannot bound (the roundings of
+ * (plane − P0)·(1/V), three, are covered by 1 ∓ 2^-50); the results are rounded
+ * outward to float. */
+static unsigned box4_double(const bvh_node *node, const rs_ray *ray, float t_max, float *t0, float *t1)
+{
+    const double P0[3] = {ray->P0.x, ray->P0.y, ray->P0.z};
+    const double inv[3] = {1.0 / ray->V.x, 1.0 / ray->V.y, 1.0 / ray->V.z};
+    unsigned mask = 0;
+    for (int s = 0; s < BVH_WIDTH; s++) {
+        double tn = 0.0, tf = t_max;
+        for (int a = 0; a < 3; a++) {
+            const bool negative = signbit(inv[a]);
+            const double n = ((double)node->box[negative ? a + 3 : a][s] - P0[a]) * inv[a];
+            const double f = ((double)node->box[negative ? a : a + 3][s] - P0[a]) * inv[a];
+            tn = n > tn ? n : tn;
+            tf = f < tf ? f : tf;
+        }
+        tn *= 1.0 - 0x1p-50;
+        tf *= 1.0 + 0x1p-50;
+        t0[s] = down(tn);
+        t1[s] = up(tf);
+        if (tn <= tf) mask |= 1u << s;
+    }
+    return mask;
+}
+
+/* The edge test without its square roots, four triangles at a time in float.
+ * rs_triangle_intersect's edge test (triangle.c, inside_by_edges) accepts P when
+ * its three signs of t·(V·N1_k) agree, N1_k = normalize(c_k) and
+ * c_k = P_{k+1} × P_k, where P_k = T_k − P0. With the edges E_k = T_{k+1} − T_k,
+ * c_k = E_k × P_k, so c_0 = E_0 × P_0, c_2 = E_2 × P_0 and c_1 = E_1 × P_0 + E_1 × E_0,
+ * and V·(E_k × P_0) = E_k·W with W = P_0 × V: one cross product per triangle.
+ *
+ * The bound. P_0, E_0 and E_1 are differences taken in double, then rounded to
+ * float (relative error u = 2^-24 each, so the bound scales with the edges, not
+ * with the coordinates); E_2 = −(E_0 + E_1) in float. Following each rounding,
+ * the computed D_k differs from the exact V·c_k by less than
+ * u·‖V‖₁·E·(55·R + 19·E), with R = max |P_0| and E = max |E_0|, |E_1| (components);
+ * the double test's own c_k, N1_k and dot, scaled back by |c_k|, differ from it by
+ * less than 13·2^-53·‖V‖₁·(R + 2E)²; and the test takes a dot within its rounding
+ * band (tol in inside_by_edges, at most 48·2^-52·‖V‖₁·(R + 2E)² in these units) as 0.
+ * B below is above all three (its second term is 2^-45, twice what the first two
+ * need, so a sure sign here is beyond the band there), plus 2^-80 for the
+ * few subnormals tame inputs allow (|coordinates| < 2^40, |V_i| < 2^20). So
+ * D_k > B means the double test's dot is > 0 (t > 0 keeps the sign, and such a dot
+ * cannot round to zero), D_k < −B that it is < 0: when two are strictly opposite
+ * the test rejects, when all three agree strictly it accepts, and only otherwise
+ * must it run. */
+typedef struct edge_lanes {
+    _Alignas(16) float px[4];   /* P_0 = T_1 − P0 */
+    float py[4], pz[4];
+    float e0x[4], e0y[4], e0z[4];   /* E_0 = T_2 − T_1 */
+    float e1x[4], e1y[4], e1z[4];   /* E_1 = T_3 − T_2 */
+} edge_lanes;
+
+static inline void edges_gather(const rs_scene *scene, const rs_tri *tri, const rs_ray *ray, edge_lanes *L, int l)
+{
+    const rs_vec3 A = scene->vertices[tri->v[0]], B = scene->vertices[tri->v[1]], C = scene->vertices[tri->v[2]];
+    L->px[l] = (float)(A.x - ray->P0.x);
+    L->py[l] = (float)(A.y - ray->P0.y);
+    L->pz[l] = (float)(A.z - ray->P0.z);
+    L->e0x[l] = (float)(B.x - A.x);
+    L->e0y[l] = (float)(B.y - A.y);
+    L->e0z[l] = (float)(B.z - A.z);
+    L->e1x[l] = (float)(C.x - B.x);
+    L->e1y[l] = (float)(C.y - B.y);
+    L->e1z[l] = (float)(C.z - B.z);
+}
+
+/* An unused lane: all zero, so that it is never sure of anything. */
+static inline void edges_clear(edge_lanes *L, int l)
+{
+    L->px[l] = L->py[l] = L->pz[l] = 0.0f;
+    L->e0x[l] = L->e0y[l] = L->e0z[l] = 0.0f;
+    L->e1x[l] = L->e1y[l] = L->e1z[l] = 0.0f;
+}
+
+static inline v4 max3(v4 a, v4 b, v4 c) { return v4_max(a, v4_max(b, c)); }
+
+/* Lanes the double test surely rejects in *out, surely accepts in *in. */
+static inline void edges4(const edge_lanes *L, const v4 *V, float V_l1, unsigned *out, unsigned *in)
+{
+    const v4 px = v4_load(L->px), py = v4_load(L->py), pz = v4_load(L->pz);
+    const v4 ax = v4_load(L->e0x), ay = v4_load(L->e0y), az = v4_load(L->e0z);
+    const v4 bx = v4_load(L->e1x), by = v4_load(L->e1y), bz = v4_load(L->e1z);
+    const v4 cx = v4_neg(v4_add(ax, bx)), cy = v4_neg(v4_add(ay, by)), cz = v4_neg(v4_add(az, bz));
+    /* W = P_0 × V */
+    const v4 wx = v4_sub(v4_mul(py, V[2]), v4_mul(pz, V[1]));
+    const v4 wy = v4_sub(v4_mul(pz, V[0]), v4_mul(px, V[2]));
+    const v4 wz = v4_sub(v4_mul(px, V[1]), v4_mul(py, V[0]));
+    /* E_1 × E_0 */
+    const v4 nx = v4_sub(v4_mul(by, az), v4_mul(bz, ay));
+    const v4 ny = v4_sub(v4_mul(bz, ax), v4_mul(bx, az));
+    const v4 nz = v4_sub(v4_mul(bx, ay), v4_mul(by, ax));
+    const v4 D0 = v4_add(v4_add(v4_mul(ax, wx), v4_mul(ay, wy)), v4_mul(az, wz));
+    const v4 D2 = v4_add(v4_add(v4_mul(cx, wx), v4_mul(cy, wy)), v4_mul(cz, wz));
+    const v4 D1 = v4_add(v4_add(v4_add(v4_mul(bx, wx), v4_mul(by, wy)), v4_mul(bz, wz)),
+                         v4_add(v4_add(v4_mul(V[0], nx), v4_mul(V[1], ny)), v4_mul(V[2], nz)));
+    const v4 R = max3(v4_abs(px), v4_abs(py), v4_abs(pz));
+    const v4 E = v4_max(max3(v4_abs(ax), v4_abs(ay), v4_abs(az)), max3(v4_abs(bx), v4_abs(by), v4_abs(bz)));
+    const v4 R2E = v4_add(R, v4_add(E, E));
+    const v4 bound = v4_add(v4_mul(v4_set1(V_l1), v4_add(v4_mul(v4_set1(0x1p-18f), v4_mul(E, v4_add(R, E))),
+                                                         v4_mul(v4_set1(0x1p-45f), v4_mul(R2E, R2E)))),
+                            v4_set1(0x1p-80f));
+    const v4 nbound = v4_neg(bound);
+    const unsigned p0 = v4_gt(D0, bound), p1 = v4_gt(D1, bound), p2 = v4_gt(D2, bound);
+    const unsigned n0 = v4_gt(nbound, D0), n1 = v4_gt(nbound, D1), n2 = v4_gt(nbound, D2);
+    *out = (p0 | p1 | p2) & (n0 | n1 | n2);
+    *in = (p0 & p1 & p2) | (n0 & n1 & n2);
+}
+
+/* A leaf's primitives, the closest-hit loop of the lecture. Untraced, on tame rays
+ * and the edge method, triangles go four at a time through edges4: a sure miss is
+ * rejected there, a sure inside needs only its exact t (the very rs_triangle_plane_t
+ * of the test) and the closest-hit rule, and a hit kept so leaves its barycentric
+ * weights to finish_hit (*pending). Anything else takes rs_accel_try_prim. */
+RS_TWIN bool bvh_leaf(const rs_scene *scene, const rs_bvh *bvh, uint32_t first, uint32_t n, const rs_ray *ray,
+                      const rs_methods *m, bool edges, const v4 *V, float V_l1, rs_hit *hit, bool *pending,
+                      rs_stats *stats, rs_trace *tr)
+{
+    bool found = false;
+    if (RS_TRACING(tr) || !edges) {
+        for (uint32_t k = 0; k < n; k++) found |= rs_accel_try_prim(scene, bvh->prims[first + k], ray, m, hit, stats, tr);
+        if (found) *pending = false;
+        return found;
+    }
+    for (uint32_t base = 0; base < n; base += 4) {
+        const uint32_t lanes = n - base < 4 ? n - base : 4;
+        edge_lanes L;
+        for (uint32_t l = 0; l < 4; l++) {
+            const int32_t ti = l < lanes ? bvh->tri_of[first + base + l] : -1;
+            if (ti >= 0) edges_gather(scene, &scene->tris[ti], ray, &L, (int)l);
+            else edges_clear(&L, (int)l);
+        }
+        unsigned out, in;
+        edges4(&L, V, V_l1, &out, &in);
+        for (uint32_t l = 0; l < lanes; l++) {
+            const uint32_t slot = first + base + l;
+            const int k = bvh->prims[slot];
+            const int32_t ti = bvh->tri_of[slot];
+            if (ti >= 0 && (out & (1u << l))) {
+                stats->prim_tests++;
+                continue;
+            }
+            if (ti >= 0 && (in & (1u << l))) {
+                stats->prim_tests++;
+                const rs_tri *t3 = &scene->tris[ti];
+                double VdotN, P0dotN, t;
+                if (rs_triangle_plane_t(t3->N, t3->d, ray, &VdotN, &P0dotN, &t) && rs_accel_closer(t, k, hit)) {
+                    hit->t = t;
+                    hit->prim = k;
+                    hit->object = scene->prim_object[k];
+                    *pending = true;
+                    found = true;
+                }
+                continue;
+            }
+            if (rs_accel_try_prim(scene, k, ray, m, hit, stats, tr)) {
+                *pending = false;
+                found = true;
+            }
+        }
+    }
+    return found;
+}
+
+/* The barycentric weights of a hit bvh_leaf decided, by triangle.c's code. */
+static void finish_hit(const rs_scene *scene, const rs_ray *ray, rs_hit *hit)
+{
+    rs_triangle tri;
+    rs_scene_tri(scene, rs_prim_index(scene->prims[hit->prim]), &tri);
+    rs_triangle_edges_isect(&tri, ray, hit->t, &hit->is);
+}
+
+/* Where the search stops looking: a box entered beyond min_t·(1 + 1e-12) (see
+ * rs_beyond_min_t), in float above it (moved up by 2^-22 of itself first). */
+static inline float prune_bound(double min_t)
+{
+    const double x = min_t * (1.0 + 1e-12);
+    return (float)(x + ((x * 0x1p-22) + 0x1p-149));
+}
 
 typedef struct stack_entry {
-    uint32_t node;
-    int depth;
-    double t_in, t_out;
+    uint32_t child, count;   /* as in bvh_node */
+    float t_in;              /* lower bound of the entry */
 } stack_entry;
 
-static RS_COLD rs_step *record_node(rs_trace *tr, const bvh_node *node, const stack_entry *e, double min_t,
+/* What the trace reports of an entry (written only when tracing). */
+typedef struct trace_entry {
+    long id;
+    int depth;
+    float t_out;
+    float lo[3], hi[3];
+} trace_entry;
+
+static long node_id(const rs_bvh *bvh, uint32_t child, uint32_t count)
+{
+    return count > 0 ? (long)bvh->n_nodes + (long)child : (long)child;
+}
+
+static RS_COLD void fill_trace_entry(const rs_bvh *bvh, const bvh_node *parent, int s, int depth, float t_out,
+                                     trace_entry *te)
+{
+    te->id = node_id(bvh, parent->child[s], parent->count[s]);
+    te->depth = depth;
+    te->t_out = t_out;
+    for (int a = 0; a < 3; a++) {
+        te->lo[a] = parent->box[a][s];
+        te->hi[a] = parent->box[a + 3][s];
+    }
+}
+
+static RS_COLD rs_step *record_node(rs_trace *tr, const stack_entry *e, const trace_entry *te, double min_t,
                                     bool pruned)
 {
     rs_step *s = pruned ? rs_trace_step(tr, "bvh.node") : rs_trace_open(tr, "bvh.node");
-    rs_step_int(s, "node", e->node);
-    rs_step_int(s, "depth", e->depth);
-    rs_step_vec(s, "min", node_lo(node));
-    rs_step_vec(s, "max", node_hi(node));
+    rs_step_int(s, "node", te->id);
+    rs_step_int(s, "depth", te->depth);
+    rs_step_vec(s, "min", rs_v3(te->lo[0], te->lo[1], te->lo[2]));
+    rs_step_vec(s, "max", rs_v3(te->hi[0], te->hi[1], te->hi[2]));
     rs_step_num(s, "t_entry", e->t_in);
-    rs_step_num(s, "t_exit", e->t_out);
+    rs_step_num(s, "t_exit", te->t_out);
     rs_step_num(s, "min_t", min_t);
     rs_step_bool(s, "pruned", pruned);
-    rs_step_bool(s, "leaf", node->count > 0);
+    rs_step_bool(s, "leaf", e->count > 0);
     return s;
 }
 
-static RS_COLD void record_child(rs_step *s, uint32_t child, bool hit, double t_in, double t_out)
+static RS_COLD void record_leaf(rs_step *s, const rs_bvh *bvh, const stack_entry *e)
+{
+    long ids[64];
+    const int n = (int)(e->count < 64 ? e->count : 64);
+    for (int k = 0; k < n; k++) ids[k] = bvh->prims[e->child + (uint32_t)k];
+    rs_step_ints(s, "prims", ids, n);
+}
+
+static RS_COLD void record_child(rs_step *s, long id, bool hit, double t_in, double t_out)
 {
     rs_step *c = rs_step_push(s, "children");
-    rs_step_int(c, "node", child);
+    rs_step_int(c, "node", id);
     rs_step_bool(c, "hit", hit);
     if (hit) {
         rs_step_num(c, "t_entry", t_in);
@@ -318,6 +935,34 @@ static RS_COLD void record_child(rs_step *s, uint32_t child, bool hit, double t_
     }
 }
 
+/* Children in visit order: those hit, nearest entry first (the lower slot on a tie);
+ * returns how many were hit. */
+static inline int order_children(unsigned mask, const float *t0, int *order)
+{
+    int n = 0;
+    for (int s = 0; s < BVH_WIDTH; s++) {
+        if (!(mask & (1u << s))) continue;
+        int k = n++;
+        while (k > 0 && t0[order[k - 1]] > t0[s]) {
+            order[k] = order[k - 1];
+            k--;
+        }
+        order[k] = s;
+    }
+    return n;
+}
+
+static RS_COLD void record_children(rs_step *s, const rs_bvh *bvh, const bvh_node *node, unsigned mask,
+                                    const int *order, int n_hit, const float *t0, const float *t1)
+{
+    for (int k = 0; k < n_hit; k++)
+        record_child(s, node_id(bvh, node->child[order[k]], node->count[order[k]]), true, t0[order[k]],
+                     t1[order[k]]);
+    for (int c = 0; c < BVH_WIDTH; c++)
+        if (!(mask & (1u << c)) && node->child[c] != BVH_EMPTY)
+            record_child(s, node_id(bvh, node->child[c], node->count[c]), false, 0.0, 0.0);
+}
+
 RS_TWIN bool bvh_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m, rs_hit *hit,
                            rs_stats *stats, rs_trace *tr)
 {
@@ -326,66 +971,96 @@ RS_TWIN bool bvh_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
     /* Unbounded primitives first: a floor found early prunes more of the tree. */
     for (int k = 0; k < bvh->n_unbounded; k++) rs_accel_try_prim(scene, bvh->unbounded[k], ray, m, hit, stats, tr);
     if (bvh->n_prims == 0) return hit->prim >= 0;
-    const rs_vec3 inv = rs_inverse_dir(ray->V);
+    bvh_ray r;
+    prepare_ray(bvh, ray, &r);
+    const bool edges = r.edges && m->triangle == RS_TRIANGLE_EDGES;
+    const float V_l1 = (float)(fabs(ray->V.x) + fabs(ray->V.y) + fabs(ray->V.z)) * (1.0f + 0x1p-20f);
+    const v4 V4[3] = {v4_set1((float)ray->V.x), v4_set1((float)ray->V.y), v4_set1((float)ray->V.z)};
+    bool pending = false;
+    rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
+    float prune_t = prune_bound(hit->t);
+    /* Untraced, a child entered beyond min_t is dropped by the box test itself; the
+     * trace shows it reached, then pruned, as the lecture does. */
+    float cull_t = RS_TRACING(tr) ? INFINITY : prune_t;
     stack_entry stack[BVH_STACK];
+    trace_entry tstack[BVH_STACK], tcur;
     int top = 0;
-    double t_in, t_out;
-    if (rs_ray_box(ray->P0, inv, node_lo(&bvh->nodes[0]), node_hi(&bvh->nodes[0]), &t_in, &t_out)) {
-        stack[top].node = 0;
-        stack[top].depth = 0;
-        stack[top].t_in = t_in;
-        stack[top].t_out = t_out;
-        top++;
-    } else if (RS_TRACING(tr)) {
-        rs_step *s = rs_trace_step(tr, "bvh.node");
-        rs_step_int(s, "node", 0);
-        rs_step_bool(s, "hit", false);
-    }
-    while (top > 0) {
-        const stack_entry e = stack[--top];
-        const bvh_node *node = &bvh->nodes[e.node];
-        /* Entered beyond the closest hit found so far: nothing inside can be closer. */
-        const bool pruned = rs_beyond_min_t(e.t_in, hit->t);
-        rs_step *s = NULL;
-        const bool opened = RS_TRACING(tr) && !pruned;   /* the node's step nests its tests */
-        if (RS_TRACING(tr)) s = record_node(tr, node, &e, hit->t, pruned);
-        if (pruned) continue;
-        if (stats != NULL) stats->node_visits++;
-        if (node->count > 0) {
-            if (s != NULL) {
-                long ids[BVH_LEAF_MAX * 4];
-                int n = (int)(node->count < BVH_LEAF_MAX * 4 ? node->count : BVH_LEAF_MAX * 4);
-                for (int k = 0; k < n; k++) ids[k] = bvh->prims[node->first + (uint32_t)k];
-                rs_step_ints(s, "prims", ids, n);
-            }
-            for (uint32_t k = 0; k < node->count; k++)
-                rs_accel_try_prim(scene, bvh->prims[node->first + k], ray, m, hit, stats, tr);
-        } else {
-            /* Both children's boxes; the nearer is visited first (pushed last). */
-            const uint32_t l = node->first, r = node->first + 1;
-            double tl_in, tl_out, tr_in, tr_out;
-            const bool hl = rs_ray_box(ray->P0, inv, node_lo(&bvh->nodes[l]), node_hi(&bvh->nodes[l]), &tl_in, &tl_out);
-            const bool hr = rs_ray_box(ray->P0, inv, node_lo(&bvh->nodes[r]), node_hi(&bvh->nodes[r]), &tr_in, &tr_out);
-            const bool right_first = hr && (!hl || tr_in < tl_in);
-            if (s != NULL) {
-                if (right_first) {
-                    record_child(s, r, hr, tr_in, tr_out);
-                    record_child(s, l, hl, tl_in, tl_out);
-                } else {
-                    record_child(s, l, hl, tl_in, tl_out);
-                    record_child(s, r, hr, tr_in, tr_out);
-                }
-            }
-            const stack_entry el = {l, e.depth + 1, tl_in, tl_out}, er = {r, e.depth + 1, tr_in, tr_out};
-            if (right_first) {
-                if (hl) stack[top++] = el;
-                stack[top++] = er;
-            } else {
-                if (hr) stack[top++] = er;
-                if (hl) stack[top++] = el;
-            }
+    float t0[BVH_WIDTH], t1[BVH_WIDTH];
+    const unsigned root = r.wide ? box4(&bvh->top, &r, cull_t, t0, t1) : box4_double(&bvh->top, ray, cull_t, t0, t1);
+    if (!(root & 1u)) {
+        if (RS_TRACING(tr)) {
+            rs_step *s = rs_trace_step(tr, "bvh.node");
+            rs_step_int(s, "node", 0);
+            rs_step_bool(s, "hit", false);
         }
-        if (opened) rs_trace_close(tr);
+        return hit->prim >= 0;
+    }
+    /* The node reached: the root, then the nearest child of each node, then the
+     * stack's top; the stack holds the farther children, nearest on top. */
+    stack_entry cur = {bvh->top.child[0], bvh->top.count[0], t0[0]};
+    if (RS_TRACING(tr)) fill_trace_entry(bvh, &bvh->top, 0, 0, t1[0], &tcur);
+    for (;;) {
+        /* Entered beyond the closest hit found so far: nothing inside can be closer. */
+        const bool pruned = cur.t_in > prune_t;
+        rs_step *s = NULL;
+        if (RS_TRACING(tr)) s = record_node(tr, &cur, &tcur, hit->t, pruned);
+        if (!pruned) {
+            count.node_visits++;
+            if (cur.count > 0) {
+                if (RS_TRACING(tr)) record_leaf(s, bvh, &cur);
+                const bool found =
+                    bvh_leaf(scene, bvh, cur.child, cur.count, ray, m, edges, V4, V_l1, hit, &pending, &count, tr);
+                if (found) {
+                    prune_t = prune_bound(hit->t);
+                    if (!RS_TRACING(tr)) cull_t = prune_t;
+                }
+            } else {
+                const bvh_node *node = &bvh->nodes[cur.child];
+                const unsigned mask = __builtin_expect(r.wide, 1) ? box4(node, &r, cull_t, t0, t1)
+                                                                  : box4_double(node, ray, cull_t, t0, t1);
+                if (mask != 0) {
+                    int order[BVH_WIDTH];
+                    int n_hit;
+                    if ((mask & (mask - 1)) == 0) {
+                        order[0] = __builtin_ctz(mask);
+                        n_hit = 1;
+                    } else if (((mask & (mask - 1)) & ((mask & (mask - 1)) - 1)) == 0) {   /* two */
+                        const int a = __builtin_ctz(mask), c = 31 - __builtin_clz(mask);
+                        const bool swap = t0[c] < t0[a];
+                        order[0] = swap ? c : a;
+                        order[1] = swap ? a : c;
+                        n_hit = 2;
+                    } else {
+                        n_hit = order_children(mask, t0, order);
+                    }
+                    const int depth = RS_TRACING(tr) ? tcur.depth + 1 : 0;
+                    if (RS_TRACING(tr)) record_children(s, bvh, node, mask, order, n_hit, t0, t1);
+                    /* The nearer is visited first: the others pushed, farthest first. */
+                    for (int k = n_hit - 1; k > 0; k--) {
+                        const int c = order[k];
+                        if (RS_TRACING(tr)) fill_trace_entry(bvh, node, c, depth, t1[c], &tstack[top]);
+                        stack[top++] = (stack_entry){node->child[c], node->count[c], t0[c]};
+                    }
+                    const int c = order[0];
+                    if (RS_TRACING(tr)) {
+                        rs_trace_close(tr);
+                        fill_trace_entry(bvh, node, c, depth, t1[c], &tcur);
+                    }
+                    cur = (stack_entry){node->child[c], node->count[c], t0[c]};
+                    continue;
+                }
+                if (RS_TRACING(tr)) record_children(s, bvh, node, mask, NULL, 0, t0, t1);
+            }
+            if (RS_TRACING(tr)) rs_trace_close(tr);
+        }
+        if (top == 0) break;
+        cur = stack[--top];
+        if (RS_TRACING(tr)) tcur = tstack[top];
+    }
+    if (pending) finish_hit(scene, ray, hit);
+    if (stats != NULL) {
+        stats->node_visits += count.node_visits;
+        stats->prim_tests += count.prim_tests;
     }
     return hit->prim >= 0;
 }

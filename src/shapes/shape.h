@@ -3,6 +3,7 @@
 #ifndef RS_SHAPE_H
 #define RS_SHAPE_H
 
+#include <math.h>
 #include <stdbool.h>
 #include "../vec3.h"
 #include "../trace.h"
@@ -141,6 +142,25 @@ bool rs_sphere_intersect(const rs_sphere *s, const rs_ray *ray, rs_sphere_method
 bool rs_plane_intersect(const rs_plane *p, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
 bool rs_triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_triangle_method method,
                            long id, rs_isect *out, rs_trace *tr);
+/* The ray–plane step of the triangle test (lesson 05): t = −(P0·N + d) / (V·N), with
+ * V·N and P0·N in *VdotN and *P0dotN; false (t = NaN) when the ray is parallel,
+ * V·N = 0. rs_triangle_intersect computes its t here, and so does the accelerators'
+ * early rejection (rs_accel_try_prim), so the two are the same number bit for bit. */
+static inline bool rs_triangle_plane_t(rs_vec3 N, double d, const rs_ray *ray, double *VdotN, double *P0dotN,
+                                       double *t)
+{
+    *VdotN = rs_dot(ray->V, N);
+    *P0dotN = rs_dot(ray->P0, N);
+    const bool parallel = *VdotN == 0.0;
+    *t = parallel ? NAN : -(*P0dotN + d) / *VdotN;
+    return !parallel;
+}
+
+/* What rs_triangle_intersect returns (edge method) for a hit at t found inside: t
+ * and the barycentric weights of P = P0 + t·V. For accelerators that decided the
+ * hit themselves (see bvh.c) and need the very same numbers. */
+void rs_triangle_edges_isect(const rs_triangle *tri, const rs_ray *ray, double t, rs_isect *out);
+
 /* Fills the triangle's N, d and area from its vertices; false when degenerate. */
 bool rs_triangle_setup(rs_triangle *tri);
 bool rs_box_intersect(const rs_box *b, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);

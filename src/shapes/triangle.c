@@ -113,10 +113,8 @@ RS_TWIN bool triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_tr
                                 long id, rs_isect *out, rs_trace *tr)
 {
     /* First the ray–plane intersection of the triangle's plane (lesson 05). */
-    const double VdotN = rs_dot(ray->V, tri->N);
-    const double P0dotN = rs_dot(ray->P0, tri->N);
-    const bool parallel = VdotN == 0.0;
-    const double t = parallel ? NAN : -(P0dotN + tri->d) / VdotN;
+    double VdotN, P0dotN, t;
+    const bool parallel = !rs_triangle_plane_t(tri->N, tri->d, ray, &VdotN, &P0dotN, &t);
     rs_step *st = NULL;
     if (RS_TRACING(tr)) {
         st = rs_trace_step(tr, method == RS_TRIANGLE_EDGES ? "triangle.edges" : "triangle.barycentric");
@@ -165,15 +163,24 @@ RS_TWIN bool triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_tr
     if (!inside) return false;
     if (method == RS_TRIANGLE_EDGES) {
         /* The barycentric weights are still needed for smooth normals later. */
-        const rs_vec3 *T = tri->T;
-        alpha = signed_area(T[0], P, T[2], tri->N) / tri->area;
-        beta = signed_area(T[0], T[1], P, tri->N) / tri->area;
+        rs_triangle_edges_isect(tri, ray, t, out);
+        return true;
     }
     out->t = t;
     out->alpha = alpha;
     out->beta = beta;
     out->part = 0;
     return true;
+}
+
+void rs_triangle_edges_isect(const rs_triangle *tri, const rs_ray *ray, double t, rs_isect *out)
+{
+    const rs_vec3 P = rs_ray_at(ray->P0, ray->V, t);
+    const rs_vec3 *T = tri->T;
+    out->t = t;
+    out->alpha = signed_area(T[0], P, T[2], tri->N) / tri->area;
+    out->beta = signed_area(T[0], T[1], P, tri->N) / tri->area;
+    out->part = 0;
 }
 
 static RS_COLD bool traced(const rs_triangle *tri, const rs_ray *ray, rs_triangle_method method, long id,

@@ -3,13 +3,29 @@
 # runs, the two binaries measured alternately so machine noise hits both alike.
 #   - render time of the demo scene at 640x480 and of 500 spheres, 1 and 2 threads;
 #   - the cost of the trace recorder when off: build/raystep against a build with
-#     every recording block compiled out (RS_NO_TRACE).
+#     every recording block compiled out (RS_NO_TRACE);
+#   - `raystep bench` on the shared meshes (bunny, ogre, igea) for list, bounds and
+#     bvh, 1 and 2 threads, with Embree 3 beside it when EMBREE names its benchmark
+#     (tests/bench/embree_bench.c), measured alternately, and how often its hits
+#     agree with ours;
+#   - time per ray against the number of primitives, 10^3 to 10^6 (synthetic scenes
+#     from scaling_scene.js), as BENCH_OUT/scaling.md and BENCH_OUT/scaling.svg.
+# Environment: RAYSTEP, NOTRACE, EMBREE (empty: no Embree), REPS, MESH_REPS (3),
+# MESH_DIR (../shared/data/meshes), BENCH_OUT (build/bench), SCALING_SIZES.
 set -eu
 RAYSTEP=${RAYSTEP:-build/raystep}
 NOTRACE=${NOTRACE:-build/notrace/raystep}
+EMBREE=${EMBREE:-}
 REPS=${REPS:-7}
+MESH_REPS=${MESH_REPS:-3}
+BENCH_OUT=${BENCH_OUT:-build/bench}
+SCALING_SIZES=${SCALING_SIZES:-1000 3000 10000 30000 100000 300000 1000000}
+MESH_DIR=${MESH_DIR:-../shared/data/meshes}
+[ -d "$MESH_DIR" ] || MESH_DIR=/work/shared/data/meshes
+HERE=$(cd "$(dirname "$0")" && pwd)
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
+mkdir -p "$BENCH_OUT"
 bash tests/bench/spheres.sh 500 7 > "$TMP/spheres500.json"
 
 seconds() { local s e; s=$(date +%s.%N); "$@" >/dev/null 2>&1; e=$(date +%s.%N); awk -v s="$s" -v e="$e" 'BEGIN { printf "%.6f\n", e - s }'; }
@@ -58,3 +74,108 @@ for f in traces/*.json; do
     printf '| %-45s | %5d | %7d | %6.1f ms |\n' "$(basename "$f" .json)" "$(grep -c '"kind":' "$f")" \
         "$(wc -c < "$f")" "$(median < "$TMP/tt" | awk '{ print $1 * 1000 }')"
 done
+
+# ---------------------------------------------------------------- meshes
+# field NAME < JSON: one number of a `raystep bench` line ("null" stays "null").
+field() { grep -o "\"$1\": [-0-9.e+nul]*" | head -1 | awk '{ print $2 }'; }
+# bench_median OUTFILE PROGRAM ARGS...: appends mrays_median of one run to OUTFILE, keeps its JSON in OUTFILE.json
+bench_once() {
+    local out=$1; shift
+    "$@" 2>/dev/null > "$out.json.tmp" || { echo "warning: failed: $*" >&2; return 0; }
+    field mrays_median < "$out.json.tmp" >> "$out"
+    mv "$out.json.tmp" "$out.json"
+}
+median_of() { sort -g "$1" | awk '{ a[NR] = $1 } END { m = (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2; printf "%.4g", m }'; }
+bytes_per() { awk -v b="$1" -v n="$2" 'BEGIN { if (b == "null" || b == "" || b == 0) print "–"; else printf "%.1f", b / n }'; }
+
+echo
+if [ ! -d "$MESH_DIR" ]; then
+    echo "meshes: $MESH_DIR not found, section skipped"
+else
+    echo "raystep bench on the shared meshes: Mrays/s, median of $MESH_REPS alternated runs of --reps 3"
+    [ -n "$EMBREE" ] && echo "(embree: Intel Embree 3 rtcIntersect1 on the same camera rays, $EMBREE)"
+    echo
+    echo "| mesh | triangles | accel | rays | threads | Mrays/s | vs embree | build ms | prim tests/ray | node visits/ray | bytes/tri |"
+    echo "|------|----------:|-------|-----:|--------:|--------:|----------:|---------:|---------------:|----------------:|----------:|"
+    AGREE=""
+    for mesh in stanford-bunny ogre igea; do
+        obj="$MESH_DIR/$mesh.obj"
+        [ -f "$obj" ] || { echo "| $mesh | missing | | | | | | | | | |"; continue; }
+        node "$HERE/mesh_scene.js" "$obj" "$TMP/$mesh.json" 1024x768
+        # (accel, size): bvh on every camera ray; bounds and list (bunny only) at 32x24, they are slow
+        runs="bvh:1024x768 bounds:32x24"
+        [ "$mesh" = stanford-bunny ] && runs="$runs list:32x24"
+        for threads in 1 2; do
+            for run in $runs; do
+                accel=${run%%:*}; size=${run#*:}
+                : > "$TMP/r"; : > "$TMP/e"
+                for _ in $(seq "$MESH_REPS"); do
+                    bench_once "$TMP/r" "$RAYSTEP" bench "$TMP/$mesh.json" --accel "$accel" --threads "$threads" --reps 3 --size "$size"
+                    if [ "$accel" = bvh ] && [ -n "$EMBREE" ]; then
+                        bench_once "$TMP/e" "$EMBREE" "$TMP/$mesh.json" --threads "$threads" --reps 3 --size "$size"
+                    fi
+                done
+                j="$TMP/r.json"
+                r=$(median_of "$TMP/r")
+                vs="–"
+                if [ -s "$TMP/e" ]; then
+                    e=$(median_of "$TMP/e")
+                    vs=$(awk -v r="$r" -v e="$e" 'BEGIN { printf "%.2f", r / e }')
+                fi
+                printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "$mesh" "$(field primitives < "$j")" \
+                    "$accel" "$(field rays < "$j")" "$threads" "$r" "$vs" "$(field build_ms < "$j")" \
+                    "$(field primitive_tests_per_ray < "$j")" "$(field node_visits_per_ray < "$j")" \
+                    "$(bytes_per "$(field accel_bytes < "$j")" "$(field primitives < "$j")")"
+                if [ -s "$TMP/e" ]; then
+                    je="$TMP/e.json"
+                    printf '| %s | %s | embree | %s | %s | %s | 1.00 | %s | – | – | – |\n' "$mesh" "$(field primitives < "$je")" \
+                        "$(field rays < "$je")" "$threads" "$(median_of "$TMP/e")" "$(field build_ms < "$je")"
+                fi
+            done
+        done
+        if [ -n "$EMBREE" ]; then
+            "$RAYSTEP" bench "$TMP/$mesh.json" --accel bvh --threads 2 --reps 1 --dump-hits "$TMP/r.hits" > /dev/null
+            "$EMBREE" "$TMP/$mesh.json" --threads 2 --reps 1 --dump-hits "$TMP/e.hits" > /dev/null
+            AGREE="$AGREE$mesh: $(node "$HERE/compare_hits.js" "$TMP/r.hits" "$TMP/e.hits" || true)"$'\n'
+        fi
+    done
+    if [ -n "$AGREE" ]; then
+        echo
+        echo "hits, raystep bvh (exact, double) against Embree (float), t within 1e-4 relative:"
+        printf '%s' "$AGREE"
+    fi
+fi
+
+# --------------------------------------------------------------- scaling
+# Time per ray against primitives, 1 thread. list and bounds cast fewer rays as the
+# scene grows (they are linear), bvh and embree always 256x192.
+size_for() {   # size_for BUDGET N: the largest of 256x192 .. 16x12 with rays <= BUDGET / N
+    awk -v b="$1" -v n="$2" 'BEGIN { w = 256; while (w > 16 && (w * w * 3 / 4) > b / n) w /= 2; printf "%dx%d", w, w * 3 / 4 }'
+}
+echo
+echo "time per ray against primitives (1 thread): $BENCH_OUT/scaling.md, $BENCH_OUT/scaling.svg"
+: > "$BENCH_OUT/scaling.tsv"
+for n in $SCALING_SIZES; do
+    scene=$(node "$HERE/scaling_scene.js" "$n" "$TMP/scaling")
+    for accel in list bounds bvh embree; do
+        case $accel in
+            list) size=$(size_for 5e7 "$n") ;;
+            bounds) size=$(size_for 1e9 "$n") ;;
+            *) size=256x192 ;;
+        esac
+        if [ "$accel" = embree ]; then
+            [ -n "$EMBREE" ] || continue
+            line=$("$EMBREE" "$scene" --threads 1 --reps 3 --size "$size" 2>/dev/null || true)
+        else
+            line=$("$RAYSTEP" bench "$scene" --accel "$accel" --threads 1 --reps 3 --size "$size" 2>/dev/null || true)
+        fi
+        m=$(printf '%s' "$line" | field mrays_median)
+        [ -n "$m" ] || { echo "warning: $accel on $n primitives failed" >&2; continue; }
+        p=$(printf '%s' "$line" | field primitives)
+        printf '%s\t%s\t%s\n' "$accel" "$p" "$(awk -v m="$m" 'BEGIN { printf "%.1f", 1000 / m }')" >> "$BENCH_OUT/scaling.tsv"
+    done
+    rm -f "$scene"
+done
+node "$HERE/chart.js" "$BENCH_OUT/scaling.tsv" "$BENCH_OUT/scaling.svg" "$BENCH_OUT/scaling.md"
+echo
+cat "$BENCH_OUT/scaling.md"
