@@ -7,8 +7,8 @@
 // file:// pages:
 //
 //   window.RS_TRACES = [ { lesson: "03-sphere-algebraic", title: {pt, en}, text: {pt: [..], en: [..]},
-//                          name: "centre", caption: {pt, en}, file: "03-sphere-algebraic.centre.json",
-//                          trace: { ...the whole trace... } }, ... ];
+//                          name: "centre", caption: {pt, en}, images: [{src, caption}] (optional),
+//                          file: "03-sphere-algebraic.centre.json", trace: { ...the whole trace... } }, ... ];
 //
 //   node lessons/make_traces.js [--raystep PATH] [--out DIR]   writes DIR (default traces/)
 //   node lessons/make_traces.js --check [--raystep PATH]       exits 1 when traces/ is out of date
@@ -60,7 +60,10 @@ function generate() {
       execFileSync(raystep, ['trace', scene, '--pixel', `${t.pixel[0]},${t.pixel[1]}`, ...(t.args || []),
         '-o', path.join(outDir, file)], { cwd: root, stdio: ['ignore', 'inherit', 'inherit'] });
       const trace = JSON.parse(fs.readFileSync(path.join(outDir, file), 'utf8'));
-      index.push({ lesson: name, title: meta.title, text: meta.text, name: t.name, caption: t.caption || null, file, trace });
+      // Pictures of the lesson, as paths from viewer/ (where the page is).
+      const images = (meta.images || []).map((img) => ({ src: `../lessons/${name}/${img.file}`, caption: img.caption || null }));
+      index.push({ lesson: name, title: meta.title, text: meta.text, name: t.name, caption: t.caption || null,
+        images: images.length > 0 ? images : undefined, file, trace });
     }
   }
   fs.writeFileSync(path.join(outDir, 'index.js'), renderIndex(index));

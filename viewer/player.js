@@ -415,6 +415,16 @@
       para = String(para === null || para === undefined ? '' : para).trim();
       if (para) E.lessonText.appendChild(h('p', {text: para}));
     });
+    /* The lesson's pictures (the cost maps of lessons 14 and 15), each with its
+     * caption. Only plain relative paths to PNG files are shown. */
+    var lang = this.lang;
+    (Array.isArray(m.images) ? m.images : []).forEach(function (img) {
+      var src = img && typeof img.src === 'string' ? img.src : '';
+      if (!/^(\.\.\/)*([A-Za-z0-9_-][A-Za-z0-9_.-]*\/)*[A-Za-z0-9_-][A-Za-z0-9_.-]*\.png$/.test(src)) return;
+      var cap = I.pick(img.caption, lang);
+      E.lessonText.appendChild(h('figure', {'class': 'rs-lesson-figure'},
+        [h('img', {src: src, alt: cap ? String(cap) : src, loading: 'lazy'}), cap ? h('figcaption', {text: String(cap)}) : null]));
+    });
     E.caption.hidden = !caption;
     while (E.caption.firstChild) E.caption.removeChild(E.caption.firstChild);
     if (caption) {
@@ -434,7 +444,7 @@
     var l = this.lessons[k];
     if (!l || !l.trace) return;
     this.open(l.trace, {name: l.file || l.lesson, lessonIndex: k, title: l.title, text: l.text, lesson: l.lesson,
-                        caption: l.caption, traceName: l.name});
+                        caption: l.caption, traceName: l.name, images: l.images});
   };
   /* The lesson the address names (file=..., else lesson=...), or -1. */
   Player.prototype.lessonFromHash = function () {

@@ -73,6 +73,7 @@ function site(entries, tag) {
       text: e.text,
       name: e.name,
       caption: e.caption,
+      images: e.images,
       file: e.file,
       trace: e.trace
     }));

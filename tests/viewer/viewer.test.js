@@ -373,3 +373,26 @@ test('raystep trace --html writes a page that replays from a temporary folder', 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a lesson\'s pictures (the cost maps) show under its text, and only plain relative PNG paths load', async () => {
+  const site = H.site([
+    {lesson: '15-bvh', file: 'with-images.json', trace: H.loadFixture('mini.json'), title: {pt: 'BVH', en: 'BVH'},
+     text: {pt: ['Texto.'], en: ['Text.']},
+     images: [{src: 'pic.png', caption: {pt: 'Custo com bvh', en: 'Cost with bvh'}},
+              {src: 'javascript:alert(1)//.png', caption: {pt: 'mau', en: 'bad'}}]},
+  ], 'images');
+  // A real PNG beside the page: the lesson 15 cost map.
+  fs.copyFileSync(path.join(H.ROOT, 'lessons', '15-bvh', 'heatmap-bvh.png'), path.join(site.dir, 'viewer', 'pic.png'));
+  const {page, errors, context} = await H.newPage(browser);
+  await page.goto(site.url);
+  await page.click('button[data-lang="en"]');
+  const figures = await page.$$eval('.rs-lesson-figure', (fs) => fs.map((f) => ({
+    src: f.querySelector('img').getAttribute('src'), caption: f.querySelector('figcaption').textContent})));
+  assert.deepEqual(figures, [{src: 'pic.png', caption: 'Cost with bvh'}]);
+  await page.evaluate(() => { document.querySelector('.rs-lesson').open = true; });
+  await page.waitForFunction(() => { const i = document.querySelector('.rs-lesson-figure img'); return i && i.complete && i.naturalWidth > 0; });
+  const width = await page.$eval('.rs-lesson-figure img', (i) => i.naturalWidth);
+  assert.equal(width, 320);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
