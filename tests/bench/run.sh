@@ -61,7 +61,7 @@ echo "|-----------------------------------------------|------:|--------:|-------
 for f in traces/*.json; do
     scene=$(awk -F'"' '/"scene":/ { print $4; exit }' "$f")
     pixel=$(awk '/"pixel":/ { gsub(/[^0-9,]/, ""); sub(/,$/, ""); print; exit }' "$f")
-    args=""
+    args="--accel $(awk -F'"' '/"accel":/ { print $4; exit }' "$f")"
     grep -q '"sphere":	"geometric"' "$f" && args="$args --sphere geometric"
     grep -q '"triangle":	"barycentric"' "$f" && args="$args --triangle barycentric"
     size=$(awk '/"image":/ { gsub(/[^0-9,]/, ""); sub(/,$/, ""); sub(/,/, "x"); print; exit }' "$f")
