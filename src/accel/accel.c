@@ -131,8 +131,17 @@ int rs_accel_locate(const rs_accel *accel, rs_vec3 P, rs_step *cell, rs_trace *t
     return -2;
 }
 
-double rs_accel_scene_pad(rs_vec3 lo, rs_vec3 hi)
+double rs_accel_scene_pad(const rs_scene *scene)
 {
+    rs_vec3 lo = rs_v3(INFINITY, INFINITY, INFINITY), hi = rs_neg(lo);
+    for (int k = 0; k < scene->n_prims; k++) {
+        rs_vec3 a, b;
+        rs_prim_bounds(scene, k, &a, &b);
+        if (!rs_vfinite(a) || !rs_vfinite(b)) continue;
+        lo = rs_vmin(lo, a);
+        hi = rs_vmax(hi, b);
+    }
+    if (!rs_vfinite(lo)) return 0.0;
     const rs_vec3 ext = rs_sub(hi, lo);
     const double scale = fmax(fmax(fmax(fabs(lo.x), fabs(hi.x)), fmax(fabs(lo.y), fabs(hi.y))),
                               fmax(fmax(fabs(lo.z), fabs(hi.z)), fmax(ext.x, fmax(ext.y, ext.z))));

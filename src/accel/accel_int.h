@@ -147,8 +147,8 @@ size_t rs_bvh_memory(const rs_bvh *bvh);
 bool rs_accel_padded_bounds(const rs_scene *scene, int k, double pad, rs_vec3 *lo, rs_vec3 *hi);
 
 /* The absolute margin for rs_accel_padded_bounds: 1e-9 of the largest coordinate
- * or extent of the bounded primitives' box [lo, hi]. */
-double rs_accel_scene_pad(rs_vec3 lo, rs_vec3 hi);
+ * or extent of the box of the scene's bounded primitives (0 when there are none). */
+double rs_accel_scene_pad(const rs_scene *scene);
 
 /* grid.c: a uniform grid walked by 3D-DDA. res: cells per axis, or all 0 for the
  * heuristic. NULL with err (status 2) when res asks for too many cells or

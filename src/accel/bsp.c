@@ -459,15 +459,7 @@ rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err)
         t->unbounded == NULL)
         goto oom;
     t->planes = planes;
-    rs_vec3 lo = rs_v3(INFINITY, INFINITY, INFINITY), hi = rs_neg(lo);
-    for (int k = 0; k < scene->n_prims; k++) {
-        rs_vec3 a, c;
-        rs_prim_bounds(scene, k, &a, &c);
-        if (!rs_vfinite(a) || !rs_vfinite(c)) continue;
-        lo = rs_vmin(lo, a);
-        hi = rs_vmax(hi, c);
-    }
-    b.pad = rs_vfinite(lo) ? rs_accel_scene_pad(lo, hi) : 0.0;
+    b.pad = rs_accel_scene_pad(scene);
     t->lo = rs_v3(INFINITY, INFINITY, INFINITY);
     t->hi = rs_neg(t->lo);
     for (int k = 0; k < scene->n_prims; k++) {

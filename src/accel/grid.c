@@ -153,16 +153,8 @@ rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], rs_error *err)
     if (g == NULL || plo == NULL || phi == NULL || index == NULL || g->unbounded == NULL) goto oom;
     g->from_heuristic = !override;
 
-    /* The bounded primitives' box, then each primitive's padded box. */
-    rs_vec3 lo = rs_v3(INFINITY, INFINITY, INFINITY), hi = rs_neg(lo);
-    for (int k = 0; k < scene->n_prims; k++) {
-        rs_vec3 a, b;
-        rs_prim_bounds(scene, k, &a, &b);
-        if (!rs_vfinite(a) || !rs_vfinite(b)) continue;
-        lo = rs_vmin(lo, a);
-        hi = rs_vmax(hi, b);
-    }
-    const double pad = rs_vfinite(lo) ? rs_accel_scene_pad(lo, hi) : 0.0;
+    /* Each primitive's padded box (planes apart). */
+    const double pad = rs_accel_scene_pad(scene);
     for (int k = 0; k < scene->n_prims; k++) {
         if (rs_accel_padded_bounds(scene, k, pad, &plo[g->n_bounded], &phi[g->n_bounded])) {
             index[g->n_bounded++] = k;

@@ -207,15 +207,7 @@ rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims,
         goto oom;
     o->max_depth = max_depth;
     o->leaf_prims = leaf_prims;
-    rs_vec3 lo = rs_v3(INFINITY, INFINITY, INFINITY), hi = rs_neg(lo);
-    for (int k = 0; k < scene->n_prims; k++) {
-        rs_vec3 a, c;
-        rs_prim_bounds(scene, k, &a, &c);
-        if (!rs_vfinite(a) || !rs_vfinite(c)) continue;
-        lo = rs_vmin(lo, a);
-        hi = rs_vmax(hi, c);
-    }
-    const double pad = rs_vfinite(lo) ? rs_accel_scene_pad(lo, hi) : 0.0;
+    const double pad = rs_accel_scene_pad(scene);
     o->lo = rs_v3(INFINITY, INFINITY, INFINITY);
     o->hi = rs_neg(o->lo);
     for (int k = 0; k < scene->n_prims; k++) {
