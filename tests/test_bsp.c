@@ -8,14 +8,6 @@
 #include <stdio.h>
 #include "../src/accel/accel_int.h"
 
-static rs_scene *parse(const char *json)
-{
-    rs_error err = {0};
-    rs_scene *scene = rs_scene_parse(json, "bsp.json", NULL, &err);
-    if (scene == NULL) fail_msg("scene: %s (%s)", err.msg, err.path);
-    return scene;
-}
-
 /* ---- RayTreeIntersect by hand ------------------------------------------------------- */
 
 /* Two unit spheres on the z axis: prim 0 at z = −5 (bounds z ∈ [−6, −4]), prim 1 at
@@ -36,7 +28,7 @@ static const char *two_spheres =
 
 static cJSON *trace(const char *json, rs_ray ray, rs_hit *hit, rs_scene **scene_out)
 {
-    rs_scene *scene = parse(json);
+    rs_scene *scene = rs_t_parse_scene(json);
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_BSP, NULL, ray, hit);
     *scene_out = scene;
     return doc;
@@ -180,7 +172,7 @@ static void a_plane_crossed_before_the_cell_sends_the_ray_to_the_far_side_only(v
 static void locate_descends_by_the_side_of_each_plane(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(two_spheres);
+    rs_scene *scene = rs_t_parse_scene(two_spheres);
     rs_error err = {0};
     rs_accel *bsp = rs_accel_build(scene, RS_ACCEL_BSP, &err);
     rs_trace *tr = rs_trace_create(100);
@@ -233,7 +225,7 @@ static const char *room =
 static void auto_partition_splits_by_the_scenes_own_planes(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(room);
+    rs_scene *scene = rs_t_parse_scene(room);
     const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AUTO, 0, 0};
     rs_hit hit;
     /* Straight down through the middle: the triangle at z = 0 first (t = 10). */
@@ -327,7 +319,7 @@ static int vertices_of(const rs_scene *scene, rs_vec3 *out, int cap)
 static void planes_through_vertices_find_the_hit_of_brute_force(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(room);
+    rs_scene *scene = rs_t_parse_scene(room);
     rs_vec3 aim[256];
     const int n = vertices_of(scene, aim, 256);
     rs_rng rng = {77};
@@ -357,7 +349,7 @@ static void a_lattice_of_shared_faces_finds_the_hit_of_brute_force(void **state)
     for (int k = -2; k < 2; k++)
         len += snprintf(json + len, sizeof json - (size_t)len, ",{\"type\": \"box\", \"min\": [%d, -3, -2], \"max\": [%d, -2, -1]}", k, k + 1);
     snprintf(json + len, sizeof json - (size_t)len, ",{\"type\": \"plane\", \"normal\": [0, 0, 1], \"d\": 3}]}");
-    rs_scene *scene = parse(json);
+    rs_scene *scene = rs_t_parse_scene(json);
     rs_vec3 aim[512];
     int n = vertices_of(scene, aim, 500);
     for (int k = -2; k <= 2; k++) aim[n++] = rs_v3(k, -2, -1);

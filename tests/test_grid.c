@@ -8,14 +8,6 @@
 #include <stdio.h>
 #include "../src/accel/accel_int.h"
 
-static rs_scene *parse(const char *json)
-{
-    rs_error err = {0};
-    rs_scene *scene = rs_scene_parse(json, "grid.json", NULL, &err);
-    if (scene == NULL) fail_msg("scene: %s (%s)", err.msg, err.path);
-    return scene;
-}
-
 static rs_accel *build(const rs_scene *scene, int nx, int ny, int nz)
 {
     rs_error err = {0};
@@ -101,7 +93,7 @@ static void check_hand_walk(const cJSON *doc)
 static void grid_walks_the_cells_the_ray_crosses_in_order_and_stops_at_the_hit(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(walk_json);
+    rs_scene *scene = rs_t_parse_scene(walk_json);
     const rs_accel_options opt = {{4, 4, 1}, RS_BSP_AXIS, 0, 0};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_GRID, &opt, (rs_ray){{-1, 0.25, 0.5}, {1, 0.5, 0}}, &hit);
@@ -117,7 +109,7 @@ static void grid_walks_the_cells_the_ray_crosses_in_order_and_stops_at_the_hit(v
 static void a_negative_zero_component_walks_the_same_cells(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(walk_json);
+    rs_scene *scene = rs_t_parse_scene(walk_json);
     const rs_accel_options opt = {{4, 4, 1}, RS_BSP_AXIS, 0, 0};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_GRID, &opt, (rs_ray){{-1, 0.25, 0.5}, {1, 0.5, -0.0}}, &hit);
@@ -136,7 +128,7 @@ static void a_negative_zero_component_walks_the_same_cells(void **state)
 static void a_ray_starting_inside_begins_in_its_own_cell(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(walk_json);
+    rs_scene *scene = rs_t_parse_scene(walk_json);
     const rs_accel_options opt = {{4, 4, 1}, RS_BSP_AXIS, 0, 0};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_GRID, &opt, (rs_ray){{1.5, 1.25, 0.5}, {-0.0, 1, 0}}, &hit);
@@ -158,7 +150,7 @@ static void a_ray_starting_inside_begins_in_its_own_cell(void **state)
 static void locate_finds_the_cell_by_floor_of_the_cell_coordinates(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(walk_json);
+    rs_scene *scene = rs_t_parse_scene(walk_json);
     rs_accel *grid = build(scene, 4, 4, 1);
     rs_error err = {0};
     rs_trace *tr = rs_trace_create(10);
@@ -182,7 +174,7 @@ static void locate_finds_the_cell_by_floor_of_the_cell_coordinates(void **state)
 static void planes_are_tested_for_every_ray_and_a_ray_beside_the_grid_tests_nothing_else(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(
+    rs_scene *scene = rs_t_parse_scene(
         "{\"camera\": {\"eye\": [0, 0, 5], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
         "{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 1},"
         "{\"type\": \"plane\", \"normal\": [0, 1, 0], \"d\": 3}]}");
@@ -199,7 +191,7 @@ static void planes_are_tested_for_every_ray_and_a_ray_beside_the_grid_tests_noth
     rs_accel_destroy(grid);
     /* Only a plane: no cells at all. */
     rs_scene_destroy(scene);
-    scene = parse("{\"camera\": {\"eye\": [0, 0, 5], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
+    scene = rs_t_parse_scene("{\"camera\": {\"eye\": [0, 0, 5], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
                   "{\"type\": \"plane\", \"normal\": [0, 1, 0], \"d\": 3}]}");
     grid = build(scene, 0, 0, 0);
     int n[3];
@@ -215,7 +207,7 @@ static void planes_are_tested_for_every_ray_and_a_ray_beside_the_grid_tests_noth
 static void a_primitive_spanning_cells_is_tested_once_per_ray(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(
+    rs_scene *scene = rs_t_parse_scene(
         "{\"camera\": {\"eye\": [0, 0, 5], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
         "{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [16, 1, 1]}]}");
     rs_accel *grid = build(scene, 16, 1, 1);
@@ -251,7 +243,7 @@ static void the_heuristic_gives_about_lambda_cells_per_primitive_in_proportion_t
                         k > 0 ? "," : "", x, y, z);
     }
     snprintf(json + len, sizeof json - (size_t)len, "]}");
-    rs_scene *scene = parse(json);
+    rs_scene *scene = rs_t_parse_scene(json);
     rs_accel *grid = build(scene, 0, 0, 0);
     int n[3];
     assert_true(rs_grid_resolution(grid->grid, n));
@@ -276,7 +268,7 @@ static void a_flat_scene_gets_one_cell_across_and_shares_the_rest(void **state)
                         x, y, x + 1, y, x + 1, y + 1);
     }
     snprintf(json + len, sizeof json - (size_t)len, "]}");
-    rs_scene *scene = parse(json);
+    rs_scene *scene = rs_t_parse_scene(json);
     rs_accel *grid = build(scene, 0, 0, 0);
     int n[3];
     assert_true(rs_grid_resolution(grid->grid, n));
@@ -290,7 +282,7 @@ static void a_flat_scene_gets_one_cell_across_and_shares_the_rest(void **state)
 static void a_too_fine_grid_res_is_a_usage_error(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(walk_json);
+    rs_scene *scene = rs_t_parse_scene(walk_json);
     rs_error err = {0};
     const rs_accel_options opt = {{4096, 4096, 2}, RS_BSP_AXIS, 0, 0};
     assert_null(rs_accel_build_with(scene, RS_ACCEL_GRID, &opt, &err));
@@ -333,7 +325,7 @@ static rs_scene *lattice_scene(uint64_t seed)
                         x, y, z, x + 1, y + 1 + (k % 2), z + 1, 4 - x, y, 4 - z);
     }
     snprintf(json + len, (size_t)(1 << 16) - (size_t)len, ",{\"type\": \"plane\", \"normal\": [0, 1, 0], \"d\": 1}]}");
-    rs_scene *scene = parse(json);
+    rs_scene *scene = rs_t_parse_scene(json);
     free(json);
     return scene;
 }

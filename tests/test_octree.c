@@ -8,14 +8,6 @@
 #include <stdio.h>
 #include "../src/accel/accel_int.h"
 
-static rs_scene *parse(const char *json)
-{
-    rs_error err = {0};
-    rs_scene *scene = rs_scene_parse(json, "octree.json", NULL, &err);
-    if (scene == NULL) fail_msg("scene: %s (%s)", err.msg, err.path);
-    return scene;
-}
-
 /* ---- the walk, by hand ---------------------------------------------------------------- */
 
 /* Three boxes in the root cell [0,4]³ (their union), depth at most 2, at most one
@@ -43,7 +35,7 @@ static const char *three_boxes =
 static void octree_walks_leaf_to_neighbour_through_the_common_ancestor(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(three_boxes);
+    rs_scene *scene = rs_t_parse_scene(three_boxes);
     const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_OCTREE, &opt, (rs_ray){{-1, 0.9, 0.9}, {1, 0, 0}}, &hit);
@@ -91,7 +83,7 @@ static void octree_walks_leaf_to_neighbour_through_the_common_ancestor(void **st
 static void octree_stops_in_the_leaf_holding_the_hit(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(three_boxes);
+    rs_scene *scene = rs_t_parse_scene(three_boxes);
     const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_OCTREE, &opt, (rs_ray){{-1, 0.6, 0.6}, {1, -0.0, 0}}, &hit);
@@ -113,7 +105,7 @@ static void octree_stops_in_the_leaf_holding_the_hit(void **state)
 static void a_ray_from_inside_starts_in_its_own_leaf(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(three_boxes);
+    rs_scene *scene = rs_t_parse_scene(three_boxes);
     const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_OCTREE, &opt, (rs_ray){{3.75, 3.75, 1}, {-0.0, 0.0, -1}}, &hit);
@@ -140,7 +132,7 @@ static void a_ray_from_inside_starts_in_its_own_leaf(void **state)
 static void locate_descends_octant_by_octant(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(three_boxes);
+    rs_scene *scene = rs_t_parse_scene(three_boxes);
     const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
     rs_error err = {0};
     rs_accel *o = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err);
@@ -171,7 +163,7 @@ static void locate_descends_octant_by_octant(void **state)
 static void a_primitive_spanning_leaves_is_tested_once_per_ray(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(
+    rs_scene *scene = rs_t_parse_scene(
         "{\"camera\": {\"eye\": [0, 0, 9], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
         "{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [8, 0.5, 0.5]},"
         "{\"type\": \"sphere\", \"center\": [1, 7, 7], \"radius\": 1},"
@@ -196,7 +188,7 @@ static void a_primitive_spanning_leaves_is_tested_once_per_ray(void **state)
 static void octree_options_out_of_range_are_usage_errors(void **state)
 {
     (void)state;
-    rs_scene *scene = parse(three_boxes);
+    rs_scene *scene = rs_t_parse_scene(three_boxes);
     rs_error err = {0};
     const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 17, 0};
     assert_null(rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err));
@@ -239,7 +231,7 @@ static rs_scene *lattice_scene(uint64_t seed)
                         x, y, z, x + 1, y + 1, z + 1, 7 - x, y, 8 - z);
     }
     snprintf(json + len, (size_t)(1 << 16) - (size_t)len, ",{\"type\": \"plane\", \"normal\": [0, 0, 1], \"d\": 1}]}");
-    rs_scene *scene = parse(json);
+    rs_scene *scene = rs_t_parse_scene(json);
     free(json);
     return scene;
 }

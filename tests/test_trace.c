@@ -23,19 +23,11 @@ typedef struct traced {
     rs_sample first;
 } traced;
 
-static rs_scene *parse_scene(const char *json)
-{
-    rs_error err = {0};
-    rs_scene *scene = rs_scene_parse(json, "test.json", NULL, &err);
-    if (scene == NULL) fail_msg("scene: %s (%s)", err.msg, err.path);
-    return scene;
-}
-
 /* Traces pixel (i, j) of the scene at W×H through brute force. */
 static traced trace_pixel(const char *json, int W, int H, int i, int j, rs_methods m)
 {
     traced r;
-    r.scene = parse_scene(json);
+    r.scene = rs_t_parse_scene(json);
     rs_error err = {0};
     rs_accel *accel = rs_accel_build(r.scene, RS_ACCEL_LIST, &err);
     assert_non_null(accel);
@@ -396,7 +388,7 @@ static void traced_colour_equals_the_rendered_pixel(void **state)
     long size;
     char *json = rs_read_text_file("lessons/01-first-image/scene.json", 1 << 20, &size, &err);
     assert_non_null(json);
-    rs_scene *scene = parse_scene(json);
+    rs_scene *scene = rs_t_parse_scene(json);
     rs_accel *accel = rs_accel_build(scene, RS_ACCEL_LIST, &err);
     rs_render_options opt = {64, 48, 1, 2, algebraic_edges, false, NULL};
     rs_image img;

@@ -20,6 +20,15 @@
 #define TRACE_DUMP_NAME "trace"
 #endif
 
+/* A scene from JSON text; the test fails when it is invalid. */
+static inline rs_scene *rs_t_parse_scene(const char *json)
+{
+    rs_error err = {0};
+    rs_scene *scene = rs_scene_parse(json, "test.json", NULL, &err);
+    if (scene == NULL) fail_msg("scene: %s (%s)", err.msg, err.path);
+    return scene;
+}
+
 /* The n-th step (0-based) of the given kind, or NULL. */
 static inline cJSON *rs_t_nth_step(const cJSON *doc, const char *kind, int n)
 {
