@@ -22,19 +22,14 @@
  * a time in float with a proven error bound (sure miss, sure inside); only the
  * doubtful ones run the lecture's test, and a sure inside still takes its t from
  * the test's own plane step. Rays or scenes outside the ranges those bounds need
- * (tame_point, tame_dir) take the double slab test and the lecture's test only.
+ * (rs_tame_point, rs_tame_dir) take the double slab test and the lecture's test only.
  * The trace runs the same traversal and records each node it reaches. */
 #include "accel_int.h"
+#include "tri4.h"
+#include "v4.h"
 
 #include <stdlib.h>
 #include <string.h>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#define BVH_SSE 1
-#else
-#define BVH_SSE 0
-#endif
 
 #define BVH_WIDTH 4
 #define BVH_BINS 16
@@ -45,7 +40,6 @@
 #define BVH_COST_TRAVERSE 1.0
 #define BVH_COST_INTERSECT 1.5
 #define BVH_EMPTY UINT32_MAX  /* child of an unused slot (its box is empty: lo = +inf, hi = -inf) */
-#define BVH_TAME 0x1p40       /* coordinates the float tests bound safely (see prepare_ray) */
 
 /* 128 bytes, two cache lines. */
 typedef struct bvh_node {
@@ -58,7 +52,7 @@ struct rs_bvh {
     bvh_node *nodes;
     int n_nodes, n_leaves, depth;
     bvh_node top;           /* slot 0: the root's box and reference; the other slots empty */
-    bool tame;              /* the root box lies within ±BVH_TAME: the float slab test applies */
+    bool tame;              /* the root box lies within ±RS_TAME: the float slab test applies */
     bool tame_vertices;     /* every vertex coordinate is 0 or within [2^-60, 2^40): see edges4 */
     int32_t *prims;         /* primitive indices, leaf by leaf */
     int32_t *tri_of;        /* per slot of prims: the triangle's index in scene->tris, or -1 */
@@ -70,44 +64,6 @@ struct rs_bvh {
 
 /* ---------------------------------------------------------------- build */
 
-/* Four floats, with SSE when there is SSE: the builder's bounds are x, y, z and an
- * unused fourth lane. */
-#if BVH_SSE
-typedef __m128 v4;
-static inline v4 v4_load(const float *p) { return _mm_load_ps(p); }
-static inline void v4_store(float *p, v4 a) { _mm_store_ps(p, a); }
-static inline v4 v4_set1(float x) { return _mm_set1_ps(x); }
-static inline v4 v4_min(v4 a, v4 b) { return _mm_min_ps(a, b); }
-static inline v4 v4_max(v4 a, v4 b) { return _mm_max_ps(a, b); }
-static inline v4 v4_add(v4 a, v4 b) { return _mm_add_ps(a, b); }
-static inline v4 v4_sub(v4 a, v4 b) { return _mm_sub_ps(a, b); }
-static inline v4 v4_mul(v4 a, v4 b) { return _mm_mul_ps(a, b); }
-static inline void v4_trunc(v4 a, int32_t *out) { _mm_storeu_si128((__m128i *)out, _mm_cvttps_epi32(a)); }
-static inline v4 v4_abs(v4 a) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), a); }
-static inline v4 v4_neg(v4 a) { return _mm_xor_ps(_mm_set1_ps(-0.0f), a); }
-static inline unsigned v4_gt(v4 a, v4 b) { return (unsigned)_mm_movemask_ps(_mm_cmpgt_ps(a, b)); }
-#else
-typedef struct v4 { float f[4]; } v4;
-static inline v4 v4_load(const float *p) { v4 r; memcpy(r.f, p, sizeof r.f); return r; }
-static inline void v4_store(float *p, v4 a) { memcpy(p, a.f, sizeof a.f); }
-static inline v4 v4_set1(float x) { v4 r = {{x, x, x, x}}; return r; }
-#define V4_MAP(name, expr) \
-    static inline v4 name(v4 a, v4 b) { v4 r; for (int i = 0; i < 4; i++) r.f[i] = (expr); return r; }
-V4_MAP(v4_min, a.f[i] < b.f[i] ? a.f[i] : b.f[i])
-V4_MAP(v4_max, a.f[i] > b.f[i] ? a.f[i] : b.f[i])
-V4_MAP(v4_add, a.f[i] + b.f[i])
-V4_MAP(v4_sub, a.f[i] - b.f[i])
-V4_MAP(v4_mul, a.f[i] * b.f[i])
-static inline void v4_trunc(v4 a, int32_t *out) { for (int i = 0; i < 4; i++) out[i] = (int32_t)a.f[i]; }
-static inline v4 v4_abs(v4 a) { for (int i = 0; i < 4; i++) a.f[i] = fabsf(a.f[i]); return a; }
-static inline v4 v4_neg(v4 a) { for (int i = 0; i < 4; i++) a.f[i] = -a.f[i]; return a; }
-static inline unsigned v4_gt(v4 a, v4 b)
-{
-    unsigned m = 0;
-    for (int i = 0; i < 4; i++) m |= (a.f[i] > b.f[i] ? 1u : 0u) << i;
-    return m;
-}
-#endif
 
 /* A primitive as the builder sees it: bounds rounded outward from double. The
  * centroid is lo + hi, twice the centre: the same order, one operation less. */
@@ -437,19 +393,6 @@ static double build_subtree(builder *b, range *r, int depth, uint32_t *child, ui
     return cost;
 }
 
-/* The ranges within which the float tests' bounds hold (see prepare_ray, edges4):
- * a coordinate 0 or within [2^-60, 2^40), a direction component 0 or within
- * [2^-64, 2^20). */
-static inline bool tame_point(double x)
-{
-    const double a = fabs(x);
-    return (a == 0.0) | ((a >= 0x1p-60) & (a < BVH_TAME));
-}
-static inline bool tame_dir(double v)
-{
-    const double a = fabs(v);
-    return (a == 0.0) | ((a >= 0x1p-64) & (a < 0x1p20));
-}
 
 rs_bvh *rs_bvh_build(const rs_scene *scene, rs_error *err)
 {
@@ -507,17 +450,13 @@ rs_bvh *rs_bvh_build(const rs_scene *scene, rs_error *err)
         set_box(&bvh->top, 0, &root);
         bvh->sah_cost = cost / range_area(&root);
         bvh->tame = true;
-        for (int s = 0; s < 6; s++) bvh->tame = bvh->tame && fabsf(bvh->top.box[s][0]) <= BVH_TAME;
+        for (int s = 0; s < 6; s++) bvh->tame = bvh->tame && fabsf(bvh->top.box[s][0]) <= RS_TAME;
         for (int k = 0; k < bounded; k++) {
             const rs_prim p = scene->prims[b.bp[k].index];
             bvh->prims[k] = b.bp[k].index;
             bvh->tri_of[k] = rs_prim_kind(p) == RS_SHAPE_TRIANGLE ? (int32_t)rs_prim_index(p) : -1;
         }
-        bvh->tame_vertices = true;
-        for (int v = 0; v < scene->n_vertices; v++) {
-            const rs_vec3 T = scene->vertices[v];
-            bvh->tame_vertices = bvh->tame_vertices && tame_point(T.x) && tame_point(T.y) && tame_point(T.z);
-        }
+        bvh->tame_vertices = rs_tame_vertices(scene);
         /* Shrink the nodes to their number, so that the memory reported is the memory held. */
         if (bvh->n_nodes == 0) {
             free(bvh->nodes);
@@ -579,7 +518,7 @@ typedef struct bvh_ray {
     ptrdiff_t near[3], far[3];   /* byte offsets in a node of the rows: a (lo) or a + 3 (hi) */
     bool wide;               /* the float test bounds this ray (else box4_double) */
     bool edges;              /* edges4 may be used on this ray */
-#if BVH_SSE
+#if RS_SSE
     __m128 o_near[3], o_far[3], inv_near[3], inv_far[3];
 #else
     float o_near[3], o_far[3], inv_near[3], inv_far[3];
@@ -598,7 +537,7 @@ static inline void prepare_axis(bvh_ray *r, int a, double P0, double V)
     const float side[2] = {(float)(P0 - slack), (float)(P0 + slack)};
     const float o_near = side[1 - negative], o_far = side[negative];
     const float inv_near = (float)(inv * (1.0 - 0x1p-21)), inv_far = (float)(inv * (1.0 + 0x1p-21));
-#if BVH_SSE
+#if RS_SSE
     r->o_near[a] = _mm_set1_ps(o_near);
     r->o_far[a] = _mm_set1_ps(o_far);
     r->inv_near[a] = _mm_set1_ps(inv_near);
@@ -613,23 +552,22 @@ static inline void prepare_axis(bvh_ray *r, int a, double P0, double V)
 
 static void prepare_ray(const rs_bvh *bvh, const rs_ray *ray, bvh_ray *r)
 {
-    /* Both float paths need a tame ray (tame_point, tame_dir): then every t of the
+    /* Both float paths need a tame ray (rs_tame_point, rs_tame_dir): then every t of the
      * slab test is below 2^105 and every 1/V a normal float. */
-#if BVH_SSE
+#if RS_SSE
     /* tame_point and tame_dir, two components at a time. */
     const __m128d sign = _mm_set1_pd(-0.0), zero = _mm_setzero_pd();
     const __m128d p01 = _mm_andnot_pd(sign, _mm_loadu_pd(&ray->P0.x)), v01 = _mm_andnot_pd(sign, _mm_loadu_pd(&ray->V.x));
     const __m128d p2v2 = _mm_andnot_pd(sign, _mm_set_pd(ray->V.z, ray->P0.z));
-    const __m128d plo = _mm_set1_pd(0x1p-60), phi = _mm_set1_pd(BVH_TAME), vlo = _mm_set1_pd(0x1p-64),
+    const __m128d plo = _mm_set1_pd(0x1p-60), phi = _mm_set1_pd(RS_TAME), vlo = _mm_set1_pd(0x1p-64),
                   vhi = _mm_set1_pd(0x1p20);
     const __m128d okp = _mm_or_pd(_mm_cmpeq_pd(p01, zero), _mm_and_pd(_mm_cmpge_pd(p01, plo), _mm_cmplt_pd(p01, phi)));
     const __m128d okv = _mm_or_pd(_mm_cmpeq_pd(v01, zero), _mm_and_pd(_mm_cmpge_pd(v01, vlo), _mm_cmplt_pd(v01, vhi)));
     const __m128d ok2 = _mm_or_pd(_mm_cmpeq_pd(p2v2, zero), _mm_and_pd(_mm_cmpge_pd(p2v2, _mm_set_pd(0x1p-64, 0x1p-60)),
-                                                                       _mm_cmplt_pd(p2v2, _mm_set_pd(0x1p20, BVH_TAME))));
+                                                                       _mm_cmplt_pd(p2v2, _mm_set_pd(0x1p20, RS_TAME))));
     const bool tame = _mm_movemask_pd(_mm_and_pd(_mm_and_pd(okp, okv), ok2)) == 3;
 #else
-    const bool tame = tame_point(ray->P0.x) & tame_point(ray->P0.y) & tame_point(ray->P0.z) & tame_dir(ray->V.x) &
-                      tame_dir(ray->V.y) & tame_dir(ray->V.z);
+    const bool tame = rs_tame_ray(ray);
 #endif
     prepare_axis(r, 0, ray->P0.x, ray->V.x);
     prepare_axis(r, 1, ray->P0.y, ray->V.y);
@@ -655,7 +593,7 @@ static inline const float *row(const bvh_node *node, ptrdiff_t offset)
  * and min return their second operand on NaN. */
 static inline unsigned box4(const bvh_node *node, const bvh_ray *r, float t_max, float *t0, float *t1)
 {
-#if BVH_SSE
+#if RS_SSE
     const __m128 nx = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(row(node, r->near[0])), r->o_near[0]), r->inv_near[0]);
     const __m128 ny = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(row(node, r->near[1])), r->o_near[1]), r->inv_near[1]);
     const __m128 nz = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(row(node, r->near[2])), r->o_near[2]), r->inv_near[2]);
@@ -711,153 +649,6 @@ static unsigned box4_double(const bvh_node *node, const rs_ray *ray, float t_max
     return mask;
 }
 
-/* The edge test without its square roots, four triangles at a time in float.
- * rs_triangle_intersect's edge test (triangle.c, inside_by_edges) accepts P when
- * its three signs of t·(V·N1_k) agree, N1_k = normalize(c_k) and
- * c_k = P_{k+1} × P_k, where P_k = T_k − P0. With the edges E_k = T_{k+1} − T_k,
- * c_k = E_k × P_k, so c_0 = E_0 × P_0, c_2 = E_2 × P_0 and c_1 = E_1 × P_0 + E_1 × E_0,
- * and V·(E_k × P_0) = E_k·W with W = P_0 × V: one cross product per triangle.
- *
- * The bound. P_0, E_0 and E_1 are differences taken in double, then rounded to
- * float (relative error u = 2^-24 each, so the bound scales with the edges, not
- * with the coordinates); E_2 = −(E_0 + E_1) in float. Following each rounding,
- * the computed D_k differs from the exact V·c_k by less than
- * u·‖V‖₁·E·(55·R + 19·E), with R = max |P_0| and E = max |E_0|, |E_1| (components);
- * the double test's own c_k, N1_k and dot, scaled back by |c_k|, differ from it by
- * less than 13·2^-53·‖V‖₁·(R + 2E)²; and the test takes a dot within its rounding
- * band (tol in inside_by_edges, at most 48·2^-52·‖V‖₁·(R + 2E)² in these units) as 0.
- * B below is above all three (its second term is 2^-45, twice what the first two
- * need, so a sure sign here is beyond the band there), plus 2^-80 for the
- * few subnormals tame inputs allow (|coordinates| < 2^40, |V_i| < 2^20). So
- * D_k > B means the double test's dot is > 0 (t > 0 keeps the sign, and such a dot
- * cannot round to zero), D_k < −B that it is < 0: when two are strictly opposite
- * the test rejects, when all three agree strictly it accepts, and only otherwise
- * must it run. */
-typedef struct edge_lanes {
-    _Alignas(16) float px[4];   /* P_0 = T_1 − P0 */
-    float py[4], pz[4];
-    float e0x[4], e0y[4], e0z[4];   /* E_0 = T_2 − T_1 */
-    float e1x[4], e1y[4], e1z[4];   /* E_1 = T_3 − T_2 */
-} edge_lanes;
-
-static inline void edges_gather(const rs_scene *scene, const rs_tri *tri, const rs_ray *ray, edge_lanes *L, int l)
-{
-    const rs_vec3 A = scene->vertices[tri->v[0]], B = scene->vertices[tri->v[1]], C = scene->vertices[tri->v[2]];
-    L->px[l] = (float)(A.x - ray->P0.x);
-    L->py[l] = (float)(A.y - ray->P0.y);
-    L->pz[l] = (float)(A.z - ray->P0.z);
-    L->e0x[l] = (float)(B.x - A.x);
-    L->e0y[l] = (float)(B.y - A.y);
-    L->e0z[l] = (float)(B.z - A.z);
-    L->e1x[l] = (float)(C.x - B.x);
-    L->e1y[l] = (float)(C.y - B.y);
-    L->e1z[l] = (float)(C.z - B.z);
-}
-
-/* An unused lane: all zero, so that it is never sure of anything. */
-static inline void edges_clear(edge_lanes *L, int l)
-{
-    L->px[l] = L->py[l] = L->pz[l] = 0.0f;
-    L->e0x[l] = L->e0y[l] = L->e0z[l] = 0.0f;
-    L->e1x[l] = L->e1y[l] = L->e1z[l] = 0.0f;
-}
-
-static inline v4 max3(v4 a, v4 b, v4 c) { return v4_max(a, v4_max(b, c)); }
-
-/* Lanes the double test surely rejects in *out, surely accepts in *in. */
-static inline void edges4(const edge_lanes *L, const v4 *V, float V_l1, unsigned *out, unsigned *in)
-{
-    const v4 px = v4_load(L->px), py = v4_load(L->py), pz = v4_load(L->pz);
-    const v4 ax = v4_load(L->e0x), ay = v4_load(L->e0y), az = v4_load(L->e0z);
-    const v4 bx = v4_load(L->e1x), by = v4_load(L->e1y), bz = v4_load(L->e1z);
-    const v4 cx = v4_neg(v4_add(ax, bx)), cy = v4_neg(v4_add(ay, by)), cz = v4_neg(v4_add(az, bz));
-    /* W = P_0 × V */
-    const v4 wx = v4_sub(v4_mul(py, V[2]), v4_mul(pz, V[1]));
-    const v4 wy = v4_sub(v4_mul(pz, V[0]), v4_mul(px, V[2]));
-    const v4 wz = v4_sub(v4_mul(px, V[1]), v4_mul(py, V[0]));
-    /* E_1 × E_0 */
-    const v4 nx = v4_sub(v4_mul(by, az), v4_mul(bz, ay));
-    const v4 ny = v4_sub(v4_mul(bz, ax), v4_mul(bx, az));
-    const v4 nz = v4_sub(v4_mul(bx, ay), v4_mul(by, ax));
-    const v4 D0 = v4_add(v4_add(v4_mul(ax, wx), v4_mul(ay, wy)), v4_mul(az, wz));
-    const v4 D2 = v4_add(v4_add(v4_mul(cx, wx), v4_mul(cy, wy)), v4_mul(cz, wz));
-    const v4 D1 = v4_add(v4_add(v4_add(v4_mul(bx, wx), v4_mul(by, wy)), v4_mul(bz, wz)),
-                         v4_add(v4_add(v4_mul(V[0], nx), v4_mul(V[1], ny)), v4_mul(V[2], nz)));
-    const v4 R = max3(v4_abs(px), v4_abs(py), v4_abs(pz));
-    const v4 E = v4_max(max3(v4_abs(ax), v4_abs(ay), v4_abs(az)), max3(v4_abs(bx), v4_abs(by), v4_abs(bz)));
-    const v4 R2E = v4_add(R, v4_add(E, E));
-    const v4 bound = v4_add(v4_mul(v4_set1(V_l1), v4_add(v4_mul(v4_set1(0x1p-18f), v4_mul(E, v4_add(R, E))),
-                                                         v4_mul(v4_set1(0x1p-45f), v4_mul(R2E, R2E)))),
-                            v4_set1(0x1p-80f));
-    const v4 nbound = v4_neg(bound);
-    const unsigned p0 = v4_gt(D0, bound), p1 = v4_gt(D1, bound), p2 = v4_gt(D2, bound);
-    const unsigned n0 = v4_gt(nbound, D0), n1 = v4_gt(nbound, D1), n2 = v4_gt(nbound, D2);
-    *out = (p0 | p1 | p2) & (n0 | n1 | n2);
-    *in = (p0 & p1 & p2) | (n0 & n1 & n2);
-}
-
-/* A leaf's primitives, the closest-hit loop of the lecture. Untraced, on tame rays
- * and the edge method, triangles go four at a time through edges4: a sure miss is
- * rejected there, a sure inside needs only its exact t (the very rs_triangle_plane_t
- * of the test) and the closest-hit rule, and a hit kept so leaves its barycentric
- * weights to finish_hit (*pending). Anything else takes rs_accel_try_prim. */
-RS_TWIN bool bvh_leaf(const rs_scene *scene, const rs_bvh *bvh, uint32_t first, uint32_t n, const rs_ray *ray,
-                      const rs_methods *m, bool edges, const v4 *V, float V_l1, rs_hit *hit, bool *pending,
-                      rs_stats *stats, rs_trace *tr)
-{
-    bool found = false;
-    if (RS_TRACING(tr) || !edges) {
-        for (uint32_t k = 0; k < n; k++) found |= rs_accel_try_prim(scene, bvh->prims[first + k], ray, m, hit, stats, tr);
-        if (found) *pending = false;
-        return found;
-    }
-    for (uint32_t base = 0; base < n; base += 4) {
-        const uint32_t lanes = n - base < 4 ? n - base : 4;
-        edge_lanes L;
-        for (uint32_t l = 0; l < 4; l++) {
-            const int32_t ti = l < lanes ? bvh->tri_of[first + base + l] : -1;
-            if (ti >= 0) edges_gather(scene, &scene->tris[ti], ray, &L, (int)l);
-            else edges_clear(&L, (int)l);
-        }
-        unsigned out, in;
-        edges4(&L, V, V_l1, &out, &in);
-        for (uint32_t l = 0; l < lanes; l++) {
-            const uint32_t slot = first + base + l;
-            const int k = bvh->prims[slot];
-            const int32_t ti = bvh->tri_of[slot];
-            if (ti >= 0 && (out & (1u << l))) {
-                stats->prim_tests++;
-                continue;
-            }
-            if (ti >= 0 && (in & (1u << l))) {
-                stats->prim_tests++;
-                const rs_tri *t3 = &scene->tris[ti];
-                double VdotN, P0dotN, t;
-                if (rs_triangle_plane_t(t3->N, t3->d, ray, &VdotN, &P0dotN, &t) && rs_accel_closer(t, k, hit)) {
-                    hit->t = t;
-                    hit->prim = k;
-                    hit->object = scene->prim_object[k];
-                    *pending = true;
-                    found = true;
-                }
-                continue;
-            }
-            if (rs_accel_try_prim(scene, k, ray, m, hit, stats, tr)) {
-                *pending = false;
-                found = true;
-            }
-        }
-    }
-    return found;
-}
-
-/* The barycentric weights of a hit bvh_leaf decided, by triangle.c's code. */
-static void finish_hit(const rs_scene *scene, const rs_ray *ray, rs_hit *hit)
-{
-    rs_triangle tri;
-    rs_scene_tri(scene, rs_prim_index(scene->prims[hit->prim]), &tri);
-    rs_triangle_edges_isect(&tri, ray, hit->t, &hit->is);
-}
 
 /* Where the search stops looking: a box entered beyond min_t·(1 + 1e-12) (see
  * rs_beyond_min_t), in float above it (moved up by 2^-22 of itself first). */
@@ -973,10 +764,8 @@ RS_TWIN bool bvh_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
     if (bvh->n_prims == 0) return hit->prim >= 0;
     bvh_ray r;
     prepare_ray(bvh, ray, &r);
-    const bool edges = r.edges && m->triangle == RS_TRIANGLE_EDGES;
-    const float V_l1 = (float)(fabs(ray->V.x) + fabs(ray->V.y) + fabs(ray->V.z)) * (1.0f + 0x1p-20f);
-    const v4 V4[3] = {v4_set1((float)ray->V.x), v4_set1((float)ray->V.y), v4_set1((float)ray->V.z)};
-    bool pending = false;
+    rs_tri4_ray q;
+    rs_tri4_begin(&q, ray, m, r.edges);
     rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
     float prune_t = prune_bound(hit->t);
     /* Untraced, a child entered beyond min_t is dropped by the box test itself; the
@@ -1009,7 +798,8 @@ RS_TWIN bool bvh_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
             if (cur.count > 0) {
                 if (RS_TRACING(tr)) record_leaf(s, bvh, &cur);
                 const bool found =
-                    bvh_leaf(scene, bvh, cur.child, cur.count, ray, m, edges, V4, V_l1, hit, &pending, &count, tr);
+                    rs_tri4_leaf(scene, &q, bvh->prims + cur.child, bvh->tri_of + cur.child, cur.count, ray, m, hit,
+                                 &count, tr);
                 if (found) {
                     prune_t = prune_bound(hit->t);
                     if (!RS_TRACING(tr)) cull_t = prune_t;
@@ -1057,7 +847,7 @@ RS_TWIN bool bvh_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
         cur = stack[--top];
         if (RS_TRACING(tr)) tcur = tstack[top];
     }
-    if (pending) finish_hit(scene, ray, hit);
+    rs_tri4_end(scene, &q, ray, hit);
     if (stats != NULL) {
         stats->node_visits += count.node_visits;
         stats->prim_tests += count.prim_tests;
