@@ -31,7 +31,7 @@ LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/viewer_assets.o
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
-.PHONY: heatmaps figures notrace traces test-traces test-js all test test-c test-js asan demo traces bench install clean
+.PHONY: chart heatmaps figures notrace traces test-traces test-js all test test-c test-js asan demo traces bench install clean
 all: $(BUILD)/raystep
 
 $(BUILD)/raystep: $(LIB_OBJ) $(BUILD)/src/main.o
@@ -70,6 +70,21 @@ traces: $(BUILD)/raystep
 heatmaps: $(BUILD)/raystep
 	RAYSTEP=$(BUILD)/raystep bash lessons/make_heatmaps.sh 14-bounding-volumes 2000
 	RAYSTEP=$(BUILD)/raystep bash lessons/make_heatmaps.sh 15-bvh 7000
+	RAYSTEP=$(BUILD)/raystep bash lessons/make_heatmaps.sh 16-uniform-grid 64 \
+	    "list=--accel list" "grid-coarse=--accel grid --grid-res 2,1,2" "grid-heuristic=--accel grid" \
+	    "grid-fine=--accel grid --grid-res 48,6,40"
+	RAYSTEP=$(BUILD)/raystep bash lessons/make_heatmaps.sh 17-octree 500 \
+	    "grid=--accel grid" "octree=--accel octree" "bvh=--accel bvh"
+	RAYSTEP=$(BUILD)/raystep bash lessons/make_heatmaps.sh 19-acceleration-compared 400 \
+	    "list=--accel list" "bounds=--accel bounds" "bvh=--accel bvh" "grid=--accel grid" \
+	    "octree=--accel octree" "bsp=--accel bsp"
+
+# Lesson 19's chart of time per ray against primitives, measured here by the scaling
+# part of `make bench` (a few minutes; Embree's line too when it is installed).
+chart: $(BUILD)/raystep
+	@if [ -n "$(EMBREE_LIBS)" ]; then $(MAKE) --no-print-directory $(BUILD)/bench/embree_bench; fi
+	RAYSTEP=$(BUILD)/raystep BENCH_SECTIONS=scaling BENCH_OUT=lessons/19-acceleration-compared \
+	EMBREE=$$(test -x $(BUILD)/bench/embree_bench && echo $(BUILD)/bench/embree_bench) bash tests/bench/run.sh
 
 # SVG and PNG figures of every step of every lesson trace, for slides (headless chromium).
 figures: $(BUILD)/raystep

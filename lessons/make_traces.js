@@ -12,6 +12,11 @@
 //
 //   node lessons/make_traces.js [--raystep PATH] [--out DIR]   writes DIR (default traces/)
 //   node lessons/make_traces.js --check [--raystep PATH]       exits 1 when traces/ is out of date
+//   node lessons/make_traces.js --list                         prints each trace's file and raystep
+//                                                              arguments, tab-separated (for make bench)
+//
+// A trace entry is {name, pixel: [I, J], args, caption} for `raystep trace`, or
+// {name, point: [X, Y, Z], args, caption} for `raystep locate` (point location).
 'use strict';
 const fs = require('fs');
 const os = require('os');
@@ -47,24 +52,39 @@ function lessons() {
     .map((name) => ({ name, meta: JSON.parse(fs.readFileSync(path.join(dir, name, 'lesson.json'), 'utf8')) }));
 }
 
-function generate() {
-  fs.mkdirSync(outDir, { recursive: true });
-  const index = [];
+/* Every trace of every lesson: its file name and the raystep arguments that make it
+ * (relative paths, run from the top folder: the trace's "scene" field is then the
+ * same on every machine). */
+function traceJobs() {
+  const jobs = [];
   for (const { name, meta } of lessons()) {
     for (const t of meta.traces || []) {
       // File names from trace names: lower case, runs of anything else become '-'.
       const slug = t.name.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '');
-      const file = `${name}.${slug}.json`;
       const scene = path.posix.join('lessons', name, 'scene.json');
-      // Relative paths, run from the top folder: the trace's "scene" field is the same on every machine.
-      execFileSync(raystep, ['trace', scene, '--pixel', `${t.pixel[0]},${t.pixel[1]}`, ...(t.args || []),
-        '-o', path.join(outDir, file)], { cwd: root, stdio: ['ignore', 'inherit', 'inherit'] });
-      const trace = JSON.parse(fs.readFileSync(path.join(outDir, file), 'utf8'));
-      // Pictures of the lesson, as paths from viewer/ (where the page is).
-      const images = (meta.images || []).map((img) => ({ src: `../lessons/${name}/${img.file}`, caption: img.caption || null }));
-      index.push({ lesson: name, title: meta.title, text: meta.text, name: t.name, caption: t.caption || null,
-        images: images.length > 0 ? images : undefined, file, trace });
+      const where = t.point ? ['locate', scene, '--point', t.point.join(',')]
+        : ['trace', scene, '--pixel', `${t.pixel[0]},${t.pixel[1]}`];
+      jobs.push({ name, meta, t, file: `${name}.${slug}.json`, args: [...where, ...(t.args || [])] });
     }
+  }
+  return jobs;
+}
+
+if (args.includes('--list')) {
+  for (const job of traceJobs()) console.log([job.file, ...job.args].join('\t'));
+  process.exit(0);
+}
+
+function generate() {
+  fs.mkdirSync(outDir, { recursive: true });
+  const index = [];
+  for (const { name, meta, t, file, args: command } of traceJobs()) {
+    execFileSync(raystep, [...command, '-o', path.join(outDir, file)], { cwd: root, stdio: ['ignore', 'inherit', 'inherit'] });
+    const trace = JSON.parse(fs.readFileSync(path.join(outDir, file), 'utf8'));
+    // Pictures of the lesson, as paths from viewer/ (where the page is).
+    const images = (meta.images || []).map((img) => ({ src: `../lessons/${name}/${img.file}`, caption: img.caption || null }));
+    index.push({ lesson: name, title: meta.title, text: meta.text, name: t.name, caption: t.caption || null,
+      images: images.length > 0 ? images : undefined, file, trace });
   }
   fs.writeFileSync(path.join(outDir, 'index.js'), renderIndex(index));
   return index.length;

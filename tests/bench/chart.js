@@ -43,7 +43,9 @@ md += '\nTime per ray (1 thread, closest hit of camera rays). A slope below 1 is
 fs.writeFileSync(mdOut, md);
 
 // SVG
-const W = 640, H = 420, L = 70, R = 130, T = 30, B = 50;
+// A power of ten of nanoseconds as an axis label: "100 ns", "10 µs", "1 ms".
+const tick = (ns) => (ns >= 1e6 ? `${Math.round(ns / 1e6)} ms` : ns >= 1e3 ? `${Math.round(ns / 1e3)} µs` : `${Math.round(ns)} ns`);
+const W = 720, H = 420, L = 90, R = 170, T = 30, B = 50;
 const all = [].concat(...series.values());
 const lx = (v) => Math.log10(v);
 const xmin = Math.floor(lx(Math.min(...all.map((p) => p[0])))), xmax = Math.ceil(lx(Math.max(...all.map((p) => p[0]))));
@@ -51,7 +53,9 @@ const ymin = Math.floor(lx(Math.min(...all.map((p) => p[1])))), ymax = Math.ceil
 const X = (n) => L + ((lx(n) - xmin) / Math.max(1, xmax - xmin)) * (W - L - R);
 const Y = (t) => H - B - ((lx(t) - ymin) / Math.max(1, ymax - ymin)) * (H - T - B);
 const esc = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;');
-const colours = ['#0072B2', '#D55E00', '#009E73', '#CC79A7', '#E69F00', '#56B4E9'];   // Okabe–Ito
+const colours = ['#0072B2', '#D55E00', '#009E73', '#CC79A7', '#E69F00', '#56B4E9', '#000000'];   // Okabe–Ito
+// and a dash pattern each, so that lines stay apart in print and for every eye
+const dashes = ['', '6 3', '', '2 2', '8 3 2 3', '4 2', '1 3'];
 const sup = (e) => '10' + String(e).split('').map((c) => '⁻⁰¹²³⁴⁵⁶⁷⁸⁹'['-0123456789'.indexOf(c)]).join('');
 let svg = `<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H}" viewBox="0 0 ${W} ${H}" font-family="sans-serif" font-size="12">\n`;
 svg += `<rect width="${W}" height="${H}" fill="white"/>\n`;
@@ -61,23 +65,29 @@ for (let e = xmin; e <= xmax; e++) {
 }
 for (let e = ymin; e <= ymax; e++) {
   svg += `<line x1="${L}" y1="${Y(10 ** e)}" x2="${W - R}" y2="${Y(10 ** e)}" stroke="#ddd"/>`;
-  svg += `<text x="${L - 6}" y="${Y(10 ** e) + 4}" text-anchor="end">${esc(fmt(10 ** e))}</text>\n`;
+  svg += `<text x="${L - 6}" y="${Y(10 ** e) + 4}" text-anchor="end">${esc(tick(10 ** e))}</text>\n`;
 }
 svg += `<text x="${(L + W - R) / 2}" y="${H - 12}" text-anchor="middle">primitives (log)</text>\n`;
-svg += `<text transform="translate(16 ${(T + H - B) / 2}) rotate(-90)" text-anchor="middle">time per ray (log)</text>\n`;
+svg += `<text transform="translate(18 ${(T + H - B) / 2}) rotate(-90)" text-anchor="middle">time per ray (log)</text>\n`;
 svg += `<text x="${L}" y="18">raystep: time per ray against primitives, 1 thread</text>\n`;
 // slope-1 guide through the first point of the steepest-looking series (list if present)
 const ref = series.get('list') || [...series.values()][0];
 if (ref && ref.length) {
   const [n0, t0] = ref[0], n1 = 10 ** xmax;
   svg += `<line x1="${X(n0)}" y1="${Y(t0)}" x2="${X(n1)}" y2="${Y(t0 * (n1 / n0))}" stroke="#999" stroke-dasharray="3 3"/>`;
-  svg += `<text x="${X(n0) + 6}" y="${Y(t0) - 6}" fill="#777">slope 1 (linear)</text>\n`;
+  // the label along the guide, at a third of the way, on its upper side
+  const nl = n0 * Math.pow(n1 / n0, 0.33), tl = t0 * (nl / n0);
+  const angle = (Math.atan2(Y(t0 * (n1 / n0)) - Y(t0), X(n1) - X(n0)) * 180) / Math.PI;
+  svg += `<text transform="translate(${X(nl).toFixed(1)} ${(Y(tl) - 8).toFixed(1)}) rotate(${angle.toFixed(1)})" fill="#777">slope 1 (linear)</text>\n`;
 }
 names.forEach((a, i) => {
   const pts = series.get(a), c = colours[i % colours.length];
-  svg += `<polyline fill="none" stroke="${c}" stroke-width="2" points="${pts.map((p) => `${X(p[0]).toFixed(1)},${Y(p[1]).toFixed(1)}`).join(' ')}"/>\n`;
+  const dash = dashes[i % dashes.length] ? ` stroke-dasharray="${dashes[i % dashes.length]}"` : '';
+  svg += `<polyline fill="none" stroke="${c}" stroke-width="2"${dash} points="${pts.map((p) => `${X(p[0]).toFixed(1)},${Y(p[1]).toFixed(1)}`).join(' ')}"/>\n`;
   for (const p of pts) svg += `<circle cx="${X(p[0]).toFixed(1)}" cy="${Y(p[1]).toFixed(1)}" r="3" fill="${c}"/>`;
-  svg += `\n<text x="${W - R + 10}" y="${T + 16 + 18 * i}" fill="${c}">${esc(a)} (slope ${slope(pts).toFixed(2)})</text>\n`;
+  const ly = T + 16 + 18 * i;
+  svg += `\n<line x1="${W - R + 6}" y1="${ly - 4}" x2="${W - R + 24}" y2="${ly - 4}" stroke="${c}" stroke-width="2"${dash}/>`;
+  svg += `<text x="${W - R + 28}" y="${ly}" fill="${c}">${esc(a)} (slope ${slope(pts).toFixed(2)})</text>\n`;
 });
 svg += '</svg>\n';
 fs.writeFileSync(svgOut, svg);

@@ -11,7 +11,8 @@
 #   - time per ray against the number of primitives, 10^3 to 10^6 (synthetic scenes
 #     from scaling_scene.js), as BENCH_OUT/scaling.md and BENCH_OUT/scaling.svg.
 # Environment: RAYSTEP, NOTRACE, EMBREE (empty: no Embree), REPS, MESH_REPS (3),
-# MESH_DIR (../shared/data/meshes), BENCH_OUT (build/bench), SCALING_SIZES.
+# MESH_DIR (../shared/data/meshes), BENCH_OUT (build/bench), SCALING_SIZES,
+# BENCH_SECTIONS (default "render traces meshes scaling": the parts to run).
 set -eu
 RAYSTEP=${RAYSTEP:-build/raystep}
 NOTRACE=${NOTRACE:-build/notrace/raystep}
@@ -21,6 +22,8 @@ MESH_REPS=${MESH_REPS:-3}
 BENCH_OUT=${BENCH_OUT:-build/bench}
 SCALING_SIZES=${SCALING_SIZES:-1000 3000 10000 30000 100000 300000 1000000}
 MESH_DIR=${MESH_DIR:-../shared/data/meshes}
+BENCH_SECTIONS=${BENCH_SECTIONS:-render traces meshes scaling}
+want() { case " $BENCH_SECTIONS " in *" $1 "*) return 0 ;; esac; return 1; }
 [ -d "$MESH_DIR" ] || MESH_DIR=/work/shared/data/meshes
 HERE=$(cd "$(dirname "$0")" && pwd)
 TMP=$(mktemp -d)
@@ -44,6 +47,7 @@ time_pair() {
     printf '| %-34s | %8.3f s | %8.3f s | %+6.2f %% |\n' "$label" "$a" "$b" "$(awk -v a="$a" -v b="$b" 'BEGIN { print (a - b) * 100 / b }')"
 }
 
+if want render; then
 echo "raystep bench: median of $REPS runs; 'no trace' is the same code built with -DRS_NO_TRACE"
 echo
 echo "| render (brute force, 640x480)      | raystep    | no trace   | recorder off costs |"
@@ -52,28 +56,25 @@ time_pair "demo scene, 1 thread"   render lessons/01-first-image/scene.json -o "
 time_pair "demo scene, 2 threads"  render lessons/01-first-image/scene.json -o "$TMP/o.png" --size 640x480 --threads 2 --quiet
 time_pair "500 spheres, 1 thread"  render "$TMP/spheres500.json" -o "$TMP/o.png" --threads 1 --quiet
 time_pair "500 spheres, 2 threads" render "$TMP/spheres500.json" -o "$TMP/o.png" --threads 2 --quiet
+fi
 
+if want traces; then
 # Recording: size and time of each lesson trace (the median of REPS runs of `raystep trace`,
 # which includes loading the scene and writing the file).
 echo
 echo "| lesson trace                                  | steps | bytes   | time     |"
 echo "|-----------------------------------------------|------:|--------:|---------:|"
-for f in traces/*.json; do
-    scene=$(awk -F'"' '/"scene":/ { print $4; exit }' "$f")
-    pixel=$(awk '/"pixel":/ { gsub(/[^0-9,]/, ""); sub(/,$/, ""); print; exit }' "$f")
-    args="--accel $(awk -F'"' '/"accel":/ { print $4; exit }' "$f")"
-    grep -q '"sphere":	"geometric"' "$f" && args="$args --sphere geometric"
-    grep -q '"triangle":	"barycentric"' "$f" && args="$args --triangle barycentric"
-    size=$(awk '/"image":/ { gsub(/[^0-9,]/, ""); sub(/,$/, ""); sub(/,/, "x"); print; exit }' "$f")
+while IFS=$'\t' read -r -a job; do
+    f="traces/${job[0]}"
     : > "$TMP/tt"
     for _ in $(seq "$REPS"); do
-        # shellcheck disable=SC2086
-        seconds "$RAYSTEP" trace "$scene" --pixel "$pixel" --size "$size" $args -o "$TMP/t.json" >> "$TMP/tt"
+        seconds "$RAYSTEP" "${job[@]:1}" -o "$TMP/t.json" >> "$TMP/tt"
     done
     cmp -s "$TMP/t.json" "$f" || echo "warning: $f differs from a fresh trace (run make traces)"
     printf '| %-45s | %5d | %7d | %6.1f ms |\n' "$(basename "$f" .json)" "$(grep -c '"kind":' "$f")" \
         "$(wc -c < "$f")" "$(median < "$TMP/tt" | awk '{ print $1 * 1000 }')"
-done
+done < <(node lessons/make_traces.js --list)
+fi
 
 # ---------------------------------------------------------------- meshes
 # field NAME < JSON: one number of a `raystep bench` line ("null" stays "null").
@@ -88,6 +89,7 @@ bench_once() {
 median_of() { sort -g "$1" | awk '{ a[NR] = $1 } END { m = (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2; printf "%.4g", m }'; }
 bytes_per() { awk -v b="$1" -v n="$2" 'BEGIN { if (b == "null" || b == "" || b == 0) print "–"; else printf "%.1f", b / n }'; }
 
+if want meshes; then
 echo
 if [ ! -d "$MESH_DIR" ]; then
     echo "meshes: $MESH_DIR not found, section skipped"
@@ -102,8 +104,9 @@ else
         obj="$MESH_DIR/$mesh.obj"
         [ -f "$obj" ] || { echo "| $mesh | missing | | | | | | | | | |"; continue; }
         node "$HERE/mesh_scene.js" "$obj" "$TMP/$mesh.json" 1024x768
-        # (accel, size): bvh on every camera ray; bounds and list (bunny only) at 32x24, they are slow
-        runs="bvh:1024x768 bounds:32x24"
+        # (accel, size): bvh, grid, octree and bsp on every camera ray; bounds and list
+        # (bunny only) at 32x24, they are slow
+        runs="bvh:1024x768 grid:1024x768 octree:1024x768 bsp:1024x768 bounds:32x24"
         [ "$mesh" = stanford-bunny ] && runs="$runs list:32x24"
         for threads in 1 2; do
             for run in $runs; do
@@ -145,10 +148,12 @@ else
         printf '%s' "$AGREE"
     fi
 fi
+fi
 
 # --------------------------------------------------------------- scaling
 # Time per ray against primitives, 1 thread. list and bounds cast fewer rays as the
-# scene grows (they are linear), bvh and embree always 256x192.
+# scene grows (they are linear); bvh, grid, octree, bsp and embree always 256x192.
+if want scaling; then
 size_for() {   # size_for BUDGET N: the largest of 256x192 .. 16x12 with rays <= BUDGET / N
     awk -v b="$1" -v n="$2" 'BEGIN { w = 256; while (w > 16 && (w * w * 3 / 4) > b / n) w /= 2; printf "%dx%d", w, w * 3 / 4 }'
 }
@@ -157,7 +162,7 @@ echo "time per ray against primitives (1 thread): $BENCH_OUT/scaling.md, $BENCH_
 : > "$BENCH_OUT/scaling.tsv"
 for n in $SCALING_SIZES; do
     scene=$(node "$HERE/scaling_scene.js" "$n" "$TMP/scaling")
-    for accel in list bounds bvh embree; do
+    for accel in list bounds bvh grid octree bsp embree; do
         case $accel in
             list) size=$(size_for 5e7 "$n") ;;
             bounds) size=$(size_for 1e9 "$n") ;;
@@ -179,3 +184,4 @@ done
 node "$HERE/chart.js" "$BENCH_OUT/scaling.tsv" "$BENCH_OUT/scaling.svg" "$BENCH_OUT/scaling.md"
 echo
 cat "$BENCH_OUT/scaling.md"
+fi
