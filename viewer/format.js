@@ -23,6 +23,8 @@
     if (x === -Infinity) return MINUS + '\u221e';
     if (isNaN(x)) return 'NaN';
     if (x === 0) return '0';
+    /* Whole numbers (ids, counts, cells) keep every digit: node 148101 is not 148100. */
+    if (Number.isInteger(x) && Math.abs(x) < 1e9) return String(x).replace(/^-/, MINUS);
     var p = digits || 4;
     var ax = Math.abs(x);
     var s;

@@ -67,6 +67,9 @@
   function makeFrame(trace, mode) {
     var cam = cameraInfo(trace);
     var Q = finite(cam.P0) ? cam.P0 : [0, 0, 0];
+    /* Point location (raystep locate) has no ray: the plane goes through the point. */
+    var point = trace && trace.mode === 'locate' ? vec(trace.point) : null;
+    if (finite(point)) Q = point;
     if (mode === 'top') {
       return {mode: 'top', Q: Q, ex: [1, 0, 0], ey: [0, 0, 1], n: [0, -1, 0]};
     }
@@ -110,6 +113,7 @@
       }
     }
     if (trace && trace.hit && finite(vec(trace.hit.P))) addP(vec(trace.hit.P));
+    if (trace && trace.mode === 'locate' && finite(vec(trace.point))) addP(vec(trace.point));
     if (!(box.a1 >= box.a0)) { box = {a0: -1, a1: 1, b0: -1, b1: 1}; }
     /* Point lights only when they are not far off: they must not shrink the scene. */
     var span = Math.max(box.a1 - box.a0, box.b1 - box.b0, 1e-9);

@@ -28,7 +28,7 @@
     if (head === 'camera' || head === 'sphere' || head === 'plane' || head === 'triangle' || head === 'shade' ||
         head === 'box' || head === 'polygon') return head;
     if (head === 'cylinder' || head === 'cone' || head === 'ellipsoid') return 'quadric';
-    if (/^(bounds|bvh|grid|octree|bsp)$/.test(head)) return 'accel';
+    if (/^(bounds|bvh|grid|octree|bsp|accel)$/.test(head)) return 'accel';
     return 'other';
   }
 
@@ -267,7 +267,8 @@
   Player.prototype._lessonLabel = function (l) {
     var title = I.pick(l.title, this.lang) || l.lesson || l.file || '?';
     var num = /^(\d+)-/.exec(String(l.lesson || ''));
-    var px = l.trace && Array.isArray(l.trace.pixel) ? this.t('app.pixel') + ' ' + l.trace.pixel.join(',') : '';
+    var px = l.trace && Array.isArray(l.trace.pixel) ? this.t('app.pixel') + ' ' + l.trace.pixel.join(',') :
+      l.trace && l.trace.mode === 'locate' && Array.isArray(l.trace.point) ? this.t('app.locate') + ' ' + l.trace.point.join(',') : '';
     return (num ? num[1] + ' \u00b7 ' : '') + title + ' \u2014 ' + (l.name ? String(l.name) + (px ? ' (' + px + ')' : '') : px);
   };
 
@@ -322,6 +323,7 @@
 
   Player.prototype.showError = function (msg) {
     var E = this.el;
+    this._shownError = msg || null;
     E.banner.hidden = !msg;
     E.banner.textContent = msg || '';
     E.banner.className = 'rs-banner rs-banner-error';
@@ -347,12 +349,8 @@
     this.zoom = 1; this.pan = [0, 0];
     this.ctxCache = null;
     this.expanded = null;
-    this.el.banner.hidden = true;
-    if (trace.truncated === true) {
-      this.el.banner.hidden = false;
-      this.el.banner.className = 'rs-banner';
-      this.el.banner.textContent = this.t('app.truncated');
-    }
+    this._shownError = null;
+    this._renderBanner();
     if (typeof this.meta.lessonIndex === 'number') this.el.lessonSelect.value = String(this.meta.lessonIndex);
     this._renderEmpty();
     this._treeH = 0;
@@ -367,12 +365,35 @@
     this.go(want === null ? 0 : want, {replace: true});
   };
 
+  /* The banner above the diagram: a truncated trace, and (--accel all) a run that
+   * disagrees with list, which is an error of the code and shown first. */
+  Player.prototype._renderBanner = function () {
+    var E = this.el, trace = this.trace;
+    if (this._shownError) return;   /* a message of showError stays until the next trace */
+    E.banner.hidden = true;
+    if (!trace) return;
+    var bad = RS.compare ? RS.compare.problems(trace, RS.compare.runsOf(trace, this.ix)) : [];
+    if (bad.length) {
+      E.banner.hidden = false;
+      E.banner.className = 'rs-banner rs-banner-error rs-accel-error';
+      E.banner.setAttribute('role', 'alert');
+      E.banner.textContent = this.t('app.disagree') + ' ' + bad.map(function (e) { return e.accel + (e.message ? ': ' + e.message : ''); }).join('; ') +
+        (trace.truncated === true ? ' \u00b7 ' + this.t('app.truncated') : '');
+    } else if (trace.truncated === true) {
+      E.banner.hidden = false;
+      E.banner.className = 'rs-banner';
+      E.banner.removeAttribute('role');
+      E.banner.textContent = this.t('app.truncated');
+    }
+  };
+
   Player.prototype._renderSource = function () {
     var E = this.el, tr = this.trace, m = this.meta;
     while (E.source.firstChild) E.source.removeChild(E.source.firstChild);
     var bits = [];
     if (m.name) bits.push(String(m.name));
     if (Array.isArray(tr.pixel)) bits.push(this.t('app.pixel') + ' ' + tr.pixel.join(','));
+    if (tr.mode === 'locate') bits.push(this.t('app.locate') + ' P = ' + (Array.isArray(tr.point) ? F.vec(tr.point) : '?'));
     var info = tr.accel_info && typeof tr.accel_info === 'object' ? tr.accel_info : null;
     var infoAt = bits.length;
     if (tr.accel && !info) bits.push(String(tr.accel));
@@ -623,7 +644,7 @@
     this._save('lang', l);
     this.ctxCache = null;
     this._labels();
-    if (this.trace) { this._renderSource(); this._renderLesson(); this._render(); this._treeRendered = null; this._renderTreeRows(); }
+    if (this.trace) { this._renderBanner(); this._renderSource(); this._renderLesson(); this._render(); this._treeRendered = null; this._renderTreeRows(); }
     else this._renderEmpty();
   };
   Player.prototype.setTheme = function (t) {
@@ -781,7 +802,7 @@
       while (Ly.bg.firstChild) Ly.bg.removeChild(Ly.bg.firstChild);
       Ly.bg.appendChild(S.rect(0, 0, view.width, view.height, 'rs-bg'));
       while (Ly.over.firstChild) Ly.over.removeChild(Ly.over.firstChild);
-      Ly.over.appendChild(RS.draw.caption(view, this.t(view.mode === 'top' ? 'view.caption.top' : 'view.caption.ray')));
+      Ly.over.appendChild(RS.draw.caption(view, this.t(view.mode === 'top' ? 'view.caption.top' : this.trace.mode === 'locate' ? 'view.caption.locate' : 'view.caption.ray')));
       Ly.over.appendChild(RS.draw.scaleBar(view));
       Ly.over.appendChild(Ly.tag = S.text([14, 24], '', 'rs-step-tag'));
     }
@@ -888,9 +909,20 @@
     if (tr.scene) parts.push(String(tr.scene));
     if (hit && typeof hit === 'object') parts.push(this.t('res.hit') + ' ' + RS.draw.objectName({trace: tr}, hit.object) + ' t = ' + F.num(hit.t));
     else if (hit === null) parts.push(this.t('word.nothing'));
-    E.summary.appendChild(h('span', {text: parts.join(' \u00b7 ')}));
+    /* Point location: the cell that holds the point, in place of a hit. */
+    if (tr.mode === 'locate') {
+      var cell = tr.cell && typeof tr.cell === 'object' ? tr.cell : null;
+      parts.push(!cell ? this.t('word.nothing') : cell.inside === false ? this.t('word.locate.outside') :
+        this.t('word.finalcell') + ' ' + (cell.node !== undefined ? this.t('word.node') + ' ' + cell.node : '') +
+        (Array.isArray(cell.cell) ? ' (' + cell.cell.join(', ') + ')' : '') + (cell.depth !== undefined ? ' d' + cell.depth : '') +
+        ' \u00b7 ' + (Array.isArray(cell.prims) ? cell.prims.length : 0) + ' prims');
+    }
+    E.summary.appendChild(h('span', {'class': 'rs-summary-text', text: parts.join(' \u00b7 ')}));
     var col = (hit && hit.color) || tr.color;
     if (G.isVec(col)) E.summary.appendChild(h('span', {'class': 'rs-swatch-inline', title: F.full(col), style: 'background:' + F.srgb(col)}));
+    /* --accel all: the runs side by side, whatever the step. */
+    var runs = RS.compare && step.kind !== 'accel.run' ? RS.compare.runsTable(tr, this.ix, this.lang, null) : null;
+    if (runs) E.summary.appendChild(runs);
   };
 
   Player.prototype._renderTransport = function () {
@@ -1026,6 +1058,19 @@
       case 'bounds.test': return name(s.object) + (s.hit ? ' \u2713 bv_t=' + F.num(s.bv_t, 3) : ' \u2717');
       case 'bounds.sort': return (Array.isArray(s.order) ? s.order : []).map(name).join(' < ');
       case 'bounds.visit': return name(s.object) + ' \u00b7 ' + (s.decision === 'break' ? 'break' : this.t('word.search'));
+      case 'grid.setup': return s.hit === false ? this.t('res.miss') : (Array.isArray(s.resolution) ? s.resolution.join('\u00d7') : '') + ' \u2192 (' + (Array.isArray(s.cell) ? s.cell.join(',') : '') + ')';
+      case 'grid.cell': return '(' + (Array.isArray(s.cell) ? s.cell.join(',') : '') + ') [' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']' + (s.next_axis ? ' \u2192 ' + s.next_axis : ' \u00b7 ' + (s.decision || ''));
+      case 'octree.cell':
+        if (s.hit === false) return this.t('res.miss');
+        return '#' + s.node + ' d' + s.depth + ' [' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']' + (s.exit_face ? ' \u2192 ' + s.exit_face : ' \u00b7 ' + (s.decision || ''));
+      case 'bsp.node':
+        if (s.hit === false) return this.t('res.miss');
+        return '#' + s.node + ' d' + s.depth + (s.pruned ? ' \u00b7 ' + this.t('word.pruned') : s.leaf ? ' \u00b7 ' + this.t('word.leaf') : ' \u00b7 ' + (s.decision || '')) +
+          ' [' + F.num(s.min, 3) + ', ' + F.num(s.max, 3) + ']';
+      case 'bsp.locate': case 'octree.locate':
+        return '#' + s.node + ' d' + s.depth + (s.leaf ? ' \u00b7 ' + this.t('word.leaf') : s.side ? ' \u00b7 ' + s.side + ' \u2192 ' + s.child : s.octant !== undefined ? ' \u00b7 ' + this.t('word.octant') + ' ' + s.octant : '');
+      case 'grid.locate': return '(' + (Array.isArray(s.cell) ? s.cell.join(',') : '') + ')';
+      case 'accel.run': return String(s.accel) + (s.agrees === false ? ' \u2717' : s.agrees === true ? ' \u2713' : '') + ' \u00b7 ' + s.primitive_tests + ' tests';
       case 'bvh.node':
         if (s.hit === false) return this.t('res.miss');
         return '#' + s.node + ' d' + s.depth + (s.pruned ? ' \u00b7 ' + this.t('word.pruned') : s.leaf ? ' \u00b7 ' + this.t('word.leaf') : '') +

@@ -6,8 +6,13 @@
   'use strict';
   var NS = 'http://www.w3.org/2000/svg';
 
-  /* Rounds a coordinate to 1/100 px: smaller files, same picture. */
-  function f(x) { return Math.round(x * 100) / 100; }
+  /* Rounds a coordinate to 1/100 px: smaller files, same picture. An odd value from a
+   * trace (1e308, an infinity, NaN) stays a valid length: clamped far off the picture. */
+  var FAR = 1e6;
+  function f(x) {
+    if (!(x === x)) return 0;
+    return Math.round(Math.max(-FAR, Math.min(FAR, x)) * 100) / 100;
+  }
 
   function setAttrs(node, attrs) {
     if (!attrs) return node;

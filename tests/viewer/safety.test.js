@@ -109,7 +109,7 @@ test('an unknown kind renders the labelled placeholder', async () => {
   const t = H.loadFixture('mini.json');
   const n = t.steps.length;
   t.steps.push({id: n, parent: null, kind: 'octree.node', min: [-1, -1, -1], max: [1, 1, 1], bv_t: 3.2, near_child: 1, far_child: 2, P0: [0, 0, 5], V: [0, 0, -1]});
-  t.steps.push({id: n + 1, parent: n, kind: 'grid.cell', cell: [1, 2, 3]});
+  t.steps.push({id: n + 1, parent: n, kind: 'kdtree.cell', cell: [1, 2, 3]});
   t.steps.push({id: n + 2, parent: null, kind: 'sphere.algebraic', note: 'a known kind with its fields missing'});
   t.objects.push({id: 2, type: 'torus', name: 'can', bounds: {min: [1, -1, -1], max: [2, 1, 0]}});
   const site = H.site([{file: 'unknown.json', trace: t}], 'unknown');
@@ -121,7 +121,7 @@ test('an unknown kind renders the labelled placeholder', async () => {
   assert.equal(await page.locator('svg.rs-diagram .rs-placeholder-box').count(), 1, 'its box min..max is drawn');
   assert.equal(await page.textContent('.rs-values [data-path="bv_t"]'), '3.2', 'its values are listed');
   await page.keyboard.press('ArrowRight');
-  assert.equal(await page.textContent('svg.rs-diagram .rs-placeholder-kind'), 'grid.cell');
+  assert.equal(await page.textContent('svg.rs-diagram .rs-placeholder-kind'), 'kdtree.cell');
   await page.keyboard.press('ArrowRight');
   assert.equal(await H.currentStep(page), n + 2, 'a broken known step still shows');
   assert.ok((await page.locator('svg.rs-diagram *').count()) > 5);

@@ -74,7 +74,8 @@ test('every trace loads and draws every step with no console error', async () =>
         const svg = document.querySelector('svg.rs-diagram');
         const known = ['camera.ray', 'scene.intersect', 'scene.closest', 'sphere.algebraic', 'sphere.geometric', 'plane',
           'triangle.edges', 'triangle.barycentric', 'shade', 'box', 'cylinder', 'cone', 'ellipsoid', 'polygon',
-          'bounds.test', 'bounds.sort', 'bounds.visit', 'bvh.node'].indexOf(p.step().kind) >= 0;
+          'bounds.test', 'bounds.sort', 'bounds.visit', 'bvh.node', 'grid.setup', 'grid.cell', 'octree.cell', 'bsp.node',
+          'bsp.locate', 'octree.locate', 'grid.locate', 'accel.run'].indexOf(p.step().kind) >= 0;
         if (svg.getAttribute('data-step') !== String(i)) bad.push(i + ': data-step');
         if (known && svg.classList.contains('rs-is-placeholder')) bad.push(i + ': placeholder for ' + p.step().kind);
         if (svg.querySelectorAll('.rs-step *').length === 0) bad.push(i + ': empty diagram');

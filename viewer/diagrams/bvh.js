@@ -241,6 +241,11 @@
     return lg;
   }
 
+  /* Shared with the grid, octree and BSP diagrams (diagrams/grid.js and after). */
+  D.intervalBar = intervalBar;
+  D.depthClass = depthClass;
+  D.depthLegend = depthLegend;
+
   RS.formulas['bvh.node'] = function (step, ctx) {
     var f = F.formula, out = [];
     if (step.hit === false) { out.push({node: f(ctx.t('word.bvh.rootmiss'), step), tone: 'miss'}); return out; }

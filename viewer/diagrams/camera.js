@@ -130,6 +130,11 @@
    * puts it at the bottom right instead, above the scale bar, `slot` px higher. */
   function inset(view, w, h, title, slot, corner) {
     var x = view.width - w - 14, y = corner === 'br' ? view.height - h - 70 - (slot || 0) : 14 + (slot || 0);
+    if (corner === 'tl') { x = 14 + (slot || 0); y = 36; }   /* 'tl': at the top, slot px from the left */
+    /* Where the top-right cards end, so that a close-up can keep clear of them. */
+    if (corner !== 'br' && corner !== 'tl') {
+      view.topCards = {bottom: Math.max(view.topCards ? view.topCards.bottom : 0, y + h), left: Math.min(view.topCards ? view.topCards.left : view.width, x)};
+    }
     var g = S.g('rs-inset', null, {transform: 'translate(' + S.f(x) + ' ' + S.f(y) + ')'});
     g.appendChild(S.rect(0, 0, w, h, 'rs-inset-card', {rx: 8, ry: 8}));
     if (title) g.appendChild(S.text([12, 20], title, 'rs-inset-title'));
@@ -248,6 +253,8 @@
       if (lg) g.appendChild(lg);
     }
     g.appendChild(camera(view, false));
+    /* Point location traces no ray: no primary ray to draw. */
+    if (view.trace && view.trace.mode === 'locate') return g;
     var cam = G.cameraInfo(view.trace);
     g.appendChild(ray(view, cam.P0, cam.V, {cls: 'rs-ray-primary rs-faint', ticks: true}));
     return g;
