@@ -48,9 +48,12 @@
  *                       ancestor ancestor_depth up down}, prims tested skipped min_t
  *                       closest hit_in_cell decision; one per leaf walked
  *   bsp.node            node depth; interior: leaf N d min max P0dotN VdotN dist
- *                       near_child far_child near_side decision (near|far|both);
- *                       leaf: leaf min max prims min_t_before, then closest min_t
- *                       hit_in_cell; a far side popped beyond min_t: min max min_t pruned
+ *                       dist_lo dist_hi (for dist > 0, bounds on the exact dist, which
+ *                       the decision and the children's [min, max] use) near_child far_child
+ *                       near_side decision (near|far|both); leaf: leaf min max prims
+ *                       tested skipped (by the mailbox) min_t_before, then closest
+ *                       min_t hit_in_cell; a far side popped beyond min_t: min max
+ *                       min_t pruned
  *   accel.run           (trace --accel all) accel accel_info, then prim object t color
  *                       rays primitive_tests node_visits agrees: one whole pixel per
  *                       accelerator nests inside; the footer adds "runs" (one summary

@@ -12,279 +12,440 @@
  *     return RayTreeIntersect(ray, far_child, dist, max)
  *
  * Written as a loop over a fixed stack of pending far sides (the per-ray path never
- * allocates). Planes are stored as general planes P·N + d = 0, unit N; the child on
- * the negative side (P·N + d < 0) comes first.
+ * allocates). A plane is P·N + d = 0; the child on the negative side (P·N + d < 0)
+ * comes first. An axis plane (a kd-tree's) is stored as its axis and its split,
+ * N = e_axis and d = −split, and there P0·N + d = P0[axis] − split, V·N = V[axis] and
+ * dist = −(P0·N + d)·(1/V[axis]), one subtraction and one product; a general plane
+ * (auto) keeps its N and d in a side array and takes the lecture's dot products.
+ *
+ * Layout. A node is 8 bytes: the split (a float) or an index, and a word holding
+ * the axis and the first child (the negative one; the positive one is first + 1),
+ * or, for a leaf, its count of primitives; the two children of a node sit side by
+ * side. A leaf's primitives are a run of prims, with tri_of alongside (the triangle
+ * of each, for tri4.h's four-at-a-time edge test). A ray remembers the primitives it
+ * has tested in a small table (the mailbox, as in grid.c): a primitive listed in
+ * several leaves along the ray is tested once.
  *
  * Builders (--bsp-planes):
- *  - axis (the default): a kd-tree. Candidate planes on each axis are scored by the
- *    surface area heuristic, cost = C_trav + C_isect·(A_L/A·n_L + A_R/A·n_R) with
- *    C_trav = 1, C_isect = 2 (a plane cutting off an empty side costs BSP_EMPTY_BONUS
- *    less): the planes between 32 equal bins (16 below 256 primitives), or, for at
- *    most 16 primitives, every plane halfway between two consecutive bounds (exact
- *    SAH). The cell stays a leaf when no plane beats C_isect·n, or at the depth limit
- *    8 + 1.3·log2(N).
+ *  - axis (the default): a kd-tree by the surface area heuristic. A plane's cost is
+ *    C_trav + A_L/A·leaf(n_L) + A_R/A·leaf(n_R), a leaf of n > 0 primitives costing
+ *    C_leaf + C_isect·n and an empty one nothing (so cutting off empty space pays).
+ *    The candidates come from one list per axis of the cell's box ends ("events"),
+ *    sorted once at the root and kept sorted as the lists are split (Wald & Havran,
+ *    "On building fast kd-trees for ray tracing", 2006; without clipping): in a cell
+ *    of at most BSP_EXACT_MAX primitives a sweep scores the best plane between every
+ *    two consecutive events (exact SAH, see choose_axis_plane), in a larger one the
+ *    planes between BSP_BINS equal bins, counted exactly on the sorted lists. A plane
+ *    must take something from each side (a primitive, or all of them); the cell stays
+ *    a leaf when no plane beats leaf(n), or at the depth limit 3 + log2(N). Splits are
+ *    floats, and the builder's bounds are rounded outward to float, so that the
+ *    comparisons sorting primitives to sides are exact. The children's lists are
+ *    made by one stable pass, the negative ones over the cell's own; a large root's
+ *    two sides are built on two threads (the tree is the same either way).
  *  - auto: the classic auto-partition: candidate planes are those of the cell's own
  *    triangles and polygons (up to BSP_AUTO_CANDIDATES, evenly spread), each scored
  *    on up to BSP_AUTO_SAMPLE of its primitives by 3·(on both sides) + |n_neg − n_pos|
  *    and kept only when each side gets at most BSP_AUTO_KEEP of the cell (or, in a
  *    small cell, when it separates at least one primitive); a cell with
- *    no such candidate (or no polygon at all) falls back to the axis SAH plane.
+ *    no such candidate (or no polygon at all) falls back to the axis SAH plane, over
+ *    the box of the cell it was cut from. Its planes cut less per level: its depth
+ *    limit is 8 + 1.3·log2(N).
  *  In both, a primitive is not split: it is listed on every side its padded bounds
- *  (rs_accel_padded_bounds; for triangles and polygons, their padded vertices)
- *  reach. Unbounded primitives (planes) are tested for every ray, before the tree.
+ *  (rs_accel_padded_bounds; for general planes, its padded vertices) reach.
+ *  Unbounded primitives (planes) are tested for every ray, before the tree.
  *
- * Exactness: every hit found is real and kept as min_t; a pending far side is
- * searched unless it is entered beyond min_t (rs_beyond_min_t, the tie margin), so a
- * leaf's hit counts only once no unsearched cell in front of it remains. */
+ * Exactness: the hit is list's, bit for bit. Primitives are tested by the lecture's
+ * closest-hit rule (rs_accel_closer: ties to the lower index), so the order leaves
+ * come in changes nothing, and a leaf may test any primitive: what must not happen
+ * is that the leaf holding the winner's point P(t*) is never reached. Three facts:
+ *  1. Every primitive is listed in every leaf whose cell (closed half-spaces of the
+ *     exact stored planes) it touches: axis sides compare its float bounds, rounded
+ *     outward, with the float split exactly; general sides take its vertices' P·N + d
+ *     widened by the scene's pad, far above their rounding. So P(t*) lies in a leaf
+ *     cell that lists the winner.
+ *  2. Every interval [min, max] holds the exact interval of the ray inside its cell
+ *     (for t > RS_T_EPS, the only t a hit can have). The root's comes from rs_ray_box
+ *     (t_out widened there, t_in here by BSP_REL). At a node, dist is bounded:
+ *     dist_lo ≤ the exact crossing ≤ dist_hi (axis planes: three roundings,
+ *     |error| ≤ 3.01u·dist, and BSP_REL = 8u; general planes: the dot products'
+ *     error bounds, γ4 of the magnitudes, carried through the division), and the
+ *     decision uses only those bounds: near alone when dist_lo > max or the plane is
+ *     behind, far alone when dist_hi < min, both otherwise, the near side on
+ *     [min, min(max, dist_hi)] and the far side on [max(min, dist_lo), max]. When the
+ *     side of the origin or of the direction is within rounding of the plane (general
+ *     planes), both sides get [min, max], or only the side the ray heads into when the
+ *     other holds nothing beyond RS_T_EPS. Signs of axis planes are exact: P0[axis] −
+ *     split is 0 only when they are equal. A product that underflows to +0 with the
+ *     origin off the plane means a crossing nearer than RS_T_EPS: the far side alone.
+ *  3. A pending far side is dropped only when entered beyond min_t (rs_beyond_min_t):
+ *     by 2, it then holds no point with t ≤ t* ≤ min_t.
+ * So the leaf of fact 1 is reached along the path of cells holding P(t*), each with
+ * t* in its interval (2), and never dropped (3). A primitive the mailbox skips was
+ * tested by this very ray before, with the result it would have again (min_t only
+ * falls). In the leaves, rs_tri4_leaf settles triangles four at a time with a proven
+ * bound and hands the doubtful ones to the lecture's test (tri4.h); traced, every
+ * test runs whole. */
 #include "accel_int.h"
+#include "tri4.h"
 
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define BSP_BINS 32
-#define BSP_FEW 256           /* cells with fewer primitives get half the bins */
-#define BSP_EXACT_MAX 16     /* cells with at most this many primitives get the exact SAH */
+#define BSP_BINS 32             /* cells of more than BSP_EXACT_MAX: the planes between this many equal bins */
+#define BSP_EXACT_MAX 256       /* cells with at most this many primitives: every plane between two events */
+#define BSP_FORK_MIN 4096       /* a root with this many primitives on each side builds them on two threads */
 #define BSP_MAX_DEPTH 60
 #define BSP_STACK (BSP_MAX_DEPTH + 2)
-#define BSP_COST_TRAVERSE 1.0
-#define BSP_COST_INTERSECT 2.0
-#define BSP_EMPTY_BONUS 0.2     /* a plane cutting off empty space costs this much less */
+#define BSP_COST_TRAVERSE 1.0   /* SAH: a step through an interior node */
+#define BSP_COST_LEAF 4.0       /* SAH: reaching a non-empty leaf (its setup) */
+#define BSP_COST_INTERSECT 8.0  /* SAH: one primitive test in a leaf */
 #define BSP_MAX_REFS (1L << 26)
+#define BSP_MAX_NODES (1L << 28)
 #define BSP_AUTO_CANDIDATES 8
 #define BSP_AUTO_KEEP 0.75      /* auto: a plane must leave each side at most this share of the cell */
-#define BSP_AUTO_SAMPLE 256
-#define BSP_AUTO_SMALL 16       /* auto: below this many, a plane need only separate one primitive */     /* auto: candidates are scored on this many of the cell's primitives */
-#define BSP_LEAF (-2)
+#define BSP_AUTO_SAMPLE 256     /* auto: candidates are scored on this many of the cell's primitives */
+#define BSP_AUTO_SMALL 16       /* auto: below this many, a plane need only separate one primitive */
+#define BSP_MAILBOX 32          /* the per-ray table of primitives tested (a power of two) */
+#define BSP_BATCH 64            /* a leaf's untested primitives go to rs_tri4_leaf this many at a time */
+#define BSP_REL 0x1p-50         /* relative bound on the rounding of a computed dist, with room to spare */
 
+/* The low bits of bsp_node.bits. */
+#define BSP_OTHER 3u            /* bits & 3: not an axis plane (a general plane or a leaf) */
+#define BSP_GENERAL 4u          /* with BSP_OTHER: a general plane; without: a leaf */
+
+/* 8 bytes. */
 typedef struct bsp_node {
-    rs_vec3 N;          /* interior: the plane P·N + d = 0, unit N */
-    double d;
-    int32_t axis;       /* interior: 0, 1, 2 when N is that axis, −1 for another plane; BSP_LEAF for a leaf */
-    uint32_t first;     /* interior: the negative child (the positive one is first + 1); leaf: first slot in prims */
-    uint32_t count;     /* leaf: how many primitives */
+    union {
+        float split;        /* axis plane: P[axis] = split, i.e. N = e_axis, d = −split */
+        uint32_t index;     /* general plane: its entry in general; leaf: its first slot in prims */
+    } u;
+    uint32_t bits;          /* axis plane: first << 2 | axis; general plane: first << 3 | 7; leaf: count << 3 | 3 */
 } bsp_node;
+
+typedef struct bsp_plane {
+    rs_vec3 N;              /* the plane P·N + d = 0 (N unit, up to rounding) */
+    double d;
+} bsp_plane;
 
 struct rs_bsp {
     bsp_node *nodes;
     int n_nodes, n_leaves, n_empty, depth, max_leaf;
     int n_general;          /* interior nodes split by a primitive's own plane (auto) */
+    bsp_plane *general;     /* their planes, by node u.index */
     int32_t *prims;         /* primitive indices, leaf by leaf */
+    int32_t *tri_of;        /* per slot of prims: its triangle in scene->tris, or −1 */
     long n_refs;
     int32_t *unbounded;     /* primitives without bounds (planes), tested for every ray */
     int n_unbounded;
     int n_bounded;
     rs_vec3 lo, hi;         /* the root cell: the bounded primitives' padded box */
     rs_bsp_planes planes;
+    bool tame_vertices;     /* every vertex within the range of tri4.h's float test */
     double sah_cost;        /* axis: the tree's estimated cost, per ray entering the root */
 };
+
+static inline bool node_is_leaf(const bsp_node *n) { return (n->bits & 7u) == BSP_OTHER; }
+static inline uint32_t node_first(const bsp_node *n)
+{
+    return (n->bits & 3u) == BSP_OTHER ? n->bits >> 3 : n->bits >> 2;
+}
+
+/* The node's plane as the lecture writes it, (N, d). */
+static void node_plane(const rs_bsp *t, const bsp_node *n, rs_vec3 *N, double *d)
+{
+    const unsigned a = n->bits & 3u;
+    if (a == BSP_OTHER) {
+        *N = t->general[n->u.index].N;
+        *d = t->general[n->u.index].d;
+        return;
+    }
+    *N = rs_v3(a == 0, a == 1, a == 2);
+    *d = -(double)n->u.split;
+}
+
+/* ---------------------------------------------------------------- build */
+
+/* One end of a primitive's box on one axis: the lists of a cell hold, per axis, both
+ * ends of every box in the cell, sorted by x (Wald & Havran 2006: sorted once, at the
+ * root, and kept sorted as the lists are split). */
+typedef struct bsp_event {
+    float x;                /* the box's lo or hi on the list's axis */
+    uint32_t code;          /* slot << 1, and 1 for the start (lo), 0 for the end (hi) */
+} bsp_event;
+
+enum { SIDE_NEG = 1, SIDE_POS = 2, SIDE_BOTH = 3 };   /* bits: on the negative side, on the positive side */
 
 typedef struct builder {
     const rs_scene *scene;
     rs_bsp *bsp;
-    double (*plo)[3], (*phi)[3]; /* per bounded primitive ("slot"): padded bounds */
-    double *scratch;        /* 2·BSP_EXACT_MAX values for the exact SAH */
-    int32_t *arena;         /* the children's slot lists, stacked as the recursion goes down */
-    long arena_top, arena_cap;
-    int32_t *index;         /* slot → primitive */
+    float (*slo)[3], (*shi)[3]; /* per bounded primitive ("slot"): its padded bounds, rounded outward to float */
+    int32_t *prim_of;       /* slot → primitive */
+    uint8_t *side;          /* per slot of the cell being split: SIDE_NEG, SIDE_BOTH, SIDE_POS */
+    int32_t *slots;         /* the slots of the cell being split */
+    bsp_event *events;      /* the arena: a cell of n boxes has its 3 lists of 2n events at [at, at + 6n),
+                             * everything above them free */
+    long cap_events;
     double pad;
-    int cap_nodes;
-    long cap_refs;
+    long cap_nodes, cap_slots, cap_general;
     int max_depth;
     bool oom, full;
 } builder;
 
-static double area(rs_vec3 lo, rs_vec3 hi)
+/* p grown to hold `need` items of `size` bytes (capacity *cap), or NULL when out of
+ * memory (p is then left as it was). */
+static void *grow(builder *b, void *p, long *cap, long need, size_t size)
 {
-    const rs_vec3 e = rs_sub(hi, lo);
-    return 2.0 * ((e.x * e.y) + (e.y * e.z) + (e.z * e.x));
+    if (need <= *cap) return p;
+    const long c = need > 2 * *cap ? need : 2 * *cap;
+    void *q = realloc(p, (size_t)c * size);
+    if (q == NULL) {
+        b->oom = true;
+        return NULL;
+    }
+    *cap = c;
+    return q;
 }
 
-static rs_vec3 vset(rs_vec3 v, int axis, double x)
+/* x rounded to float toward −∞ and toward +∞; a zero comes out +0, so that equal
+ * bounds sort as equal (the sides are read from each box's start coming first). */
+static float float_down(double x)
 {
-    if (axis == 0) v.x = x;
-    else if (axis == 1) v.y = x;
-    else v.z = x;
-    return v;
+    const float f = (float)x;
+    return ((double)f > x ? nextafterf(f, -INFINITY) : f) + 0.0f;
 }
 
-static int new_nodes(builder *b, int n)
+static float float_up(double x)
+{
+    const float f = (float)x;
+    return ((double)f < x ? nextafterf(f, INFINITY) : f) + 0.0f;
+}
+
+/* The float next to the finite f, above or below. */
+static inline float float_step(float f, bool up)
+{
+    if (f == 0.0f) return up ? 0x1p-149f : -0x1p-149f;
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    u = ((f > 0.0f) == up) ? u + 1 : u - 1;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+/* A float's bits as an unsigned integer in the same order. */
+static inline uint32_t float_key(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return (u & 0x80000000u) ? ~u : u | 0x80000000u;
+}
+
+/* Sorts e[0..n) by x: a radix sort, four passes of 8 bits (tmp: room for n). */
+static void sort_events(bsp_event *e, bsp_event *tmp, long n)
+{
+    bsp_event *from = e, *to = tmp;
+    for (int shift = 0; shift < 32; shift += 8) {
+        long start[257] = {0};
+        for (long k = 0; k < n; k++) start[((float_key(from[k].x) >> shift) & 255u) + 1]++;
+        for (int q = 0; q < 256; q++) start[q + 1] += start[q];
+        for (long k = 0; k < n; k++) to[start[(float_key(from[k].x) >> shift) & 255u]++] = from[k];
+        bsp_event *swap = from;
+        from = to;
+        to = swap;
+    }
+    /* Four passes: the result is back in e. */
+}
+
+static double area(const float lo[3], const float hi[3])
+{
+    const double ex = (double)hi[0] - lo[0], ey = (double)hi[1] - lo[1], ez = (double)hi[2] - lo[2];
+    return 2.0 * ((ex * ey) + (ey * ez) + (ez * ex));
+}
+
+/* Two new nodes side by side; the first's index, or −1 when out of memory or room. */
+static long new_pair(builder *b)
 {
     rs_bsp *t = b->bsp;
-    if (t->n_nodes + n > b->cap_nodes) {
-        const int cap = (b->cap_nodes * 2) + n;
-        bsp_node *grown = realloc(t->nodes, (size_t)cap * sizeof *grown);
-        if (grown == NULL) {
-            b->oom = true;
-            return -1;
-        }
-        t->nodes = grown;
-        b->cap_nodes = cap;
+    if (t->n_nodes + 2L > BSP_MAX_NODES) {
+        b->full = true;
+        return -1;
     }
-    const int first = t->n_nodes;
-    t->n_nodes += n;
+    bsp_node *grown = grow(b, t->nodes, &b->cap_nodes, t->n_nodes + 2L, sizeof *grown);
+    if (grown == NULL) return -1;
+    t->nodes = grown;
+    const long first = t->n_nodes;
+    t->n_nodes += 2;
     return first;
 }
 
-static void make_leaf(builder *b, int ni, const int32_t *items, int n, int depth)
+/* The cell's slots, from the starts in its first list, into b->slots. */
+static void gather_slots(builder *b, long at, long n)
+{
+    const bsp_event *E = b->events + at;
+    long m = 0;
+    for (long k = 0; k < 2 * n; k++)
+        if (E[k].code & 1u) b->slots[m++] = (int32_t)(E[k].code >> 1);
+}
+
+/* A cell's estimated cost as a leaf of n primitives: visiting it, then the tests. An
+ * empty leaf costs nothing beyond the step to it. */
+static inline double leaf_cost(long n) { return (double)(n > 0) * (BSP_COST_LEAF + (BSP_COST_INTERSECT * (double)n)); }
+
+/* Node ni becomes a leaf holding the cell's n boxes (their lists at `at`). */
+static double make_leaf(builder *b, long ni, long at, long n, int depth)
 {
     rs_bsp *t = b->bsp;
-    bsp_node *node = &t->nodes[ni];
-    memset(node, 0, sizeof *node);
-    node->axis = BSP_LEAF;
-    node->first = (uint32_t)t->n_refs;
-    node->count = 0;
-    if (t->n_refs + n > b->cap_refs) {
-        long cap = (b->cap_refs * 2) + n;
-        int32_t *grown = realloc(t->prims, (size_t)cap * sizeof *grown);
-        if (grown == NULL) {
-            b->oom = true;
-            return;
-        }
-        t->prims = grown;
-        b->cap_refs = cap;
+    gather_slots(b, at, n);
+    if (t->n_refs + n > b->cap_slots) {
+        long cap = b->cap_slots;
+        int32_t *prims = grow(b, t->prims, &cap, t->n_refs + n, sizeof *prims);
+        if (prims == NULL) return 0.0;
+        t->prims = prims;
+        int32_t *tri_of = grow(b, t->tri_of, &b->cap_slots, t->n_refs + n, sizeof *tri_of);
+        if (tri_of == NULL) return 0.0;
+        t->tri_of = tri_of;
     }
-    for (int k = 0; k < n; k++) t->prims[t->n_refs++] = b->index[items[k]];
-    node->count = (uint32_t)n;
-    t->n_leaves++;
-    t->n_empty += n == 0;
-    if (n > t->max_leaf) t->max_leaf = n;
-    if (depth > t->depth) t->depth = depth;
-}
-
-/* The SAH cost of the plane x on axis a of the cell [lo, hi] with n_left and
- * n_right primitives on its sides. */
-static double sah_cost(rs_vec3 lo, rs_vec3 hi, double A, int a, double x, int n_left, int n_right)
-{
-    /* A side's area is linear in x: 2·e_b·e_c + 2·(its length along a)·(e_b + e_c). */
-    const rs_vec3 e = rs_sub(hi, lo);
-    const double eb = rs_vget(e, (a + 1) % 3), ec = rs_vget(e, (a + 2) % 3);
-    const double cap = 2.0 * eb * ec, side = 2.0 * (eb + ec);
-    const double pl = (cap + ((x - rs_vget(lo, a)) * side)) / A, pr = (cap + ((rs_vget(hi, a) - x) * side)) / A;
-    const double bonus = (n_left == 0 || n_right == 0) ? 1.0 - BSP_EMPTY_BONUS : 1.0;
-    return BSP_COST_TRAVERSE + (BSP_COST_INTERSECT * bonus * ((pl * n_left) + (pr * n_right)));
-}
-
-/* Insertion sort: the lists are short (at most BSP_EXACT_MAX). */
-static void sort_values(double *v, int n)
-{
-    for (int i = 1; i < n; i++) {
-        const double x = v[i];
-        int j = i;
-        while (j > 0 && v[j - 1] > x) {
-            v[j] = v[j - 1];
+    /* In index order: the order of the trace's "prims", and of memory. */
+    int32_t *out = t->prims + t->n_refs;
+    for (long k = 0; k < n; k++) {
+        const int32_t p = b->prim_of[b->slots[k]];
+        long j = k;
+        while (j > 0 && out[j - 1] > p) {
+            out[j] = out[j - 1];
             j--;
         }
-        v[j] = x;
+        out[j] = p;
     }
+    for (long k = 0; k < n; k++) t->tri_of[t->n_refs + k] = rs_tri_of(b->scene, out[k]);
+    t->nodes[ni].u.index = (uint32_t)t->n_refs;
+    t->nodes[ni].bits = ((uint32_t)n << 3) | BSP_OTHER;
+    t->n_refs += n;
+    t->n_leaves++;
+    t->n_empty += n == 0;
+    if (n > t->max_leaf) t->max_leaf = (int)n;
+    if (depth > t->depth) t->depth = depth;
+    return leaf_cost(n);
 }
 
-/* The best axis-aligned plane by SAH over the cell [lo, hi]; false when no plane
- * beats leaving the cell a leaf. Small cells try every primitive's bounds as a
- * plane (exact SAH); large ones the BSP_BINS − 1 planes between equal bins. A
- * primitive goes left when its padded box starts at or before the plane, right
- * when it ends at or after it. */
-static bool choose_axis_plane(builder *b, const int32_t *items, int n, rs_vec3 lo, rs_vec3 hi, int *axis,
-                              double *split, double *cost)
+/* The best axis-aligned plane by SAH over the cell [lo, hi] of n boxes; false when no
+ * plane beats leaving the cell a leaf. A box goes to the negative side when it starts
+ * at or before the plane, to the positive one when it ends at or after it.
+ *
+ * cost = C_trav + A_L/A·leaf_cost(n_left) + A_R/A·leaf_cost(n_right). The sweep: between
+ * two consecutive event values g0 < g1 of an axis, every plane g0 < x < g1 leaves the
+ * same n_left (boxes starting at or before g0) and n_right (ending after g0), and the
+ * cost is linear in x (a side's area is 2·e_b·e_c + 2·(its length along x)·(e_b + e_c));
+ * so the best plane of the gap is the float just above g0 (the left side dearer), just
+ * below g1 (the right side dearer), or, when the cost is flat, halfway. The gaps are
+ * clipped to the cell; the first and last cut off empty space. A plane must take
+ * something from each side, a primitive or all of them (empty space): one leaving
+ * every primitive on one side and some on the other too only repeats them. The cost
+ * is taken at the gap's ends (the float next to them differs by one unit in the last
+ * place); only a new best is placed. */
+static bool choose_axis_plane(builder *b, long at, long n, const float lo[3], const float hi[3], int *axis,
+                              float *split)
 {
     const double A = area(lo, hi);
-    double best = BSP_COST_INTERSECT * n;
+    double best = leaf_cost(n);
     bool found = false;
-    if (!(A > 0.0)) return false;
+    if (!(A > 0.0) || !(A < INFINITY)) return false;
     for (int a = 0; a < 3; a++) {
-        const double base = rs_vget(lo, a), top = rs_vget(hi, a), ext = top - base;
-        if (!(ext > 0.0)) continue;
-        if (n <= BSP_EXACT_MAX) {
-            double *los = b->scratch, *his = b->scratch + n;
-            for (int k = 0; k < n; k++) {
-                los[k] = b->plo[items[k]][a];
-                his[k] = b->phi[items[k]][a];
-            }
-            sort_values(los, n);
-            sort_values(his, n);
-            /* Candidates halfway between consecutive distinct bounds (a plane right
-             * on a bound would put every primitive sharing that vertex on both
-             * sides): after the value x0, n_left counts los ≤ x0, n_right his > x0. */
-            int i = 0, j = 0;
-            while (i < n || j < n) {
-                const double x0 = (j >= n || (i < n && los[i] <= his[j])) ? los[i] : his[j];
-                while (i < n && los[i] <= x0) i++;
-                while (j < n && his[j] <= x0) j++;
-                if (i >= n && j >= n) break;
-                const double next = (j >= n || (i < n && los[i] <= his[j])) ? los[i] : his[j];
-                const double x = 0.5 * (x0 + next);
-                if (x > base && x < top) {
-                    const double c = sah_cost(lo, hi, A, a, x, i, n - j);
-                    if (c < best) {
-                        best = c;
-                        *axis = a;
-                        *split = x;
-                        *cost = c;
-                        found = true;
-                    }
+        if (!(hi[a] > lo[a])) continue;
+        const bsp_event *E = b->events + at + (2 * n * a);
+        const int ia = (a + 1) % 3, ib = (a + 2) % 3;
+        const double eb = (double)hi[ia] - lo[ia], ec = (double)hi[ib] - lo[ib];
+        const double capA = (2.0 * eb * ec) / A, sideA = (2.0 * (eb + ec)) / A;
+        const float base = lo[a], top = hi[a];
+        if (n > BSP_EXACT_MAX) {
+            /* Binned: the planes between BSP_BINS equal bins, counted exactly by walking
+             * the sorted list once: at the plane x, n_left = starts ≤ x, n_right = n − ends < x. */
+            const float w = (top - base) / BSP_BINS;
+            long k = 0, starts = 0, ends = 0;
+            for (int i = 1; i < BSP_BINS; i++) {
+                const float x = base + ((float)i * w);
+                if (!(x > base && x < top)) continue;
+                while (k < 2 * n && E[k].x < x) {
+                    const long start = (long)(E[k].code & 1u);
+                    starts += start;
+                    ends += 1 - start;
+                    k++;
+                }
+                long at_x = 0;
+                for (long j = k; j < 2 * n && E[j].x == x; j++) at_x += (long)(E[j].code & 1u);
+                const long n_left = starts + at_x, n_right = n - ends;
+                if (!(n_left == 0 || n_right == 0 || (n_left < n && n_right < n))) continue;
+                const double pl = capA + ((x - base) * sideA), pr = capA + (((double)top - x) * sideA);
+                const double c = BSP_COST_TRAVERSE + (pl * leaf_cost(n_left)) + (pr * leaf_cost(n_right));
+                if (c < best) {
+                    best = c;
+                    *axis = a;
+                    *split = x;
+                    found = true;
                 }
             }
             continue;
         }
-        int starts[BSP_BINS] = {0}, ends[BSP_BINS] = {0};
-        const int bins = n < BSP_FEW ? BSP_BINS / 2 : BSP_BINS;
-        const double scale = bins / ext;
-        for (int k = 0; k < n; k++) {
-            double f0 = floor((b->plo[items[k]][a] - base) * scale);
-            double f1 = floor((b->phi[items[k]][a] - base) * scale);
-            f0 = f0 < 0.0 ? 0.0 : f0 > bins - 1 ? bins - 1 : f0;
-            f1 = f1 < 0.0 ? 0.0 : f1 > bins - 1 ? bins - 1 : f1;
-            starts[(int)f0]++;
-            ends[(int)f1]++;
-        }
-        int n_left = 0, ended = 0;
-        for (int i = 1; i < bins; i++) {
-            /* The plane between bins i − 1 and i. */
-            n_left += starts[i - 1];
-            ended += ends[i - 1];
-            const double x = base + (i * (ext / bins));
-            const double c = sah_cost(lo, hi, A, a, x, n_left, n - ended);
-            if (c < best) {
-                best = c;
-                *axis = a;
-                *split = x;
-                *cost = c;
-                found = true;
+        long n_left = 0, n_right = n;
+        double fl = 0.0, fr = leaf_cost(n);   /* leaf_cost(n_left), leaf_cost(n_right) */
+        float g0 = base;
+        for (long k = 0;; k++) {
+            /* The gap (g0, g1) within the cell; empty when g1 = g0 (events at one place). */
+            const float g1 = k < 2 * n ? E[k].x : INFINITY;
+            const float x1 = g1 < top ? g1 : top;
+            const double c0 = (fl * ((double)g0 - base)) + (fr * ((double)top - g0));
+            const double c1 = (fl * ((double)x1 - base)) + (fr * ((double)top - x1));
+            const double c = BSP_COST_TRAVERSE + (capA * (fl + fr)) + (sideA * (c0 < c1 ? c0 : c1));
+            if (__builtin_expect((c < best) & (x1 > g0), 0) &&
+                (n_left == 0 || n_right == 0 || (n_left < n && n_right < n))) {
+                const float xf = n_left > n_right ? float_step(g0, true)
+                                 : n_left < n_right ? float_step(x1, false) : g0 + ((x1 - g0) * 0.5f);
+                if (xf > g0 && xf < x1) {
+                    best = c;
+                    *axis = a;
+                    *split = xf;
+                    found = true;
+                }
             }
+            if (g1 >= top) break;
+            g0 = g1 > g0 ? g1 : g0;   /* events below the cell leave it at base */
+            const long start = (long)(E[k].code & 1u);
+            n_left += start;
+            n_right -= 1 - start;
+            fl = leaf_cost(n_left);
+            fr = leaf_cost(n_right);
         }
     }
     return found;
 }
 
-/* Where primitive `slot` lies about the plane P·N + d = 0: its points' smallest and
- * largest P·N + d (triangles and polygons: their vertices; others: their padded box). */
-static void plane_range(const builder *b, int slot, rs_vec3 N, double d, double *smin, double *smax)
+/* Where slot s lies about the plane P·N + d = 0: its points' smallest and largest
+ * P·N + d (triangles and polygons: their vertices; others: their box). */
+static void plane_range(const builder *b, int32_t s, rs_vec3 N, double d, double *smin, double *smax)
 {
     const rs_scene *scene = b->scene;
-    const int k = b->index[slot];
-    const rs_prim p = scene->prims[k];
+    const rs_prim p = scene->prims[b->prim_of[s]];
     double lo = INFINITY, hi = -INFINITY;
     if (rs_prim_kind(p) == RS_SHAPE_TRIANGLE) {
         const rs_tri *t = &scene->tris[rs_prim_index(p)];
         for (int c = 0; c < 3; c++) {
-            const double s = rs_dot(scene->vertices[t->v[c]], N) + d;
-            lo = fmin(lo, s);
-            hi = fmax(hi, s);
+            const double v = rs_dot(scene->vertices[t->v[c]], N) + d;
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
         }
     } else if (rs_prim_kind(p) == RS_SHAPE_POLYGON) {
         const rs_polygon *poly = &scene->shapes[rs_prim_index(p)].u.polygon;
         for (int c = 0; c < poly->n; c++) {
-            const double s = rs_dot(poly->T[c], N) + d;
-            lo = fmin(lo, s);
-            hi = fmax(hi, s);
+            const double v = rs_dot(poly->T[c], N) + d;
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
         }
     } else {
-        const rs_vec3 a = rs_v3(b->plo[slot][0], b->plo[slot][1], b->plo[slot][2]);
-        const rs_vec3 c = rs_v3(b->phi[slot][0], b->phi[slot][1], b->phi[slot][2]);
+        const float *a = b->slo[s], *c = b->shi[s];
         for (int q = 0; q < 8; q++) {
-            const rs_vec3 P = rs_v3((q & 1) ? c.x : a.x, (q & 2) ? c.y : a.y, (q & 4) ? c.z : a.z);
-            const double s = rs_dot(P, N) + d;
-            lo = fmin(lo, s);
-            hi = fmax(hi, s);
+            const rs_vec3 P = rs_v3((q & 1) ? c[0] : a[0], (q & 2) ? c[1] : a[1], (q & 4) ? c[2] : a[2]);
+            const double v = rs_dot(P, N) + d;
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
         }
     }
     *smin = lo;
@@ -308,29 +469,34 @@ static bool prim_plane(const rs_scene *scene, int k, rs_vec3 *N, double *d)
     return false;
 }
 
-/* Auto-partition: the best of the cell's own triangle and polygon planes. */
-static bool choose_prim_plane(const builder *b, const int32_t *items, int n, rs_vec3 *N, double *d)
+/* Auto-partition: the best of the cell's own triangle and polygon planes (its slots
+ * in b->slots). */
+static bool choose_prim_plane(const builder *b, long n, rs_vec3 *N, double *d)
 {
-    int n_cand = 0;
-    for (int k = 0; k < n; k++) n_cand += prim_plane(b->scene, b->index[items[k]], N, d);
+    const int32_t *slots = b->slots;
+    long n_cand = 0;
+    for (long k = 0; k < n; k++) {
+        const rs_shape_type kind = rs_prim_kind(b->scene->prims[b->prim_of[slots[k]]]);
+        n_cand += kind == RS_SHAPE_TRIANGLE || kind == RS_SHAPE_POLYGON;
+    }
     if (n_cand == 0) return false;
-    const int tries = n_cand < BSP_AUTO_CANDIDATES ? n_cand : BSP_AUTO_CANDIDATES;
+    const long tries = n_cand < BSP_AUTO_CANDIDATES ? n_cand : BSP_AUTO_CANDIDATES;
     double best = INFINITY;
-    int seen = 0, next_try = 0, tried = 0;
-    for (int k = 0; k < n && tried < tries; k++) {
+    long seen = 0, next_try = 0, tried = 0;
+    for (long k = 0; k < n && tried < tries; k++) {
         rs_vec3 cN;
         double cd;
-        if (!prim_plane(b->scene, b->index[items[k]], &cN, &cd)) continue;
+        if (!prim_plane(b->scene, b->prim_of[slots[k]], &cN, &cd)) continue;
         /* Candidates evenly spread over the cell's polygons: the j-th is number j·n_cand/tries. */
         if (seen++ != next_try) continue;
         tried++;
-        next_try = (int)(((long)tried * n_cand) / tries);
+        next_try = (tried * n_cand) / tries;
         /* Scored on at most BSP_AUTO_SAMPLE of the cell's primitives, evenly spread. */
-        const int stride = n > BSP_AUTO_SAMPLE ? n / BSP_AUTO_SAMPLE : 1;
-        int n_neg = 0, n_pos = 0, n_both = 0, m = 0;
-        for (int q = 0; q < n; q += stride, m++) {
+        const long stride = n > BSP_AUTO_SAMPLE ? n / BSP_AUTO_SAMPLE : 1;
+        long n_neg = 0, n_pos = 0, n_both = 0, m = 0;
+        for (long q = 0; q < n; q += stride, m++) {
             double smin, smax;
-            plane_range(b, items[q], cN, cd, &smin, &smax);
+            plane_range(b, slots[q], cN, cd, &smin, &smax);
             const bool neg = smin <= b->pad, pos = smax >= -b->pad;
             n_neg += neg;
             n_pos += pos;
@@ -338,9 +504,9 @@ static bool choose_prim_plane(const builder *b, const int32_t *items, int n, rs_
         }
         /* Separating little (a side keeping more than BSP_AUTO_KEEP of a large cell, or
          * all of a small one) is not worth a node. */
-        const double keep = m < BSP_AUTO_SMALL ? m - 1 : BSP_AUTO_KEEP * m;
-        if (n_neg > keep || n_pos > keep) continue;
-        const double score = (3.0 * n_both) + abs(n_neg - n_pos);
+        const double keep = m < BSP_AUTO_SMALL ? (double)(m - 1) : BSP_AUTO_KEEP * (double)m;
+        if ((double)n_neg > keep || (double)n_pos > keep) continue;
+        const double score = (3.0 * (double)n_both) + (double)labs(n_neg - n_pos);
         if (score < best) {
             best = score;
             *N = cN;
@@ -350,94 +516,244 @@ static bool choose_prim_plane(const builder *b, const int32_t *items, int n, rs_
     return best < INFINITY;
 }
 
-/* Room for `count` more slots on the arena; its offset, or −1 when out of memory. */
-static long arena_push(builder *b, long count)
+static double build_node(builder *b, long ni, long at, long n, const float lo[3], const float hi[3], int depth);
+
+/* The root's positive side, built as a tree of its own on a second thread while the
+ * first builds the negative side, then appended to it (merge_job): its node 0 becomes
+ * the root's positive child. The same is done without a thread when none can start,
+ * so the tree does not depend on it. */
+typedef struct bsp_job {
+    builder b;              /* its own arena, sides and slots; shares the scene, boxes and limits */
+    rs_bsp part;            /* the tree it builds */
+    long n;
+    float lo[3], hi[3];
+    int depth;
+    double cost;
+} bsp_job;
+
+static void *run_job(void *arg)
 {
-    if (b->arena_top + count > b->arena_cap) {
-        const long cap = (b->arena_cap * 2) + count;
-        int32_t *grown = realloc(b->arena, (size_t)cap * sizeof *grown);
-        if (grown == NULL) {
-            b->oom = true;
-            return -1;
-        }
-        b->arena = grown;
-        b->arena_cap = cap;
-    }
-    const long at = b->arena_top;
-    b->arena_top += count;
-    return at;
+    bsp_job *j = arg;
+    j->cost = build_node(&j->b, 0, 0, j->n, j->lo, j->hi, j->depth);
+    return NULL;
 }
 
-/* Builds node ni over the n slots at arena offset `at`, in the cell [lo, hi] (for
- * auto planes, the box around the cell). Returns the subtree's SAH cost, relative
- * to the cell's area. */
-static double build_node(builder *b, int ni, long at, int n, rs_vec3 lo, rs_vec3 hi, int depth)
+/* Sets up job j over the n boxes whose lists are at `at` in b's arena; false when out of memory. */
+static bool start_job(builder *b, bsp_job *j, long at, long n, const float lo[3], const float hi[3], int depth)
 {
-    const double leaf_cost = BSP_COST_INTERSECT * n;
-    if (n <= 1 || depth >= b->max_depth || b->full) {
-        make_leaf(b, ni, b->arena + at, n, depth);
-        return leaf_cost;
+    memset(j, 0, sizeof *j);
+    j->b = *b;
+    j->b.bsp = &j->part;
+    j->part.planes = b->bsp->planes;
+    j->n = n;
+    memcpy(j->lo, lo, sizeof j->lo);
+    memcpy(j->hi, hi, sizeof j->hi);
+    j->depth = depth;
+    const size_t np = (size_t)(b->scene->n_prims > 0 ? b->scene->n_prims : 1);
+    j->b.side = malloc(np);
+    j->b.slots = malloc(np * sizeof *j->b.slots);
+    j->b.cap_events = 12 * n + 1;
+    j->b.events = malloc((size_t)j->b.cap_events * sizeof *j->b.events);
+    j->b.cap_nodes = (2 * n) + 1;
+    j->b.cap_slots = 2 * n;
+    j->b.cap_general = 0;
+    j->part.nodes = malloc((size_t)j->b.cap_nodes * sizeof *j->part.nodes);
+    j->part.prims = malloc((size_t)j->b.cap_slots * sizeof *j->part.prims);
+    j->part.tri_of = malloc((size_t)j->b.cap_slots * sizeof *j->part.tri_of);
+    if (j->b.side == NULL || j->b.slots == NULL || j->b.events == NULL || j->part.nodes == NULL ||
+        j->part.prims == NULL || j->part.tri_of == NULL)
+        return false;
+    memcpy(j->b.events, b->events + at, (size_t)(6 * n) * sizeof *b->events);
+    j->part.n_nodes = 1;
+    return true;
+}
+
+static void free_job(bsp_job *j)
+{
+    free(j->b.side);
+    free(j->b.slots);
+    free(j->b.events);
+    free(j->part.nodes);
+    free(j->part.prims);
+    free(j->part.tri_of);
+    free(j->part.general);
+}
+
+/* Appends job j's tree to b's: its node 0 goes to `child`, its node k ≥ 1 to
+ * n_nodes + k − 1, its leaves' slots and its planes after b's. */
+static void merge_job(builder *b, long child, const bsp_job *j)
+{
+    rs_bsp *t = b->bsp;
+    const rs_bsp *p = &j->part;
+    const long base = t->n_nodes - 1, refs = t->n_refs, planes = t->n_general;
+    if (t->n_nodes + p->n_nodes > BSP_MAX_NODES) {
+        b->oom = true;   /* cannot happen below BSP_MAX_REFS; refused rather than wrapped */
+        return;
     }
+    bsp_node *nodes = grow(b, t->nodes, &b->cap_nodes, t->n_nodes + p->n_nodes - 1, sizeof *nodes);
+    if (nodes == NULL) return;
+    t->nodes = nodes;
+    long cap = b->cap_slots;
+    int32_t *prims = grow(b, t->prims, &cap, t->n_refs + p->n_refs, sizeof *prims);
+    if (prims == NULL) return;
+    t->prims = prims;
+    int32_t *tri_of = grow(b, t->tri_of, &b->cap_slots, t->n_refs + p->n_refs, sizeof *tri_of);
+    if (tri_of == NULL) return;
+    t->tri_of = tri_of;
+    bsp_plane *general = grow(b, t->general, &b->cap_general, t->n_general + (long)p->n_general, sizeof *general);
+    if (p->n_general > 0 && general == NULL) return;
+    if (general != NULL) t->general = general;
+    for (long k = 0; k < p->n_nodes; k++) {
+        bsp_node node = p->nodes[k];
+        if (node_is_leaf(&node)) {
+            node.u.index += (uint32_t)refs;
+        } else if ((node.bits & 3u) == BSP_OTHER) {
+            node.u.index += (uint32_t)planes;
+            node.bits = ((uint32_t)(base + (node.bits >> 3)) << 3) | (node.bits & 7u);
+        } else {
+            node.bits = ((uint32_t)(base + (node.bits >> 2)) << 2) | (node.bits & 3u);
+        }
+        t->nodes[k == 0 ? child : base + k] = node;
+    }
+    memcpy(t->prims + refs, p->prims, (size_t)p->n_refs * sizeof *t->prims);
+    memcpy(t->tri_of + refs, p->tri_of, (size_t)p->n_refs * sizeof *t->tri_of);
+    if (p->n_general > 0) memcpy(t->general + planes, p->general, (size_t)p->n_general * sizeof *t->general);
+    t->n_nodes += p->n_nodes - 1;
+    t->n_refs += p->n_refs;
+    t->n_general += p->n_general;
+    t->n_leaves += p->n_leaves;
+    t->n_empty += p->n_empty;
+    if (p->depth > t->depth) t->depth = p->depth;
+    if (p->max_leaf > t->max_leaf) t->max_leaf = p->max_leaf;
+}
+
+/* Builds node ni over the n boxes whose lists are at arena offset `at`, in the cell
+ * [lo, hi] (for auto planes, a box around the cell). Returns the subtree's SAH cost,
+ * relative to the cell's area. */
+static double build_node(builder *b, long ni, long at, long n, const float lo[3], const float hi[3], int depth)
+{
+    if (n <= 1 || depth >= b->max_depth || b->full) return make_leaf(b, ni, at, n, depth);
     rs_vec3 N = rs_v3(0, 0, 0);
-    double d = 0.0, split = 0.0, cost = 0.0;
+    double d = 0.0;
+    float split = 0.0f;
     int axis = -1;
     bool general = false;
-    if (b->bsp->planes == RS_BSP_AUTO) general = choose_prim_plane(b, b->arena + at, n, &N, &d);
-    if (!general) {
-        if (!choose_axis_plane(b, b->arena + at, n, lo, hi, &axis, &split, &cost)) {
-            make_leaf(b, ni, b->arena + at, n, depth);
-            return leaf_cost;
-        }
-        N = rs_v3(axis == 0, axis == 1, axis == 2);
-        d = -split;
+    if (b->bsp->planes == RS_BSP_AUTO) {
+        gather_slots(b, at, n);
+        general = choose_prim_plane(b, n, &N, &d);
     }
-    /* The children's lists, stacked above this node's: negative side, then positive. */
-    const long neg_at = arena_push(b, 2L * n);
-    if (neg_at < 0) return 0.0;
-    const long pos_at = neg_at + n;
-    int n_neg = 0, n_pos = 0;
-    for (int k = 0; k < n; k++) {
-        const int32_t slot = b->arena[at + k];
-        double smin, smax;
-        if (general) {
-            plane_range(b, slot, N, d, &smin, &smax);
-            smin -= b->pad;
-            smax += b->pad;
-        } else {
-            smin = b->plo[slot][axis] - split;
-            smax = b->phi[slot][axis] - split;
+    if (!general && !choose_axis_plane(b, at, n, lo, hi, &axis, &split)) return make_leaf(b, ni, at, n, depth);
+    /* Sides: touching the plane counts as both. */
+    long n_neg = 0, n_pos = 0;
+    if (general) {
+        for (long k = 0; k < n; k++) {
+            const int32_t s = b->slots[k];
+            double smin, smax;
+            plane_range(b, s, N, d, &smin, &smax);
+            const bool neg = smin - b->pad <= 0.0, pos = smax + b->pad >= 0.0;
+            b->side[s] = (uint8_t)((neg ? SIDE_NEG : 0) | (pos ? SIDE_POS : 0));
+            n_neg += neg;
+            n_pos += pos;
         }
-        /* Touching the plane counts as both sides. */
-        if (smin <= 0.0) b->arena[neg_at + n_neg++] = slot;
-        if (smax >= 0.0) b->arena[pos_at + n_pos++] = slot;
+    } else {
+        /* From the split axis's own list, where each box's start comes before its end
+         * (the sorts and splits are stable): the start says whether it reaches the
+         * negative side, the end the positive one. */
+        const bsp_event *E = b->events + at + (2 * n * axis);
+        for (long k = 0; k < 2 * n; k++) {
+            const uint32_t slot = E[k].code >> 1, start = E[k].code & 1u;
+            const uint32_t neg = start & (E[k].x <= split), pos = (start ^ 1u) & (E[k].x >= split);
+            const uint8_t was = start ? 0 : b->side[slot];
+            b->side[slot] = (uint8_t)(was | neg | (pos << 1));
+            n_neg += neg;
+            n_pos += pos;
+        }
     }
     const bool too_many = b->bsp->n_refs + n_neg + n_pos > BSP_MAX_REFS;
     if ((n_neg == n && n_pos == n) || too_many) {
         b->full = b->full || too_many;
-        b->arena_top = neg_at;
-        make_leaf(b, ni, b->arena + at, n, depth);
-        return leaf_cost;
+        return make_leaf(b, ni, at, n, depth);
     }
-    const int first = new_nodes(b, 2);
-    if (first < 0) return 0.0;
+    const long first = new_pair(b);
+    if (first < 0) return b->full ? make_leaf(b, ni, at, n, depth) : 0.0;
     bsp_node *node = &b->bsp->nodes[ni];
-    node->N = N;
-    node->d = d;
-    node->axis = general ? -1 : axis;
-    node->first = (uint32_t)first;
-    node->count = 0;
-    b->bsp->n_general += general;
-    rs_vec3 neg_hi = hi, pos_lo = lo;
+    if (general) {
+        bsp_plane *planes = grow(b, b->bsp->general, &b->cap_general, b->bsp->n_general + 1L, sizeof *planes);
+        if (planes == NULL) return 0.0;
+        b->bsp->general = planes;
+        planes[b->bsp->n_general] = (bsp_plane){N, d};
+        node->u.index = (uint32_t)b->bsp->n_general++;
+        node->bits = ((uint32_t)first << 3) | BSP_GENERAL | BSP_OTHER;
+    } else {
+        node->u.split = split;
+        node->bits = ((uint32_t)first << 2) | (uint32_t)axis;
+    }
+    /* The children's lists, in order still: the negative ones written over the cell's
+     * own as they are read (a write never passes the read), the positive ones above
+     * them. Every event is written to both and kept where it belongs, so a list may be
+     * written one past its end: into events already read, or into the next list before
+     * it is written, or, for the last, into one spare event. */
+    const long neg_at = at, pos_at = at + (6 * n);
+    bsp_event *grown = grow(b, b->events, &b->cap_events, pos_at + (6 * n_pos) + 1, sizeof *grown);
+    if (grown == NULL) return 0.0;
+    b->events = grown;
+    for (int a = 0; a < 3; a++) {
+        const bsp_event *from = b->events + at + (2 * n * a);
+        bsp_event *neg = b->events + neg_at + (2 * n_neg * a);
+        bsp_event *restrict pos = b->events + pos_at + (2 * n_pos * a);
+        for (long k = 0; k < 2 * n; k++) {
+            /* One 8-byte word per copy, not two 4-byte fields. */
+            uint64_t w;
+            memcpy(&w, &from[k], sizeof w);
+            const uint8_t s = b->side[from[k].code >> 1];
+            memcpy(neg, &w, sizeof w);
+            neg += s & SIDE_NEG;
+            memcpy(pos, &w, sizeof w);
+            pos += s >> 1;
+        }
+    }
+    /* The children's cells: split at the plane for an axis plane; for a general
+     * plane, the cell's own box around each (the SAH below then still sees, and cuts
+     * off, the empty space the ray would cross). */
+    float neg_lo[3], neg_hi[3], pos_lo[3], pos_hi[3];
+    memcpy(neg_lo, lo, sizeof neg_lo);
+    memcpy(neg_hi, hi, sizeof neg_hi);
+    memcpy(pos_lo, lo, sizeof pos_lo);
+    memcpy(pos_hi, hi, sizeof pos_hi);
     if (!general) {
-        neg_hi = vset(hi, axis, split);
-        pos_lo = vset(lo, axis, split);
+        neg_hi[axis] = split;
+        pos_lo[axis] = split;
+    }
+    double cp, cn;
+    if (depth == 0 && n_pos >= BSP_FORK_MIN && n_neg >= BSP_FORK_MIN) {
+        /* A large root: its positive side on a second thread. */
+        bsp_job *j = malloc(sizeof *j);
+        if (j == NULL || !start_job(b, j, pos_at, n_pos, pos_lo, pos_hi, depth + 1)) {
+            if (j != NULL) free_job(j);
+            free(j);
+            b->oom = true;
+            return 0.0;
+        }
+        pthread_t thread;
+        const bool threaded = pthread_create(&thread, NULL, run_job, j) == 0;
+        cn = build_node(b, first, neg_at, n_neg, neg_lo, neg_hi, depth + 1);
+        if (threaded) pthread_join(thread, NULL);
+        else run_job(j);
+        cp = j->cost;
+        b->oom = b->oom || j->b.oom;
+        b->full = b->full || j->b.full;
+        if (!b->oom) merge_job(b, first + 1, j);
+        free_job(j);
+        free(j);
+    } else {
+        /* The positive lists lie on top of the arena: they go first, then the negative
+         * ones, whose children may then reuse the space above them. */
+        cp = build_node(b, first + 1, pos_at, n_pos, pos_lo, pos_hi, depth + 1);
+        cn = build_node(b, first, neg_at, n_neg, neg_lo, neg_hi, depth + 1);
     }
     const double A = area(lo, hi);
-    const double cn = build_node(b, first, neg_at, n_neg, lo, neg_hi, depth + 1);
-    const double cp = build_node(b, first + 1, pos_at, n_pos, pos_lo, hi, depth + 1);
-    b->arena_top = neg_at;
     if (general || !(A > 0.0)) return BSP_COST_TRAVERSE + ((cn + cp) * 0.5);
-    return BSP_COST_TRAVERSE + ((area(lo, neg_hi) / A) * cn) + ((area(pos_lo, hi) / A) * cp);
+    return BSP_COST_TRAVERSE + ((area(neg_lo, neg_hi) / A) * cn) + ((area(pos_lo, pos_hi) / A) * cp);
 }
 
 rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err)
@@ -448,18 +764,20 @@ rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err)
     b.scene = scene;
     b.bsp = t;
     const size_t np = (size_t)(scene->n_prims > 0 ? scene->n_prims : 1);
-    b.plo = malloc(np * sizeof *b.plo);
-    b.phi = malloc(np * sizeof *b.phi);
-    b.index = malloc(np * sizeof *b.index);
-    b.scratch = malloc(2 * BSP_EXACT_MAX * sizeof *b.scratch);
-    b.arena_cap = 4L * (long)np;
-    b.arena = malloc((size_t)b.arena_cap * sizeof *b.arena);
+    b.slo = malloc(np * sizeof *b.slo);
+    b.shi = malloc(np * sizeof *b.shi);
+    b.prim_of = malloc(np * sizeof *b.prim_of);
+    b.side = malloc(np);
+    b.slots = malloc(np * sizeof *b.slots);
+    b.cap_events = 12L * (long)np;
+    b.events = malloc((size_t)b.cap_events * sizeof *b.events);
     if (t != NULL) t->unbounded = malloc(np * sizeof *t->unbounded);
-    if (t == NULL || b.plo == NULL || b.phi == NULL || b.index == NULL || b.scratch == NULL || b.arena == NULL ||
-        t->unbounded == NULL)
+    if (t == NULL || b.slo == NULL || b.shi == NULL || b.prim_of == NULL || b.side == NULL || b.slots == NULL ||
+        b.events == NULL || t->unbounded == NULL)
         goto oom;
     t->planes = planes;
     b.pad = rs_accel_scene_pad(scene);
+    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     t->lo = rs_v3(INFINITY, INFINITY, INFINITY);
     t->hi = rs_neg(t->lo);
     for (int k = 0; k < scene->n_prims; k++) {
@@ -468,42 +786,63 @@ rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err)
             t->unbounded[t->n_unbounded++] = k;
             continue;
         }
-        const int slot = t->n_bounded++;
-        b.plo[slot][0] = a.x; b.plo[slot][1] = a.y; b.plo[slot][2] = a.z;
-        b.phi[slot][0] = c.x; b.phi[slot][1] = c.y; b.phi[slot][2] = c.z;
-        b.index[slot] = k;
-        b.arena[slot] = slot;
+        const int s = t->n_bounded++;
+        b.slo[s][0] = float_down(a.x);
+        b.slo[s][1] = float_down(a.y);
+        b.slo[s][2] = float_down(a.z);
+        b.shi[s][0] = float_up(c.x);
+        b.shi[s][1] = float_up(c.y);
+        b.shi[s][2] = float_up(c.z);
+        b.prim_of[s] = k;
         t->lo = rs_vmin(t->lo, a);
         t->hi = rs_vmax(t->hi, c);
+        for (int q = 0; q < 3; q++) {
+            lo[q] = fminf(lo[q], b.slo[s][q]);
+            hi[q] = fmaxf(hi[q], b.shi[s][q]);
+        }
     }
-    b.arena_top = t->n_bounded;
+    t->tame_vertices = rs_tame_vertices(scene);
     if (t->n_bounded > 0) {
+        const long n = t->n_bounded;
         rs_pad_box(&t->lo, &t->hi);
-        b.max_depth = (int)(8 + (1.3 * log2((double)t->n_bounded)));
+        /* The root's lists, sorted (the space above them serves the sort). */
+        for (int a = 0; a < 3; a++) {
+            bsp_event *E = b.events + (2 * n * a);
+            for (long s = 0; s < n; s++) {
+                E[2 * s] = (bsp_event){b.slo[s][a], ((uint32_t)s << 1) | 1u};
+                E[(2 * s) + 1] = (bsp_event){b.shi[s][a], (uint32_t)s << 1};
+            }
+            sort_events(E, b.events + (6 * n), 2 * n);
+        }
+        /* Auto's own planes cut less per level: it gets the deeper limit. */
+        b.max_depth = (int)(planes == RS_BSP_AUTO ? 8 + (1.3 * log2((double)n)) : 3 + log2((double)n));
         if (b.max_depth > BSP_MAX_DEPTH) b.max_depth = BSP_MAX_DEPTH;
-        b.cap_nodes = (2 * t->n_bounded) + 1;
-        b.cap_refs = 2L * t->n_bounded;
+        b.cap_nodes = (2L * n) + 1;
+        b.cap_slots = 2L * n;
         t->nodes = malloc((size_t)b.cap_nodes * sizeof *t->nodes);
-        t->prims = malloc((size_t)b.cap_refs * sizeof *t->prims);
-        if (t->nodes == NULL || t->prims == NULL) goto oom;
-        new_nodes(&b, 1);
-        t->sah_cost = build_node(&b, 0, 0, t->n_bounded, t->lo, t->hi, 0);
+        t->prims = malloc((size_t)b.cap_slots * sizeof *t->prims);
+        t->tri_of = malloc((size_t)b.cap_slots * sizeof *t->tri_of);
+        if (t->nodes == NULL || t->prims == NULL || t->tri_of == NULL) goto oom;
+        t->n_nodes = 1;
+        t->sah_cost = build_node(&b, 0, 0, n, lo, hi, 0);
         if (b.oom) goto oom;
     } else {
         t->lo = t->hi = rs_v3(0, 0, 0);
     }
-    free(b.plo);
-    free(b.phi);
-    free(b.index);
-    free(b.scratch);
-    free(b.arena);
+    free(b.slo);
+    free(b.shi);
+    free(b.prim_of);
+    free(b.side);
+    free(b.slots);
+    free(b.events);
     return t;
 oom:
-    free(b.plo);
-    free(b.phi);
-    free(b.index);
-    free(b.scratch);
-    free(b.arena);
+    free(b.slo);
+    free(b.shi);
+    free(b.prim_of);
+    free(b.side);
+    free(b.slots);
+    free(b.events);
     rs_bsp_destroy(t);
     rs_error_set(err, 1, NULL, NULL, "out of memory building the BSP tree");
     return NULL;
@@ -513,14 +852,17 @@ void rs_bsp_destroy(rs_bsp *t)
 {
     if (t == NULL) return;
     free(t->nodes);
+    free(t->general);
     free(t->prims);
+    free(t->tri_of);
     free(t->unbounded);
     free(t);
 }
 
 size_t rs_bsp_memory(const rs_bsp *t)
 {
-    return sizeof *t + ((size_t)t->n_nodes * sizeof *t->nodes) + ((size_t)t->n_refs * sizeof *t->prims) +
+    return sizeof *t + ((size_t)t->n_nodes * sizeof *t->nodes) + ((size_t)t->n_general * sizeof *t->general) +
+           ((size_t)t->n_refs * (sizeof *t->prims + sizeof *t->tri_of)) +
            ((size_t)t->n_unbounded * sizeof *t->unbounded);
 }
 
@@ -537,18 +879,70 @@ void rs_bsp_describe(const rs_bsp *t, rs_step *out)
     rs_step_int(out, "max_prims_in_leaf", t->max_leaf);
     if (t->planes == RS_BSP_AXIS) rs_step_num(out, "sah_cost", t->sah_cost);
     rs_step_int(out, "unbounded", t->n_unbounded);
+    rs_step_int(out, "mailbox_slots", BSP_MAILBOX);
     rs_step_int(out, "bytes", (long)rs_bsp_memory(t));
 }
 
-/* ---- RayTreeIntersect ---- */
+/* ---------------------------------------------------------------- RayTreeIntersect */
 
 typedef struct bsp_entry {
     uint32_t node;
     int depth;
-    double min, max;    /* the lecture's interval of t inside the node's cell */
+    double min, max;    /* the lecture's interval of t inside the node's cell (holding the exact one) */
 } bsp_entry;
 
+enum { BSP_NEAR, BSP_FAR, BSP_BOTH };
 static const char *const decisions[3] = {"near", "far", "both"};
+
+/* One node's cut of the ray, as the decision used it. */
+typedef struct bsp_cut {
+    double P0dotN, VdotN;   /* P0·N + d (the side of the origin) and V·N */
+    double dist;            /* −(P0·N + d) / (V·N): along the ray to the plane */
+    double dist_lo, dist_hi;/* for dist > 0, bounds on the exact dist (general planes: −∞, +∞ when in doubt) */
+    bool negative_near;     /* the near child is the negative one */
+} bsp_cut;
+
+/* The cut by a general plane: the lecture's dot products, and bounds on their
+ * rounding: |P0·N + d − exact| ≤ ep and |V·N − exact| ≤ ev, γ4 of the magnitudes
+ * summed (here 8u, which also covers the rounding of the bound itself; DBL_MIN covers
+ * underflow). With p = |P0·N + d| > ep and w = |V·N| > 2·ev, the exact crossing
+ * lies within err = (ep + 2·ev·(dist + ep/w))/w of p/w (as 1/(w − ev) ≤ (1 + 2·ev/w)/w
+ * for ev/w ≤ ½), and BSP_REL covers the rounding of dist and err: one division. The
+ * origin's side, or the direction, in doubt: both sides on [min, max] (or only the
+ * side the ray heads into when the other holds nothing beyond RS_T_EPS). Returns the
+ * decision. */
+static inline int general_cut(const bsp_plane *pl, const rs_ray *ray, double min, double max, bsp_cut *c)
+{
+    const rs_vec3 N = pl->N, P0 = ray->P0, V = ray->V;
+    c->P0dotN = rs_dot(P0, N) + pl->d;
+    c->VdotN = rs_dot(V, N);
+    const double inv = 1.0 / c->VdotN;
+    c->dist = -c->P0dotN * inv;
+    const double ep = (BSP_REL * (fabs(P0.x * N.x) + fabs(P0.y * N.y) + fabs(P0.z * N.z) + fabs(pl->d))) + DBL_MIN;
+    const double ev = (BSP_REL * (fabs(V.x * N.x) + fabs(V.y * N.y) + fabs(V.z * N.z))) + DBL_MIN;
+    const double p = fabs(c->P0dotN), w = fabs(c->VdotN);
+    c->dist_lo = -INFINITY;
+    c->dist_hi = INFINITY;
+    if (!(p > ep)) {
+        /* The origin within rounding of the plane: the ray is on the side it heads
+         * into from some t on; the other side holds only t before that. */
+        c->negative_near = c->VdotN < 0.0;
+        if (w > ev && ((p + ep) / (w - ev)) * (1.0 + BSP_REL) <= RS_T_EPS) return BSP_NEAR;
+        return BSP_BOTH;
+    }
+    /* The origin's side is sure. */
+    c->negative_near = c->P0dotN < 0.0;
+    if (w > ev && (c->P0dotN < 0.0) == (c->VdotN < 0.0)) return BSP_NEAR;   /* heading away: behind */
+    if (w > 2.0 * ev) {
+        const double iw = fabs(inv), err = (ep + (2.0 * ev * (c->dist + (ep * iw)))) * iw;
+        c->dist_lo = (c->dist - err) * (1.0 - BSP_REL);
+        c->dist_hi = (c->dist + err) * (1.0 + BSP_REL);
+    } else {
+        /* Nearly parallel: a crossing, if any, is no nearer than (p − ep)/(w + ev). */
+        c->dist_lo = ((p - ep) / (w + ev)) * (1.0 - BSP_REL);
+    }
+    return c->dist_lo > max ? BSP_NEAR : c->dist_hi < min ? BSP_FAR : BSP_BOTH;
+}
 
 static RS_COLD void record_root_miss(rs_trace *tr, const rs_bsp *t)
 {
@@ -571,23 +965,28 @@ static RS_COLD void record_pruned(rs_trace *tr, const bsp_entry *e, double min_t
     rs_step_bool(s, "pruned", true);
 }
 
-static RS_COLD void record_split(rs_trace *tr, const bsp_node *node, const bsp_entry *e, double P0dotN, double VdotN,
-                                 double dist, uint32_t near, uint32_t far, int decision)
+static RS_COLD void record_split(rs_trace *tr, const rs_bsp *t, const bsp_node *node, const bsp_entry *e,
+                                 const bsp_cut *c, uint32_t near, uint32_t far, int decision)
 {
+    rs_vec3 N;
+    double d;
+    node_plane(t, node, &N, &d);
     rs_step *s = rs_trace_step(tr, "bsp.node");
     rs_step_int(s, "node", e->node);
     rs_step_int(s, "depth", e->depth);
     rs_step_bool(s, "leaf", false);
-    rs_step_vec(s, "N", node->N);
-    rs_step_num(s, "d", node->d);
+    rs_step_vec(s, "N", N);
+    rs_step_num(s, "d", d);
     rs_step_num(s, "min", e->min);
     rs_step_num(s, "max", e->max);
-    rs_step_num(s, "P0dotN", P0dotN);   /* P0·N + d: the side of the origin */
-    rs_step_num(s, "VdotN", VdotN);
-    rs_step_num(s, "dist", dist);
+    rs_step_num(s, "P0dotN", c->P0dotN);   /* P0·N + d: the side of the origin */
+    rs_step_num(s, "VdotN", c->VdotN);
+    rs_step_num(s, "dist", c->dist);
+    rs_step_num(s, "dist_lo", c->dist_lo);
+    rs_step_num(s, "dist_hi", c->dist_hi);
     rs_step_int(s, "near_child", near);
     rs_step_int(s, "far_child", far);
-    rs_step_str(s, "near_side", near == node->first ? "negative" : "positive");
+    rs_step_str(s, "near_side", near == node_first(node) ? "negative" : "positive");
     rs_step_str(s, "decision", decisions[decision]);
 }
 
@@ -601,9 +1000,16 @@ static RS_COLD rs_step *record_leaf(rs_trace *tr, const rs_bsp *t, const bsp_nod
     rs_step_num(s, "min", e->min);
     rs_step_num(s, "max", e->max);
     rs_step_ints(s, "prims", NULL, 0);
-    for (uint32_t k = 0; k < node->count; k++) rs_step_push_int(s, "prims", t->prims[node->first + k]);
+    for (uint32_t k = 0; k < node->bits >> 3; k++) rs_step_push_int(s, "prims", t->prims[node->u.index + k]);
+    rs_step_ints(s, "tested", NULL, 0);
+    rs_step_ints(s, "skipped", NULL, 0);
     rs_step_num(s, "min_t_before", min_t);
     return s;
+}
+
+static RS_COLD void record_mailbox(rs_step *s, int32_t k, bool skipped)
+{
+    rs_step_push_int(s, skipped ? "skipped" : "tested", k);
 }
 
 static RS_COLD void record_leaf_end(rs_trace *tr, rs_step *s, const bsp_entry *e, const rs_hit *hit)
@@ -623,20 +1029,23 @@ RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
     const rs_bsp *t = accel->bsp;
     for (int k = 0; k < t->n_unbounded; k++) rs_accel_try_prim(scene, t->unbounded[k], ray, m, hit, stats, tr);
     if (t->n_nodes == 0) return hit->prim >= 0;
-    const rs_vec3 inv = rs_inverse_dir(ray->V);
+    const rs_vec3 inv3 = rs_inverse_dir(ray->V);
     const double o[3] = {ray->P0.x, ray->P0.y, ray->P0.z}, v[3] = {ray->V.x, ray->V.y, ray->V.z};
-    bsp_entry stack[BSP_STACK];
-    int top = 0;
+    const double inv[3] = {inv3.x, inv3.y, inv3.z};
     double t_in, t_out;
-    if (!rs_ray_box(ray->P0, inv, t->lo, t->hi, &t_in, &t_out)) {
+    if (!rs_ray_box(ray->P0, inv3, t->lo, t->hi, &t_in, &t_out)) {
         if (RS_TRACING(tr)) record_root_miss(tr, t);
         return hit->prim >= 0;
     }
-    stack[top].node = 0;
-    stack[top].depth = 0;
-    stack[top].min = t_in;
-    stack[top].max = t_out;
-    top++;
+    rs_tri4_ray q;
+    int32_t mailbox[BSP_MAILBOX];
+    memset(mailbox, 0xff, sizeof mailbox);   /* every slot −1: no primitive */
+    rs_tri4_begin(&q, ray, m, t->tame_vertices && rs_tame_ray(ray));
+    rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
+    bsp_entry stack[BSP_STACK];
+    /* rs_ray_box widens t_out; t_in, three roundings, is widened here. */
+    stack[0] = (bsp_entry){0, 0, t_in * (1.0 - BSP_REL), t_out};
+    int top = 1;
     while (top > 0) {
         bsp_entry e = stack[--top];
         /* A far side waits its turn; entered beyond min_t it cannot hold a nearer hit. */
@@ -645,47 +1054,81 @@ RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
             continue;
         }
         const bsp_node *node = &t->nodes[e.node];
-        while (node->axis != BSP_LEAF) {
-            if (stats != NULL) stats->node_visits++;
-            /* dist = −(P0·N + d) / (V·N): lecture, ray–plane, along the ray to the split plane. */
-            double P0dotN, VdotN;
-            if (node->axis >= 0) {
-                P0dotN = o[node->axis] + node->d;
-                VdotN = v[node->axis];
+        while (!node_is_leaf(node)) {
+            count.node_visits++;
+            const unsigned a = node->bits & 3u;
+            bsp_cut c;
+            int decision;
+            uint32_t first;
+            if (__builtin_expect(a != BSP_OTHER, 1)) {
+                /* dist = −(P0·N + d) / (V·N): lecture, ray–plane; with N = e_axis, d = −split. */
+                const double split = node->u.split;
+                first = node->bits >> 2;
+                c.P0dotN = o[a] - split;
+                c.VdotN = v[a];
+                c.dist = -c.P0dotN * inv[a];
+                c.dist_lo = c.dist * (1.0 - BSP_REL);
+                c.dist_hi = c.dist * (1.0 + BSP_REL);
+                /* near_child holds the origin; from on the plane, the side the ray heads into. */
+                c.negative_near = c.P0dotN < 0.0 || (c.P0dotN == 0.0 && c.VdotN < 0.0);
+                /* dist ≤ 0: the plane is behind; NaN (in the plane) and −∞ (parallel) too;
+                 * +0 from the origin off the plane is an underflow, a crossing right at
+                 * the start: the far side. */
+                if (!(c.dist > 0.0))
+                    decision = (c.dist == 0.0 && c.P0dotN != 0.0 && !signbit(c.dist)) ? BSP_FAR : BSP_NEAR;
+                else
+                    decision = c.dist_lo > e.max ? BSP_NEAR : c.dist_hi < e.min ? BSP_FAR : BSP_BOTH;
             } else {
-                P0dotN = rs_dot(ray->P0, node->N) + node->d;
-                VdotN = rs_dot(ray->V, node->N);
+                first = node->bits >> 3;
+                decision = general_cut(&t->general[node->u.index], ray, e.min, e.max, &c);
             }
-            const double dist = -P0dotN / VdotN;
-            /* near_child holds the origin; from on the plane, the side the ray heads into. */
-            const bool origin_negative = P0dotN < 0.0 || (P0dotN == 0.0 && VdotN < 0.0);
-            const uint32_t near = origin_negative ? node->first : node->first + 1;
-            const uint32_t far = origin_negative ? node->first + 1 : node->first;
-            /* dist ≤ 0: the plane is behind; dist > max: beyond the cell; NaN (in the
-             * plane) and ±∞ (parallel) go to the near side alone as well. */
-            const int decision = (!(dist > 0.0) || dist > e.max) ? 0 : dist < e.min ? 1 : 2;
-            if (RS_TRACING(tr)) record_split(tr, node, &e, P0dotN, VdotN, dist, near, far, decision);
+            const uint32_t near = c.negative_near ? first : first + 1, far = c.negative_near ? first + 1 : first;
+            if (RS_TRACING(tr)) record_split(tr, t, node, &e, &c, near, far, decision);
             e.depth++;
-            if (decision == 0) {
+            if (decision == BSP_NEAR) {
                 e.node = near;
-            } else if (decision == 1) {
+            } else if (decision == BSP_FAR) {
                 e.node = far;
             } else {
                 stack[top].node = far;
                 stack[top].depth = e.depth;
-                stack[top].min = dist;
+                stack[top].min = c.dist_lo > e.min ? c.dist_lo : e.min;
                 stack[top].max = e.max;
                 top++;
                 e.node = near;
-                e.max = dist;
+                e.max = c.dist_hi < e.max ? c.dist_hi : e.max;
             }
             node = &t->nodes[e.node];
         }
-        if (stats != NULL) stats->node_visits++;
+        count.node_visits++;
+        const uint32_t n = node->bits >> 3;
         rs_step *s = NULL;
         if (RS_TRACING(tr)) s = record_leaf(tr, t, node, &e, hit->t);
-        for (uint32_t k = 0; k < node->count; k++) rs_accel_try_prim(scene, t->prims[node->first + k], ray, m, hit, stats, tr);
+        /* The leaf's primitives this ray has not tested yet (the mailbox), to
+         * rs_tri4_leaf BSP_BATCH at a time. */
+        const int32_t *prims = t->prims + node->u.index, *tri_of = t->tri_of + node->u.index;
+        int32_t batch[BSP_BATCH], batch_tri[BSP_BATCH];
+        uint32_t n_batch = 0;
+        for (uint32_t k = 0; k < n; k++) {
+            int32_t *slot = &mailbox[prims[k] & (BSP_MAILBOX - 1)];
+            const bool skipped = *slot == prims[k];
+            if (RS_TRACING(tr)) record_mailbox(s, prims[k], skipped);
+            if (skipped) continue;
+            *slot = prims[k];
+            batch[n_batch] = prims[k];
+            batch_tri[n_batch++] = tri_of[k];
+            if (n_batch == BSP_BATCH) {
+                rs_tri4_leaf(scene, &q, batch, batch_tri, n_batch, ray, m, hit, &count, tr);
+                n_batch = 0;
+            }
+        }
+        if (n_batch > 0) rs_tri4_leaf(scene, &q, batch, batch_tri, n_batch, ray, m, hit, &count, tr);
         if (RS_TRACING(tr)) record_leaf_end(tr, s, &e, hit);
+    }
+    rs_tri4_end(scene, &q, ray, hit);
+    if (stats != NULL) {
+        stats->node_visits += count.node_visits;
+        stats->prim_tests += count.prim_tests;
     }
     return hit->prim >= 0;
 }
@@ -697,19 +1140,24 @@ int rs_bsp_locate(const rs_bsp *t, rs_vec3 P, rs_step *cell, rs_trace *tr)
         rs_step_bool(cell, "inside", false);
         return -1;
     }
+    const double p[3] = {P.x, P.y, P.z};
     uint32_t node = 0;
     int depth = 0;
-    while (t->nodes[node].axis != BSP_LEAF) {
+    while (!node_is_leaf(&t->nodes[node])) {
         const bsp_node *n = &t->nodes[node];
-        /* Lecture: which side of the plane? The sign of P·N + d; on the plane, both
-         * cells hold P and the negative one is taken. */
-        const double side = rs_dot(P, n->N) + n->d;
-        const uint32_t child = side <= 0.0 ? n->first : n->first + 1;
+        rs_vec3 N;
+        double d;
+        node_plane(t, n, &N, &d);
+        /* Lecture: which side of the plane? The sign of P·N + d (for an axis plane,
+         * P[axis] − split); on the plane, both cells hold P and the negative one is taken. */
+        const unsigned a = n->bits & 3u;
+        const double side = a == BSP_OTHER ? rs_dot(P, N) + d : p[a] - (double)n->u.split;
+        const uint32_t child = side <= 0.0 ? node_first(n) : node_first(n) + 1;
         rs_step *s = rs_trace_step(tr, "bsp.locate");
         rs_step_int(s, "node", node);
         rs_step_int(s, "depth", depth);
-        rs_step_vec(s, "N", n->N);
-        rs_step_num(s, "d", n->d);
+        rs_step_vec(s, "N", N);
+        rs_step_num(s, "d", d);
         rs_step_vec(s, "P", P);
         rs_step_num(s, "PdotN", side);   /* P·N + d */
         rs_step_str(s, "side", side < 0.0 ? "negative" : side > 0.0 ? "positive" : "on_plane");
@@ -718,18 +1166,19 @@ int rs_bsp_locate(const rs_bsp *t, rs_vec3 P, rs_step *cell, rs_trace *tr)
         depth++;
     }
     const bsp_node *leaf = &t->nodes[node];
+    const uint32_t n_leaf = leaf->bits >> 3;
     rs_step *s = rs_trace_step(tr, "bsp.locate");
     rs_step_int(s, "node", node);
     rs_step_int(s, "depth", depth);
     rs_step_vec(s, "P", P);
     rs_step_bool(s, "leaf", true);
     rs_step_ints(s, "prims", NULL, 0);
-    for (uint32_t k = 0; k < leaf->count; k++) rs_step_push_int(s, "prims", t->prims[leaf->first + k]);
+    for (uint32_t k = 0; k < n_leaf; k++) rs_step_push_int(s, "prims", t->prims[leaf->u.index + k]);
     rs_step_bool(cell, "inside", true);
     rs_step_int(cell, "node", node);
     rs_step_int(cell, "depth", depth);
     rs_step_ints(cell, "prims", NULL, 0);
-    for (uint32_t k = 0; k < leaf->count; k++) rs_step_push_int(cell, "prims", t->prims[leaf->first + k]);
+    for (uint32_t k = 0; k < n_leaf; k++) rs_step_push_int(cell, "prims", t->prims[leaf->u.index + k]);
     return (int)node;
 }
 
