@@ -34,7 +34,7 @@ static const char usage_text[] =
     "  --size WxH              image size (default: the scene's \"image\")\n"
     "  --accel KIND            list (brute force, default), bounds, bvh, grid, octree, bsp;\n"
     "                          trace also takes all: the same pixel through all six, in one file\n"
-    "  --grid-res NX,NY,NZ     grid: cells along x, y, z (default: about 3 cells per primitive,\n"
+    "  --grid-res NX,NY,NZ     grid: cells along x, y, z (default: about 4 cells per primitive,\n"
     "                          in proportion to the scene's extent)\n"
     "  --bsp-planes axis|auto  bsp: axis-aligned planes by SAH (a kd-tree, default), or the planes\n"
     "                          of the scene's polygons and triangles (auto-partition)\n"

@@ -47,7 +47,7 @@
  *                       found{from (entry|neighbour) via_face lattice lattice_size
  *                       ancestor ancestor_depth up down}, prims tested skipped min_t
  *                       closest hit_in_cell decision; one per leaf walked
- *   bsp.node            node depth; interior: leaf N d min max P0dotN VdotN dist
+ *   bsp.node            node depth; interior: leaf N d min max P0dotN_plus_d VdotN dist
  *                       dist_lo dist_hi (for dist > 0, bounds on the exact dist, which
  *                       the decision and the children's [min, max] use) near_child far_child
  *                       near_side decision (near|far|both); leaf: leaf min max prims
@@ -61,7 +61,7 @@
  *
  * Point location (raystep locate) writes the same document with "mode": "locate" and
  * "point" in place of image, pixel, methods, spp, epsilon, hit and color, one
- * bsp.locate (node depth N d P PdotN side child, or leaf prims), octree.locate
+ * bsp.locate (node depth N d P PdotN_plus_d side child, or leaf prims), octree.locate
  * (node depth cell min max P lattice leaf octant|prims) or grid.locate (P grid_min
  * cell_size cell index min max prims) step per node, and "cell" {inside node|index
  * depth prims} after the steps.

@@ -59,7 +59,7 @@ static void ray_tree_intersect_visits_near_then_prunes_far_beyond_min_t(void **s
     RS_ASSERT_NEAR(rs_t_num(root, "d"), 7.5, EPS);
     RS_ASSERT_NEAR(rs_t_num(root, "min"), 4.0, EPS);
     RS_ASSERT_NEAR(rs_t_num(root, "max"), 11.0, EPS);
-    RS_ASSERT_NEAR(rs_t_num(root, "P0dotN"), 7.5, EPS);
+    RS_ASSERT_NEAR(rs_t_num(root, "P0dotN_plus_d"), 7.5, EPS);
     RS_ASSERT_NEAR(rs_t_num(root, "VdotN"), -1.0, 0);
     RS_ASSERT_NEAR(rs_t_num(root, "dist"), 7.5, EPS);
     RS_ASSERT_NEAR(rs_t_num(root, "near_child"), 2, 0);
@@ -102,7 +102,7 @@ static void ray_tree_intersect_goes_on_to_the_far_side_when_the_near_one_is_empt
     assert_int_equal(rs_t_count(doc, "bsp.node"), 3);
     cJSON *root = rs_t_nth_step(doc, "bsp.node", 0), *near = rs_t_nth_step(doc, "bsp.node", 1),
           *far = rs_t_nth_step(doc, "bsp.node", 2);
-    RS_ASSERT_NEAR(rs_t_num(root, "P0dotN"), -0.5, EPS);
+    RS_ASSERT_NEAR(rs_t_num(root, "P0dotN_plus_d"), -0.5, EPS);
     RS_ASSERT_NEAR(rs_t_num(root, "dist"), 0.5, EPS);
     RS_ASSERT_NEAR(rs_t_num(root, "min"), 0.0, 0);
     RS_ASSERT_NEAR(rs_t_num(root, "max"), 4.0, EPS);
@@ -216,7 +216,7 @@ static void a_dist_that_underflows_to_zero_still_sends_the_ray_to_the_far_side(v
     cJSON *root = rs_t_nth_step(doc, "bsp.node", 0);
     RS_ASSERT_NEAR(rs_t_at(root, "N", 0), 1, 0);
     RS_ASSERT_NEAR(rs_t_num(root, "d"), 0, 0);
-    RS_ASSERT_NEAR(rs_t_num(root, "P0dotN"), -0x1p-1074, 0);
+    RS_ASSERT_NEAR(rs_t_num(root, "P0dotN_plus_d"), -0x1p-1074, 0);
     RS_ASSERT_NEAR(rs_t_num(root, "dist"), 0, 0);
     assert_string_equal(rs_t_str(root, "near_side"), "negative");
     assert_string_equal(rs_t_str(root, "decision"), "far");
@@ -241,7 +241,7 @@ static void from_on_the_plane_the_ray_searches_the_side_it_heads_into(void **sta
         assert_int_equal(hit.prim, prim[r]);
         if (prim[r] >= 0) RS_ASSERT_NEAR(hit.t, 1.0, 0);
         cJSON *root = rs_t_nth_step(doc, "bsp.node", 0);
-        RS_ASSERT_NEAR(rs_t_num(root, "P0dotN"), 0, 0);
+        RS_ASSERT_NEAR(rs_t_num(root, "P0dotN_plus_d"), 0, 0);
         assert_string_equal(rs_t_str(root, "near_side"), side[r]);
         assert_string_equal(rs_t_str(root, "decision"), "near");
         cJSON_Delete(doc);
@@ -269,13 +269,13 @@ static void locate_descends_by_the_side_of_each_plane(void **state)
     free(text);
     assert_int_equal(rs_t_count(doc, "bsp.locate"), 4);
     cJSON *root = rs_t_nth_step(doc, "bsp.locate", 0), *leaf = rs_t_nth_step(doc, "bsp.locate", 1);
-    RS_ASSERT_NEAR(rs_t_num(root, "PdotN"), 2.5, EPS);
+    RS_ASSERT_NEAR(rs_t_num(root, "PdotN_plus_d"), 2.5, EPS);
     assert_string_equal(rs_t_str(root, "side"), "positive");
     RS_ASSERT_NEAR(rs_t_num(root, "child"), 2, 0);
     assert_true(rs_t_true(leaf, "leaf"));
     RS_ASSERT_NEAR(rs_t_at(leaf, "prims", 0), 0, 0);
     cJSON *on = rs_t_nth_step(doc, "bsp.locate", 2);
-    RS_ASSERT_NEAR(rs_t_num(on, "PdotN"), 0.0, EPS);
+    RS_ASSERT_NEAR(rs_t_num(on, "PdotN_plus_d"), 0.0, EPS);
     RS_ASSERT_NEAR(rs_t_num(on, "child"), 1, 0);
     cJSON *result = cJSON_GetObjectItemCaseSensitive(doc, "cell");
     assert_true(rs_t_true(result, "inside"));

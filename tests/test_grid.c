@@ -227,6 +227,37 @@ static void a_primitive_spanning_cells_is_tested_once_per_ray(void **state)
     rs_scene_destroy(scene);
 }
 
+/* ---- the indexing ---------------------------------------------------------------------- */
+
+/* A 4×4×1 grid over [0,4]²×[0,1] (two corner boxes fix it; cells 1 wide, to within
+ * the box's padding of ~1e-8) and the triangle (0.5,0.5) (3.5,0.5) (0.5,3.5) at
+ * z = 0.5, prim 2. Its box covers all 16 cells, but it lies where x ≥ 0.5, y ≥ 0.5
+ * and x + y ≤ 4: cell (i, j) meets it when its nearest corner does, max(i, 0.5) +
+ * max(j, 0.5) ≤ 4, that is i + j ≤ 4. The cells (3,1), (2,2) and (1,3) touch it only
+ * at a corner, a point of its long edge: listed (touching is meeting, and the
+ * padding's few 1e-9 stay within the margin). The three with i + j ≥ 5 are not
+ * (tribox.h: the separating axis is the long edge's normal). */
+static void a_triangle_is_listed_in_the_cells_it_meets_and_touches_only(void **state)
+{
+    (void)state;
+    rs_scene *scene = rs_t_parse_scene(
+        "{\"camera\": {\"eye\": [0, 0, 5], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
+        "{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [0.25, 0.25, 1]},"
+        "{\"type\": \"box\", \"min\": [3.75, 3.75, 0], \"max\": [4, 4, 1]},"
+        "{\"type\": \"triangle\", \"vertices\": [[0.5, 0.5, 0.5], [3.5, 0.5, 0.5], [0.5, 3.5, 0.5]]}]}");
+    rs_accel *grid = build(scene, 4, 4, 1);
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < 4; i++) {
+            int count = 0;
+            const int32_t *prims = rs_grid_cell_prims(grid->grid, i, j, 0, &count);
+            bool listed = false;
+            for (int k = 0; k < count; k++) listed = listed || prims[k] == 2;
+            if (listed != (i + j <= 4)) fail_msg("cell (%d, %d): the triangle is %slisted", i, j, listed ? "" : "not ");
+        }
+    rs_accel_destroy(grid);
+    rs_scene_destroy(scene);
+}
+
 /* ---- the resolution ------------------------------------------------------------------- */
 
 /* Lecture: cells ∝ primitives, per axis in proportion to the extent. 16 spheres of
@@ -434,6 +465,132 @@ static void a_very_fine_grid_finds_the_hit_of_brute_force(void **state)
     compare_with_list(1000, 1, 3, 4000);
 }
 
+/* Triangles made to test the indexing by exact overlap, on the lattice of [0,4]³ whose
+ * planes are the cell boundaries of a 4×4×4 grid: tiny ones (1e-7 to 1e-3 across) at a
+ * lattice point, on a lattice edge or in a lattice face; huge ones crossing the whole
+ * grid from face to face; ones lying in a lattice plane; ones touching a cell only at
+ * a vertex (one vertex on a lattice point, the others in the neighbouring cells); and
+ * a few with a coordinate of 1e-20, out of the float edge test's range (they take the
+ * lecture's test whole, the others four at a time). Every vertex stays within
+ * [−1, 5]: the rays start near the grid. (Seen from 1e6 away, the lecture's edge test,
+ * whose tolerance grows with the distance over the triangle's size, accepts points far
+ * off a tiny triangle: no structure that culls by place finds those, and none does.) */
+static rs_scene *overlap_scene(uint64_t seed)
+{
+    rs_rng rng = {seed};
+    char *json = malloc(1 << 17);
+    int len = snprintf(json, 1 << 17, "{\"camera\": {\"eye\": [0, 0, 9], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
+                                      "{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [0.5, 0.5, 0.5]},"
+                                      "{\"type\": \"box\", \"min\": [3.5, 3.5, 3.5], \"max\": [4, 4, 4]}");
+    for (int k = 0; k < 120; k++) {
+        double v[3][3];
+        for (;;) {
+        const double L[3] = {(int)(rs_rng_uniform(&rng) * 5), (int)(rs_rng_uniform(&rng) * 5), (int)(rs_rng_uniform(&rng) * 5)};
+        const int axis = (int)(rs_rng_uniform(&rng) * 3);
+        const double size = pow(10.0, rs_rng_range(&rng, -7, -3));
+        for (int c = 0; c < 3; c++)
+            for (int a = 0; a < 3; a++) {
+                switch (k % 6) {
+                case 0:   /* tiny, around a lattice point */
+                    v[c][a] = L[a] + rs_rng_range(&rng, -size, size);
+                    break;
+                case 1:   /* tiny, with an edge on a lattice edge along `axis`, the third vertex in a lattice face */
+                    v[c][a] = a == axis ? L[a] + rs_rng_range(&rng, 0.2, 0.8) + rs_rng_range(&rng, -size, size)
+                            : (c == 2 && a == (axis + 1) % 3) ? L[a] + size : L[a];
+                    break;
+                case 2:   /* huge: across the whole grid, from face to face (a vertex on the grid's box) */
+                    v[c][a] = a == (c + axis) % 3 ? 4.0 * (int)(rs_rng_uniform(&rng) * 2) : rs_rng_range(&rng, 0, 4);
+                    break;
+                case 3:   /* in the lattice plane `axis` = L */
+                    v[c][a] = a == axis ? L[a] : rs_rng_range(&rng, -0.5, 4.5);
+                    break;
+                case 4:   /* one vertex on a lattice point, the others beyond it in the cells around */
+                    v[c][a] = c == 0 ? L[a] : L[a] + rs_rng_range(&rng, -1, 1);
+                    break;
+                default:  /* ordinary, with a coordinate of 1e-20 on every third */
+                    v[c][a] = (k % 18 == 5 && a == 0 && c == 0) ? 1e-20 : rs_rng_range(&rng, 0, 4);
+                    break;
+                }
+            }
+        const rs_vec3 A = rs_v3(v[0][0], v[0][1], v[0][2]), B = rs_v3(v[1][0], v[1][1], v[1][2]),
+                      C = rs_v3(v[2][0], v[2][1], v[2][2]);
+        if (rs_length(rs_cross(rs_sub(B, A), rs_sub(C, A))) > 0.0) break;
+        }
+        len += snprintf(json + len, (size_t)(1 << 17) - (size_t)len,
+                        ",{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}",
+                        v[0][0], v[0][1], v[0][2], v[1][0], v[1][1], v[1][2], v[2][0], v[2][1], v[2][2]);
+    }
+    snprintf(json + len, (size_t)(1 << 17) - (size_t)len, "]}");
+    rs_scene *scene = rs_t_parse_scene(json);
+    free(json);
+    return scene;
+}
+
+/* A ray at a triangle's vertex, an edge's midpoint or a random point of an edge: at
+ * the lattice points and boundaries where the overlap scene puts them. */
+static rs_ray ray_at_triangle(const rs_scene *scene, rs_rng *rng)
+{
+    const rs_tri *t = &scene->tris[(int)(rs_rng_uniform(rng) * scene->n_tris)];
+    const int e = (int)(rs_rng_uniform(rng) * 3);
+    const rs_vec3 A = scene->vertices[t->v[e]], B = scene->vertices[t->v[(e + 1) % 3]];
+    const double w = rs_rng_uniform(rng) < 0.3 ? 0.0 : rs_rng_uniform(rng) < 0.5 ? 0.5 : rs_rng_uniform(rng);
+    const rs_vec3 target = rs_add(rs_scale(A, 1 - w), rs_scale(B, w));
+    rs_ray r;
+    r.P0 = rs_v3(rs_rng_range(rng, -6, 10), rs_rng_range(rng, -6, 10), rs_rng_range(rng, -6, 10));
+    r.V = rs_sub(target, r.P0);
+    if (rs_rng_uniform(rng) < 0.2) {   /* along an axis through the target, from outside */
+        const int a = (int)(rs_rng_uniform(rng) * 3);
+        r.P0 = target;
+        r.V = rs_v3(a == 0 ? 1 : signed_zero(rng), a == 1 ? 1 : signed_zero(rng), a == 2 ? 1 : signed_zero(rng));
+        r.P0 = rs_sub(r.P0, rs_scale(r.V, 7));
+    }
+    if (rs_length(r.V) == 0.0) r.V = rs_v3(0, 0, 1);
+    return r;
+}
+
+static void compare_overlap_with_list(int nx, int ny, int nz, int n_rays)
+{
+    for (uint64_t seed = 31; seed <= 34; seed++) {
+        rs_scene *scene = overlap_scene(seed);
+        rs_error err = {0};
+        rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
+        rs_accel *grid = build(scene, nx, ny, nz);
+        rs_rng rng = {seed * 7};
+        int hits = 0;
+        for (int k = 0; k < n_rays; k++) {
+            const rs_methods m = {RS_SPHERE_GEOMETRIC, k % 4 == 3 ? RS_TRIANGLE_BARYCENTRIC : RS_TRIANGLE_EDGES};
+            const rs_ray ray = k % 3 == 0 ? hard_ray(grid->grid, &rng, k / 3) : ray_at_triangle(scene, &rng);
+            rs_hit want, got;
+            rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
+            rs_accel_intersect(grid, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
+            hits += want.prim >= 0;
+            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0 ||
+                (want.prim >= 0 && (memcmp(&got.is.alpha, &want.is.alpha, sizeof got.is.alpha) != 0 ||
+                                    memcmp(&got.is.beta, &want.is.beta, sizeof got.is.beta) != 0)))
+                fail_msg("grid %d,%d,%d seed %llu ray %d (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): grid prim %d t %.17g, "
+                         "list prim %d t %.17g", nx, ny, nz, (unsigned long long)seed, k, ray.P0.x, ray.P0.y, ray.P0.z,
+                         ray.V.x, ray.V.y, ray.V.z, got.prim, got.t, want.prim, want.t);
+        }
+        assert_true(hits > n_rays / 4);
+        rs_accel_destroy(grid);
+        rs_accel_destroy(list);
+        rs_scene_destroy(scene);
+    }
+}
+
+/* The exact-overlap indexing (tribox.h) and the four-triangle test with per-triangle
+ * records against brute force: rays at triangles' vertices and edges where they touch
+ * cell boundaries, along those boundaries, with ±0 components, at resolutions whose
+ * boundaries are the lattice planes or not. */
+static void triangles_touching_cells_at_a_vertex_edge_or_face_find_the_hit_of_brute_force(void **state)
+{
+    (void)state;
+    compare_overlap_with_list(4, 4, 4, 12000);   /* boundaries on the lattice */
+    compare_overlap_with_list(8, 8, 8, 8000);
+    compare_overlap_with_list(0, 0, 0, 8000);    /* the heuristic */
+    compare_overlap_with_list(7, 5, 3, 8000);    /* boundaries off the lattice */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -443,12 +600,14 @@ int main(void)
         cmocka_unit_test(locate_finds_the_cell_by_floor_of_the_cell_coordinates),
         cmocka_unit_test(planes_are_tested_for_every_ray_and_a_ray_beside_the_grid_tests_nothing_else),
         cmocka_unit_test(a_primitive_spanning_cells_is_tested_once_per_ray),
+        cmocka_unit_test(a_triangle_is_listed_in_the_cells_it_meets_and_touches_only),
         cmocka_unit_test(the_heuristic_gives_about_lambda_cells_per_primitive_in_proportion_to_the_extent),
         cmocka_unit_test(a_flat_scene_gets_one_cell_across_and_shares_the_rest),
         cmocka_unit_test(a_too_fine_grid_res_is_a_usage_error),
         cmocka_unit_test(rays_along_cell_boundaries_find_the_hit_of_brute_force),
         cmocka_unit_test(a_one_cell_grid_finds_the_hit_of_brute_force),
         cmocka_unit_test(a_very_fine_grid_finds_the_hit_of_brute_force),
+        cmocka_unit_test(triangles_touching_cells_at_a_vertex_edge_or_face_find_the_hit_of_brute_force),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

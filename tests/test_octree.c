@@ -159,6 +159,45 @@ static void locate_descends_octant_by_octant(void **state)
     rs_scene_destroy(scene);
 }
 
+/* A triangle goes only to the octants it meets. Two corner boxes fix the root [0,4]³;
+ * the triangle (0.2,0.2,0.5) (1.7,0.2,0.5) (0.2,1.7,0.5), prim 2, lies in octant 0,
+ * [0,2]³, with box 0: depth at most 2, one primitive per leaf, so octant 0 splits into
+ * cells 1 wide. The triangle's long edge is x + y = 1.9: the cell [1,2]×[1,2]×[0,1],
+ * whose nearest corner has x + y = 2, is beyond it although the triangle's box
+ * overlaps it (tribox.h: the edge's normal separates), so that leaf is empty; the cell
+ * [1,2]×[0,1]×[0,1] meets it and lists it. */
+static void a_triangle_goes_only_to_the_octants_it_meets(void **state)
+{
+    (void)state;
+    rs_scene *scene = rs_t_parse_scene(
+        "{\"camera\": {\"eye\": [0, 0, 9], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
+        "{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [0.5, 0.5, 0.5]},"
+        "{\"type\": \"box\", \"min\": [3.5, 3.5, 3.5], \"max\": [4, 4, 4]},"
+        "{\"type\": \"triangle\", \"vertices\": [[0.2, 0.2, 0.5], [1.7, 0.2, 0.5], [0.2, 1.7, 0.5]]}]}");
+    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
+    rs_error err = {0};
+    rs_accel *o = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err);
+    assert_non_null(o);
+    const rs_vec3 points[2] = {rs_v3(1.5, 1.5, 0.5), rs_v3(1.5, 0.5, 0.5)};
+    const int listed[2] = {0, 1};
+    for (int k = 0; k < 2; k++) {
+        rs_trace *tr = rs_trace_create(100);
+        assert_true(rs_accel_locate(o, points[k], NULL, tr, &err) > 0);
+        char *text = rs_trace_print(tr);
+        cJSON *doc = cJSON_Parse(text);
+        free(text);
+        cJSON *leaf = rs_t_nth_step(doc, "octree.locate", rs_t_count(doc, "octree.locate") - 1);
+        assert_true(rs_t_true(leaf, "leaf"));
+        RS_ASSERT_NEAR(rs_t_num(leaf, "depth"), 2, 0);
+        assert_int_equal(rs_t_len(leaf, "prims"), listed[k]);
+        if (listed[k]) RS_ASSERT_NEAR(rs_t_at(leaf, "prims", 0), 2, 0);
+        cJSON_Delete(doc);
+        rs_trace_destroy(tr);
+    }
+    rs_accel_destroy(o);
+    rs_scene_destroy(scene);
+}
+
 /* A long box through many leaves is tested once per ray (the mailbox). */
 static void a_primitive_spanning_leaves_is_tested_once_per_ray(void **state)
 {
@@ -319,6 +358,158 @@ static void rays_along_cell_boundaries_find_the_hit_of_brute_force(void **state)
     compare_with_list(5, 3, 10000);
 }
 
+/* Triangles made to test the indexing by exact overlap, on the lattice of [0,8]³ whose
+ * planes are the cell boundaries at depth 3: tiny ones (1e-7 to 1e-3 across) at a
+ * lattice point, on a lattice edge or in a lattice face; huge ones across the whole
+ * root from face to face; ones lying in a lattice plane; ones touching a cell only at
+ * a vertex; and a few with a coordinate of 1e-20, out of the float edge test's range
+ * (the lecture's test whole for them, four at a time for the others). Every vertex
+ * stays within [−1, 9], near the rays (see test_grid.c, overlap_scene). */
+static rs_scene *overlap_scene(uint64_t seed)
+{
+    rs_rng rng = {seed};
+    char *json = malloc(1 << 17);
+    int len = snprintf(json, 1 << 17, "{\"camera\": {\"eye\": [0, 0, 9], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
+                                      "{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [1, 1, 1]},"
+                                      "{\"type\": \"box\", \"min\": [7, 7, 7], \"max\": [8, 8, 8]}");
+    for (int k = 0; k < 150; k++) {
+        double v[3][3];
+        for (;;) {
+            const double L[3] = {(int)(rs_rng_uniform(&rng) * 9), (int)(rs_rng_uniform(&rng) * 9), (int)(rs_rng_uniform(&rng) * 9)};
+            const int axis = (int)(rs_rng_uniform(&rng) * 3);
+            const double size = pow(10.0, rs_rng_range(&rng, -7, -3));
+            for (int c = 0; c < 3; c++)
+                for (int a = 0; a < 3; a++) {
+                    switch (k % 6) {
+                    case 0:   /* tiny, around a lattice point */
+                        v[c][a] = L[a] + rs_rng_range(&rng, -size, size);
+                        break;
+                    case 1:   /* tiny, an edge on a lattice edge along `axis`, the third vertex in a face */
+                        v[c][a] = a == axis ? L[a] + rs_rng_range(&rng, 0.2, 0.8) + rs_rng_range(&rng, -size, size)
+                                : (c == 2 && a == (axis + 1) % 3) ? L[a] + size : L[a];
+                        break;
+                    case 2:   /* huge: across the root, a vertex on each of three of its faces */
+                        v[c][a] = a == (c + axis) % 3 ? 8.0 * (int)(rs_rng_uniform(&rng) * 2) : rs_rng_range(&rng, 0, 8);
+                        break;
+                    case 3:   /* in the lattice plane `axis` = L */
+                        v[c][a] = a == axis ? L[a] : rs_rng_range(&rng, -0.5, 8.5);
+                        break;
+                    case 4:   /* one vertex on a lattice point, the others in the cells around it */
+                        v[c][a] = c == 0 ? L[a] : L[a] + rs_rng_range(&rng, -1, 1);
+                        break;
+                    default:  /* ordinary, with a coordinate of 1e-20 on every third */
+                        v[c][a] = (k % 18 == 5 && a == 0 && c == 0) ? 1e-20 : rs_rng_range(&rng, 0, 8);
+                        break;
+                    }
+                }
+            const rs_vec3 A = rs_v3(v[0][0], v[0][1], v[0][2]), B = rs_v3(v[1][0], v[1][1], v[1][2]),
+                          C = rs_v3(v[2][0], v[2][1], v[2][2]);
+            if (rs_length(rs_cross(rs_sub(B, A), rs_sub(C, A))) > 0.0) break;
+        }
+        len += snprintf(json + len, (size_t)(1 << 17) - (size_t)len,
+                        ",{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}",
+                        v[0][0], v[0][1], v[0][2], v[1][0], v[1][1], v[1][2], v[2][0], v[2][1], v[2][2]);
+    }
+    snprintf(json + len, (size_t)(1 << 17) - (size_t)len, "]}");
+    rs_scene *scene = rs_t_parse_scene(json);
+    free(json);
+    return scene;
+}
+
+/* A ray at a triangle's vertex, an edge's midpoint or a random point of an edge, from
+ * anywhere near the root or along an axis. */
+static rs_ray ray_at_triangle(const rs_scene *scene, rs_rng *rng)
+{
+    const rs_tri *t = &scene->tris[(int)(rs_rng_uniform(rng) * scene->n_tris)];
+    const int e = (int)(rs_rng_uniform(rng) * 3);
+    const rs_vec3 A = scene->vertices[t->v[e]], B = scene->vertices[t->v[(e + 1) % 3]];
+    const double w = rs_rng_uniform(rng) < 0.3 ? 0.0 : rs_rng_uniform(rng) < 0.5 ? 0.5 : rs_rng_uniform(rng);
+    const rs_vec3 target = rs_add(rs_scale(A, 1 - w), rs_scale(B, w));
+    rs_ray r;
+    r.P0 = rs_v3(rs_rng_range(rng, -8, 16), rs_rng_range(rng, -8, 16), rs_rng_range(rng, -8, 16));
+    r.V = rs_sub(target, r.P0);
+    if (rs_rng_uniform(rng) < 0.2) {
+        const int a = (int)(rs_rng_uniform(rng) * 3);
+        r.V = rs_v3(a == 0 ? 1 : signed_zero(rng), a == 1 ? 1 : signed_zero(rng), a == 2 ? 1 : signed_zero(rng));
+        r.P0 = rs_sub(target, rs_scale(r.V, 10));
+    }
+    if (rs_length(r.V) == 0.0) r.V = rs_v3(0, 0, 1);
+    return r;
+}
+
+static void compare_overlap_with_list(int depth, int leaf, int n_rays)
+{
+    for (uint64_t seed = 41; seed <= 44; seed++) {
+        rs_scene *scene = overlap_scene(seed);
+        rs_error err = {0};
+        const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, depth, leaf};
+        rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
+        rs_accel *oct = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err);
+        assert_non_null(oct);
+        rs_rng rng = {seed * 13};
+        int hits = 0;
+        for (int k = 0; k < n_rays; k++) {
+            const rs_methods m = {RS_SPHERE_ALGEBRAIC, k % 4 == 3 ? RS_TRIANGLE_BARYCENTRIC : RS_TRIANGLE_EDGES};
+            const rs_ray ray = k % 3 == 0 ? hard_ray(&rng, k / 3) : ray_at_triangle(scene, &rng);
+            rs_hit want, got;
+            rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
+            rs_accel_intersect(oct, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
+            hits += want.prim >= 0;
+            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0 ||
+                (want.prim >= 0 && (memcmp(&got.is.alpha, &want.is.alpha, sizeof got.is.alpha) != 0 ||
+                                    memcmp(&got.is.beta, &want.is.beta, sizeof got.is.beta) != 0)))
+                fail_msg("octree depth %d leaf %d seed %llu ray %d (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): octree "
+                         "prim %d t %.17g, list prim %d t %.17g", depth, leaf, (unsigned long long)seed, k, ray.P0.x,
+                         ray.P0.y, ray.P0.z, ray.V.x, ray.V.y, ray.V.z, got.prim, got.t, want.prim, want.t);
+        }
+        assert_true(hits > n_rays / 4);
+        rs_accel_destroy(oct);
+        rs_accel_destroy(list);
+        rs_scene_destroy(scene);
+    }
+}
+
+/* The exact-overlap indexing (tribox.h) and the four-triangle test with per-triangle
+ * records against brute force, with the edge method (four at a time) and the
+ * barycentric one: rays at triangles' vertices and edges where they touch cell
+ * boundaries, along those boundaries, with ±0 components. */
+static void triangles_touching_leaves_at_a_vertex_edge_or_face_find_the_hit_of_brute_force(void **state)
+{
+    (void)state;
+    compare_overlap_with_list(3, 1, 12000);   /* cell boundaries on the lattice */
+    compare_overlap_with_list(0, 0, 8000);    /* the defaults */
+    compare_overlap_with_list(6, 2, 8000);
+}
+
+/* The edge method (the four-triangle test) on the lattice scenes, which the rays above
+ * test with the barycentric one. */
+static void the_edge_method_finds_the_hit_of_brute_force_too(void **state)
+{
+    (void)state;
+    for (uint64_t seed = 21; seed <= 22; seed++) {
+        rs_scene *scene = lattice_scene(seed);
+        rs_error err = {0};
+        const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 3, 1};
+        rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
+        rs_accel *oct = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err);
+        const rs_methods m = {RS_SPHERE_GEOMETRIC, RS_TRIANGLE_EDGES};
+        rs_rng rng = {seed * 19};
+        for (int k = 0; k < 20000; k++) {
+            const rs_ray ray = hard_ray(&rng, k);
+            rs_hit want, got;
+            rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
+            rs_accel_intersect(oct, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
+            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0)
+                fail_msg("seed %llu ray %d (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): octree prim %d t %.17g, list prim "
+                         "%d t %.17g", (unsigned long long)seed, k, ray.P0.x, ray.P0.y, ray.P0.z, ray.V.x, ray.V.y, ray.V.z,
+                         got.prim, got.t, want.prim, want.t);
+        }
+        rs_accel_destroy(oct);
+        rs_accel_destroy(list);
+        rs_scene_destroy(scene);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -326,9 +517,12 @@ int main(void)
         cmocka_unit_test(octree_stops_in_the_leaf_holding_the_hit),
         cmocka_unit_test(a_ray_from_inside_starts_in_its_own_leaf),
         cmocka_unit_test(locate_descends_octant_by_octant),
+        cmocka_unit_test(a_triangle_goes_only_to_the_octants_it_meets),
         cmocka_unit_test(a_primitive_spanning_leaves_is_tested_once_per_ray),
         cmocka_unit_test(octree_options_out_of_range_are_usage_errors),
         cmocka_unit_test(rays_along_cell_boundaries_find_the_hit_of_brute_force),
+        cmocka_unit_test(triangles_touching_leaves_at_a_vertex_edge_or_face_find_the_hit_of_brute_force),
+        cmocka_unit_test(the_edge_method_finds_the_hit_of_brute_force_too),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

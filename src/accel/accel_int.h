@@ -68,6 +68,17 @@ static inline void rs_pad_box(rs_vec3 *lo, rs_vec3 *hi)
     *hi = rs_add(*hi, rs_v3(pad, pad, pad));
 }
 
+/* floor(x) clamped to [first, last] (0 ≤ first ≤ last), for |x| < 2^62 (callers' x
+ * are coordinates inside their structure's box, give or take rounding): truncated,
+ * then clamped, it is the same whole number (truncation and floor differ only below
+ * 0, where both clamp to first), without a call to floor (not inlined without
+ * SSE4.1) or a conversion of the bounds. */
+static inline long rs_floor_clamp(double x, long first, long last)
+{
+    const long k = (long)x;
+    return k < first ? first : k > last ? last : k;
+}
+
 static inline rs_vec3 rs_inverse_dir(rs_vec3 V) { return rs_v3(1.0 / V.x, 1.0 / V.y, 1.0 / V.z); }
 
 /* Records one `scene.closest` step: candidate k's t and the decision on it. */
@@ -203,6 +214,9 @@ typedef struct rs_grid_walk {
     rs_vec3 P0, V;
     int ijk[3];         /* the next cell to report */
     int step[3];        /* +1, −1, or 0 when V's component is ±0 (that axis is never crossed) */
+    int last[3];        /* the last cell along each axis in the step's direction (ijk itself for step 0) */
+    long index;         /* ijk's cell index i + nx·(j + ny·k), kept by adding stride */
+    long stride[3];     /* the index's change for one step along each axis: step·(1, nx, nx·ny) */
     double tMax[3];     /* t where the ray crosses the next cell boundary along each axis (∞ for step 0) */
     double tDelta[3];   /* t between two boundaries along each axis: size / |V| (∞ for step 0) */
     double t;           /* where the next cell is entered */

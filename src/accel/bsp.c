@@ -979,7 +979,7 @@ static RS_COLD void record_split(rs_trace *tr, const rs_bsp *t, const bsp_node *
     rs_step_num(s, "d", d);
     rs_step_num(s, "min", e->min);
     rs_step_num(s, "max", e->max);
-    rs_step_num(s, "P0dotN", c->P0dotN);   /* P0·N + d: the side of the origin */
+    rs_step_num(s, "P0dotN_plus_d", c->P0dotN);   /* P0·N + d: the side of the origin */
     rs_step_num(s, "VdotN", c->VdotN);
     rs_step_num(s, "dist", c->dist);
     rs_step_num(s, "dist_lo", c->dist_lo);
@@ -1159,7 +1159,7 @@ int rs_bsp_locate(const rs_bsp *t, rs_vec3 P, rs_step *cell, rs_trace *tr)
         rs_step_vec(s, "N", N);
         rs_step_num(s, "d", d);
         rs_step_vec(s, "P", P);
-        rs_step_num(s, "PdotN", side);   /* P·N + d */
+        rs_step_num(s, "PdotN_plus_d", side);   /* P·N + d: the side of P */
         rs_step_str(s, "side", side < 0.0 ? "negative" : side > 0.0 ? "positive" : "on_plane");
         rs_step_int(s, "child", child);
         node = child;

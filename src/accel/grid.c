@@ -11,10 +11,27 @@
  *    than one cell (a flat scene) gets exactly one and the others share λ·N. Capped at
  *    GRID_AUTO_MAX_CELLS cells, and shrunk while the references exceed
  *    max(GRID_REFS_PER_PRIM·N, 2^20), so memory stays bounded. `--grid-res NX,NY,NZ`
- *    replaces it (at most GRID_MAX_CELLS cells and GRID_MAX_REFS references).
+ *    replaces it (at most GRID_MAX_CELLS cells and GRID_MAX_REFS references). λ = 4 is
+ *    measured, not guessed: with the walk below, λ = 4, 6, 8 and 12 ran within a few
+ *    per cent of each other on the bunny, ogre and igea meshes (finer cells: fewer
+ *    tests but more cells walked), and 4 takes the least memory.
  *  - Indexing: a primitive is listed in every cell its padded bounding box overlaps
- *    (rs_accel_padded_bounds), not by exact shape-cell overlap: simpler, and exact
- *    results need only that every cell the primitive touches lists it.
+ *    (rs_accel_padded_bounds), except that a triangle whose box spans two cells or more
+ *    on two axes is listed only in the cells it meets grown by the scene margin `pad`
+ *    (the separating-axis test of tribox.h, safe from rounding); within one row of
+ *    cells it crosses them all but perhaps for a sliver of its padding: no test.
+ *    Exactness needs only that every cell a hit point can be attributed to within the
+ *    walk's rounding lists the primitive, the premise of the padded boxes, whose margin
+ *    pad (10^-9 of the scene) stands for that rounding: a triangle is still listed in
+ *    every cell it misses by less than pad, as it was in every cell its padded box, a
+ *    larger region, touched.
+ *  - The walk: per axis, the cell index moves by a precomputed stride (no multiply per
+ *    cell), and a bitmap with one bit per cell says which list anything: an empty
+ *    cell costs the DDA step and one bit, and its offsets are never read.
+ *  - Search: a cell's primitives, less those the mailbox has seen, go four at a time
+ *    through the float edge test of tri4.h (rs_tri4_leaf_pre, with each triangle's
+ *    ray-free part computed once at build); untraced, only nonempty cells make that
+ *    call, and the walk's loop stays small.
  *  - Planes (unbounded) are kept apart and tested for every ray, before the walk.
  *  - Mailbox: a direct-mapped table of the GRID_MAILBOX most recent primitive ids on
  *    the stack of each ray (slot = id mod GRID_MAILBOX), so the per-ray path never
@@ -26,6 +43,8 @@
  *    rs_beyond_min_t): a hit then "counts" only once the walk has reached the cell
  *    holding it, and any nearer one would lie in a cell already searched. */
 #include "accel_int.h"
+#include "tri4.h"
+#include "tribox.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -44,8 +63,13 @@ struct rs_grid {
     rs_vec3 size;            /* one cell: (hi − lo) / n */
     rs_vec3 inv_size;        /* n / (hi − lo) */
     long n_cells;            /* nx·ny·nz, 0 when no primitive is bounded */
+    uint64_t *occupied;      /* one bit per cell, set when it lists a primitive: the walk reads
+                                cell_start only for those */
     uint32_t *cell_start;    /* n_cells + 1 offsets: cell c lists refs[cell_start[c] .. cell_start[c + 1]) */
     int32_t *refs;           /* primitive indices, cell after cell, ascending within a cell */
+    int32_t *tri_of;         /* per reference: its triangle's index in scene->tris, or −1 (rs_tri_of_tame) */
+    rs_edges_pre *pre;       /* per triangle of the scene: its ray-free part of the edge test */
+    int n_pre;
     long n_refs;
     int32_t *unbounded;      /* primitives without bounds (planes), tested for every ray */
     int n_unbounded;
@@ -97,12 +121,8 @@ static void cell_range(const rs_grid *g, rs_vec3 lo, rs_vec3 hi, int c0[3], int 
 {
     for (int a = 0; a < 3; a++) {
         const double base = axis_of(g->lo, a), inv = axis_of(g->inv_size, a);
-        double f0 = floor((axis_of(lo, a) - base) * inv), f1 = floor((axis_of(hi, a) - base) * inv);
-        const double top = g->n[a] - 1;
-        f0 = f0 < 0.0 ? 0.0 : f0 > top ? top : f0;
-        f1 = f1 < 0.0 ? 0.0 : f1 > top ? top : f1;
-        c0[a] = (int)f0;
-        c1[a] = (int)f1;
+        c0[a] = (int)rs_floor_clamp((axis_of(lo, a) - base) * inv, 0, g->n[a] - 1);
+        c1[a] = (int)rs_floor_clamp((axis_of(hi, a) - base) * inv, 0, g->n[a] - 1);
     }
 }
 
@@ -126,6 +146,43 @@ static long count_refs(const rs_grid *g, const rs_vec3 *plo, const rs_vec3 *phi,
         if (total > GRID_MAX_REFS) return total;
     }
     return total;
+}
+
+/* Lists primitive k, whose padded box is [plo, phi], in the cells it touches: the
+ * cells of its box, less, for a triangle, those it surely misses even grown by pad
+ * (rs_tribox_meets). Appends the pairs from n on; returns the new count. */
+static long list_prim(const rs_grid *g, const rs_scene *scene, int k, rs_vec3 plo, rs_vec3 phi, double pad,
+                      uint32_t *pair_cell, int32_t *pair_prim, long n)
+{
+    int c0[3], c1[3];
+    cell_range(g, plo, phi, c0, c1);
+    const long nx = g->n[0], nxy = (long)g->n[0] * g->n[1];
+    /* Within one row of cells (one cell across on two axes) a triangle, which is
+     * connected and spans its box, crosses every cell but perhaps the two end ones:
+     * not worth a test. */
+    const int wide = (c1[0] > c0[0]) + (c1[1] > c0[1]) + (c1[2] > c0[2]);
+    const rs_prim prim = scene->prims[k];
+    const bool test = wide >= 2 && rs_prim_kind(prim) == RS_SHAPE_TRIANGLE;
+    rs_tribox tb;
+    if (test) {
+        const rs_tri *t = &scene->tris[rs_prim_index(prim)];
+        rs_tribox_init(&tb, scene->vertices[t->v[0]], scene->vertices[t->v[1]], scene->vertices[t->v[2]]);
+    }
+    for (int z = c0[2]; z <= c1[2]; z++)
+        for (int y = c0[1]; y <= c1[1]; y++)
+            for (int x = c0[0]; x <= c1[0]; x++) {
+                if (test) {
+                    rs_vec3 lo, hi;
+                    double c[3], h[3];
+                    rs_grid_cell_box(g, x, y, z, &lo, &hi);
+                    rs_tribox_box(lo, hi, pad, c, h);
+                    if (!rs_tribox_meets(&tb, c, h)) continue;
+                }
+                pair_cell[n] = (uint32_t)(x + (nx * y) + (nxy * z));
+                pair_prim[n] = k;
+                n++;
+            }
+    return n;
 }
 
 rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], rs_error *err)
@@ -162,6 +219,10 @@ rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], rs_error *err)
             g->unbounded[g->n_unbounded++] = k;
         }
     }
+    g->pre = malloc((size_t)(scene->n_tris > 0 ? scene->n_tris : 1) * sizeof *g->pre);
+    if (g->pre == NULL) goto oom;
+    for (int t = 0; t < scene->n_tris; t++) rs_edges_pre_of(scene, &scene->tris[t], &g->pre[t]);
+    g->n_pre = scene->n_tris;
     if (g->n_bounded == 0) goto done;
     g->lo = rs_v3(INFINITY, INFINITY, INFINITY);
     g->hi = rs_neg(g->lo);
@@ -193,35 +254,45 @@ rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], rs_error *err)
         }
     }
 
-    /* Counting sort of the references by cell: counts, offsets, then fill. */
+    /* The (cell, primitive) pairs, primitive after primitive, then a counting sort
+     * by cell: stable, so each cell lists its primitives in ascending order. */
+    uint32_t *pair_cell = malloc((size_t)(g->n_refs > 0 ? g->n_refs : 1) * sizeof *pair_cell);
+    int32_t *pair_prim = malloc((size_t)(g->n_refs > 0 ? g->n_refs : 1) * sizeof *pair_prim);
     g->cell_start = calloc((size_t)g->n_cells + 1, sizeof *g->cell_start);
-    g->refs = malloc((size_t)(g->n_refs > 0 ? g->n_refs : 1) * sizeof *g->refs);
-    if (g->cell_start == NULL || g->refs == NULL) goto oom;
-    const long nx = g->n[0], nxy = (long)g->n[0] * g->n[1];
-    for (int p = 0; p < g->n_bounded; p++) {
-        int c0[3], c1[3];
-        cell_range(g, plo[p], phi[p], c0, c1);
-        for (int k = c0[2]; k <= c1[2]; k++)
-            for (int j = c0[1]; j <= c1[1]; j++)
-                for (int i = c0[0]; i <= c1[0]; i++) g->cell_start[i + (nx * j) + (nxy * k) + 1]++;
+    g->occupied = calloc((size_t)(g->n_cells + 63) / 64, sizeof *g->occupied);
+    if (pair_cell == NULL || pair_prim == NULL || g->cell_start == NULL || g->occupied == NULL) {
+        free(pair_cell);
+        free(pair_prim);
+        goto oom;
     }
+    long n_pairs = 0;
+    for (int p = 0; p < g->n_bounded; p++) n_pairs = list_prim(g, scene, index[p], plo[p], phi[p], pad, pair_cell, pair_prim, n_pairs);
+    g->n_refs = n_pairs;
+    g->refs = malloc((size_t)(n_pairs > 0 ? n_pairs : 1) * sizeof *g->refs);
+    g->tri_of = malloc((size_t)(n_pairs > 0 ? n_pairs : 1) * sizeof *g->tri_of);
+    if (g->refs == NULL || g->tri_of == NULL) {
+        free(pair_cell);
+        free(pair_prim);
+        goto oom;
+    }
+    for (long r = 0; r < n_pairs; r++) g->cell_start[pair_cell[r] + 1]++;
     for (long c = 0; c < g->n_cells; c++) {
         const uint32_t count = g->cell_start[c + 1];
-        if (count > 0) g->nonempty++;
+        if (count > 0) {
+            g->nonempty++;
+            g->occupied[c >> 6] |= 1ull << (c & 63);
+        }
         if ((int)count > g->max_in_cell) g->max_in_cell = (int)count;
         g->cell_start[c + 1] += g->cell_start[c];
     }
-    uint32_t *fill = malloc((size_t)g->n_cells * sizeof *fill);
-    if (fill == NULL) goto oom;
-    memcpy(fill, g->cell_start, (size_t)g->n_cells * sizeof *fill);
-    for (int p = 0; p < g->n_bounded; p++) {
-        int c0[3], c1[3];
-        cell_range(g, plo[p], phi[p], c0, c1);
-        for (int k = c0[2]; k <= c1[2]; k++)
-            for (int j = c0[1]; j <= c1[1]; j++)
-                for (int i = c0[0]; i <= c1[0]; i++) g->refs[fill[i + (nx * j) + (nxy * k)]++] = index[p];
-    }
-    free(fill);
+    /* cell_start[c] is the fill position of cell c while filling, then c + 1's start:
+     * shifted back by one at the end. */
+    for (long r = 0; r < n_pairs; r++) g->refs[g->cell_start[pair_cell[r]]++] = pair_prim[r];
+    memmove(g->cell_start + 1, g->cell_start, (size_t)g->n_cells * sizeof *g->cell_start);
+    g->cell_start[0] = 0;
+    for (long r = 0; r < n_pairs; r++) g->tri_of[r] = rs_tri_of_tame(scene, g->refs[r]);
+    free(pair_cell);
+    free(pair_prim);
 done:
     free(plo);
     free(phi);
@@ -240,8 +311,11 @@ fail:
 void rs_grid_destroy(rs_grid *g)
 {
     if (g == NULL) return;
+    free(g->occupied);
     free(g->cell_start);
     free(g->refs);
+    free(g->tri_of);
+    free(g->pre);
     free(g->unbounded);
     free(g);
 }
@@ -249,7 +323,9 @@ void rs_grid_destroy(rs_grid *g)
 size_t rs_grid_memory(const rs_grid *g)
 {
     return sizeof *g + ((size_t)(g->n_cells > 0 ? g->n_cells + 1 : 0) * sizeof *g->cell_start) +
-           ((size_t)g->n_refs * sizeof *g->refs) + ((size_t)g->n_unbounded * sizeof *g->unbounded);
+           ((size_t)(g->n_cells + 63) / 64 * sizeof *g->occupied) +
+           ((size_t)g->n_refs * (sizeof *g->refs + sizeof *g->tri_of)) + ((size_t)g->n_unbounded * sizeof *g->unbounded) +
+           ((size_t)g->n_pre * sizeof *g->pre);
 }
 
 bool rs_grid_resolution(const rs_grid *g, int n[3])
@@ -323,6 +399,32 @@ static RS_COLD void record_setup(rs_trace *tr, const rs_grid *g, const rs_ray *r
     rs_step_nums(s, "tDelta", w->tDelta, 3);
 }
 
+/* Axis a of the walk's start (a constant once inlined: the walk's state can then live
+ * in registers). A zero component, +0 or −0 alike, never crosses a boundary of its
+ * axis: no 0·∞ is ever formed. */
+RS_TWIN void walk_axis(rs_grid_walk *w, const rs_grid *g, double o, double v, double iv, double p, int a)
+{
+    const double base = axis_of(g->lo, a), size = axis_of(g->size, a);
+    const int i = (int)rs_floor_clamp((p - base) * axis_of(g->inv_size, a), 0, g->n[a] - 1);
+    w->ijk[a] = i;
+    if (v > 0.0) {
+        w->step[a] = 1;
+        w->last[a] = g->n[a] - 1;
+        w->tMax[a] = (base + ((i + 1) * size) - o) * iv;
+        w->tDelta[a] = size * iv;
+    } else if (v < 0.0) {
+        w->step[a] = -1;
+        w->last[a] = 0;
+        w->tMax[a] = (base + (i * size) - o) * iv;
+        w->tDelta[a] = -size * iv;
+    } else {
+        w->step[a] = 0;
+        w->last[a] = i;
+        w->tMax[a] = INFINITY;
+        w->tDelta[a] = INFINITY;
+    }
+}
+
 /* Lecture: the entry cell, and per axis the first boundary crossing tMax and the
  * spacing tDelta between crossings. */
 RS_TWIN bool walk_begin(rs_grid_walk *w, const rs_grid *g, const rs_ray *ray, rs_vec3 inv, rs_trace *tr)
@@ -338,30 +440,14 @@ RS_TWIN bool walk_begin(rs_grid_walk *w, const rs_grid *g, const rs_ray *ray, rs
         /* The entry point (P0 itself from inside), its cell clamped into the grid:
          * rounding may put P a hair outside. */
         P = t_in > 0.0 ? rs_ray_at(ray->P0, ray->V, t_in) : ray->P0;
-        const double o[3] = {ray->P0.x, ray->P0.y, ray->P0.z}, v[3] = {ray->V.x, ray->V.y, ray->V.z};
-        const double iv[3] = {inv.x, inv.y, inv.z}, p[3] = {P.x, P.y, P.z};
-        for (int a = 0; a < 3; a++) {
-            const double base = axis_of(g->lo, a), size = axis_of(g->size, a);
-            double f = floor((p[a] - base) * axis_of(g->inv_size, a));
-            f = f < 0.0 ? 0.0 : f > g->n[a] - 1 ? g->n[a] - 1 : f;
-            const int i = (int)f;
-            w->ijk[a] = i;
-            /* A zero component, +0 or −0 alike, never crosses a boundary of its axis:
-             * no 0·∞ is ever formed. */
-            if (v[a] > 0.0) {
-                w->step[a] = 1;
-                w->tMax[a] = (base + ((i + 1) * size) - o[a]) * iv[a];
-                w->tDelta[a] = size * iv[a];
-            } else if (v[a] < 0.0) {
-                w->step[a] = -1;
-                w->tMax[a] = (base + (i * size) - o[a]) * iv[a];
-                w->tDelta[a] = -size * iv[a];
-            } else {
-                w->step[a] = 0;
-                w->tMax[a] = INFINITY;
-                w->tDelta[a] = INFINITY;
-            }
-        }
+        walk_axis(w, g, ray->P0.x, ray->V.x, inv.x, P.x, 0);
+        walk_axis(w, g, ray->P0.y, ray->V.y, inv.y, P.y, 1);
+        walk_axis(w, g, ray->P0.z, ray->V.z, inv.z, P.z, 2);
+        const long nx = g->n[0], nxy = (long)g->n[0] * g->n[1];
+        w->index = w->ijk[0] + (nx * w->ijk[1]) + (nxy * w->ijk[2]);
+        w->stride[0] = w->step[0];
+        w->stride[1] = w->step[1] * nx;
+        w->stride[2] = w->step[2] * nxy;
         w->t = t_in;
         w->t_end = t_out;
     }
@@ -383,6 +469,28 @@ static RS_COLD rs_step *record_cell(rs_trace *tr, const rs_grid_cell *c, const d
     return s;
 }
 
+/* The step across the boundary of axis a (a constant once inlined, so that the walk
+ * keeps its state in registers): the walk leaves the grid when this is the last cell
+ * along the axis (every cell is, along an axis never crossed), or when the next cell
+ * would be entered only after the ray has left the grid's box (a ray grazing a face
+ * or a corner). The cell index moves by the axis's stride, without a multiplication. */
+RS_TWIN void walk_cross(rs_grid_walk *w, rs_grid_cell *c, int a)
+{
+    const double crossing = w->tMax[a];
+    if (w->ijk[a] == w->last[a] || crossing > w->t_end) {
+        c->next_axis = -1;
+        c->t_exit = w->t_end > c->t_entry ? w->t_end : c->t_entry;
+        w->done = true;
+        return;
+    }
+    c->next_axis = a;
+    c->t_exit = crossing > c->t_entry ? crossing : c->t_entry;
+    w->ijk[a] += w->step[a];
+    w->index += w->stride[a];
+    w->tMax[a] += w->tDelta[a];
+    w->t = c->t_exit;
+}
+
 /* Lecture (Amanatides & Woo): the next axis is the one whose boundary is crossed
  * first, min(tMax); step the cell index along it and add tDelta to its tMax. Ties
  * go to the lowest axis (x, then y, then z): the ray passes through an edge or a
@@ -390,32 +498,20 @@ static RS_COLD rs_step *record_cell(rs_trace *tr, const rs_grid_cell *c, const d
 RS_TWIN bool walk_next(rs_grid_walk *w, rs_grid_cell *c, rs_trace *tr)
 {
     if (w->done) return false;
-    const rs_grid *g = w->grid;
-    const int axis = w->tMax[0] <= w->tMax[1] ? (w->tMax[0] <= w->tMax[2] ? 0 : 2)
-                                              : (w->tMax[1] <= w->tMax[2] ? 1 : 2);
     c->ijk[0] = w->ijk[0];
     c->ijk[1] = w->ijk[1];
     c->ijk[2] = w->ijk[2];
-    c->index = w->ijk[0] + ((long)g->n[0] * (w->ijk[1] + ((long)g->n[1] * w->ijk[2])));
-    c->tMax[0] = w->tMax[0];
-    c->tMax[1] = w->tMax[1];
-    c->tMax[2] = w->tMax[2];
+    c->index = w->index;
     c->t_entry = w->t;
-    const double crossing = w->tMax[axis];
-    const int next = w->ijk[axis] + w->step[axis];
-    /* The ray leaves the grid when the next cell is outside it, or entered only after
-     * the ray has left the grid's box (a ray grazing a face or a corner). */
-    if (w->step[axis] == 0 || next < 0 || next >= g->n[axis] || crossing > w->t_end) {
-        c->next_axis = -1;
-        c->t_exit = w->t_end > c->t_entry ? w->t_end : c->t_entry;
-        w->done = true;
-    } else {
-        c->next_axis = axis;
-        c->t_exit = crossing > c->t_entry ? crossing : c->t_entry;
-        w->ijk[axis] = next;
-        w->tMax[axis] += w->tDelta[axis];
-        w->t = c->t_exit;
+    /* The three crossings compared, for the trace (the cell's tMax). */
+    if (RS_TRACING(tr)) {
+        c->tMax[0] = w->tMax[0];
+        c->tMax[1] = w->tMax[1];
+        c->tMax[2] = w->tMax[2];
     }
+    if (w->tMax[0] <= w->tMax[1] && w->tMax[0] <= w->tMax[2]) walk_cross(w, c, 0);
+    else if (w->tMax[1] <= w->tMax[2]) walk_cross(w, c, 1);
+    else walk_cross(w, c, 2);
     c->step = NULL;
     if (RS_TRACING(tr)) c->step = record_cell(tr, c, w->tDelta);
     return true;
@@ -488,6 +584,56 @@ static RS_COLD void record_cell_end(rs_trace *tr, rs_step *s, const rs_grid_cell
     rs_trace_close(tr);
 }
 
+/* A cell's primitives go to the four-triangle test in batches of this many at most,
+ * once the mailbox has removed those already tested. */
+#define GRID_BATCH 32
+
+/* One cell's part of the closest-hit loop: its primitives, less those the mailbox has
+ * seen, through the four-triangle test. An empty cell (its bit clear in `occupied`)
+ * lists nothing, and cell_start is not read. */
+RS_TWIN void search_cell(const rs_grid *g, const rs_scene *scene, const rs_grid_cell *c, int32_t *mailbox,
+                         rs_tri4_ray *q, const rs_ray *ray, const rs_methods *m, rs_hit *hit, rs_stats *count,
+                         rs_trace *tr)
+{
+    uint32_t first = 0, last = 0;
+    if (g->occupied[c->index >> 6] & (1ull << (c->index & 63))) {
+        first = g->cell_start[c->index];
+        last = g->cell_start[c->index + 1];
+    }
+    if (RS_TRACING(tr)) record_cell_prims(c->step, g->refs + first, last - first);
+    int32_t batch[GRID_BATCH + 3], tris[GRID_BATCH + 3];   /* room for rs_tri4_leaf_pre's padding */
+    uint32_t n = 0;
+    for (uint32_t r = first; r < last; r++) {
+        const int32_t k = g->refs[r];
+        int32_t *slot = &mailbox[k & (GRID_MAILBOX - 1)];
+        const bool skipped = *slot == k;
+        if (RS_TRACING(tr)) record_mailbox(c->step, k, skipped);
+        /* Kept unless skipped, without a branch: which it is is as good as random. */
+        *slot = k;
+        batch[n] = k;
+        tris[n] = g->tri_of[r];
+        n += !skipped;
+        if (n == GRID_BATCH) {
+            rs_tri4_leaf_pre(scene, q, batch, tris, g->pre, n, ray, m, hit, count, tr);
+            n = 0;
+        }
+    }
+    if (n > 0) {
+        tris[n] = tris[n + 1] = tris[n + 2] = -1;
+        rs_tri4_leaf_pre(scene, q, batch, tris, g->pre, n, ray, m, hit, count, tr);
+    }
+}
+
+/* Untraced, the search of a cell is a call of its own: the walk's loop stays small
+ * enough to keep its state in registers, and most cells are empty. */
+static __attribute__((noinline)) void search_cell_untraced(const rs_grid *g, const rs_scene *scene,
+                                                           const rs_grid_cell *c, int32_t *mailbox, rs_tri4_ray *q,
+                                                           const rs_ray *ray, const rs_methods *m, rs_hit *hit,
+                                                           rs_stats *count)
+{
+    search_cell(g, scene, c, mailbox, q, ray, m, hit, count, NULL);
+}
+
 RS_TWIN bool grid_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m, rs_hit *hit,
                             rs_stats *stats, rs_trace *tr)
 {
@@ -499,26 +645,26 @@ RS_TWIN bool grid_intersect(const rs_accel *accel, const rs_ray *ray, const rs_m
     /* Planes first: a floor found early ends the walk sooner. */
     for (int k = 0; k < g->n_unbounded; k++) rs_accel_try_prim(scene, g->unbounded[k], ray, m, hit, stats, tr);
     if (!entered) return hit->prim >= 0;
+    rs_tri4_ray q;
+    rs_tri4_begin(&q, ray, m, rs_tame_ray(ray));
+    rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
     int32_t mailbox[GRID_MAILBOX];
     memset(mailbox, 0xff, sizeof mailbox);   /* every slot −1: no primitive */
     rs_grid_cell c;
     while (walk_next(&w, &c, tr)) {
-        if (stats != NULL) stats->node_visits++;
-        const uint32_t first = g->cell_start[c.index], last = g->cell_start[c.index + 1];
-        if (RS_TRACING(tr)) record_cell_prims(c.step, g->refs + first, last - first);
-        for (uint32_t r = first; r < last; r++) {
-            const int32_t k = g->refs[r];
-            int32_t *slot = &mailbox[k & (GRID_MAILBOX - 1)];
-            const bool skipped = *slot == k;
-            if (RS_TRACING(tr)) record_mailbox(c.step, k, skipped);
-            if (skipped) continue;
-            *slot = k;
-            rs_accel_try_prim(scene, k, ray, m, hit, stats, tr);
-        }
+        count.node_visits++;
+        if (RS_TRACING(tr)) search_cell(g, scene, &c, mailbox, &q, ray, m, hit, &count, tr);
+        else if (g->occupied[c.index >> 6] & (1ull << (c.index & 63)))
+            search_cell_untraced(g, scene, &c, mailbox, &q, ray, m, hit, &count);
         /* The next cell is entered at t_exit: past min_t, it cannot hold a nearer hit. */
         const bool stop = rs_beyond_min_t(c.t_exit, hit->t);
         if (RS_TRACING(tr)) record_cell_end(tr, c.step, &c, hit, stop);
         if (stop) break;
+    }
+    rs_tri4_end(scene, &q, ray, hit);
+    if (stats != NULL) {
+        stats->node_visits += count.node_visits;
+        stats->prim_tests += count.prim_tests;
     }
     return hit->prim >= 0;
 }

@@ -6,24 +6,43 @@
  * Choices, stated:
  *  - Subdivision: a cell holding more than `leaf_prims` primitives (default 8) is
  *    split into its 8 octants, down to `max_depth` (default 10; the root is depth 0),
- *    unless every octant would hold all of them (nothing would be gained). A
- *    primitive goes to every octant its padded bounds touch (rs_accel_padded_bounds),
- *    as in the grid. Planes (unbounded) are tested for every ray, before the walk.
+ *    unless every octant would hold all of them (nothing would be gained). Planes
+ *    (unbounded) are tested for every ray, before the walk.
+ *  - Indexing: a primitive goes to every octant its padded bounds touch
+ *    (rs_accel_padded_bounds), as in the grid, except that a triangle whose box reaches
+ *    across two of the middle planes or more goes only to the octants it meets grown
+ *    by the scene margin `pad` (the separating-axis test of tribox.h, safe from
+ *    rounding). Across one middle plane only, it meets both halves but perhaps for a
+ *    sliver of its padding: no test. Exactness needs only that every leaf a hit point
+ *    can be attributed to within the walk's rounding lists the primitive, the premise
+ *    of the padded boxes, whose margin pad (10^-9 of the scene) stands for that
+ *    rounding: a triangle is still listed in every leaf it misses by less than pad, as
+ *    it was in every leaf its padded box, a larger region, touched.
  *  - Cells are addressed on the finest lattice, 2^max_depth steps per axis: a cell at
  *    depth d with integer coordinates (i, j, k) spans lattice [i·2^(D−d), (i+1)·2^(D−d))
  *    on x, and so on; its boundaries are min + ext·(lattice / 2^D), computed the same
- *    way when building and walking.
+ *    way when building and tracing. The walk takes a face's crossing from constants of
+ *    the ray, (min − P0)/V + lattice·(ext·2^−D/V), within rounding of the crossing of
+ *    that boundary, and the exit point's lattice coordinate likewise.
  *  - Neighbour finding: the exit face of the current leaf is the one whose crossing
  *    t_exit comes first (ties to the lowest axis); the point just past it is taken on
  *    the lattice: one lattice step beyond the face along the exit axis, and the exit
  *    point P0 + t_exit·V quantized (and clamped into the current leaf) on the other two.
- *    The leaf holding that lattice point is found from the lowest common ancestor:
- *    climb the path from the root until a node contains the point, then descend
- *    choosing octants by the point's bits. Integer steps make every step progress.
+ *    The leaf holding that lattice point is found from the lowest common ancestor, the
+ *    deepest node on the path from the root that contains the point: at once, from the
+ *    highest bit in which the point and the leaf's corner differ (only the exit axis's
+ *    can: on the other two the point is inside the leaf); then descend choosing
+ *    octants by the point's bits. Integer steps make every step progress.
+ *  - Search: a leaf's primitives, less those the mailbox has seen, go four at a time
+ *    through the float edge test of tri4.h (rs_tri4_leaf_pre, with each triangle's
+ *    ray-free part computed once at build); untraced, only nonempty leaves make that
+ *    call, and the walk's loop stays small.
  *  - Mailbox and exactness as in the grid (grid.c): a 64-slot direct-mapped table of
  *    recent primitive ids on the stack; the walk stops after the leaf whose exit is at
  *    or beyond min_t. */
 #include "accel_int.h"
+#include "tri4.h"
+#include "tribox.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -34,8 +53,14 @@
 #define OCT_MAX_REFS (1L << 26)
 #define OCT_MAILBOX 64
 
+/* A leaf's primitive, with what its test needs first beside it (one cache line for both). */
+typedef struct oct_ref {
+    int32_t prim;     /* index into scene->prims */
+    int32_t tri;      /* its triangle's index in scene->tris, or −1 (rs_tri_of_tame) */
+} oct_ref;
+
 typedef struct oct_node {
-    int32_t first;    /* interior: the first of its 8 children (octant c = x + 2y + 4z is first + c); leaf: first slot in prims */
+    int32_t first;    /* interior: the first of its 8 children (octant c = x + 2y + 4z is first + c); leaf: first slot in refs */
     int32_t count;    /* leaf: how many primitives; interior: −1 */
 } oct_node;
 
@@ -44,11 +69,16 @@ struct rs_octree {
     rs_vec3 ext;            /* hi − lo */
     double unit;            /* 2^−D: one lattice step, as a fraction of the root */
     rs_vec3 to_lattice;     /* 2^D / ext, per axis */
+    double axis_lo[3], axis_ext[3], axis_to_lattice[3];   /* lo, ext and to_lattice by axis, for loops over axes */
     int max_depth;          /* D: the finest lattice has 2^D steps per axis */
     int leaf_prims;
     oct_node *nodes;
+    void *node_block;       /* the finished nodes' memory: 64-byte aligned and shifted by 7 nodes, so
+                               that every block of 8 siblings (first = 1 + 8k) fills one cache line */
     int n_nodes, n_leaves, n_empty, depth, max_leaf;
-    int32_t *prims;         /* primitive indices, leaf by leaf, ascending within a leaf */
+    oct_ref *refs;          /* the leaves' primitives, leaf by leaf, ascending within a leaf */
+    rs_edges_pre *pre;      /* per triangle of the scene: its ray-free part of the edge test */
+    int n_pre;
     long n_refs;
     int32_t *unbounded;     /* primitives without bounds (planes), tested for every ray */
     int n_unbounded;
@@ -58,13 +88,16 @@ struct rs_octree {
 /* The boundary at `lattice` (0 .. 2^D) of axis a: the same expression everywhere. */
 static inline double boundary(const rs_octree *o, int a, long lattice)
 {
-    return rs_vget(o->lo, a) + (rs_vget(o->ext, a) * ((double)lattice * o->unit));
+    return o->axis_lo[a] + (o->axis_ext[a] * ((double)lattice * o->unit));
 }
 
 typedef struct builder {
     rs_octree *oct;
+    const rs_scene *scene;
+    double pad;               /* the scene margin: an octant lists a triangle it misses by less */
     double (*plo)[3], (*phi)[3];
     int32_t *index;
+    int32_t *tame;            /* per slot: rs_tri_of_tame of its primitive, computed once */
     int32_t *arena;
     long arena_top, arena_cap;
     int cap_nodes;
@@ -112,17 +145,21 @@ static void make_leaf(builder *b, int ni, long at, int n, int depth)
     rs_octree *o = b->oct;
     if (o->n_refs + n > b->cap_refs) {
         const long cap = (b->cap_refs * 2) + n;
-        int32_t *grown = realloc(o->prims, (size_t)cap * sizeof *grown);
+        oct_ref *grown = realloc(o->refs, (size_t)cap * sizeof *grown);
         if (grown == NULL) {
             b->oom = true;
             return;
         }
-        o->prims = grown;
+        o->refs = grown;
         b->cap_refs = cap;
     }
     o->nodes[ni].first = (int32_t)o->n_refs;
     o->nodes[ni].count = n;
-    for (int k = 0; k < n; k++) o->prims[o->n_refs++] = b->index[b->arena[at + k]];
+    for (int k = 0; k < n; k++) {
+        const int32_t slot = b->arena[at + k];
+        o->refs[o->n_refs].prim = b->index[slot];
+        o->refs[o->n_refs++].tri = b->tame[slot];
+    }
     o->n_leaves++;
     o->n_empty += n == 0;
     if (n > o->max_leaf) o->max_leaf = n;
@@ -144,6 +181,17 @@ static void build_node(builder *b, int ni, long at, int n, int depth, const long
     for (int a = 0; a < 3; a++) mid[a] = boundary(o, a, ((2 * c[a]) + 1) << shift);
     const long lists = arena_push(b, 8L * n);
     if (lists < 0) return;
+    /* The octants' boxes (boundary(), as the cells' min and max everywhere), grown by
+     * pad, for the triangle-box test. */
+    double oc[8][3], oh[8][3];
+    for (int q = 0; q < 8; q++) {
+        rs_vec3 lo, hi;
+        const long cc[3] = {(2 * c[0]) + (q & 1), (2 * c[1]) + ((q >> 1) & 1), (2 * c[2]) + ((q >> 2) & 1)};
+        lo = rs_v3(boundary(o, 0, cc[0] << shift), boundary(o, 1, cc[1] << shift), boundary(o, 2, cc[2] << shift));
+        hi = rs_v3(boundary(o, 0, (cc[0] + 1) << shift), boundary(o, 1, (cc[1] + 1) << shift),
+                   boundary(o, 2, (cc[2] + 1) << shift));
+        rs_tribox_box(lo, hi, b->pad, oc[q], oh[q]);
+    }
     int count[8] = {0};
     for (int k = 0; k < n; k++) {
         const int32_t slot = b->arena[at + k];
@@ -153,10 +201,21 @@ static void build_node(builder *b, int ni, long at, int n, int depth, const long
             lo_side[a] = b->plo[slot][a] <= mid[a] ? 0 : 1;
             hi_side[a] = b->phi[slot][a] >= mid[a] ? 1 : 0;
         }
+        /* A triangle whose box reaches into octants on both sides of two middle planes
+         * or more goes only to those it meets (rs_tribox_meets, the octant grown by
+         * pad); across one plane only, it meets both halves (grid.c, list_prim). */
+        const int wide = (hi_side[0] > lo_side[0]) + (hi_side[1] > lo_side[1]) + (hi_side[2] > lo_side[2]);
+        const int32_t tri = wide >= 2 ? rs_tri_of(b->scene, b->index[slot]) : -1;
+        rs_tribox tb;
+        if (tri >= 0) {
+            const rs_tri *t = &b->scene->tris[tri];
+            rs_tribox_init(&tb, b->scene->vertices[t->v[0]], b->scene->vertices[t->v[1]], b->scene->vertices[t->v[2]]);
+        }
         for (int z = lo_side[2]; z <= hi_side[2]; z++)
             for (int y = lo_side[1]; y <= hi_side[1]; y++)
                 for (int x = lo_side[0]; x <= hi_side[0]; x++) {
                     const int octant = x + (2 * y) + (4 * z);
+                    if (tri >= 0 && !rs_tribox_meets(&tb, oc[octant], oh[octant])) continue;
                     b->arena[lists + ((long)octant * n) + count[octant]++] = slot;
                 }
     }
@@ -196,18 +255,26 @@ rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims,
     builder b;
     memset(&b, 0, sizeof b);
     b.oct = o;
+    b.scene = scene;
     const size_t np = (size_t)(scene->n_prims > 0 ? scene->n_prims : 1);
     b.plo = malloc(np * sizeof *b.plo);
     b.phi = malloc(np * sizeof *b.phi);
     b.index = malloc(np * sizeof *b.index);
+    b.tame = malloc(np * sizeof *b.tame);
     b.arena_cap = 9L * (long)np;
     b.arena = malloc((size_t)b.arena_cap * sizeof *b.arena);
     if (o != NULL) o->unbounded = malloc(np * sizeof *o->unbounded);
-    if (o == NULL || b.plo == NULL || b.phi == NULL || b.index == NULL || b.arena == NULL || o->unbounded == NULL)
+    if (o == NULL || b.plo == NULL || b.phi == NULL || b.index == NULL || b.tame == NULL || b.arena == NULL ||
+        o->unbounded == NULL)
         goto oom;
     o->max_depth = max_depth;
     o->leaf_prims = leaf_prims;
     const double pad = rs_accel_scene_pad(scene);
+    b.pad = pad;
+    o->pre = malloc((size_t)(scene->n_tris > 0 ? scene->n_tris : 1) * sizeof *o->pre);
+    if (o->pre == NULL) goto oom;
+    for (int t = 0; t < scene->n_tris; t++) rs_edges_pre_of(scene, &scene->tris[t], &o->pre[t]);
+    o->n_pre = scene->n_tris;
     o->lo = rs_v3(INFINITY, INFINITY, INFINITY);
     o->hi = rs_neg(o->lo);
     for (int k = 0; k < scene->n_prims; k++) {
@@ -220,6 +287,7 @@ rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims,
         b.plo[slot][0] = a.x; b.plo[slot][1] = a.y; b.plo[slot][2] = a.z;
         b.phi[slot][0] = c.x; b.phi[slot][1] = c.y; b.phi[slot][2] = c.z;
         b.index[slot] = k;
+        b.tame[slot] = rs_tri_of_tame(scene, k);
         b.arena[slot] = slot;
         o->lo = rs_vmin(o->lo, a);
         o->hi = rs_vmax(o->hi, c);
@@ -231,27 +299,40 @@ rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims,
         o->unit = ldexp(1.0, -max_depth);
         o->to_lattice = rs_v3(ldexp(1.0, max_depth) / o->ext.x, ldexp(1.0, max_depth) / o->ext.y,
                               ldexp(1.0, max_depth) / o->ext.z);
+        for (int a = 0; a < 3; a++) {
+            o->axis_lo[a] = rs_vget(o->lo, a);
+            o->axis_ext[a] = rs_vget(o->ext, a);
+            o->axis_to_lattice[a] = rs_vget(o->to_lattice, a);
+        }
         b.cap_nodes = o->n_bounded + 9;
         b.cap_refs = 2L * o->n_bounded;
         o->nodes = malloc((size_t)b.cap_nodes * sizeof *o->nodes);
-        o->prims = malloc((size_t)b.cap_refs * sizeof *o->prims);
-        if (o->nodes == NULL || o->prims == NULL) goto oom;
+        o->refs = malloc((size_t)b.cap_refs * sizeof *o->refs);
+        if (o->nodes == NULL || o->refs == NULL) goto oom;
         new_nodes(&b, 1);
         const long root[3] = {0, 0, 0};
         build_node(&b, 0, 0, o->n_bounded, 0, root);
         if (b.oom) goto oom;
+        const size_t bytes = (((size_t)o->n_nodes + 7) * sizeof *o->nodes + 63) & ~(size_t)63;
+        o->node_block = aligned_alloc(64, bytes);
+        if (o->node_block == NULL) goto oom;
+        memcpy((oct_node *)o->node_block + 7, o->nodes, (size_t)o->n_nodes * sizeof *o->nodes);
+        free(o->nodes);
+        o->nodes = (oct_node *)o->node_block + 7;
     } else {
         o->lo = o->hi = o->ext = rs_v3(0, 0, 0);
     }
     free(b.plo);
     free(b.phi);
     free(b.index);
+    free(b.tame);
     free(b.arena);
     return o;
 oom:
     free(b.plo);
     free(b.phi);
     free(b.index);
+    free(b.tame);
     free(b.arena);
     rs_octree_destroy(o);
     rs_error_set(err, 1, NULL, NULL, "out of memory building the octree");
@@ -261,15 +342,18 @@ oom:
 void rs_octree_destroy(rs_octree *o)
 {
     if (o == NULL) return;
-    free(o->nodes);
-    free(o->prims);
+    if (o->node_block != NULL) free(o->node_block);
+    else free(o->nodes);
+    free(o->refs);
+    free(o->pre);
     free(o->unbounded);
     free(o);
 }
 
 size_t rs_octree_memory(const rs_octree *o)
 {
-    return sizeof *o + ((size_t)o->n_nodes * sizeof *o->nodes) + ((size_t)o->n_refs * sizeof *o->prims) +
+    return sizeof *o + ((size_t)o->n_nodes * sizeof *o->nodes) +
+           ((size_t)o->n_refs * sizeof *o->refs) + ((size_t)o->n_pre * sizeof *o->pre) +
            ((size_t)o->n_unbounded * sizeof *o->unbounded);
 }
 
@@ -297,10 +381,15 @@ void rs_octree_describe(const rs_octree *o, rs_step *out)
 
 typedef struct oct_walk {
     const rs_octree *oct;
-    rs_vec3 P0, V, inv;
+    double P0[3], V[3], inv[3];   /* the ray, by axis */
+    int ahead[3];                 /* 1 where V > 0 (the face ahead is the cell's max), else 0 */
+    double face_t0[3], face_dt[3];  /* t of lattice plane 0, and t per lattice step: (min − P0)/V, ext·2^−D/V */
+    double lat0[3], lat_dt[3];      /* the lattice coordinate of P0, and its change per unit t: (P0 − min)·2^D/ext, V·2^D/ext */
     long K[3];                    /* the lattice point the next leaf must hold */
     int path[OCT_MAX_DEPTH + 1];  /* node indices from the root to the current leaf */
+    int32_t path_first[OCT_MAX_DEPTH + 1];   /* their first child (interior), so that a descent starts without a load */
     int depth;                    /* the current leaf's depth (path[depth] is the leaf); −1 before the first */
+    int lca;                      /* the depth of the lowest common ancestor of that leaf and K */
     double t;                     /* where the next leaf is entered */
     double t_end;                 /* where the ray leaves the root (conservative) */
     int exit_axis;                /* the face the next leaf was reached through, −1 for the entry */
@@ -310,27 +399,49 @@ typedef struct oct_walk {
 
 typedef struct oct_cell {
     int node, depth;
+    oct_node leaf;                /* the node itself: its slots in refs */
     long c[3];                    /* integer coordinates at its depth */
-    rs_vec3 lo, hi;
+    rs_vec3 lo, hi;               /* traced: its box */
     double t_entry, t_exit;
     int exit_axis;                /* the face the ray leaves by: 0, 1, 2 (its sign is V's); −1: leaves the octree */
-    int via_axis;                 /* the face of the previous leaf it came in by, −1 at the entry */
-    int ancestor, ancestor_depth; /* where the search for it started (the lowest common ancestor) */
-    int up, down;                 /* levels climbed from the previous leaf, and descended */
-    long K[3];                    /* the lattice point it was found by */
+    int via_axis;                 /* traced: the face of the previous leaf it came in by, −1 at the entry */
+    int ancestor, ancestor_depth; /* traced: where the search for it started (the lowest common ancestor) */
+    int up, down;                 /* traced: levels climbed from the previous leaf, and descended */
+    long K[3];                    /* traced: the lattice point it was found by */
     rs_step *step;
 } oct_cell;
 
 static const char *const faces[2][3] = {{"-x", "-y", "-z"}, {"+x", "+y", "+z"}};
+
+/* Axis a of the walk's start: the per-ray constants of its lattice planes, and the
+ * entry point's lattice coordinate (a constant once inlined: the walk's state can
+ * then live in registers). */
+RS_TWIN void walk_axis(oct_walk *w, const rs_octree *o, int a, double P0, double V, double inv, double t)
+{
+    w->P0[a] = P0;
+    w->V[a] = V;
+    w->inv[a] = inv;
+    w->ahead[a] = V > 0.0;
+    /* Along an axis never crossed (V_a = ±0, or so small that 1/V_a overflows: it
+     * would move less than rounding) every face is at t = ∞. */
+    const bool moves = fabs(inv) < INFINITY;
+    w->face_t0[a] = moves ? (o->axis_lo[a] - P0) * inv : INFINITY;
+    w->face_dt[a] = moves ? (o->axis_ext[a] * o->unit) * inv : 0.0;
+    w->lat0[a] = (P0 - o->axis_lo[a]) * o->axis_to_lattice[a];
+    w->lat_dt[a] = V * o->axis_to_lattice[a];
+    w->K[a] = rs_floor_clamp(w->lat0[a] + (w->lat_dt[a] * t), 0, (1L << o->max_depth) - 1);
+}
 
 RS_TWIN bool walk_begin(oct_walk *w, const rs_octree *o, const rs_ray *ray, rs_vec3 inv)
 {
     double t_in = 0.0, t_out = 0.0;
     if (o->n_nodes == 0 || !rs_ray_box(ray->P0, inv, o->lo, o->hi, &t_in, &t_out)) return false;
     w->oct = o;
-    w->P0 = ray->P0;
-    w->V = ray->V;
-    w->inv = inv;
+    /* The entry point (P0 itself from inside) on the lattice, clamped into the root. */
+    const double t = t_in > 0.0 ? t_in : 0.0;
+    walk_axis(w, o, 0, ray->P0.x, ray->V.x, inv.x, t);
+    walk_axis(w, o, 1, ray->P0.y, ray->V.y, inv.y, t);
+    walk_axis(w, o, 2, ray->P0.z, ray->V.z, inv.z, t);
     w->t = t_in;
     w->t_end = t_out;
     w->depth = -1;
@@ -339,94 +450,138 @@ RS_TWIN bool walk_begin(oct_walk *w, const rs_octree *o, const rs_ray *ray, rs_v
     w->done = false;
     w->steps = 0;
     w->max_steps = (3L << (o->max_depth + 1)) + 8;   /* more leaves than a ray can cross */
-    /* The entry point (P0 itself from inside) on the lattice, clamped into the root. */
-    const rs_vec3 P = t_in > 0.0 ? rs_ray_at(ray->P0, ray->V, t_in) : ray->P0;
-    const long top = (1L << o->max_depth) - 1;
-    for (int a = 0; a < 3; a++) {
-        double f = floor((rs_vget(P, a) - rs_vget(o->lo, a)) * rs_vget(o->to_lattice, a));
-        f = f < 0.0 ? 0.0 : f > (double)top ? (double)top : f;
-        w->K[a] = (long)f;
-    }
     return true;
+}
+
+/* The lattice plane of the face of axis a that the ray moves toward, for the cell with
+ * coordinate ca at depth D − shift: its max boundary when V_a > 0, its min otherwise.
+ * Called with a constant a, like the helpers below, so that the walk needs no loop
+ * over the axes. */
+RS_TWIN long face_lattice(const oct_walk *w, int a, long ca, int shift) { return (ca + w->ahead[a]) << shift; }
+
+/* The crossing of that face, from the per-ray constants of the lattice planes
+ * (face_t0, face_dt): within rounding of the crossing of the boundary
+ * min + ext·(lattice / 2^D), in one multiply-add; ∞ when V_a is ±0 (that axis is
+ * never crossed: ∞ + lattice·0). */
+RS_TWIN double face_t(const oct_walk *w, int a, long face) { return w->face_t0[a] + ((double)face * w->face_dt[a]); }
+
+/* The lattice coordinate just past that face: one step beyond a max boundary, below a
+ * min one. */
+RS_TWIN long lattice_past(const oct_walk *w, int a, long face) { return face - 1 + w->ahead[a]; }
+
+/* The lattice coordinate on axis a of P0 + t·V (from lat0 and lat_dt), clamped into
+ * the cell whose first lattice coordinate is `first` (span steps wide): clamped as a
+ * double (a minimum and a maximum, no branch), then truncated (it is ≥ 0). */
+RS_TWIN long lattice_at(const oct_walk *w, int a, double t, long first, double span_1)
+{
+    const double lo = (double)first, hi = lo + span_1;
+    double x = w->lat0[a] + (w->lat_dt[a] * t);
+    x = x < lo ? lo : x;
+    x = x > hi ? hi : x;
+    return (long)x;
 }
 
 /* The next leaf along the ray: found from the lowest common ancestor of the current
  * leaf and the lattice point w->K, or false once the ray has left the octree. */
-RS_TWIN bool walk_next(oct_walk *w, oct_cell *c, rs_stats *stats)
+RS_TWIN bool walk_next(oct_walk *w, oct_cell *c, rs_stats *stats, rs_trace *tr)
 {
     if (w->done || w->steps++ >= w->max_steps) return false;
     const rs_octree *o = w->oct;
     const int D = o->max_depth;
-    /* Climb while the ancestor does not contain K (the root always does). */
-    int d = w->depth < 0 ? 0 : w->depth;
     const int from = w->depth;
-    while (d > 0) {
-        const int shift = D - d;
-        /* The ancestor at depth d holds K when K's top d bits are its coordinates:
-         * those of the current leaf's at depth d. */
-        bool inside = true;
-        for (int a = 0; a < 3; a++) inside = inside && (w->K[a] >> shift) == (c->c[a] >> (w->depth - d));
-        if (inside) break;
-        d--;
-    }
-    c->ancestor = w->path[d];
-    c->ancestor_depth = d;
-    c->up = from < 0 ? 0 : from - d;
-    /* Descend by K's bits. */
+    const long K0 = w->K[0], K1 = w->K[1], K2 = w->K[2];
+    /* The lowest common ancestor of the previous leaf and K, found with K (w->lca: above
+     * the previous leaf, whose path keeps its nodes' first children in path_first);
+     * the root, loaded, for the entry point. */
+    int d = from < 0 ? 0 : w->lca;
+    const int ancestor_depth = d;
     int node = w->path[d];
-    while (o->nodes[node].count < 0) {
+    const oct_node n_lca = {w->path_first[d], -1};
+    oct_node n = from < 0 ? o->nodes[node] : n_lca;
+    /* Descend by K's bits (K's y and z pre-shifted by one and two: the octant
+     * x + 2y + 4z takes three shifts and masks). */
+    const long Ky = K1 << 1, Kz = K2 << 2;
+    while (n.count < 0) {
         const int shift = D - d - 1;
-        const int octant = (int)(((w->K[0] >> shift) & 1) | (((w->K[1] >> shift) & 1) << 1) | (((w->K[2] >> shift) & 1) << 2));
-        node = o->nodes[node].first + octant;
+        const int octant = (int)(((K0 >> shift) & 1) | ((Ky >> shift) & 2) | ((Kz >> shift) & 4));
+        w->path_first[d] = n.first;
+        node = n.first + octant;
+        n = o->nodes[node];
         w->path[++d] = node;
-        if (stats != NULL) stats->node_visits++;
     }
-    c->down = d - c->ancestor_depth;
+    stats->node_visits += d - ancestor_depth;
+    if (RS_TRACING(tr)) {
+        c->ancestor = w->path[ancestor_depth];
+        c->ancestor_depth = ancestor_depth;
+        c->up = from < 0 ? 0 : from - ancestor_depth;
+        c->down = d - ancestor_depth;
+        c->via_axis = w->exit_axis;
+    }
     w->depth = d;
     c->node = node;
+    c->leaf = n;
     c->depth = d;
-    c->via_axis = w->exit_axis;
-    for (int a = 0; a < 3; a++) {
-        c->K[a] = w->K[a];
-        c->c[a] = w->K[a] >> (D - d);
+    const int shift = D - d;
+    const long c0 = K0 >> shift, c1 = K1 >> shift, c2 = K2 >> shift;
+    c->c[0] = c0;
+    c->c[1] = c1;
+    c->c[2] = c2;
+    if (RS_TRACING(tr)) {
+        c->K[0] = K0;
+        c->K[1] = K1;
+        c->K[2] = K2;
+        c->lo = rs_v3(boundary(o, 0, c0 << shift), boundary(o, 1, c1 << shift), boundary(o, 2, c2 << shift));
+        c->hi = rs_v3(boundary(o, 0, (c0 + 1) << shift), boundary(o, 1, (c1 + 1) << shift),
+                      boundary(o, 2, (c2 + 1) << shift));
     }
-    c->lo = rs_v3(boundary(o, 0, c->c[0] << (D - d)), boundary(o, 1, c->c[1] << (D - d)), boundary(o, 2, c->c[2] << (D - d)));
-    c->hi = rs_v3(boundary(o, 0, (c->c[0] + 1) << (D - d)), boundary(o, 1, (c->c[1] + 1) << (D - d)),
-                  boundary(o, 2, (c->c[2] + 1) << (D - d)));
-    c->t_entry = w->t;
-    /* The exit face: the first crossing of a face the ray moves toward (±0 never crosses). */
-    double t_face[3];
-    for (int a = 0; a < 3; a++) {
-        const double v = rs_vget(w->V, a);
-        t_face[a] = v > 0.0 ? (rs_vget(c->hi, a) - rs_vget(w->P0, a)) * rs_vget(w->inv, a)
-                  : v < 0.0 ? (rs_vget(c->lo, a) - rs_vget(w->P0, a)) * rs_vget(w->inv, a) : INFINITY;
-    }
-    const int axis = t_face[0] <= t_face[1] ? (t_face[0] <= t_face[2] ? 0 : 2) : (t_face[1] <= t_face[2] ? 1 : 2);
-    double t_exit = t_face[axis];
-    if (t_exit < c->t_entry) t_exit = c->t_entry;
-    /* The lattice point just past the face. */
-    const long span = 1L << (D - d), top = (1L << D) - 1;
-    const double v = rs_vget(w->V, axis);
-    const long next = v > 0.0 ? (c->c[axis] + 1) * span : (c->c[axis] * span) - 1;
+    const double t_entry = w->t;
+    c->t_entry = t_entry;
+    /* The exit face: the first crossing of a face the ray moves toward, ties to the
+     * lowest axis (x when t_x ≤ t_y and t_x ≤ t_z, else y when t_y ≤ t_z, else z),
+     * decided from the three comparisons without a branch. */
+    const long f0 = face_lattice(w, 0, c0, shift), f1 = face_lattice(w, 1, c1, shift), f2 = face_lattice(w, 2, c2, shift);
+    const double t_face[3] = {face_t(w, 0, f0), face_t(w, 1, f1), face_t(w, 2, f2)};
+    const bool y_x = t_face[1] < t_face[0], z_x = t_face[2] < t_face[0], z_y = t_face[2] < t_face[1];
+    const bool on_x = !y_x && !z_x, on_y = y_x && !z_y;
+    const int axis = on_x ? 0 : on_y ? 1 : 2;
+    /* t_face[axis], the smallest: taken as the minimum, which needs no lookup. */
+    const double t_12 = t_face[2] < t_face[1] ? t_face[2] : t_face[1];
+    const double t_min = t_12 < t_face[0] ? t_12 : t_face[0];
+    const double t_exit = t_min < t_entry ? t_entry : t_min;
+    /* The lattice point just past the face (taken on each axis, then selected: no
+     * lookup by the axis on the way to the next leaf). */
+    const long span = 1L << shift, top = (1L << D) - 1;
+    const long past0 = lattice_past(w, 0, f0), past1 = lattice_past(w, 1, f1), past2 = lattice_past(w, 2, f2);
+    /* Selections by the axis through masks, all ones on the exit axis: which axis it
+     * is is as good as random, a branch on it a misprediction in three. */
+    const long m0 = -(long)on_x, m1 = -(long)on_y, m2 = ~(m0 | m1);
+    const long next = (past0 & m0) | (past1 & m1) | (past2 & m2);
+    const long ca = (c0 & m0) | (c1 & m1) | (c2 & m2);
     if (!(t_exit < INFINITY) || next < 0 || next > top || t_exit > w->t_end) {
         c->exit_axis = -1;
-        c->t_exit = t_exit < w->t_end ? t_exit : (w->t_end > c->t_entry ? w->t_end : c->t_entry);
+        c->t_exit = t_exit < w->t_end ? t_exit : (w->t_end > t_entry ? w->t_end : t_entry);
         w->done = true;
         return true;
     }
     c->exit_axis = axis;
     c->t_exit = t_exit;
-    const rs_vec3 P = rs_ray_at(w->P0, w->V, t_exit);
-    for (int a = 0; a < 3; a++) {
-        if (a == axis) {
-            w->K[a] = next;
-            continue;
-        }
-        double f = floor((rs_vget(P, a) - rs_vget(o->lo, a)) * rs_vget(o->to_lattice, a));
-        const double first = (double)(c->c[a] * span), last = (double)(((c->c[a] + 1) * span) - 1);
-        f = f < first ? first : f > last ? last : f;
-        w->K[a] = (long)f;
-    }
+    /* On the other two axes, the exit point P0 + t_exit·V quantized and clamped into the
+     * current leaf (computed on all three, then the exit axis's replaced: no branch). */
+    const double span_1 = (double)(span - 1);
+    const long k0 = lattice_at(w, 0, t_exit, c0 << shift, span_1), k1 = lattice_at(w, 1, t_exit, c1 << shift, span_1),
+               k2 = lattice_at(w, 2, t_exit, c2 << shift, span_1);
+    /* The ancestor at depth d holds the next K when K's top d bits are its coordinates:
+     * those of this leaf's corner (c shifted up to the lattice). On the two other axes
+     * K was clamped into this leaf, so they agree on this leaf's top d bits: the lowest
+     * common ancestor follows from the highest bit in which `next` and this leaf's
+     * corner differ on the exit axis alone (the root always holds K), known before K's
+     * other coordinates are. */
+    const unsigned long differ = (unsigned long)(next ^ (ca << shift));
+    const int high = differ == 0 ? 0 : 64 - __builtin_clzl(differ);
+    w->lca = D - high < d ? D - high : d;
+    w->K[0] = (next & m0) | (k0 & ~m0);
+    w->K[1] = (next & m1) | (k1 & ~m1);
+    w->K[2] = (next & m2) | (k2 & ~m2);
     w->exit_axis = axis;
     w->t = t_exit;
     return true;
@@ -443,12 +598,12 @@ static RS_COLD rs_step *record_cell(rs_trace *tr, const oct_walk *w, const oct_c
     rs_step_vec(s, "max", c->hi);
     rs_step_num(s, "t_entry", c->t_entry);
     rs_step_num(s, "t_exit", c->t_exit);
-    rs_step_str(s, "exit_face", c->exit_axis >= 0 ? faces[rs_vget(w->V, c->exit_axis) > 0.0][c->exit_axis] : NULL);
+    rs_step_str(s, "exit_face", c->exit_axis >= 0 ? faces[w->V[c->exit_axis] > 0.0][c->exit_axis] : NULL);
     /* How this leaf was found: from the previous leaf's exit face (or the entry
      * point), its lattice point, climbing to the common ancestor and descending. */
     rs_step *f = rs_step_obj(s, "found");
     rs_step_str(f, "from", c->via_axis >= 0 ? "neighbour" : "entry");
-    rs_step_str(f, "via_face", c->via_axis >= 0 ? faces[rs_vget(w->V, c->via_axis) > 0.0][c->via_axis] : NULL);
+    rs_step_str(f, "via_face", c->via_axis >= 0 ? faces[w->V[c->via_axis] > 0.0][c->via_axis] : NULL);
     const long K[3] = {c->K[0], c->K[1], c->K[2]};
     rs_step_ints(f, "lattice", K, 3);
     rs_step_int(f, "lattice_size", 1L << o->max_depth);
@@ -459,10 +614,10 @@ static RS_COLD rs_step *record_cell(rs_trace *tr, const oct_walk *w, const oct_c
     return s;
 }
 
-static RS_COLD void record_prims(rs_step *s, const int32_t *refs, int n)
+static RS_COLD void record_prims(rs_step *s, const oct_ref *refs, int n)
 {
     rs_step_ints(s, "prims", NULL, 0);
-    for (int r = 0; r < n; r++) rs_step_push_int(s, "prims", refs[r]);
+    for (int r = 0; r < n; r++) rs_step_push_int(s, "prims", refs[r].prim);
     rs_step_ints(s, "tested", NULL, 0);
     rs_step_ints(s, "skipped", NULL, 0);
 }
@@ -492,6 +647,49 @@ static RS_COLD void record_miss(rs_trace *tr, const rs_octree *o)
     rs_step_bool(s, "hit", false);
 }
 
+/* A leaf's primitives go to the four-triangle test in batches of this many at most,
+ * once the mailbox has removed those already tested. */
+#define OCT_BATCH 32
+
+/* One leaf's part of the closest-hit loop: its primitives, less those the mailbox has
+ * seen, through the four-triangle test. */
+RS_TWIN void search_leaf(const rs_octree *o, const rs_scene *scene, const oct_node *leaf, rs_step *s,
+                         int32_t *mailbox, rs_tri4_ray *q, const rs_ray *ray, const rs_methods *m, rs_hit *hit,
+                         rs_stats *count, rs_trace *tr)
+{
+    int32_t batch[OCT_BATCH + 3], tris[OCT_BATCH + 3];   /* room for rs_tri4_leaf_pre's padding */
+    uint32_t n = 0;
+    for (int r = leaf->first; r < leaf->first + leaf->count; r++) {
+        const int32_t k = o->refs[r].prim;
+        int32_t *slot = &mailbox[k & (OCT_MAILBOX - 1)];
+        const bool skipped = *slot == k;
+        if (RS_TRACING(tr)) record_mailbox(s, k, skipped);
+        /* Kept unless skipped, without a branch: which it is is as good as random. */
+        *slot = k;
+        batch[n] = k;
+        tris[n] = o->refs[r].tri;
+        n += !skipped;
+        if (n == OCT_BATCH) {
+            rs_tri4_leaf_pre(scene, q, batch, tris, o->pre, n, ray, m, hit, count, tr);
+            n = 0;
+        }
+    }
+    if (n > 0) {
+        tris[n] = tris[n + 1] = tris[n + 2] = -1;
+        rs_tri4_leaf_pre(scene, q, batch, tris, o->pre, n, ray, m, hit, count, tr);
+    }
+}
+
+/* Untraced, the search of a leaf is a call of its own: the walk's loop stays small,
+ * and empty leaves skip it. */
+static __attribute__((noinline)) void search_leaf_untraced(const rs_octree *o, const rs_scene *scene,
+                                                           const oct_node *leaf, int32_t *mailbox, rs_tri4_ray *q,
+                                                           const rs_ray *ray, const rs_methods *m, rs_hit *hit,
+                                                           rs_stats *count)
+{
+    search_leaf(o, scene, leaf, NULL, mailbox, q, ray, m, hit, count, NULL);
+}
+
 RS_TWIN bool octree_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m, rs_hit *hit,
                               rs_stats *stats, rs_trace *tr)
 {
@@ -504,31 +702,32 @@ RS_TWIN bool octree_intersect(const rs_accel *accel, const rs_ray *ray, const rs
         if (RS_TRACING(tr) && o->n_nodes > 0) record_miss(tr, o);
         return hit->prim >= 0;
     }
+    rs_tri4_ray q;
+    rs_tri4_begin(&q, ray, m, rs_tame_ray(ray));
+    rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
     int32_t mailbox[OCT_MAILBOX];
     memset(mailbox, 0xff, sizeof mailbox);
-    oct_cell c;
-    memset(&c, 0, sizeof c);
-    while (walk_next(&w, &c, stats)) {
-        if (stats != NULL) stats->node_visits++;
-        const oct_node *leaf = &o->nodes[c.node];
+    oct_cell c;   /* each field written by walk_next before it is read */
+    while (walk_next(&w, &c, &count, tr)) {
+        count.node_visits++;
+        const oct_node *leaf = &c.leaf;
         rs_step *s = NULL;
         if (RS_TRACING(tr)) {
             s = record_cell(tr, &w, &c, o);
-            record_prims(s, o->prims + leaf->first, leaf->count);
-        }
-        for (int r = 0; r < leaf->count; r++) {
-            const int32_t k = o->prims[leaf->first + r];
-            int32_t *slot = &mailbox[k & (OCT_MAILBOX - 1)];
-            const bool skipped = *slot == k;
-            if (RS_TRACING(tr)) record_mailbox(s, k, skipped);
-            if (skipped) continue;
-            *slot = k;
-            rs_accel_try_prim(scene, k, ray, m, hit, stats, tr);
+            record_prims(s, o->refs + leaf->first, leaf->count);
+            search_leaf(o, scene, leaf, s, mailbox, &q, ray, m, hit, &count, tr);
+        } else if (leaf->count > 0) {
+            search_leaf_untraced(o, scene, leaf, mailbox, &q, ray, m, hit, &count);
         }
         /* The next leaf is entered at t_exit: past min_t, it cannot hold a nearer hit. */
         const bool stop = rs_beyond_min_t(c.t_exit, hit->t);
         if (RS_TRACING(tr)) record_cell_end(tr, s, &c, hit, stop);
         if (stop) break;
+    }
+    rs_tri4_end(scene, &q, ray, hit);
+    if (stats != NULL) {
+        stats->node_visits += count.node_visits;
+        stats->prim_tests += count.prim_tests;
     }
     return hit->prim >= 0;
 }
@@ -564,12 +763,12 @@ int rs_octree_locate(const rs_octree *o, rs_vec3 P, rs_step *cell, rs_trace *tr)
         if (leaf) {
             const oct_node *n = &o->nodes[node];
             rs_step_ints(s, "prims", NULL, 0);
-            for (int k = 0; k < n->count; k++) rs_step_push_int(s, "prims", o->prims[n->first + k]);
+            for (int k = 0; k < n->count; k++) rs_step_push_int(s, "prims", o->refs[n->first + k].prim);
             rs_step_bool(cell, "inside", true);
             rs_step_int(cell, "node", node);
             rs_step_int(cell, "depth", depth);
             rs_step_ints(cell, "prims", NULL, 0);
-            for (int k = 0; k < n->count; k++) rs_step_push_int(cell, "prims", o->prims[n->first + k]);
+            for (int k = 0; k < n->count; k++) rs_step_push_int(cell, "prims", o->refs[n->first + k].prim);
             return node;
         }
         /* The octant: the point's next bit on each axis (lecture: compare with the middle planes). */

@@ -7,7 +7,13 @@
  * into sure miss, sure inside or doubtful; a doubtful one, and every other primitive,
  * runs the lecture's test (rs_accel_try_prim), and a sure inside takes its t from the
  * test's own plane step (rs_triangle_plane_t), so the hit is list's, bit for bit.
- * Only untraced: a trace runs every test whole. */
+ * Only untraced: a trace runs every test whole.
+ *
+ * Two ways in: rs_tri4_leaf gathers each lane from the triangle and its vertices (the
+ * BVH); rs_tri4_leaf_pre from a record per triangle that an accelerator keeps
+ * (rs_edges_pre: the ray-free part, computed once), with the tameness of the
+ * vertices decided per triangle (rs_tri_of_tame) rather than for the whole scene
+ * (the grid and the octree, whose cells hand it more triangles per ray). */
 #ifndef RS_TRI4_H
 #define RS_TRI4_H
 
@@ -82,6 +88,44 @@ static inline void rs_edges_gather(const rs_scene *scene, const rs_tri *tri, con
     L->e1x[l] = (float)(C.x - B.x);
     L->e1y[l] = (float)(C.y - B.y);
     L->e1z[l] = (float)(C.z - B.z);
+}
+
+/* A triangle's part of its lane that does not depend on the ray, for an accelerator
+ * to compute once (rs_edges_pre) and keep by triangle index: T_1 in double, and E_0,
+ * E_1 rounded to float as rs_edges_gather rounds them, so that rs_edges_gather_pre
+ * fills the very same lane from one record instead of the triangle and its three
+ * vertices. */
+typedef struct rs_edges_pre {
+    double T1[3];   /* T_1 */
+    float E0[3];    /* E_0 = T_2 − T_1 */
+    float E1[3];    /* E_1 = T_3 − T_2 */
+} rs_edges_pre;
+
+static inline void rs_edges_pre_of(const rs_scene *scene, const rs_tri *tri, rs_edges_pre *p)
+{
+    const rs_vec3 A = scene->vertices[tri->v[0]], B = scene->vertices[tri->v[1]], C = scene->vertices[tri->v[2]];
+    p->T1[0] = A.x;
+    p->T1[1] = A.y;
+    p->T1[2] = A.z;
+    p->E0[0] = (float)(B.x - A.x);
+    p->E0[1] = (float)(B.y - A.y);
+    p->E0[2] = (float)(B.z - A.z);
+    p->E1[0] = (float)(C.x - B.x);
+    p->E1[1] = (float)(C.y - B.y);
+    p->E1[2] = (float)(C.z - B.z);
+}
+
+static inline void rs_edges_gather_pre(const rs_edges_pre *p, const rs_ray *ray, rs_edge_lanes *L, int l)
+{
+    L->px[l] = (float)(p->T1[0] - ray->P0.x);
+    L->py[l] = (float)(p->T1[1] - ray->P0.y);
+    L->pz[l] = (float)(p->T1[2] - ray->P0.z);
+    L->e0x[l] = p->E0[0];
+    L->e0y[l] = p->E0[1];
+    L->e0z[l] = p->E0[2];
+    L->e1x[l] = p->E1[0];
+    L->e1y[l] = p->E1[1];
+    L->e1z[l] = p->E1[2];
 }
 
 /* An unused lane: all zero, so that it is never sure of anything. */
@@ -159,6 +203,37 @@ static inline int32_t rs_tri_of(const rs_scene *scene, int32_t k)
     return rs_prim_kind(p) == RS_SHAPE_TRIANGLE ? (int32_t)rs_prim_index(p) : -1;
 }
 
+/* The triangle index of primitive k for an accelerator's tri_of (rs_tri4_leaf_pre):
+ * −1 when k is not a triangle, or when a vertex lies out of the float test's range
+ * (rs_tame_point), so that such a triangle takes the lecture's test whole and the
+ * others still go four at a time: tameness per triangle, not for the whole scene. */
+static inline int32_t rs_tri_of_tame(const rs_scene *scene, int32_t k)
+{
+    const int32_t t = rs_tri_of(scene, k);
+    if (t < 0) return -1;
+    for (int i = 0; i < 3; i++) {
+        const rs_vec3 T = scene->vertices[scene->tris[t].v[i]];
+        if (!(rs_tame_point(T.x) && rs_tame_point(T.y) && rs_tame_point(T.z))) return -1;
+    }
+    return t;
+}
+
+/* A triangle edges4 found surely inside: its exact t (the very rs_triangle_plane_t of
+ * the test) and the closest-hit rule; a hit kept so leaves its barycentric weights to
+ * rs_tri4_end (q->pending). */
+static inline bool rs_tri4_inside(const rs_scene *scene, rs_tri4_ray *q, int k, int32_t ti, const rs_ray *ray,
+                                  rs_hit *hit)
+{
+    const rs_tri *t3 = &scene->tris[ti];
+    double VdotN, P0dotN, t;
+    if (!rs_triangle_plane_t(t3->N, t3->d, ray, &VdotN, &P0dotN, &t) || !rs_accel_closer(t, k, hit)) return false;
+    hit->t = t;
+    hit->prim = k;
+    hit->object = scene->prim_object[k];
+    q->pending = true;
+    return true;
+}
+
 /* The closest-hit loop of the lecture over prims[0..n). tri_of[i] is prims[i]'s
  * triangle index (or −1), or tri_of is NULL to look it up. With q->on, triangles go
  * four at a time through rs_edges4: a sure miss is rejected there, a sure inside
@@ -195,18 +270,61 @@ RS_TWIN bool rs_tri4_leaf(const rs_scene *scene, rs_tri4_ray *q, const int32_t *
             }
             if (ti[l] >= 0 && (in & (1u << l))) {
                 if (stats != NULL) stats->prim_tests++;
-                const rs_tri *t3 = &scene->tris[ti[l]];
-                double VdotN, P0dotN, t;
-                if (rs_triangle_plane_t(t3->N, t3->d, ray, &VdotN, &P0dotN, &t) && rs_accel_closer(t, k, hit)) {
-                    hit->t = t;
-                    hit->prim = k;
-                    hit->object = scene->prim_object[k];
-                    q->pending = true;
-                    found = true;
-                }
+                found |= rs_tri4_inside(scene, q, k, ti[l], ray, hit);
                 continue;
             }
             if (rs_accel_try_prim(scene, k, ray, m, hit, stats, tr)) {
+                q->pending = false;
+                found = true;
+            }
+        }
+    }
+    return found;
+}
+
+/* rs_tri4_leaf for an accelerator that keeps each triangle's rs_edges_pre record
+ * (pre[t] for triangle t), with tri_of from rs_tri_of_tame (q's `tame` then needs
+ * only rs_tame_ray): a lane comes from one record, a lane without a triangle from a
+ * zero record (E_0 = E_1 = 0 make every D_k of edges4 exactly 0, never beyond its
+ * bound: sure of nothing, like rs_edges_clear's lane), and the lanes' outcomes are
+ * read from the masks, the sure misses all at once: no branch on a lane's index or
+ * kind in the common case. prims and tri_of hold n entries rounded up to a multiple
+ * of 4, those past n with tri_of −1. The same tests, counts and hits as
+ * rs_tri4_leaf. */
+static const rs_edges_pre rs_edges_pre_none;
+
+RS_TWIN bool rs_tri4_leaf_pre(const rs_scene *scene, rs_tri4_ray *q, const int32_t *prims, const int32_t *tri_of,
+                              const rs_edges_pre *pre, uint32_t n, const rs_ray *ray, const rs_methods *m,
+                              rs_hit *hit, rs_stats *stats, rs_trace *tr)
+{
+    bool found = false;
+    if (RS_TRACING(tr) || !q->on) {
+        for (uint32_t k = 0; k < n; k++) found |= rs_accel_try_prim(scene, prims[k], ray, m, hit, stats, tr);
+        if (found) q->pending = false;
+        return found;
+    }
+    for (uint32_t base = 0; base < n; base += 4) {
+        const uint32_t lanes = n - base < 4 ? n - base : 4;
+        rs_edge_lanes L;
+        unsigned tri = 0;   /* the lanes holding a triangle */
+        for (uint32_t l = 0; l < 4; l++) {
+            const int32_t t = tri_of[base + l];
+            rs_edges_gather_pre(t >= 0 ? &pre[t] : &rs_edges_pre_none, ray, &L, (int)l);
+            tri |= (unsigned)(t >= 0) << l;
+        }
+        unsigned out, in;
+        rs_edges4(&L, q->V, q->V_l1, &out, &in);
+        const unsigned valid = (1u << lanes) - 1;
+        const unsigned missed = out & tri & valid;
+        /* popcount of the 4-bit mask, by a table of nibbles (no popcnt without -mpopcnt). */
+        if (stats != NULL) stats->prim_tests += (0x4332322132212110ull >> (4 * missed)) & 0xf;
+        for (unsigned rest = valid & ~missed; rest != 0; rest &= rest - 1) {
+            const int l = __builtin_ctz(rest);
+            const int k = prims[base + l];
+            if ((tri & in) & (1u << l)) {
+                if (stats != NULL) stats->prim_tests++;
+                found |= rs_tri4_inside(scene, q, k, tri_of[base + l], ray, hit);
+            } else if (rs_accel_try_prim(scene, k, ray, m, hit, stats, tr)) {
                 q->pending = false;
                 found = true;
             }

@@ -266,7 +266,7 @@ test('bsp: the interval [min, max] of the node and its ancestors, dist, near and
         const line = got.formulas.find((l) => l.startsWith('dist = \u2212(P0\u00b7N + d) / (V\u00b7N) = '));
         assert.ok(line, got.formulas.join('\n'));
         assert.ok(line.endsWith('= ' + f4(s.dist)), line);
-        assert.ok(line.includes('\u2212' + f4(s.P0dotN) + ' / ' + f4(s.VdotN)), line);
+        assert.ok(line.includes('\u2212' + f4(s.P0dotN_plus_d) + ' / ' + f4(s.VdotN)), line);
       }
     }
     if (file === 'accel-bsp.json') assert.ok(seen.far > 0 && seen.both > 0 && seen.leaf > 0, JSON.stringify(seen));

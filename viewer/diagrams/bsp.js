@@ -286,8 +286,8 @@
       return out;
     }
     out.push(f(ctx.t('word.node') + ' {node}, ' + ctx.t('word.depth') + ' {depth}:  ' + ctx.t('word.plane') + ' P\u00b7N + d = 0,  N = {N},  d = {d};  [min, max] = [{min}, {max}]', step));
-    out.push({node: f('dist = \u2212(P_0\u00b7N + d) / (V\u00b7N) = \u2212{P0dotN} / {VdotN} = {dist}', step), tone: 'cur'});
-    out.push(f('P_0\u00b7N + d = {P0dotN}:  P_0 ' + ctx.t('word.bsp.onside') + ' ' + ctx.t('word.side.' + (step.near_side === 'positive' ? 'positive' : 'negative')) + '  \u2192  near\\_child = {near_child},  far\\_child = {far_child}', step));
+    out.push({node: f('dist = \u2212(P_0\u00b7N + d) / (V\u00b7N) = \u2212{P0dotN_plus_d} / {VdotN} = {dist}', step), tone: 'cur'});
+    out.push(f('P_0\u00b7N + d = {P0dotN_plus_d}:  P_0 ' + ctx.t('word.bsp.onside') + ' ' + ctx.t('word.side.' + (step.near_side === 'positive' ? 'positive' : 'negative')) + '  \u2192  near\\_child = {near_child},  far\\_child = {far_child}', step));
     var dist = G.num(step.dist);
     if (step.decision === 'near') {
       if (!(dist > 0)) out.push({node: f('dist = {dist} \u2264 0  \u2192  ' + ctx.t('word.bsp.near.behind'), step), tone: 'ok'});

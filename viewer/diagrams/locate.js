@@ -66,7 +66,7 @@
     var cur = drawBspLocate(step, view, g, true);
     var list = descent(step, view);
     var rows = list.map(function (s) {
-      return {cells: ['d' + s.depth, String(s.node), s.leaf ? tr(view, 'word.leaf') + ': ' + primsText(s.prims) : tr(view, 'word.side.' + (s.side || 'negative')) + ' (' + F.num(s.PdotN, 3) + ') \u2192 ' + s.child],
+      return {cells: ['d' + s.depth, String(s.node), s.leaf ? tr(view, 'word.leaf') + ': ' + primsText(s.prims) : tr(view, 'word.side.' + (s.side || 'negative')) + ' (' + F.num(s.PdotN_plus_d, 3) + ') \u2192 ' + s.child],
         cls: s === step ? 'rs-row-now' : ''};
     });
     g.appendChild(card(view, step, rows, step.leaf === true ? tr(view, 'word.leaf') + ' ' + step.node + ' \u00b7 ' + primsText(step.prims) : ''));
@@ -121,7 +121,7 @@
       return out;
     }
     out.push(f(ctx.t('word.node') + ' {node}, ' + ctx.t('word.depth') + ' {depth}:  ' + ctx.t('word.plane') + ' N = {N},  d = {d}', step));
-    out.push({node: f('P\u00b7N + d = {P}\u00b7{N} + {d} = {PdotN}  \u2192  ' + ctx.t('word.side.' + (step.side || 'negative')) + '  \u2192  ' + ctx.t('word.child') + ' {child}', step), tone: 'cur'});
+    out.push({node: f('P\u00b7N + d = {P}\u00b7{N} + {d} = {PdotN_plus_d}  \u2192  ' + ctx.t('word.side.' + (step.side || 'negative')) + '  \u2192  ' + ctx.t('word.child') + ' {child}', step), tone: 'cur'});
     if (step.side === 'on_plane') out.push({node: f(ctx.t('word.locate.onplane'), step), tone: 'note'});
     return out;
   };
