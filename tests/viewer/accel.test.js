@@ -252,7 +252,12 @@ test('bsp: the interval [min, max] of the node and its ancestors, dist, near and
         assert.ok(got.formulas.some((l) => l.startsWith('min = ' + f4(s.min) + ' \u2265 min_t = ' + f4(s.min_t))), got.formulas.join('\n'));
       } else if (s.leaf) {
         seen.leaf++;
-        assert.equal(got.leafCell, 1, 'the leaf\'s cell');
+        /* On the primary ray the drawing plane holds the ray, whose stretch [min, max]
+         * lies in the cell, so the cell's section is never empty; a shadow ray leaves
+         * the plane, and its cells may not cross it. */
+        const primary = trace.steps.find((x) => x.id === s.parent).purpose === 'primary';
+        if (primary) assert.equal(got.leafCell, 1, file + ' step ' + i + ': the leaf\'s cell');
+        else assert.ok(got.leafCell <= 1, file + ' step ' + i + ': at most one current cell');
         assert.deepEqual(got.chips, s.prims.map(String), 'the leaf\'s primitives');
       } else {
         seen[s.decision]++;
