@@ -7,6 +7,7 @@
 
 #include <stdio.h>
 #include "../src/accel/accel_int.h"
+#include "../src/accel/cell_search.h"
 
 static rs_accel *build(const rs_scene *scene, int nx, int ny, int nz)
 {
@@ -249,9 +250,9 @@ static void a_triangle_is_listed_in_the_cells_it_meets_and_touches_only(void **s
     for (int j = 0; j < 4; j++)
         for (int i = 0; i < 4; i++) {
             int count = 0;
-            const int32_t *prims = rs_grid_cell_prims(grid->grid, i, j, 0, &count);
+            const rs_cell_ref *prims = rs_grid_cell_prims(grid->grid, i, j, 0, &count);
             bool listed = false;
-            for (int k = 0; k < count; k++) listed = listed || prims[k] == 2;
+            for (int k = 0; k < count; k++) listed = listed || prims[k].prim == 2;
             if (listed != (i + j <= 4)) fail_msg("cell (%d, %d): the triangle is %slisted", i, j, listed ? "" : "not ");
         }
     rs_accel_destroy(grid);

@@ -159,41 +159,78 @@ static void locate_descends_octant_by_octant(void **state)
     rs_scene_destroy(scene);
 }
 
-/* A triangle goes only to the octants it meets. Two corner boxes fix the root [0,4]³;
- * the triangle (0.2,0.2,0.5) (1.7,0.2,0.5) (0.2,1.7,0.5), prim 2, lies in octant 0,
- * [0,2]³, with box 0: depth at most 2, one primitive per leaf, so octant 0 splits into
- * cells 1 wide. The triangle's long edge is x + y = 1.9: the cell [1,2]×[1,2]×[0,1],
- * whose nearest corner has x + y = 2, is beyond it although the triangle's box
- * overlaps it (tribox.h: the edge's normal separates), so that leaf is empty; the cell
- * [1,2]×[0,1]×[0,1] meets it and lists it. */
+/* The leaf holding P (found by rs_accel_locate) is at `depth` and lists prim 2 when
+ * `listed`, nothing otherwise. */
+static void assert_leaf_lists_prim_2(rs_accel *o, rs_vec3 P, int depth, bool listed)
+{
+    rs_error err = {0};
+    rs_trace *tr = rs_trace_create(100);
+    assert_true(rs_accel_locate(o, P, NULL, tr, &err) > 0);
+    char *text = rs_trace_print(tr);
+    cJSON *doc = cJSON_Parse(text);
+    free(text);
+    cJSON *leaf = rs_t_nth_step(doc, "octree.locate", rs_t_count(doc, "octree.locate") - 1);
+    assert_true(rs_t_true(leaf, "leaf"));
+    RS_ASSERT_NEAR(rs_t_num(leaf, "depth"), depth, 0);
+    assert_int_equal(rs_t_len(leaf, "prims"), listed ? 1 : 0);
+    if (listed) RS_ASSERT_NEAR(rs_t_at(leaf, "prims", 0), 2, 0);
+    cJSON_Delete(doc);
+    rs_trace_destroy(tr);
+}
+
+/* Two corner boxes fix the root [0,4]³ and a triangle is prim 2; depth at most 2, one
+ * primitive per leaf, so octant 0, [0,2]³, which holds box 0 and the triangle, splits
+ * into cells 1 wide. */
+static rs_accel *corner_boxes_and(const char *triangle, rs_scene **scene)
+{
+    char json[1024];
+    snprintf(json, sizeof json,
+             "{\"camera\": {\"eye\": [0, 0, 9], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
+             "{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [0.5, 0.5, 0.5]},"
+             "{\"type\": \"box\", \"min\": [3.5, 3.5, 3.5], \"max\": [4, 4, 4]},"
+             "{\"type\": \"triangle\", \"vertices\": %s}]}",
+             triangle);
+    *scene = rs_t_parse_scene(json);
+    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
+    rs_error err = {0};
+    rs_accel *o = rs_accel_build_with(*scene, RS_ACCEL_OCTREE, &opt, &err);
+    assert_non_null(o);
+    return o;
+}
+
+/* A triangle goes only to the octants it meets. The triangle (0.2,0.2,0.5)
+ * (1.7,0.2,0.5) (0.2,1.7,0.5) lies in octant 0 with box 0. Its long edge is
+ * x + y = 1.9: the cell [1,2]×[1,2]×[0,1], whose nearest corner has x + y = 2, is
+ * beyond it although the triangle's box overlaps it (tribox.h: the edge's normal
+ * separates), so that leaf is empty; the cell [1,2]×[0,1]×[0,1] meets it and lists
+ * it. */
 static void a_triangle_goes_only_to_the_octants_it_meets(void **state)
 {
     (void)state;
-    rs_scene *scene = rs_t_parse_scene(
-        "{\"camera\": {\"eye\": [0, 0, 9], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
-        "{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [0.5, 0.5, 0.5]},"
-        "{\"type\": \"box\", \"min\": [3.5, 3.5, 3.5], \"max\": [4, 4, 4]},"
-        "{\"type\": \"triangle\", \"vertices\": [[0.2, 0.2, 0.5], [1.7, 0.2, 0.5], [0.2, 1.7, 0.5]]}]}");
-    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
-    rs_error err = {0};
-    rs_accel *o = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err);
-    assert_non_null(o);
-    const rs_vec3 points[2] = {rs_v3(1.5, 1.5, 0.5), rs_v3(1.5, 0.5, 0.5)};
-    const int listed[2] = {0, 1};
-    for (int k = 0; k < 2; k++) {
-        rs_trace *tr = rs_trace_create(100);
-        assert_true(rs_accel_locate(o, points[k], NULL, tr, &err) > 0);
-        char *text = rs_trace_print(tr);
-        cJSON *doc = cJSON_Parse(text);
-        free(text);
-        cJSON *leaf = rs_t_nth_step(doc, "octree.locate", rs_t_count(doc, "octree.locate") - 1);
-        assert_true(rs_t_true(leaf, "leaf"));
-        RS_ASSERT_NEAR(rs_t_num(leaf, "depth"), 2, 0);
-        assert_int_equal(rs_t_len(leaf, "prims"), listed[k]);
-        if (listed[k]) RS_ASSERT_NEAR(rs_t_at(leaf, "prims", 0), 2, 0);
-        cJSON_Delete(doc);
-        rs_trace_destroy(tr);
-    }
+    rs_scene *scene = NULL;
+    rs_accel *o = corner_boxes_and("[[0.2, 0.2, 0.5], [1.7, 0.2, 0.5], [0.2, 1.7, 0.5]]", &scene);
+    assert_leaf_lists_prim_2(o, rs_v3(1.5, 1.5, 0.5), 2, false);
+    assert_leaf_lists_prim_2(o, rs_v3(1.5, 0.5, 0.5), 2, true);
+    rs_accel_destroy(o);
+    rs_scene_destroy(scene);
+}
+
+/* A triangle larger than a cell may cross a middle plane only outside it. The
+ * triangle (0.2,1.2,0.5) (0.5,1.2,0.5) (1.2,3,0.5) reaches past octant 0's top
+ * (y = 2) and crosses x = 1, octant 0's middle plane, only above it: its edges meet
+ * x = 1 at y = 2.49 and 2.64; at y = 2 it spans x 0.2..0.81. Its box crosses that
+ * one middle plane only (y ≥ 1.2 > 1, z = 0.5 < 1), and meets the cell
+ * [1,2]×[1,2]×[0,1], but the triangle does not: that leaf is empty, while
+ * [0,1]×[1,2]×[0,1] lists it, and so does the root's octant [0,2]×[2,4]×[0,2], a
+ * leaf at depth 1. */
+static void a_triangle_crossing_a_middle_plane_outside_the_cell_goes_to_one_half(void **state)
+{
+    (void)state;
+    rs_scene *scene = NULL;
+    rs_accel *o = corner_boxes_and("[[0.2, 1.2, 0.5], [0.5, 1.2, 0.5], [1.2, 3, 0.5]]", &scene);
+    assert_leaf_lists_prim_2(o, rs_v3(1.5, 1.5, 0.5), 2, false);
+    assert_leaf_lists_prim_2(o, rs_v3(0.5, 1.5, 0.5), 2, true);
+    assert_leaf_lists_prim_2(o, rs_v3(1.5, 2.5, 0.5), 1, true);
     rs_accel_destroy(o);
     rs_scene_destroy(scene);
 }
@@ -518,6 +555,7 @@ int main(void)
         cmocka_unit_test(a_ray_from_inside_starts_in_its_own_leaf),
         cmocka_unit_test(locate_descends_octant_by_octant),
         cmocka_unit_test(a_triangle_goes_only_to_the_octants_it_meets),
+        cmocka_unit_test(a_triangle_crossing_a_middle_plane_outside_the_cell_goes_to_one_half),
         cmocka_unit_test(a_primitive_spanning_leaves_is_tested_once_per_ray),
         cmocka_unit_test(octree_options_out_of_range_are_usage_errors),
         cmocka_unit_test(rays_along_cell_boundaries_find_the_hit_of_brute_force),

@@ -13,6 +13,7 @@ typedef struct rs_bvh rs_bvh;
 typedef struct rs_grid rs_grid;
 typedef struct rs_octree rs_octree;
 typedef struct rs_bsp rs_bsp;
+typedef struct rs_cell_ref rs_cell_ref;   /* cell_search.h */
 
 struct rs_accel {
     rs_accel_kind kind;
@@ -176,7 +177,7 @@ bool rs_grid_resolution(const rs_grid *g, int n[3]);
  * lo = min + i·size, hi = lo + size. */
 void rs_grid_cell_box(const rs_grid *g, int i, int j, int k, rs_vec3 *lo, rs_vec3 *hi);
 /* The primitives listed in cell (i, j, k): *count of them from the returned array. */
-const int32_t *rs_grid_cell_prims(const rs_grid *g, int i, int j, int k, int *count);
+const rs_cell_ref *rs_grid_cell_prims(const rs_grid *g, int i, int j, int k, int *count);
 
 /* bsp.c: a BSP tree (RayTreeIntersect), split planes from `planes`. NULL with err
  * (status 1) when out of memory. */

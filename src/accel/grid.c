@@ -28,13 +28,13 @@
  *  - The walk: per axis, the cell index moves by a precomputed stride (no multiply per
  *    cell), and a bitmap with one bit per cell says which list anything: an empty
  *    cell costs the DDA step and one bit, and its offsets are never read.
- *  - Search: a cell's primitives, less those the mailbox has seen, go four at a time
- *    through the float edge test of tri4.h (rs_tri4_leaf_pre, with each triangle's
- *    ray-free part computed once at build); untraced, only nonempty cells make that
- *    call, and the walk's loop stays small.
+ *  - Search (cell_search.h): a cell's primitives, less those the mailbox has seen, go
+ *    four at a time through the float edge test of tri4.h (rs_tri4_leaf_pre, with each
+ *    triangle's ray-free part computed once at build and stored in the cells' order);
+ *    untraced, only nonempty cells make that call, and the walk's loop stays small.
  *  - Planes (unbounded) are kept apart and tested for every ray, before the walk.
- *  - Mailbox: a direct-mapped table of the GRID_MAILBOX most recent primitive ids on
- *    the stack of each ray (slot = id mod GRID_MAILBOX), so the per-ray path never
+ *  - Mailbox: a direct-mapped table of the RS_MAILBOX_SLOTS most recent primitive ids
+ *    on the stack of each ray (slot = id mod RS_MAILBOX_SLOTS), so the per-ray path never
  *    allocates and threads share nothing. A collision only evicts an id: that
  *    primitive may then be tested twice, which costs a test but never changes the
  *    hit (the same t is not accepted twice).
@@ -43,6 +43,7 @@
  *    rs_beyond_min_t): a hit then "counts" only once the walk has reached the cell
  *    holding it, and any nearer one would lie in a cell already searched. */
 #include "accel_int.h"
+#include "cell_search.h"
 #include "tri4.h"
 #include "tribox.h"
 
@@ -55,7 +56,6 @@
 #define GRID_MAX_REFS (1L << 26)        /* nor 64 M references (256 MB) */
 #define GRID_REFS_PER_PRIM 32           /* the heuristic's reference budget per primitive */
 #define GRID_MAX_AXIS 65536
-#define GRID_MAILBOX 64                 /* a power of two */
 
 struct rs_grid {
     rs_vec3 lo, hi;          /* the grid's box: the padded bounds of the bounded primitives */
@@ -66,8 +66,7 @@ struct rs_grid {
     uint64_t *occupied;      /* one bit per cell, set when it lists a primitive: the walk reads
                                 cell_start only for those */
     uint32_t *cell_start;    /* n_cells + 1 offsets: cell c lists refs[cell_start[c] .. cell_start[c + 1]) */
-    int32_t *refs;           /* primitive indices, cell after cell, ascending within a cell */
-    int32_t *tri_of;         /* per reference: its triangle's index in scene->tris, or −1 (rs_tri_of_tame) */
+    rs_cell_ref *refs;       /* primitives, cell after cell, ascending within a cell, each with its record in pre */
     rs_edges_pre *pre;       /* per triangle of the scene: its ray-free part of the edge test */
     int n_pre;
     long n_refs;
@@ -269,8 +268,7 @@ rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], rs_error *err)
     for (int p = 0; p < g->n_bounded; p++) n_pairs = list_prim(g, scene, index[p], plo[p], phi[p], pad, pair_cell, pair_prim, n_pairs);
     g->n_refs = n_pairs;
     g->refs = malloc((size_t)(n_pairs > 0 ? n_pairs : 1) * sizeof *g->refs);
-    g->tri_of = malloc((size_t)(n_pairs > 0 ? n_pairs : 1) * sizeof *g->tri_of);
-    if (g->refs == NULL || g->tri_of == NULL) {
+    if (g->refs == NULL) {
         free(pair_cell);
         free(pair_prim);
         goto oom;
@@ -287,12 +285,13 @@ rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], rs_error *err)
     }
     /* cell_start[c] is the fill position of cell c while filling, then c + 1's start:
      * shifted back by one at the end. */
-    for (long r = 0; r < n_pairs; r++) g->refs[g->cell_start[pair_cell[r]]++] = pair_prim[r];
+    for (long r = 0; r < n_pairs; r++) g->refs[g->cell_start[pair_cell[r]]++].prim = pair_prim[r];
     memmove(g->cell_start + 1, g->cell_start, (size_t)g->n_cells * sizeof *g->cell_start);
     g->cell_start[0] = 0;
-    for (long r = 0; r < n_pairs; r++) g->tri_of[r] = rs_tri_of_tame(scene, g->refs[r]);
+    for (long r = 0; r < n_pairs; r++) g->refs[r].tri = rs_tri_of_tame(scene, g->refs[r].prim);
     free(pair_cell);
     free(pair_prim);
+    if (!rs_cell_refs_renumber(&g->pre, scene->n_tris, g->refs, n_pairs, &g->n_pre)) goto oom;
 done:
     free(plo);
     free(phi);
@@ -314,7 +313,6 @@ void rs_grid_destroy(rs_grid *g)
     free(g->occupied);
     free(g->cell_start);
     free(g->refs);
-    free(g->tri_of);
     free(g->pre);
     free(g->unbounded);
     free(g);
@@ -324,7 +322,7 @@ size_t rs_grid_memory(const rs_grid *g)
 {
     return sizeof *g + ((size_t)(g->n_cells > 0 ? g->n_cells + 1 : 0) * sizeof *g->cell_start) +
            ((size_t)(g->n_cells + 63) / 64 * sizeof *g->occupied) +
-           ((size_t)g->n_refs * (sizeof *g->refs + sizeof *g->tri_of)) + ((size_t)g->n_unbounded * sizeof *g->unbounded) +
+           ((size_t)g->n_refs * sizeof *g->refs) + ((size_t)g->n_unbounded * sizeof *g->unbounded) +
            ((size_t)g->n_pre * sizeof *g->pre);
 }
 
@@ -340,7 +338,7 @@ void rs_grid_cell_box(const rs_grid *g, int i, int j, int k, rs_vec3 *lo, rs_vec
     *hi = rs_v3(g->lo.x + ((i + 1) * g->size.x), g->lo.y + ((j + 1) * g->size.y), g->lo.z + ((k + 1) * g->size.z));
 }
 
-const int32_t *rs_grid_cell_prims(const rs_grid *g, int i, int j, int k, int *count)
+const rs_cell_ref *rs_grid_cell_prims(const rs_grid *g, int i, int j, int k, int *count)
 {
     if (g->n_cells == 0 || i < 0 || j < 0 || k < 0 || i >= g->n[0] || j >= g->n[1] || k >= g->n[2]) {
         *count = 0;
@@ -367,7 +365,7 @@ void rs_grid_describe(const rs_grid *g, rs_step *out)
     rs_step_int(out, "references", g->n_refs);
     rs_step_num(out, "references_per_prim", g->n_bounded > 0 ? (double)g->n_refs / g->n_bounded : 0.0);
     rs_step_int(out, "max_prims_in_cell", g->max_in_cell);
-    rs_step_int(out, "mailbox_slots", GRID_MAILBOX);
+    rs_step_int(out, "mailbox_slots", RS_MAILBOX_SLOTS);
     rs_step_int(out, "unbounded", g->n_unbounded);
     rs_step_int(out, "bytes", (long)rs_grid_memory(g));
 }
@@ -549,44 +547,16 @@ int rs_grid_locate(const rs_grid *g, rs_vec3 P, rs_step *cell, rs_trace *tr)
     rs_step_vec(s, "min", lo);
     rs_step_vec(s, "max", hi);
     rs_step_ints(s, "prims", NULL, 0);
-    for (uint32_t r = g->cell_start[c]; r < g->cell_start[c + 1]; r++) rs_step_push_int(s, "prims", g->refs[r]);
+    for (uint32_t r = g->cell_start[c]; r < g->cell_start[c + 1]; r++) rs_step_push_int(s, "prims", g->refs[r].prim);
     rs_step_bool(cell, "inside", true);
     rs_step_int(cell, "index", c);
     rs_step_ints(cell, "cell", ijk, 3);
     rs_step_ints(cell, "prims", NULL, 0);
-    for (uint32_t r = g->cell_start[c]; r < g->cell_start[c + 1]; r++) rs_step_push_int(cell, "prims", g->refs[r]);
+    for (uint32_t r = g->cell_start[c]; r < g->cell_start[c + 1]; r++) rs_step_push_int(cell, "prims", g->refs[r].prim);
     return (int)c;
 }
 
 /* ---- the search ---- */
-
-static RS_COLD void record_cell_prims(rs_step *s, const int32_t *refs, uint32_t n)
-{
-    rs_step_ints(s, "prims", NULL, 0);
-    for (uint32_t r = 0; r < n; r++) rs_step_push_int(s, "prims", refs[r]);
-    rs_step_ints(s, "tested", NULL, 0);
-    rs_step_ints(s, "skipped", NULL, 0);
-}
-
-static RS_COLD void record_mailbox(rs_step *s, int32_t k, bool skipped)
-{
-    rs_step_push_int(s, skipped ? "skipped" : "tested", k);
-}
-
-static RS_COLD void record_cell_end(rs_trace *tr, rs_step *s, const rs_grid_cell *c, const rs_hit *hit, bool stop)
-{
-    rs_step_num(s, "min_t", hit->t);
-    if (hit->prim >= 0) rs_step_int(s, "closest", hit->prim);
-    else rs_step_null(s, "closest");
-    /* The closest hit so far lies in this cell (or an earlier one): nothing farther can beat it. */
-    rs_step_bool(s, "hit_in_cell", stop && hit->prim >= 0);
-    rs_step_str(s, "decision", stop ? "stop" : c->next_axis < 0 ? "leave" : "next");
-    rs_trace_close(tr);
-}
-
-/* A cell's primitives go to the four-triangle test in batches of this many at most,
- * once the mailbox has removed those already tested. */
-#define GRID_BATCH 32
 
 /* One cell's part of the closest-hit loop: its primitives, less those the mailbox has
  * seen, through the four-triangle test. An empty cell (its bit clear in `occupied`)
@@ -600,28 +570,8 @@ RS_TWIN void search_cell(const rs_grid *g, const rs_scene *scene, const rs_grid_
         first = g->cell_start[c->index];
         last = g->cell_start[c->index + 1];
     }
-    if (RS_TRACING(tr)) record_cell_prims(c->step, g->refs + first, last - first);
-    int32_t batch[GRID_BATCH + 3], tris[GRID_BATCH + 3];   /* room for rs_tri4_leaf_pre's padding */
-    uint32_t n = 0;
-    for (uint32_t r = first; r < last; r++) {
-        const int32_t k = g->refs[r];
-        int32_t *slot = &mailbox[k & (GRID_MAILBOX - 1)];
-        const bool skipped = *slot == k;
-        if (RS_TRACING(tr)) record_mailbox(c->step, k, skipped);
-        /* Kept unless skipped, without a branch: which it is is as good as random. */
-        *slot = k;
-        batch[n] = k;
-        tris[n] = g->tri_of[r];
-        n += !skipped;
-        if (n == GRID_BATCH) {
-            rs_tri4_leaf_pre(scene, q, batch, tris, g->pre, n, ray, m, hit, count, tr);
-            n = 0;
-        }
-    }
-    if (n > 0) {
-        tris[n] = tris[n + 1] = tris[n + 2] = -1;
-        rs_tri4_leaf_pre(scene, q, batch, tris, g->pre, n, ray, m, hit, count, tr);
-    }
+    if (RS_TRACING(tr)) rs_record_cell_prims(c->step, g->refs + first, last - first);
+    rs_cell_search(scene, g->refs + first, last - first, g->pre, mailbox, c->step, q, ray, m, hit, count, tr);
 }
 
 /* Untraced, the search of a cell is a call of its own: the walk's loop stays small
@@ -648,8 +598,8 @@ RS_TWIN bool grid_intersect(const rs_accel *accel, const rs_ray *ray, const rs_m
     rs_tri4_ray q;
     rs_tri4_begin(&q, ray, m, rs_tame_ray(ray));
     rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
-    int32_t mailbox[GRID_MAILBOX];
-    memset(mailbox, 0xff, sizeof mailbox);   /* every slot −1: no primitive */
+    int32_t mailbox[RS_MAILBOX_SLOTS];
+    rs_mailbox_clear(mailbox);
     rs_grid_cell c;
     while (walk_next(&w, &c, tr)) {
         count.node_visits++;
@@ -658,7 +608,7 @@ RS_TWIN bool grid_intersect(const rs_accel *accel, const rs_ray *ray, const rs_m
             search_cell_untraced(g, scene, &c, mailbox, &q, ray, m, hit, &count);
         /* The next cell is entered at t_exit: past min_t, it cannot hold a nearer hit. */
         const bool stop = rs_beyond_min_t(c.t_exit, hit->t);
-        if (RS_TRACING(tr)) record_cell_end(tr, c.step, &c, hit, stop);
+        if (RS_TRACING(tr)) rs_record_cell_end(tr, c.step, hit, stop, c.next_axis < 0);
         if (stop) break;
     }
     rs_tri4_end(scene, &q, ray, hit);

@@ -12,8 +12,10 @@
  *    (rs_accel_padded_bounds), as in the grid, except that a triangle whose box reaches
  *    across two of the middle planes or more goes only to the octants it meets grown
  *    by the scene margin `pad` (the separating-axis test of tribox.h, safe from
- *    rounding). Across one middle plane only, it meets both halves but perhaps for a
- *    sliver of its padding: no test. Exactness needs only that every leaf a hit point
+ *    rounding). Across one middle plane only, it is tested too unless its box lies
+ *    inside the cell on the other two axes (then it meets that plane inside the cell,
+ *    so both halves: no test); a triangle larger than the cell may cross the plane
+ *    only outside it. Exactness needs only that every leaf a hit point
  *    can be attributed to within the walk's rounding lists the primitive, the premise
  *    of the padded boxes, whose margin pad (10^-9 of the scene) stands for that
  *    rounding: a triangle is still listed in every leaf it misses by less than pad, as
@@ -33,14 +35,18 @@
  *    highest bit in which the point and the leaf's corner differ (only the exit axis's
  *    can: on the other two the point is inside the leaf); then descend choosing
  *    octants by the point's bits. Integer steps make every step progress.
- *  - Search: a leaf's primitives, less those the mailbox has seen, go four at a time
- *    through the float edge test of tri4.h (rs_tri4_leaf_pre, with each triangle's
- *    ray-free part computed once at build); untraced, only nonempty leaves make that
- *    call, and the walk's loop stays small.
+ *  - Search (cell_search.h, as the grid's): a leaf's primitives, less those the
+ *    mailbox has seen, go four at a time through the float edge test of tri4.h
+ *    (rs_tri4_leaf_pre, with each triangle's ray-free part computed once at build and
+ *    stored in the leaves' order); untraced, only nonempty leaves make that call, and
+ *    the walk's loop stays small.
+ *  - Nodes are one int32_t each (8 siblings in half a cache line); an empty leaf is
+ *    known from its node alone, a nonempty one's count heads its primitives.
  *  - Mailbox and exactness as in the grid (grid.c): a 64-slot direct-mapped table of
  *    recent primitive ids on the stack; the walk stops after the leaf whose exit is at
  *    or beyond min_t. */
 #include "accel_int.h"
+#include "cell_search.h"
 #include "tri4.h"
 #include "tribox.h"
 
@@ -51,18 +57,19 @@
 #define OCT_MAX_DEPTH 16
 #define OCT_DEFAULT_LEAF 8
 #define OCT_MAX_REFS (1L << 26)
-#define OCT_MAILBOX 64
 
-/* A leaf's primitive, with what its test needs first beside it (one cache line for both). */
-typedef struct oct_ref {
-    int32_t prim;     /* index into scene->prims */
-    int32_t tri;      /* its triangle's index in scene->tris, or −1 (rs_tri_of_tame) */
-} oct_ref;
+/* A leaf's primitives are rs_cell_refs (cell_search.h), after a header slot whose
+ * `prim` holds their count (and whose tri is −1). */
+typedef rs_cell_ref oct_ref;
 
-typedef struct oct_node {
-    int32_t first;    /* interior: the first of its 8 children (octant c = x + 2y + 4z is first + c); leaf: first slot in refs */
-    int32_t count;    /* leaf: how many primitives; interior: −1 */
-} oct_node;
+/* A node is one int32_t, so that a block of 8 siblings is half a cache line: interior,
+ * the index (≥ 1) of the first of its 8 children (octant q = x + 2y + 4z is first + q);
+ * leaf, ~h (negative) for its header slot h in refs. Every empty leaf is ~0 = −1: its
+ * header is refs[0], whose count is 0, and the walk knows it empty without a load. */
+typedef int32_t oct_node;
+#define OCT_EMPTY (~(int32_t)0)
+
+static inline bool is_interior(oct_node n) { return n > 0; }
 
 struct rs_octree {
     rs_vec3 lo, hi;         /* the root cell: the bounded primitives' padded box */
@@ -74,16 +81,21 @@ struct rs_octree {
     int leaf_prims;
     oct_node *nodes;
     void *node_block;       /* the finished nodes' memory: 64-byte aligned and shifted by 7 nodes, so
-                               that every block of 8 siblings (first = 1 + 8k) fills one cache line */
+                               that every block of 8 siblings (first = 1 + 8k) lies in one half of a cache line */
     int n_nodes, n_leaves, n_empty, depth, max_leaf;
     oct_ref *refs;          /* the leaves' primitives, leaf by leaf, ascending within a leaf */
     rs_edges_pre *pre;      /* per triangle of the scene: its ray-free part of the edge test */
     int n_pre;
-    long n_refs;
+    long n_refs;            /* slots in refs, headers included */
+    long n_listed;          /* references: primitives listed in leaves, over all leaves */
     int32_t *unbounded;     /* primitives without bounds (planes), tested for every ray */
     int n_unbounded;
     int n_bounded;
 };
+
+/* A leaf's primitives: how many, and their slots (after the header). */
+static inline int leaf_count(const rs_octree *o, oct_node n) { return o->refs[~n].prim; }
+static inline const oct_ref *leaf_refs(const rs_octree *o, oct_node n) { return o->refs + ~n + 1; }
 
 /* The boundary at `lattice` (0 .. 2^D) of axis a: the same expression everywhere. */
 static inline double boundary(const rs_octree *o, int a, long lattice)
@@ -143,8 +155,8 @@ static int new_nodes(builder *b, int n)
 static void make_leaf(builder *b, int ni, long at, int n, int depth)
 {
     rs_octree *o = b->oct;
-    if (o->n_refs + n > b->cap_refs) {
-        const long cap = (b->cap_refs * 2) + n;
+    if (o->n_refs + n + 1 > b->cap_refs) {
+        const long cap = (b->cap_refs * 2) + n + 1;
         oct_ref *grown = realloc(o->refs, (size_t)cap * sizeof *grown);
         if (grown == NULL) {
             b->oom = true;
@@ -153,10 +165,16 @@ static void make_leaf(builder *b, int ni, long at, int n, int depth)
         o->refs = grown;
         b->cap_refs = cap;
     }
-    o->nodes[ni].first = (int32_t)o->n_refs;
-    o->nodes[ni].count = n;
+    if (n == 0) {
+        o->nodes[ni] = OCT_EMPTY;
+    } else {
+        o->nodes[ni] = ~(int32_t)o->n_refs;
+        o->refs[o->n_refs].prim = n;
+        o->refs[o->n_refs++].tri = -1;
+    }
     for (int k = 0; k < n; k++) {
         const int32_t slot = b->arena[at + k];
+        o->n_listed++;
         o->refs[o->n_refs].prim = b->index[slot];
         o->refs[o->n_refs++].tri = b->tame[slot];
     }
@@ -178,7 +196,12 @@ static void build_node(builder *b, int ni, long at, int n, int depth, const long
     /* The cell's middle planes, on the lattice. */
     const int shift = o->max_depth - depth - 1;
     double mid[3];
-    for (int a = 0; a < 3; a++) mid[a] = boundary(o, a, ((2 * c[a]) + 1) << shift);
+    double cell_lo[3], cell_hi[3];
+    for (int a = 0; a < 3; a++) {
+        mid[a] = boundary(o, a, ((2 * c[a]) + 1) << shift);
+        cell_lo[a] = boundary(o, a, (2 * c[a]) << shift);
+        cell_hi[a] = boundary(o, a, ((2 * c[a]) + 2) << shift);
+    }
     const long lists = arena_push(b, 8L * n);
     if (lists < 0) return;
     /* The octants' boxes (boundary(), as the cells' min and max everywhere), grown by
@@ -201,11 +224,16 @@ static void build_node(builder *b, int ni, long at, int n, int depth, const long
             lo_side[a] = b->plo[slot][a] <= mid[a] ? 0 : 1;
             hi_side[a] = b->phi[slot][a] >= mid[a] ? 1 : 0;
         }
-        /* A triangle whose box reaches into octants on both sides of two middle planes
-         * or more goes only to those it meets (rs_tribox_meets, the octant grown by
-         * pad); across one plane only, it meets both halves (grid.c, list_prim). */
+        /* A triangle whose box reaches across two middle planes or more goes only to
+         * the octants it meets (rs_tribox_meets, the octant grown by pad). Across one
+         * plane only, it meets both halves when its box lies inside the cell on the two
+         * other axes (it meets that plane somewhere, and there inside the cell); a
+         * triangle larger than the cell may cross the plane only outside it, so it is
+         * tested too. */
         const int wide = (hi_side[0] > lo_side[0]) + (hi_side[1] > lo_side[1]) + (hi_side[2] > lo_side[2]);
-        const int32_t tri = wide >= 2 ? rs_tri_of(b->scene, b->index[slot]) : -1;
+        bool inside = true;
+        for (int a = 0; a < 3; a++) inside = inside && b->plo[slot][a] >= cell_lo[a] && b->phi[slot][a] <= cell_hi[a];
+        const int32_t tri = wide >= 2 || (wide == 1 && !inside) ? rs_tri_of(b->scene, b->index[slot]) : -1;
         rs_tribox tb;
         if (tri >= 0) {
             const rs_tri *t = &b->scene->tris[tri];
@@ -233,8 +261,7 @@ static void build_node(builder *b, int ni, long at, int n, int depth, const long
     }
     const int first = new_nodes(b, 8);
     if (first < 0) return;
-    o->nodes[ni].first = first;
-    o->nodes[ni].count = -1;
+    o->nodes[ni] = first;
     for (int q = 0; q < 8 && !b->oom; q++) {
         const long cc[3] = {(2 * c[0]) + (q & 1), (2 * c[1]) + ((q >> 1) & 1), (2 * c[2]) + ((q >> 2) & 1)};
         build_node(b, first + q, lists + ((long)q * n), count[q], depth + 1, cc);
@@ -305,14 +332,18 @@ rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims,
             o->axis_to_lattice[a] = rs_vget(o->to_lattice, a);
         }
         b.cap_nodes = o->n_bounded + 9;
-        b.cap_refs = 2L * o->n_bounded;
+        b.cap_refs = (2L * o->n_bounded) + 1;
         o->nodes = malloc((size_t)b.cap_nodes * sizeof *o->nodes);
         o->refs = malloc((size_t)b.cap_refs * sizeof *o->refs);
         if (o->nodes == NULL || o->refs == NULL) goto oom;
+        o->refs[0].prim = 0;   /* the empty leaves' header */
+        o->refs[0].tri = -1;
+        o->n_refs = 1;
         new_nodes(&b, 1);
         const long root[3] = {0, 0, 0};
         build_node(&b, 0, 0, o->n_bounded, 0, root);
         if (b.oom) goto oom;
+        if (!rs_cell_refs_renumber(&o->pre, scene->n_tris, o->refs, o->n_refs, &o->n_pre)) goto oom;
         const size_t bytes = (((size_t)o->n_nodes + 7) * sizeof *o->nodes + 63) & ~(size_t)63;
         o->node_block = aligned_alloc(64, bytes);
         if (o->node_block == NULL) goto oom;
@@ -369,10 +400,10 @@ void rs_octree_describe(const rs_octree *o, rs_step *out)
     rs_step_int(out, "leaves", o->n_leaves);
     rs_step_int(out, "empty_leaves", o->n_empty);
     rs_step_int(out, "depth", o->depth);
-    rs_step_int(out, "references", o->n_refs);
-    rs_step_num(out, "references_per_prim", o->n_bounded > 0 ? (double)o->n_refs / o->n_bounded : 0.0);
+    rs_step_int(out, "references", o->n_listed);
+    rs_step_num(out, "references_per_prim", o->n_bounded > 0 ? (double)o->n_listed / o->n_bounded : 0.0);
     rs_step_int(out, "max_prims_in_leaf", o->max_leaf);
-    rs_step_int(out, "mailbox_slots", OCT_MAILBOX);
+    rs_step_int(out, "mailbox_slots", RS_MAILBOX_SLOTS);
     rs_step_int(out, "unbounded", o->n_unbounded);
     rs_step_int(out, "bytes", (long)rs_octree_memory(o));
 }
@@ -399,7 +430,7 @@ typedef struct oct_walk {
 
 typedef struct oct_cell {
     int node, depth;
-    oct_node leaf;                /* the node itself: its slots in refs */
+    oct_node leaf;                /* the node itself: ~(its header slot in refs) */
     long c[3];                    /* integer coordinates at its depth */
     rs_vec3 lo, hi;               /* traced: its box */
     double t_entry, t_exit;
@@ -496,16 +527,15 @@ RS_TWIN bool walk_next(oct_walk *w, oct_cell *c, rs_stats *stats, rs_trace *tr)
     int d = from < 0 ? 0 : w->lca;
     const int ancestor_depth = d;
     int node = w->path[d];
-    const oct_node n_lca = {w->path_first[d], -1};
-    oct_node n = from < 0 ? o->nodes[node] : n_lca;
+    oct_node n = from < 0 ? o->nodes[node] : w->path_first[d];
     /* Descend by K's bits (K's y and z pre-shifted by one and two: the octant
      * x + 2y + 4z takes three shifts and masks). */
     const long Ky = K1 << 1, Kz = K2 << 2;
-    while (n.count < 0) {
+    while (is_interior(n)) {
         const int shift = D - d - 1;
         const int octant = (int)(((K0 >> shift) & 1) | ((Ky >> shift) & 2) | ((Kz >> shift) & 4));
-        w->path_first[d] = n.first;
-        node = n.first + octant;
+        w->path_first[d] = n;
+        node = n + octant;
         n = o->nodes[node];
         w->path[++d] = node;
     }
@@ -614,29 +644,6 @@ static RS_COLD rs_step *record_cell(rs_trace *tr, const oct_walk *w, const oct_c
     return s;
 }
 
-static RS_COLD void record_prims(rs_step *s, const oct_ref *refs, int n)
-{
-    rs_step_ints(s, "prims", NULL, 0);
-    for (int r = 0; r < n; r++) rs_step_push_int(s, "prims", refs[r].prim);
-    rs_step_ints(s, "tested", NULL, 0);
-    rs_step_ints(s, "skipped", NULL, 0);
-}
-
-static RS_COLD void record_mailbox(rs_step *s, int32_t k, bool skipped)
-{
-    rs_step_push_int(s, skipped ? "skipped" : "tested", k);
-}
-
-static RS_COLD void record_cell_end(rs_trace *tr, rs_step *s, const oct_cell *c, const rs_hit *hit, bool stop)
-{
-    rs_step_num(s, "min_t", hit->t);
-    if (hit->prim >= 0) rs_step_int(s, "closest", hit->prim);
-    else rs_step_null(s, "closest");
-    rs_step_bool(s, "hit_in_cell", stop && hit->prim >= 0);
-    rs_step_str(s, "decision", stop ? "stop" : c->exit_axis < 0 ? "leave" : "next");
-    rs_trace_close(tr);
-}
-
 static RS_COLD void record_miss(rs_trace *tr, const rs_octree *o)
 {
     rs_step *s = rs_trace_step(tr, "octree.cell");
@@ -647,43 +654,19 @@ static RS_COLD void record_miss(rs_trace *tr, const rs_octree *o)
     rs_step_bool(s, "hit", false);
 }
 
-/* A leaf's primitives go to the four-triangle test in batches of this many at most,
- * once the mailbox has removed those already tested. */
-#define OCT_BATCH 32
-
-/* One leaf's part of the closest-hit loop: its primitives, less those the mailbox has
- * seen, through the four-triangle test. */
-RS_TWIN void search_leaf(const rs_octree *o, const rs_scene *scene, const oct_node *leaf, rs_step *s,
-                         int32_t *mailbox, rs_tri4_ray *q, const rs_ray *ray, const rs_methods *m, rs_hit *hit,
-                         rs_stats *count, rs_trace *tr)
+/* One leaf's part of the closest-hit loop (cell_search.h). */
+RS_TWIN void search_leaf(const rs_octree *o, const rs_scene *scene, oct_node leaf, rs_step *s, int32_t *mailbox,
+                         rs_tri4_ray *q, const rs_ray *ray, const rs_methods *m, rs_hit *hit, rs_stats *count,
+                         rs_trace *tr)
 {
-    int32_t batch[OCT_BATCH + 3], tris[OCT_BATCH + 3];   /* room for rs_tri4_leaf_pre's padding */
-    uint32_t n = 0;
-    for (int r = leaf->first; r < leaf->first + leaf->count; r++) {
-        const int32_t k = o->refs[r].prim;
-        int32_t *slot = &mailbox[k & (OCT_MAILBOX - 1)];
-        const bool skipped = *slot == k;
-        if (RS_TRACING(tr)) record_mailbox(s, k, skipped);
-        /* Kept unless skipped, without a branch: which it is is as good as random. */
-        *slot = k;
-        batch[n] = k;
-        tris[n] = o->refs[r].tri;
-        n += !skipped;
-        if (n == OCT_BATCH) {
-            rs_tri4_leaf_pre(scene, q, batch, tris, o->pre, n, ray, m, hit, count, tr);
-            n = 0;
-        }
-    }
-    if (n > 0) {
-        tris[n] = tris[n + 1] = tris[n + 2] = -1;
-        rs_tri4_leaf_pre(scene, q, batch, tris, o->pre, n, ray, m, hit, count, tr);
-    }
+    rs_cell_search(scene, leaf_refs(o, leaf), (uint32_t)leaf_count(o, leaf), o->pre, mailbox, s, q, ray, m, hit,
+                   count, tr);
 }
 
 /* Untraced, the search of a leaf is a call of its own: the walk's loop stays small,
  * and empty leaves skip it. */
 static __attribute__((noinline)) void search_leaf_untraced(const rs_octree *o, const rs_scene *scene,
-                                                           const oct_node *leaf, int32_t *mailbox, rs_tri4_ray *q,
+                                                           oct_node leaf, int32_t *mailbox, rs_tri4_ray *q,
                                                            const rs_ray *ray, const rs_methods *m, rs_hit *hit,
                                                            rs_stats *count)
 {
@@ -705,23 +688,23 @@ RS_TWIN bool octree_intersect(const rs_accel *accel, const rs_ray *ray, const rs
     rs_tri4_ray q;
     rs_tri4_begin(&q, ray, m, rs_tame_ray(ray));
     rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
-    int32_t mailbox[OCT_MAILBOX];
-    memset(mailbox, 0xff, sizeof mailbox);
+    int32_t mailbox[RS_MAILBOX_SLOTS];
+    rs_mailbox_clear(mailbox);
     oct_cell c;   /* each field written by walk_next before it is read */
     while (walk_next(&w, &c, &count, tr)) {
         count.node_visits++;
-        const oct_node *leaf = &c.leaf;
+        const oct_node leaf = c.leaf;
         rs_step *s = NULL;
         if (RS_TRACING(tr)) {
             s = record_cell(tr, &w, &c, o);
-            record_prims(s, o->refs + leaf->first, leaf->count);
+            rs_record_cell_prims(s, leaf_refs(o, leaf), (uint32_t)leaf_count(o, leaf));
             search_leaf(o, scene, leaf, s, mailbox, &q, ray, m, hit, &count, tr);
-        } else if (leaf->count > 0) {
+        } else if (leaf != OCT_EMPTY) {
             search_leaf_untraced(o, scene, leaf, mailbox, &q, ray, m, hit, &count);
         }
         /* The next leaf is entered at t_exit: past min_t, it cannot hold a nearer hit. */
         const bool stop = rs_beyond_min_t(c.t_exit, hit->t);
-        if (RS_TRACING(tr)) record_cell_end(tr, s, &c, hit, stop);
+        if (RS_TRACING(tr)) rs_record_cell_end(tr, s, hit, stop, c.exit_axis < 0);
         if (stop) break;
     }
     rs_tri4_end(scene, &q, ray, hit);
@@ -749,7 +732,7 @@ int rs_octree_locate(const rs_octree *o, rs_vec3 P, rs_step *cell, rs_trace *tr)
     for (;;) {
         const int shift = o->max_depth - depth;
         const long c[3] = {K[0] >> shift, K[1] >> shift, K[2] >> shift};
-        const bool leaf = o->nodes[node].count >= 0;
+        const bool leaf = !is_interior(o->nodes[node]);
         rs_step *s = rs_trace_step(tr, "octree.locate");
         rs_step_int(s, "node", node);
         rs_step_int(s, "depth", depth);
@@ -761,21 +744,22 @@ int rs_octree_locate(const rs_octree *o, rs_vec3 P, rs_step *cell, rs_trace *tr)
         rs_step_ints(s, "lattice", K, 3);
         rs_step_bool(s, "leaf", leaf);
         if (leaf) {
-            const oct_node *n = &o->nodes[node];
+            const oct_node n = o->nodes[node];
+            const oct_ref *refs = leaf_refs(o, n);
             rs_step_ints(s, "prims", NULL, 0);
-            for (int k = 0; k < n->count; k++) rs_step_push_int(s, "prims", o->refs[n->first + k].prim);
+            for (int k = 0; k < leaf_count(o, n); k++) rs_step_push_int(s, "prims", refs[k].prim);
             rs_step_bool(cell, "inside", true);
             rs_step_int(cell, "node", node);
             rs_step_int(cell, "depth", depth);
             rs_step_ints(cell, "prims", NULL, 0);
-            for (int k = 0; k < n->count; k++) rs_step_push_int(cell, "prims", o->refs[n->first + k].prim);
+            for (int k = 0; k < leaf_count(o, n); k++) rs_step_push_int(cell, "prims", refs[k].prim);
             return node;
         }
         /* The octant: the point's next bit on each axis (lecture: compare with the middle planes). */
         const int octant = (int)(((K[0] >> (shift - 1)) & 1) | (((K[1] >> (shift - 1)) & 1) << 1) |
                                  (((K[2] >> (shift - 1)) & 1) << 2));
         rs_step_int(s, "octant", octant);
-        node = o->nodes[node].first + octant;
+        node = o->nodes[node] + octant;
         depth++;
     }
 }

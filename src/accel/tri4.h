@@ -282,9 +282,11 @@ RS_TWIN bool rs_tri4_leaf(const rs_scene *scene, rs_tri4_ray *q, const int32_t *
     return found;
 }
 
-/* rs_tri4_leaf for an accelerator that keeps each triangle's rs_edges_pre record
- * (pre[t] for triangle t), with tri_of from rs_tri_of_tame (q's `tame` then needs
- * only rs_tame_ray): a lane comes from one record, a lane without a triangle from a
+/* rs_tri4_leaf for an accelerator that keeps each triangle's rs_edges_pre record:
+ * tri_of[i] is the index in pre of prims[i]'s record, or −1 where rs_tri_of_tame
+ * says −1 (q's `tame` then needs only rs_tame_ray); the records may be in any order
+ * (cell_search.h puts them in the cells' order), the triangle itself is found from
+ * its primitive. A lane comes from one record, a lane without a triangle from a
  * zero record (E_0 = E_1 = 0 make every D_k of edges4 exactly 0, never beyond its
  * bound: sure of nothing, like rs_edges_clear's lane), and the lanes' outcomes are
  * read from the masks, the sure misses all at once: no branch on a lane's index or
@@ -323,7 +325,7 @@ RS_TWIN bool rs_tri4_leaf_pre(const rs_scene *scene, rs_tri4_ray *q, const int32
             const int k = prims[base + l];
             if ((tri & in) & (1u << l)) {
                 if (stats != NULL) stats->prim_tests++;
-                found |= rs_tri4_inside(scene, q, k, tri_of[base + l], ray, hit);
+                found |= rs_tri4_inside(scene, q, k, rs_tri_of(scene, k), ray, hit);
             } else if (rs_accel_try_prim(scene, k, ray, m, hit, stats, tr)) {
                 q->pending = false;
                 found = true;
