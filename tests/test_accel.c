@@ -2,6 +2,7 @@
  * the same primitive and the same t, bit for bit, on seeded random scenes and rays,
  * including axis-aligned rays with ±0 components, rays through vertices and edges,
  * and rays starting inside the boxes. */
+#include "accel_util.h"
 #include "test_util.h"
 
 #include <stdio.h>
@@ -157,12 +158,9 @@ static void compare_on_random_rays(uint64_t seed, int n_spheres, int n_strips, i
         for (int a = 0; a < N_KINDS; a++) {
             rs_hit got;
             rs_accel_intersect(acc[a], &ray, INFINITY, &m, "primary", &got, NULL, NULL);
-            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0 ||
-                memcmp(&got.is.alpha, &want.is.alpha, sizeof got.is.alpha) != 0 ||
-                memcmp(&got.is.beta, &want.is.beta, sizeof got.is.beta) != 0)
-                fail_msg("seed %llu ray %d (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): %s hit prim %d t %.17g, "
-                         "list prim %d t %.17g", (unsigned long long)seed, k, ray.P0.x, ray.P0.y, ray.P0.z, ray.V.x,
-                         ray.V.y, ray.V.z, rs_accel_kind_name(kinds[a]), got.prim, got.t, want.prim, want.t);
+            char what[32];
+            snprintf(what, sizeof what, "seed %llu", (unsigned long long)seed);
+            rs_t_assert_same_hit(&got, &want, rs_accel_kind_name(kinds[a]), what, &ray, k);
         }
         /* Shadow-style queries with a finite t_max must agree too. */
         if (k % 8 == 0) {
@@ -226,17 +224,6 @@ static void ties_at_equal_t_go_to_the_lower_index_everywhere(void **state)
         rs_accel_destroy(acc);
     }
     rs_scene_destroy(scene);
-}
-
-/* The hit of brute force, bit for bit: primitive, t and the barycentric weights. */
-static void assert_same_hit(const rs_hit *got, const rs_hit *want, const char *what, const rs_ray *ray, long k)
-{
-    if (got->prim != want->prim || memcmp(&got->t, &want->t, sizeof got->t) != 0 ||
-        (want->prim >= 0 && (memcmp(&got->is.alpha, &want->is.alpha, sizeof got->is.alpha) != 0 ||
-                             memcmp(&got->is.beta, &want->is.beta, sizeof got->is.beta) != 0)))
-        fail_msg("%s ray %ld (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): bvh prim %d t %.17g alpha %.17g, "
-                 "list prim %d t %.17g alpha %.17g", what, k, ray->P0.x, ray->P0.y, ray->P0.z, ray->V.x, ray->V.y,
-                 ray->V.z, got->prim, got->t, got->is.alpha, want->prim, want->t, want->is.alpha);
 }
 
 /* A wavy height field of (n × n × 2) triangles sharing edges and vertices, scaled
@@ -328,7 +315,7 @@ static void compare_on_grid(int n, double scale, int n_rays, uint64_t seed)
         rs_hit want, got;
         rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
         rs_accel_intersect(bvh, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
-        assert_same_hit(&got, &want, what, &ray, k);
+        rs_t_assert_same_hit(&got, &want, "bvh", what, &ray, k);
         hits += want.prim >= 0;
     }
     /* Below RS_T_EPS everything is "behind": tiny scales agree on missing. */
@@ -393,11 +380,86 @@ static void bvh_matches_brute_force_on_the_bunny(void **state)
         rs_hit want, got;
         rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
         rs_accel_intersect(bvh, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
-        assert_same_hit(&got, &want, "bunny", &ray, k);
+        rs_t_assert_same_hit(&got, &want, "bvh", "bunny", &ray, k);
     }
     rs_accel_destroy(bvh);
     rs_accel_destroy(list);
     rs_scene_destroy(scene);
+}
+
+/* Primitive k is a triangle with a vertex coordinate nonzero and below 1e-18 (far
+ * below the float edge test's 2^-60 ≈ 8.7e-19). */
+static bool has_a_tiny_coordinate(const rs_scene *scene, int k)
+{
+    const rs_prim p = scene->prims[k];
+    if (rs_prim_kind(p) != RS_SHAPE_TRIANGLE) return false;
+    const rs_tri *t = &scene->tris[rs_prim_index(p)];
+    for (int i = 0; i < 3; i++) {
+        const rs_vec3 T = scene->vertices[t->v[i]];
+        const double c[3] = {T.x, T.y, T.z};
+        for (int a = 0; a < 3; a++)
+            if (c[a] != 0.0 && fabs(c[a]) < 1e-18) return true;
+    }
+    return false;
+}
+
+/* The hit is a triangle's, at a point outside it by more than rounding (barycentric
+ * weights below −1e-4 or summing above 1 + 1e-4: far beyond the rounding of a
+ * weight, 1e-7 here for the smallest triangles). */
+static bool outside_its_triangle(const rs_scene *scene, const rs_hit *hit)
+{
+    if (hit->prim < 0 || rs_prim_kind(scene->prims[hit->prim]) != RS_SHAPE_TRIANGLE) return false;
+    return hit->is.alpha < -1e-4 || hit->is.beta < -1e-4 || hit->is.alpha + hit->is.beta > 1 + 1e-4;
+}
+
+/* Triangles out of the float edge test's range among ordinary ones (every third of
+ * the overlap scene's ordinary triangles has a coordinate of 1e-20): each accelerator
+ * decides that per triangle (rs_tri_of_tame), the lecture's test whole for those and
+ * four at a time for the rest, and every one finds brute force's hit, bit for bit, on
+ * rays at the triangles' vertices and edges. */
+static void triangles_out_of_the_float_range_among_others_find_the_hit_of_brute_force(void **state)
+{
+    (void)state;
+    for (uint64_t seed = 51; seed <= 53; seed++) {
+        rs_scene *scene = rs_t_overlap_scene(seed, 4, 120);
+        rs_error err = {0};
+        rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
+        rs_accel *acc[N_KINDS];
+        for (int a = 0; a < N_KINDS; a++) assert_non_null(acc[a] = rs_accel_build(scene, kinds[a], &err));
+        rs_rng rng = {seed * 5};
+        int hits = 0, untame = 0, artefacts = 0;
+        for (int k = 0; k < 6000; k++) {
+            const rs_methods m = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
+            const rs_ray ray = rs_t_ray_at_triangle(scene, &rng, -6, 10, 7);
+            rs_hit want;
+            rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
+            /* A tiny triangle's edge test far from it (its tolerance grows with the
+             * distance over the triangle's size) may accept a point outside it: brute
+             * force's artefact, which a structure that culls by place cannot repeat
+             * (accel_util.h, rs_t_overlap_scene). Such rays are counted, not compared. */
+            if (outside_its_triangle(scene, &want)) {
+                artefacts++;
+                continue;
+            }
+            hits += want.prim >= 0;
+            untame += want.prim >= 0 && has_a_tiny_coordinate(scene, want.prim);
+            char what[32];
+            snprintf(what, sizeof what, "seed %llu", (unsigned long long)seed);
+            for (int a = 0; a < N_KINDS; a++) {
+                rs_hit got;
+                rs_accel_intersect(acc[a], &ray, INFINITY, &m, "primary", &got, NULL, NULL);
+                rs_t_assert_same_hit(&got, &want, rs_accel_kind_name(kinds[a]), what, &ray, k);
+            }
+        }
+        printf("seed %llu: %d hits, %d on triangles out of range, %d rays not compared\n", (unsigned long long)seed,
+               hits, untame, artefacts);
+        assert_true(hits > 6000 / 4);
+        assert_true(untame > 20);   /* the rays do reach the triangles out of range */
+        assert_true(artefacts < 6000 / 200);
+        for (int a = 0; a < N_KINDS; a++) rs_accel_destroy(acc[a]);
+        rs_accel_destroy(list);
+        rs_scene_destroy(scene);
+    }
 }
 
 /* Whole images: byte-identical for every accelerator, on the lesson scenes. */
@@ -468,6 +530,7 @@ int main(void)
         cmocka_unit_test(accelerators_match_brute_force_with_the_other_methods),
         cmocka_unit_test(ties_at_equal_t_go_to_the_lower_index_everywhere),
         cmocka_unit_test(accelerators_match_brute_force_on_a_mesh),
+        cmocka_unit_test(triangles_out_of_the_float_range_among_others_find_the_hit_of_brute_force),
         cmocka_unit_test(bvh_matches_brute_force_on_a_mesh_at_its_vertices_and_edges),
         cmocka_unit_test(bvh_matches_brute_force_at_every_scale),
         cmocka_unit_test(bvh_matches_brute_force_on_the_bunny),

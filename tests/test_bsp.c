@@ -5,7 +5,7 @@
  * planes, ±0 directions, a dist that underflows, every scale, both triangle methods,
  * finite t_max, and a root built on two threads. */
 #define TRACE_DUMP_NAME "test_bsp"
-#include "trace_util.h"
+#include "accel_util.h"
 
 #include <stdio.h>
 #include "../src/accel/accel_int.h"
@@ -338,17 +338,6 @@ static void auto_partition_splits_by_the_scenes_own_planes(void **state)
 
 /* ---- exactness against brute force ----------------------------------------------------- */
 
-/* The hit of brute force, bit for bit: primitive, t and (for triangles) the weights. */
-static void assert_same_hit(const rs_hit *got, const rs_hit *want, const char *what, const rs_ray *ray, int k)
-{
-    if (got->prim != want->prim || memcmp(&got->t, &want->t, sizeof got->t) != 0 ||
-        (want->prim >= 0 && (memcmp(&got->is.alpha, &want->is.alpha, sizeof got->is.alpha) != 0 ||
-                             memcmp(&got->is.beta, &want->is.beta, sizeof got->is.beta) != 0)))
-        fail_msg("%s ray %d (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): bsp prim %d t %.17g, list prim %d t %.17g",
-                 what, k, ray->P0.x, ray->P0.y, ray->P0.z, ray->V.x, ray->V.y, ray->V.z, got->prim, got->t, want->prim,
-                 want->t);
-}
-
 /* Every ray both ways: bsp against list, and every eighth again with a finite t_max
  * (a shadow ray's query). */
 static int compare_ray(const rs_accel *list, const rs_accel *bsp, const rs_methods *m, const rs_ray *ray, int k,
@@ -357,12 +346,12 @@ static int compare_ray(const rs_accel *list, const rs_accel *bsp, const rs_metho
     rs_hit want, got;
     rs_accel_intersect(list, ray, INFINITY, m, "primary", &want, NULL, NULL);
     rs_accel_intersect(bsp, ray, INFINITY, m, "primary", &got, NULL, NULL);
-    assert_same_hit(&got, &want, what, ray, k);
+    rs_t_assert_same_hit(&got, &want, "bsp", what, ray, k);
     if (k % 8 == 0) {
         rs_hit want_s, got_s;
         rs_accel_intersect(list, ray, t_max, m, "shadow", &want_s, NULL, NULL);
         rs_accel_intersect(bsp, ray, t_max, m, "shadow", &got_s, NULL, NULL);
-        assert_same_hit(&got_s, &want_s, what, ray, k);
+        rs_t_assert_same_hit(&got_s, &want_s, "bsp", what, ray, k);
     }
     return want.prim >= 0;
 }
@@ -730,7 +719,7 @@ static void a_root_built_on_two_threads_is_the_same_tree_and_exact(void **state)
             rs_hit ha, hb;
             rs_accel_intersect(a, &ray, INFINITY, &m, "primary", &ha, NULL, NULL);
             rs_accel_intersect(b, &ray, INFINITY, &m, "primary", &hb, NULL, NULL);
-            assert_same_hit(&hb, &ha, "second build", &ray, k);
+            rs_t_assert_same_hit(&hb, &ha, "bsp", "second build", &ray, k);
         }
         assert_true(hits > 2500);
         rs_accel_destroy(a);

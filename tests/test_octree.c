@@ -3,7 +3,7 @@
  * common ancestor, descend), the mailbox, and exactness against brute force on rays
  * along cell boundaries, from inside, with ±0 direction components. */
 #define TRACE_DUMP_NAME "test_octree"
-#include "trace_util.h"
+#include "accel_util.h"
 
 #include <stdio.h>
 #include "../src/accel/accel_int.h"
@@ -312,7 +312,6 @@ static rs_scene *lattice_scene(uint64_t seed)
     return scene;
 }
 
-static double signed_zero(rs_rng *rng) { return rs_rng_uniform(rng) < 0.5 ? -0.0 : 0.0; }
 
 static rs_ray hard_ray(rs_rng *rng, int kind)
 {
@@ -324,7 +323,7 @@ static rs_ray hard_ray(rs_rng *rng, int kind)
     switch (kind % 5) {
     case 0:   /* along a lattice line: edges of cells, of cubes, of triangles */
         r.P0 = rs_v3(lat[0], lat[1], lat[2]);
-        r.V = rs_v3(signed_zero(rng), signed_zero(rng), signed_zero(rng));
+        r.V = rs_v3(rs_t_signed_zero(rng), rs_t_signed_zero(rng), rs_t_signed_zero(rng));
         if (axis == 0) { r.P0.x = sign > 0 ? -1 : 9; r.V.x = sign; }
         if (axis == 1) { r.P0.y = sign > 0 ? -1 : 9; r.V.y = sign; }
         if (axis == 2) { r.P0.z = sign > 0 ? -1 : 9; r.V.z = sign; }
@@ -332,9 +331,9 @@ static rs_ray hard_ray(rs_rng *rng, int kind)
     case 1:   /* in a lattice plane, oblique within it */
         r.P0 = rs_v3(rs_rng_range(rng, -1, 9), rs_rng_range(rng, -1, 9), rs_rng_range(rng, -1, 9));
         r.V = rs_normalize(rs_v3(rs_rng_range(rng, -1, 1), rs_rng_range(rng, -1, 1), rs_rng_range(rng, -1, 1)));
-        if (axis == 0) { r.P0.x = lat[0]; r.V.x = signed_zero(rng); }
-        if (axis == 1) { r.P0.y = lat[1]; r.V.y = signed_zero(rng); }
-        if (axis == 2) { r.P0.z = lat[2]; r.V.z = signed_zero(rng); }
+        if (axis == 0) { r.P0.x = lat[0]; r.V.x = rs_t_signed_zero(rng); }
+        if (axis == 1) { r.P0.y = lat[1]; r.V.y = rs_t_signed_zero(rng); }
+        if (axis == 2) { r.P0.z = lat[2]; r.V.z = rs_t_signed_zero(rng); }
         break;
     case 2:   /* through lattice points, diagonally (corners of 8 cells) */
         r.P0 = rs_v3(lat[0], lat[1], lat[2]);
@@ -395,89 +394,10 @@ static void rays_along_cell_boundaries_find_the_hit_of_brute_force(void **state)
     compare_with_list(5, 3, 10000);
 }
 
-/* Triangles made to test the indexing by exact overlap, on the lattice of [0,8]³ whose
- * planes are the cell boundaries at depth 3: tiny ones (1e-7 to 1e-3 across) at a
- * lattice point, on a lattice edge or in a lattice face; huge ones across the whole
- * root from face to face; ones lying in a lattice plane; ones touching a cell only at
- * a vertex; and a few with a coordinate of 1e-20, out of the float edge test's range
- * (the lecture's test whole for them, four at a time for the others). Every vertex
- * stays within [−1, 9], near the rays (see test_grid.c, overlap_scene). */
-static rs_scene *overlap_scene(uint64_t seed)
-{
-    rs_rng rng = {seed};
-    char *json = malloc(1 << 17);
-    int len = snprintf(json, 1 << 17, "{\"camera\": {\"eye\": [0, 0, 9], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, \"objects\": ["
-                                      "{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [1, 1, 1]},"
-                                      "{\"type\": \"box\", \"min\": [7, 7, 7], \"max\": [8, 8, 8]}");
-    for (int k = 0; k < 150; k++) {
-        double v[3][3];
-        for (;;) {
-            const double L[3] = {(int)(rs_rng_uniform(&rng) * 9), (int)(rs_rng_uniform(&rng) * 9), (int)(rs_rng_uniform(&rng) * 9)};
-            const int axis = (int)(rs_rng_uniform(&rng) * 3);
-            const double size = pow(10.0, rs_rng_range(&rng, -7, -3));
-            for (int c = 0; c < 3; c++)
-                for (int a = 0; a < 3; a++) {
-                    switch (k % 6) {
-                    case 0:   /* tiny, around a lattice point */
-                        v[c][a] = L[a] + rs_rng_range(&rng, -size, size);
-                        break;
-                    case 1:   /* tiny, an edge on a lattice edge along `axis`, the third vertex in a face */
-                        v[c][a] = a == axis ? L[a] + rs_rng_range(&rng, 0.2, 0.8) + rs_rng_range(&rng, -size, size)
-                                : (c == 2 && a == (axis + 1) % 3) ? L[a] + size : L[a];
-                        break;
-                    case 2:   /* huge: across the root, a vertex on each of three of its faces */
-                        v[c][a] = a == (c + axis) % 3 ? 8.0 * (int)(rs_rng_uniform(&rng) * 2) : rs_rng_range(&rng, 0, 8);
-                        break;
-                    case 3:   /* in the lattice plane `axis` = L */
-                        v[c][a] = a == axis ? L[a] : rs_rng_range(&rng, -0.5, 8.5);
-                        break;
-                    case 4:   /* one vertex on a lattice point, the others in the cells around it */
-                        v[c][a] = c == 0 ? L[a] : L[a] + rs_rng_range(&rng, -1, 1);
-                        break;
-                    default:  /* ordinary, with a coordinate of 1e-20 on every third */
-                        v[c][a] = (k % 18 == 5 && a == 0 && c == 0) ? 1e-20 : rs_rng_range(&rng, 0, 8);
-                        break;
-                    }
-                }
-            const rs_vec3 A = rs_v3(v[0][0], v[0][1], v[0][2]), B = rs_v3(v[1][0], v[1][1], v[1][2]),
-                          C = rs_v3(v[2][0], v[2][1], v[2][2]);
-            if (rs_length(rs_cross(rs_sub(B, A), rs_sub(C, A))) > 0.0) break;
-        }
-        len += snprintf(json + len, (size_t)(1 << 17) - (size_t)len,
-                        ",{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}",
-                        v[0][0], v[0][1], v[0][2], v[1][0], v[1][1], v[1][2], v[2][0], v[2][1], v[2][2]);
-    }
-    snprintf(json + len, (size_t)(1 << 17) - (size_t)len, "]}");
-    rs_scene *scene = rs_t_parse_scene(json);
-    free(json);
-    return scene;
-}
-
-/* A ray at a triangle's vertex, an edge's midpoint or a random point of an edge, from
- * anywhere near the root or along an axis. */
-static rs_ray ray_at_triangle(const rs_scene *scene, rs_rng *rng)
-{
-    const rs_tri *t = &scene->tris[(int)(rs_rng_uniform(rng) * scene->n_tris)];
-    const int e = (int)(rs_rng_uniform(rng) * 3);
-    const rs_vec3 A = scene->vertices[t->v[e]], B = scene->vertices[t->v[(e + 1) % 3]];
-    const double w = rs_rng_uniform(rng) < 0.3 ? 0.0 : rs_rng_uniform(rng) < 0.5 ? 0.5 : rs_rng_uniform(rng);
-    const rs_vec3 target = rs_add(rs_scale(A, 1 - w), rs_scale(B, w));
-    rs_ray r;
-    r.P0 = rs_v3(rs_rng_range(rng, -8, 16), rs_rng_range(rng, -8, 16), rs_rng_range(rng, -8, 16));
-    r.V = rs_sub(target, r.P0);
-    if (rs_rng_uniform(rng) < 0.2) {
-        const int a = (int)(rs_rng_uniform(rng) * 3);
-        r.V = rs_v3(a == 0 ? 1 : signed_zero(rng), a == 1 ? 1 : signed_zero(rng), a == 2 ? 1 : signed_zero(rng));
-        r.P0 = rs_sub(target, rs_scale(r.V, 10));
-    }
-    if (rs_length(r.V) == 0.0) r.V = rs_v3(0, 0, 1);
-    return r;
-}
-
 static void compare_overlap_with_list(int depth, int leaf, int n_rays)
 {
     for (uint64_t seed = 41; seed <= 44; seed++) {
-        rs_scene *scene = overlap_scene(seed);
+        rs_scene *scene = rs_t_overlap_scene(seed, 8, 150);
         rs_error err = {0};
         const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, depth, leaf};
         rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
@@ -487,17 +407,14 @@ static void compare_overlap_with_list(int depth, int leaf, int n_rays)
         int hits = 0;
         for (int k = 0; k < n_rays; k++) {
             const rs_methods m = {RS_SPHERE_ALGEBRAIC, k % 4 == 3 ? RS_TRIANGLE_BARYCENTRIC : RS_TRIANGLE_EDGES};
-            const rs_ray ray = k % 3 == 0 ? hard_ray(&rng, k / 3) : ray_at_triangle(scene, &rng);
+            const rs_ray ray = k % 3 == 0 ? hard_ray(&rng, k / 3) : rs_t_ray_at_triangle(scene, &rng, -8, 16, 10);
             rs_hit want, got;
             rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
             rs_accel_intersect(oct, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
             hits += want.prim >= 0;
-            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0 ||
-                (want.prim >= 0 && (memcmp(&got.is.alpha, &want.is.alpha, sizeof got.is.alpha) != 0 ||
-                                    memcmp(&got.is.beta, &want.is.beta, sizeof got.is.beta) != 0)))
-                fail_msg("octree depth %d leaf %d seed %llu ray %d (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): octree "
-                         "prim %d t %.17g, list prim %d t %.17g", depth, leaf, (unsigned long long)seed, k, ray.P0.x,
-                         ray.P0.y, ray.P0.z, ray.V.x, ray.V.y, ray.V.z, got.prim, got.t, want.prim, want.t);
+            char what[64];
+            snprintf(what, sizeof what, "octree depth %d leaf %d seed %llu", depth, leaf, (unsigned long long)seed);
+            rs_t_assert_same_hit(&got, &want, "octree", what, &ray, k);
         }
         assert_true(hits > n_rays / 4);
         rs_accel_destroy(oct);

@@ -82,6 +82,20 @@ static inline long rs_floor_clamp(double x, long first, long last)
 
 static inline rs_vec3 rs_inverse_dir(rs_vec3 V) { return rs_v3(1.0 / V.x, 1.0 / V.y, 1.0 / V.z); }
 
+/* P inside the closed box [lo, hi] (a point on a face is inside). */
+static inline bool rs_box_contains(rs_vec3 lo, rs_vec3 hi, rs_vec3 P)
+{
+    return P.x >= lo.x && P.y >= lo.y && P.z >= lo.z && P.x <= hi.x && P.y <= hi.y && P.z <= hi.z;
+}
+
+/* Adds one ray's counters (kept on the stack while it is cast) to *stats, if any. */
+static inline void rs_stats_add(rs_stats *stats, const rs_stats *ray)
+{
+    if (stats == NULL) return;
+    stats->node_visits += ray->node_visits;
+    stats->prim_tests += ray->prim_tests;
+}
+
 /* Records one `scene.closest` step: candidate k's t and the decision on it. */
 RS_COLD void rs_accel_record_candidate(rs_trace *tr, int k, int object, bool line_hits, double t, bool accepted,
                                        const char *reason, double min_t);

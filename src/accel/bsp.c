@@ -134,14 +134,13 @@ struct rs_bsp {
     int n_general;          /* interior nodes split by a primitive's own plane (auto) */
     bsp_plane *general;     /* their planes, by node u.index */
     int32_t *prims;         /* primitive indices, leaf by leaf */
-    int32_t *tri_of;        /* per slot of prims: its triangle in scene->tris, or −1 */
+    int32_t *tri_of;        /* per slot of prims: its triangle in scene->tris, or −1 (rs_tri_of_tame) */
     long n_refs;
     int32_t *unbounded;     /* primitives without bounds (planes), tested for every ray */
     int n_unbounded;
     int n_bounded;
     rs_vec3 lo, hi;         /* the root cell: the bounded primitives' padded box */
     rs_bsp_planes planes;
-    bool tame_vertices;     /* every vertex within the range of tri4.h's float test */
     double sah_cost;        /* axis: the tree's estimated cost, per ray entering the root */
 };
 
@@ -316,7 +315,7 @@ static double make_leaf(builder *b, long ni, long at, long n, int depth)
         }
         out[j] = p;
     }
-    for (long k = 0; k < n; k++) t->tri_of[t->n_refs + k] = rs_tri_of(b->scene, out[k]);
+    for (long k = 0; k < n; k++) t->tri_of[t->n_refs + k] = rs_tri_of_tame(b->scene, out[k]);
     t->nodes[ni].u.index = (uint32_t)t->n_refs;
     t->nodes[ni].bits = ((uint32_t)n << 3) | BSP_OTHER;
     t->n_refs += n;
@@ -801,7 +800,6 @@ rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err)
             hi[q] = fmaxf(hi[q], b.shi[s][q]);
         }
     }
-    t->tame_vertices = rs_tame_vertices(scene);
     if (t->n_bounded > 0) {
         const long n = t->n_bounded;
         rs_pad_box(&t->lo, &t->hi);
@@ -1040,7 +1038,7 @@ RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
     rs_tri4_ray q;
     int32_t mailbox[BSP_MAILBOX];
     memset(mailbox, 0xff, sizeof mailbox);   /* every slot −1: no primitive */
-    rs_tri4_begin(&q, ray, m, t->tame_vertices && rs_tame_ray(ray));
+    rs_tri4_begin(&q, ray, m, rs_tame_ray(ray));
     rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
     bsp_entry stack[BSP_STACK];
     /* rs_ray_box widens t_out; t_in, three roundings, is widened here. */
@@ -1126,17 +1124,13 @@ RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
         if (RS_TRACING(tr)) record_leaf_end(tr, s, &e, hit);
     }
     rs_tri4_end(scene, &q, ray, hit);
-    if (stats != NULL) {
-        stats->node_visits += count.node_visits;
-        stats->prim_tests += count.prim_tests;
-    }
+    rs_stats_add(stats, &count);
     return hit->prim >= 0;
 }
 
 int rs_bsp_locate(const rs_bsp *t, rs_vec3 P, rs_step *cell, rs_trace *tr)
 {
-    if (t->n_nodes == 0 || P.x < t->lo.x || P.y < t->lo.y || P.z < t->lo.z || P.x > t->hi.x || P.y > t->hi.y ||
-        P.z > t->hi.z) {
+    if (t->n_nodes == 0 || !rs_box_contains(t->lo, t->hi, P)) {
         rs_step_bool(cell, "inside", false);
         return -1;
     }

@@ -53,9 +53,9 @@ struct rs_bvh {
     int n_nodes, n_leaves, depth;
     bvh_node top;           /* slot 0: the root's box and reference; the other slots empty */
     bool tame;              /* the root box lies within ±RS_TAME: the float slab test applies */
-    bool tame_vertices;     /* every vertex coordinate is 0 or within [2^-60, 2^40): see edges4 */
     int32_t *prims;         /* primitive indices, leaf by leaf */
-    int32_t *tri_of;        /* per slot of prims: the triangle's index in scene->tris, or -1 */
+    int32_t *tri_of;        /* per slot of prims: the triangle's index in scene->tris, or −1 (also for a
+                               triangle out of edges4's range: rs_tri_of_tame) */
     int n_prims;
     int32_t *unbounded;     /* primitives without bounds (planes): tested for every ray */
     int n_unbounded;
@@ -452,11 +452,9 @@ rs_bvh *rs_bvh_build(const rs_scene *scene, rs_error *err)
         bvh->tame = true;
         for (int s = 0; s < 6; s++) bvh->tame = bvh->tame && fabsf(bvh->top.box[s][0]) <= RS_TAME;
         for (int k = 0; k < bounded; k++) {
-            const rs_prim p = scene->prims[b.bp[k].index];
             bvh->prims[k] = b.bp[k].index;
-            bvh->tri_of[k] = rs_prim_kind(p) == RS_SHAPE_TRIANGLE ? (int32_t)rs_prim_index(p) : -1;
+            bvh->tri_of[k] = rs_tri_of_tame(scene, b.bp[k].index);
         }
-        bvh->tame_vertices = rs_tame_vertices(scene);
         /* Shrink the nodes to their number, so that the memory reported is the memory held. */
         if (bvh->n_nodes == 0) {
             free(bvh->nodes);
@@ -573,7 +571,7 @@ static void prepare_ray(const rs_bvh *bvh, const rs_ray *ray, bvh_ray *r)
     prepare_axis(r, 1, ray->P0.y, ray->V.y);
     prepare_axis(r, 2, ray->P0.z, ray->V.z);
     r->wide = tame && bvh->tame;
-    r->edges = tame && bvh->tame_vertices;
+    r->edges = tame;
 }
 
 static inline const float *row(const bvh_node *node, ptrdiff_t offset)
@@ -848,10 +846,7 @@ RS_TWIN bool bvh_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
         if (RS_TRACING(tr)) tcur = tstack[top];
     }
     rs_tri4_end(scene, &q, ray, hit);
-    if (stats != NULL) {
-        stats->node_visits += count.node_visits;
-        stats->prim_tests += count.prim_tests;
-    }
+    rs_stats_add(stats, &count);
     return hit->prim >= 0;
 }
 

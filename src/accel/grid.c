@@ -524,8 +524,7 @@ bool rs_grid_walk_next(rs_grid_walk *w, rs_grid_cell *cell, rs_trace *tr) { retu
 
 int rs_grid_locate(const rs_grid *g, rs_vec3 P, rs_step *cell, rs_trace *tr)
 {
-    if (g->n_cells == 0 || P.x < g->lo.x || P.y < g->lo.y || P.z < g->lo.z || P.x > g->hi.x || P.y > g->hi.y ||
-        P.z > g->hi.z) {
+    if (g->n_cells == 0 || !rs_box_contains(g->lo, g->hi, P)) {
         rs_step_bool(cell, "inside", false);
         return -1;
     }
@@ -612,10 +611,7 @@ RS_TWIN bool grid_intersect(const rs_accel *accel, const rs_ray *ray, const rs_m
         if (stop) break;
     }
     rs_tri4_end(scene, &q, ray, hit);
-    if (stats != NULL) {
-        stats->node_visits += count.node_visits;
-        stats->prim_tests += count.prim_tests;
-    }
+    rs_stats_add(stats, &count);
     return hit->prim >= 0;
 }
 

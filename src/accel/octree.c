@@ -708,17 +708,13 @@ RS_TWIN bool octree_intersect(const rs_accel *accel, const rs_ray *ray, const rs
         if (stop) break;
     }
     rs_tri4_end(scene, &q, ray, hit);
-    if (stats != NULL) {
-        stats->node_visits += count.node_visits;
-        stats->prim_tests += count.prim_tests;
-    }
+    rs_stats_add(stats, &count);
     return hit->prim >= 0;
 }
 
 int rs_octree_locate(const rs_octree *o, rs_vec3 P, rs_step *cell, rs_trace *tr)
 {
-    if (o->n_nodes == 0 || P.x < o->lo.x || P.y < o->lo.y || P.z < o->lo.z || P.x > o->hi.x || P.y > o->hi.y ||
-        P.z > o->hi.z) {
+    if (o->n_nodes == 0 || !rs_box_contains(o->lo, o->hi, P)) {
         rs_step_bool(cell, "inside", false);
         return -1;
     }

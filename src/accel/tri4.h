@@ -36,17 +36,6 @@ static inline bool rs_tame_dir(double v)
     return (a == 0.0) | ((a >= 0x1p-64) & (a < 0x1p20));
 }
 
-/* Every vertex of the scene tame: computed once, at build. */
-static inline bool rs_tame_vertices(const rs_scene *scene)
-{
-    bool tame = true;
-    for (int v = 0; v < scene->n_vertices; v++) {
-        const rs_vec3 T = scene->vertices[v];
-        tame = tame && rs_tame_point(T.x) && rs_tame_point(T.y) && rs_tame_point(T.z);
-    }
-    return tame;
-}
-
 /* The edge test without its square roots, four triangles at a time in float.
  * rs_triangle_intersect's edge test (triangle.c, inside_by_edges) accepts P when
  * its three signs of t·(V·N1_k) agree, N1_k = normalize(c_k) and
@@ -185,7 +174,8 @@ static inline bool rs_tame_ray(const rs_ray *ray)
            rs_tame_dir(ray->V.y) & rs_tame_dir(ray->V.z);
 }
 
-/* tame: the ray and the scene's vertices are (rs_tame_ray, rs_tame_vertices). */
+/* tame: the ray is (rs_tame_ray). A triangle out of range is kept from the float test
+ * by its tri_of −1 (rs_tri_of_tame), one triangle at a time. */
 static inline void rs_tri4_begin(rs_tri4_ray *q, const rs_ray *ray, const rs_methods *m, bool tame)
 {
     q->on = tame && m->triangle == RS_TRIANGLE_EDGES;
