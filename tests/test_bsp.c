@@ -310,7 +310,7 @@ static void auto_partition_splits_by_the_scenes_own_planes(void **state)
 {
     (void)state;
     rs_scene *scene = rs_t_parse_scene(room);
-    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AUTO, 0, 0};
+    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AUTO, 0, 0, 0};
     rs_hit hit;
     /* Straight down through the middle: the triangle at z = 0 first (t = 10). */
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_BSP, &opt, (rs_ray){{0, 0, 10}, {0, 0, -1}}, &hit);
@@ -368,7 +368,7 @@ static void compare_with(const rs_scene *scene, rs_bsp_planes planes, rs_methods
                          const rs_vec3 *aim, int n_aim)
 {
     rs_error err = {0};
-    const rs_accel_options opt = {{0, 0, 0}, planes, 0, 0};
+    const rs_accel_options opt = {{0, 0, 0}, planes, 0, 0, 0};
     rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
     rs_accel *bsp = rs_accel_build_with(scene, RS_ACCEL_BSP, &opt, &err);
     assert_non_null(bsp);
@@ -574,7 +574,7 @@ static void rays_in_and_on_the_split_planes_find_the_hit_of_brute_force(void **s
     rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
     for (int planes = 0; planes < 2; planes++) {
         const rs_methods m = {RS_SPHERE_ALGEBRAIC, planes ? RS_TRIANGLE_BARYCENTRIC : RS_TRIANGLE_EDGES};
-        const rs_accel_options opt = {{0, 0, 0}, planes ? RS_BSP_AUTO : RS_BSP_AXIS, 0, 0};
+        const rs_accel_options opt = {{0, 0, 0}, planes ? RS_BSP_AUTO : RS_BSP_AXIS, 0, 0, 0};
         rs_accel *bsp = rs_accel_build_with(scene, RS_ACCEL_BSP, &opt, &err);
         assert_non_null(bsp);
         rs_rng rng = {500 + (uint64_t)planes};
@@ -646,7 +646,7 @@ static void a_mesh_at_every_scale_finds_the_hit_of_brute_force(void **state)
         rs_error err = {0};
         rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
         for (int planes = 0; planes < 2; planes++) {
-            const rs_accel_options opt = {{0, 0, 0}, planes ? RS_BSP_AUTO : RS_BSP_AXIS, 0, 0};
+            const rs_accel_options opt = {{0, 0, 0}, planes ? RS_BSP_AUTO : RS_BSP_AXIS, 0, 0, 0};
             rs_accel *bsp = rs_accel_build_with(scene, RS_ACCEL_BSP, &opt, &err);
             char what[64];
             snprintf(what, sizeof what, "%s scale %g", planes ? "auto" : "axis", scales[q]);
@@ -687,7 +687,7 @@ static void a_root_built_on_two_threads_is_the_same_tree_and_exact(void **state)
     const rs_methods m = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
     rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
     for (int planes = 0; planes < 2; planes++) {
-        const rs_accel_options opt = {{0, 0, 0}, planes ? RS_BSP_AUTO : RS_BSP_AXIS, 0, 0};
+        const rs_accel_options opt = {{0, 0, 0}, planes ? RS_BSP_AUTO : RS_BSP_AXIS, 0, 0, 0};
         rs_accel *a = rs_accel_build_with(scene, RS_ACCEL_BSP, &opt, &err), *b = rs_accel_build_with(scene, RS_ACCEL_BSP, &opt, &err);
         assert_non_null(a);
         assert_non_null(b);
@@ -745,7 +745,7 @@ static void the_mailbox_tests_each_primitive_once_per_ray(void **state)
         /* Grazing rays cross many leaves holding the same triangles. */
         const rs_vec3 P0 = rs_v3(rs_rng_range(&rng, -2, 2), rs_rng_range(&rng, -2, 2), rs_rng_range(&rng, 0.05, 0.4));
         rs_hit hit;
-        const rs_accel_options opt = {{0, 0, 0}, (k % 2) ? RS_BSP_AUTO : RS_BSP_AXIS, 0, 0};
+        const rs_accel_options opt = {{0, 0, 0}, (k % 2) ? RS_BSP_AUTO : RS_BSP_AXIS, 0, 0, 0};
         cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_BSP, &opt, (rs_ray){P0, rs_normalize(rs_sub(T, P0))}, &hit);
         bool *tested = calloc((size_t)scene->n_prims, sizeof *tested);
         const int slots = (int)rs_t_num(cJSON_GetObjectItemCaseSensitive(doc, "accel_info"), "mailbox_slots");

@@ -12,7 +12,7 @@
 static rs_accel *build(const rs_scene *scene, int nx, int ny, int nz)
 {
     rs_error err = {0};
-    rs_accel_options opt = {{nx, ny, nz}, RS_BSP_AXIS, 0, 0};
+    rs_accel_options opt = {{nx, ny, nz}, RS_BSP_AXIS, 0, 0, 0};
     rs_accel *a = rs_accel_build_with(scene, RS_ACCEL_GRID, &opt, &err);
     if (a == NULL) fail_msg("grid %d,%d,%d: %s", nx, ny, nz, err.msg);
     return a;
@@ -95,7 +95,7 @@ static void grid_walks_the_cells_the_ray_crosses_in_order_and_stops_at_the_hit(v
 {
     (void)state;
     rs_scene *scene = rs_t_parse_scene(walk_json);
-    const rs_accel_options opt = {{4, 4, 1}, RS_BSP_AXIS, 0, 0};
+    const rs_accel_options opt = {{4, 4, 1}, RS_BSP_AXIS, 0, 0, 0};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_GRID, &opt, (rs_ray){{-1, 0.25, 0.5}, {1, 0.5, 0}}, &hit);
     assert_int_equal(hit.prim, 0);
@@ -111,7 +111,7 @@ static void a_negative_zero_component_walks_the_same_cells(void **state)
 {
     (void)state;
     rs_scene *scene = rs_t_parse_scene(walk_json);
-    const rs_accel_options opt = {{4, 4, 1}, RS_BSP_AXIS, 0, 0};
+    const rs_accel_options opt = {{4, 4, 1}, RS_BSP_AXIS, 0, 0, 0};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_GRID, &opt, (rs_ray){{-1, 0.25, 0.5}, {1, 0.5, -0.0}}, &hit);
     assert_int_equal(hit.prim, 0);
@@ -130,7 +130,7 @@ static void a_ray_starting_inside_begins_in_its_own_cell(void **state)
 {
     (void)state;
     rs_scene *scene = rs_t_parse_scene(walk_json);
-    const rs_accel_options opt = {{4, 4, 1}, RS_BSP_AXIS, 0, 0};
+    const rs_accel_options opt = {{4, 4, 1}, RS_BSP_AXIS, 0, 0, 0};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_GRID, &opt, (rs_ray){{1.5, 1.25, 0.5}, {-0.0, 1, 0}}, &hit);
     assert_int_equal(hit.prim, 0);
@@ -316,7 +316,7 @@ static void a_too_fine_grid_res_is_a_usage_error(void **state)
     (void)state;
     rs_scene *scene = rs_t_parse_scene(walk_json);
     rs_error err = {0};
-    const rs_accel_options opt = {{4096, 4096, 2}, RS_BSP_AXIS, 0, 0};
+    const rs_accel_options opt = {{4096, 4096, 2}, RS_BSP_AXIS, 0, 0, 0};
     assert_null(rs_accel_build_with(scene, RS_ACCEL_GRID, &opt, &err));
     assert_int_equal(err.status, 2);
     assert_string_equal(err.msg, "--grid-res 4096,4096,2 is 33554432 cells, more than the 16777216 allowed");

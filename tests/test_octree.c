@@ -36,7 +36,7 @@ static void octree_walks_leaf_to_neighbour_through_the_common_ancestor(void **st
 {
     (void)state;
     rs_scene *scene = rs_t_parse_scene(three_boxes);
-    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
+    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1, 0};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_OCTREE, &opt, (rs_ray){{-1, 0.9, 0.9}, {1, 0, 0}}, &hit);
     assert_int_equal(hit.prim, -1);
@@ -84,7 +84,7 @@ static void octree_stops_in_the_leaf_holding_the_hit(void **state)
 {
     (void)state;
     rs_scene *scene = rs_t_parse_scene(three_boxes);
-    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
+    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1, 0};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_OCTREE, &opt, (rs_ray){{-1, 0.6, 0.6}, {1, -0.0, 0}}, &hit);
     assert_int_equal(hit.prim, 2);
@@ -106,7 +106,7 @@ static void a_ray_from_inside_starts_in_its_own_leaf(void **state)
 {
     (void)state;
     rs_scene *scene = rs_t_parse_scene(three_boxes);
-    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
+    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1, 0};
     rs_hit hit;
     cJSON *doc = rs_t_trace_ray_with(scene, RS_ACCEL_OCTREE, &opt, (rs_ray){{3.75, 3.75, 1}, {-0.0, 0.0, -1}}, &hit);
     assert_int_equal(hit.prim, -1);
@@ -133,7 +133,7 @@ static void locate_descends_octant_by_octant(void **state)
 {
     (void)state;
     rs_scene *scene = rs_t_parse_scene(three_boxes);
-    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
+    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1, 0};
     rs_error err = {0};
     rs_accel *o = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err);
     rs_trace *tr = rs_trace_create(100);
@@ -191,7 +191,7 @@ static rs_accel *corner_boxes_and(const char *triangle, rs_scene **scene)
              "{\"type\": \"triangle\", \"vertices\": %s}]}",
              triangle);
     *scene = rs_t_parse_scene(json);
-    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1};
+    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 2, 1, 0};
     rs_error err = {0};
     rs_accel *o = rs_accel_build_with(*scene, RS_ACCEL_OCTREE, &opt, &err);
     assert_non_null(o);
@@ -244,7 +244,7 @@ static void a_primitive_spanning_leaves_is_tested_once_per_ray(void **state)
         "{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [8, 0.5, 0.5]},"
         "{\"type\": \"sphere\", \"center\": [1, 7, 7], \"radius\": 1},"
         "{\"type\": \"sphere\", \"center\": [7, 7, 7], \"radius\": 1}]}");
-    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 3, 1};
+    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 3, 1, 0};
     rs_error err = {0};
     rs_accel *o = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err);
     const rs_methods m = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
@@ -266,7 +266,7 @@ static void octree_options_out_of_range_are_usage_errors(void **state)
     (void)state;
     rs_scene *scene = rs_t_parse_scene(three_boxes);
     rs_error err = {0};
-    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 17, 0};
+    const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 17, 0, 0};
     assert_null(rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err));
     assert_int_equal(err.status, 2);
     assert_string_equal(err.msg, "octree depth wants 1 to 16 and leaf size 1 to 1000000, got 17 and 8");
@@ -359,7 +359,7 @@ static void compare_with_list(int depth, int leaf, int n_rays)
     for (uint64_t seed = 21; seed <= 24; seed++) {
         rs_scene *scene = lattice_scene(seed);
         rs_error err = {0};
-        const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, depth, leaf};
+        const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, depth, leaf, 0};
         rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
         rs_accel *oct = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err);
         assert_non_null(oct);
@@ -399,7 +399,7 @@ static void compare_overlap_with_list(int depth, int leaf, int n_rays)
     for (uint64_t seed = 41; seed <= 44; seed++) {
         rs_scene *scene = rs_t_overlap_scene(seed, 8, 150);
         rs_error err = {0};
-        const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, depth, leaf};
+        const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, depth, leaf, 0};
         rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
         rs_accel *oct = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err);
         assert_non_null(oct);
@@ -419,6 +419,56 @@ static void compare_overlap_with_list(int depth, int leaf, int n_rays)
         assert_true(hits > n_rays / 4);
         rs_accel_destroy(oct);
         rs_accel_destroy(list);
+        rs_scene_destroy(scene);
+    }
+}
+
+/* The trace of one ray (or, with locate, of one point's descent), as text. */
+static char *traced_text(const rs_accel *accel, const rs_ray *ray, bool locate)
+{
+    const rs_methods m = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
+    rs_trace *tr = rs_trace_create(100000);
+    rs_accel_describe(accel, rs_step_obj(rs_trace_header(tr), "accel_info"));
+    rs_hit hit;
+    rs_error err = {0};
+    if (locate) rs_accel_locate(accel, ray->P0, NULL, tr, &err);
+    else rs_accel_intersect(accel, ray, INFINITY, &m, "primary", &hit, NULL, tr);
+    char *text = rs_trace_print(tr);
+    rs_trace_destroy(tr);
+    return text;
+}
+
+/* A root whose octants are built on two threads (octree_fork_min 1: any root that
+ * splits) is the one-thread tree byte for byte: the same node numbers, leaves and
+ * references, so every ray's trace, octree.cell by octree.cell, and every point's
+ * descent are the same text. */
+static void a_root_built_on_two_threads_is_the_one_thread_tree(void **state)
+{
+    (void)state;
+    for (uint64_t seed = 61; seed <= 62; seed++) {
+        rs_scene *scene = rs_t_overlap_scene(seed, 8, 150);
+        rs_error err = {0};
+        for (int leaf = 1; leaf <= 8; leaf += 7) {
+            const rs_accel_options one = {{0, 0, 0}, RS_BSP_AXIS, 0, leaf, -1}, two = {{0, 0, 0}, RS_BSP_AXIS, 0, leaf, 1};
+            rs_accel *a = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &one, &err);
+            rs_accel *b = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &two, &err);
+            assert_non_null(a);
+            assert_non_null(b);
+            rs_rng rng = {seed * 3};
+            int cells = 0;
+            for (int k = 0; k < 300; k++) {
+                const rs_ray ray = k % 2 == 0 ? hard_ray(&rng, k / 2) : rs_t_ray_at_triangle(scene, &rng, -8, 16, 10);
+                char *ta = traced_text(a, &ray, k % 10 == 9), *tb = traced_text(b, &ray, k % 10 == 9);
+                if (strcmp(ta, tb) != 0) fail_msg("seed %llu leaf %d ray %d: the traces differ", (unsigned long long)seed, leaf, k);
+                for (const char *at = ta; (at = strstr(at, "octree.cell")) != NULL; at++) cells++;
+                free(ta);
+                free(tb);
+            }
+            printf("seed %llu leaf %d: %d leaves walked\n", (unsigned long long)seed, leaf, cells);
+            assert_true(cells > 500);   /* the rays do walk the tree */
+            rs_accel_destroy(a);
+            rs_accel_destroy(b);
+        }
         rs_scene_destroy(scene);
     }
 }
@@ -443,7 +493,7 @@ static void the_edge_method_finds_the_hit_of_brute_force_too(void **state)
     for (uint64_t seed = 21; seed <= 22; seed++) {
         rs_scene *scene = lattice_scene(seed);
         rs_error err = {0};
-        const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 3, 1};
+        const rs_accel_options opt = {{0, 0, 0}, RS_BSP_AXIS, 3, 1, 0};
         rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
         rs_accel *oct = rs_accel_build_with(scene, RS_ACCEL_OCTREE, &opt, &err);
         const rs_methods m = {RS_SPHERE_GEOMETRIC, RS_TRIANGLE_EDGES};
@@ -478,6 +528,7 @@ int main(void)
         cmocka_unit_test(rays_along_cell_boundaries_find_the_hit_of_brute_force),
         cmocka_unit_test(triangles_touching_leaves_at_a_vertex_edge_or_face_find_the_hit_of_brute_force),
         cmocka_unit_test(the_edge_method_finds_the_hit_of_brute_force_too),
+        cmocka_unit_test(a_root_built_on_two_threads_is_the_one_thread_tree),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -63,7 +63,8 @@ rs_accel *rs_accel_build_with(const rs_scene *scene, rs_accel_kind kind, const r
     if (kind == RS_ACCEL_GRID) ok = (accel->grid = rs_grid_build(scene, opt->grid_res, err)) != NULL;
     if (kind == RS_ACCEL_BSP) ok = (accel->bsp = rs_bsp_build(scene, opt->bsp_planes, err)) != NULL;
     if (kind == RS_ACCEL_OCTREE)
-        ok = (accel->octree = rs_octree_build(scene, opt->octree_max_depth, opt->octree_leaf_prims, err)) != NULL;
+        ok = (accel->octree = rs_octree_build(scene, opt->octree_max_depth, opt->octree_leaf_prims,
+                                              opt->octree_fork_min, err)) != NULL;
     accel->build_ms = now_ms() - start;
     if (!ok) {
         rs_accel_destroy(accel);

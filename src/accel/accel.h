@@ -49,6 +49,8 @@ typedef struct rs_accel_options {
     rs_bsp_planes bsp_planes; /* bsp: which planes split the space */
     int octree_max_depth;     /* octree: deepest level (root 0); 0: the default, 10 */
     int octree_leaf_prims;    /* octree: a cell holding at most this many is a leaf; 0: the default, 8 */
+    int octree_fork_min;      /* octree: a root holding at least this many primitives builds its octants
+                                 on two threads (the same tree); 0: the default, 4096; −1: never */
 } rs_accel_options;
 
 /* Builds the structure over the scene's primitives. Returns NULL and fills err

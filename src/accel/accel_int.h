@@ -205,7 +205,7 @@ size_t rs_bsp_memory(const rs_bsp *t);
 /* octree.c: an octree walked leaf to neighbouring leaf. max_depth 0 and leaf_prims
  * 0 ask for the defaults (10 and 8). NULL with err (status 2) for values out of
  * range, (status 1) when out of memory. */
-rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims, rs_error *err);
+rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims, int fork_min, rs_error *err);
 void rs_octree_destroy(rs_octree *o);
 bool rs_octree_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m,
                          rs_hit *hit, rs_stats *stats, rs_trace *tr);

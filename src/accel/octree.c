@@ -42,6 +42,9 @@
  *    the walk's loop stays small.
  *  - Nodes are one int32_t each (8 siblings in half a cache line); an empty leaf is
  *    known from its node alone, a nonempty one's count heads its primitives.
+ *  - A root holding 4096 primitives or more builds its octants on two threads, in two
+ *    runs of about equal counts, and joins them into the very tree (node numbers and
+ *    all) that one thread builds: see build_octants_on_two_threads.
  *  - Mailbox and exactness as in the grid (grid.c): a 64-slot direct-mapped table of
  *    recent primitive ids on the stack; the walk stops after the leaf whose exit is at
  *    or beyond min_t. */
@@ -50,12 +53,14 @@
 #include "tri4.h"
 #include "tribox.h"
 
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define OCT_DEFAULT_DEPTH 10
 #define OCT_MAX_DEPTH 16
 #define OCT_DEFAULT_LEAF 8
+#define OCT_DEFAULT_FORK_MIN 4096   /* a root with this many primitives builds its octants on two threads */
 #define OCT_MAX_REFS (1L << 26)
 
 /* A leaf's primitives are rs_cell_refs (cell_search.h), after a header slot whose
@@ -114,6 +119,7 @@ typedef struct builder {
     long arena_top, arena_cap;
     int cap_nodes;
     long cap_refs;
+    int fork_min;             /* a root holding this many or more builds its octants on two threads */
     bool oom, full;
 } builder;
 
@@ -183,6 +189,9 @@ static void make_leaf(builder *b, int ni, long at, int n, int depth)
     if (n > o->max_leaf) o->max_leaf = n;
     if (depth > o->depth) o->depth = depth;
 }
+
+static void build_octants_on_two_threads(builder *b, int first, long lists, int n, const int count[8],
+                                         const long c[3]);
 
 /* Builds node ni, the cell at depth `depth` with coordinates c, over the n slots at
  * arena offset `at`. */
@@ -262,14 +271,159 @@ static void build_node(builder *b, int ni, long at, int n, int depth, const long
     const int first = new_nodes(b, 8);
     if (first < 0) return;
     o->nodes[ni] = first;
-    for (int q = 0; q < 8 && !b->oom; q++) {
-        const long cc[3] = {(2 * c[0]) + (q & 1), (2 * c[1]) + ((q >> 1) & 1), (2 * c[2]) + ((q >> 2) & 1)};
-        build_node(b, first + q, lists + ((long)q * n), count[q], depth + 1, cc);
+    if (depth == 0 && b->fork_min > 0 && n >= b->fork_min) {
+        build_octants_on_two_threads(b, first, lists, n, count, c);
+    } else {
+        for (int q = 0; q < 8 && !b->oom; q++) {
+            const long cc[3] = {(2 * c[0]) + (q & 1), (2 * c[1]) + ((q >> 1) & 1), (2 * c[2]) + ((q >> 2) & 1)};
+            build_node(b, first + q, lists + ((long)q * n), count[q], depth + 1, cc);
+        }
     }
     b->arena_top = lists;
 }
 
-rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims, rs_error *err)
+/* ---- a large root's octants on two threads ----
+ * The octants from `from` to 7 go to a job with its own arena, nodes and refs (a copy
+ * of the octree's constants in `part`); this thread builds octants 0 .. from − 1 as
+ * usual, then appends the job's nodes and refs after its own. Built one after the
+ * other, the octants' subtrees take the same places: octant `from`'s first block of
+ * children comes right after the last of octant from − 1's, and so do its leaves'
+ * slots. So the tree, its node numbers and its refs are those of the one-thread build,
+ * byte for byte (below OCT_MAX_REFS, which each part checks alone). */
+typedef struct oct_job {
+    builder b;
+    rs_octree part;     /* its nodes: 0 .. 7 − from stand for octants from .. 7, then their subtrees */
+    int from, n;        /* octant q's list is at (q − from)·n in its arena */
+    int count[8];
+    long c[3];          /* the root's coordinates: 0, 0, 0 */
+} oct_job;
+
+static void *run_job(void *arg)
+{
+    oct_job *j = arg;
+    for (int q = j->from; q < 8 && !j->b.oom; q++) {
+        const long cc[3] = {(2 * j->c[0]) + (q & 1), (2 * j->c[1]) + ((q >> 1) & 1), (2 * j->c[2]) + ((q >> 2) & 1)};
+        build_node(&j->b, q - j->from, (long)(q - j->from) * j->n, j->count[q], 1, cc);
+    }
+    return NULL;
+}
+
+static bool start_job(const builder *b, oct_job *j, int from, long lists, int n, const int count[8], const long c[3])
+{
+    memset(j, 0, sizeof *j);
+    const int octants = 8 - from;
+    j->part = *b->oct;
+    j->part.nodes = NULL;
+    j->part.node_block = NULL;
+    j->part.refs = NULL;
+    j->part.pre = NULL;
+    j->part.unbounded = NULL;
+    j->part.n_nodes = j->part.n_leaves = j->part.n_empty = j->part.depth = j->part.max_leaf = 0;
+    j->part.n_refs = j->part.n_listed = 0;
+    j->b = *b;
+    j->b.oct = &j->part;
+    j->from = from;
+    j->n = n;
+    memcpy(j->count, count, sizeof j->count);
+    memcpy(j->c, c, sizeof j->c);
+    long listed = 0;
+    for (int q = from; q < 8; q++) listed += count[q];
+    j->b.arena_cap = 2L * octants * n;
+    j->b.arena = malloc((size_t)j->b.arena_cap * sizeof *j->b.arena);
+    j->b.cap_nodes = octants + (int)(listed / 2) + 8;
+    j->part.nodes = malloc((size_t)j->b.cap_nodes * sizeof *j->part.nodes);
+    j->b.cap_refs = (2 * listed) + 1;
+    j->part.refs = malloc((size_t)j->b.cap_refs * sizeof *j->part.refs);
+    if (j->b.arena == NULL || j->part.nodes == NULL || j->part.refs == NULL) return false;
+    memcpy(j->b.arena, b->arena + lists + ((long)from * n), (size_t)octants * (size_t)n * sizeof *j->b.arena);
+    j->b.arena_top = (long)octants * n;
+    j->part.refs[0].prim = 0;   /* its own empty header, never copied: its empty leaves are OCT_EMPTY too */
+    j->part.refs[0].tri = -1;
+    j->part.n_refs = 1;
+    return new_nodes(&j->b, octants) == 0;
+}
+
+static void free_job(oct_job *j)
+{
+    free(j->b.arena);
+    free(j->part.nodes);
+    free(j->part.refs);
+}
+
+/* Appends the job's nodes and refs to b's octree: its node L < 8 − from is octant
+ * from + L (node first + from + L), the others follow b's; a node's first child and a
+ * leaf's header move with them. */
+static void merge_job(builder *b, int first, const oct_job *j)
+{
+    rs_octree *o = b->oct;
+    const rs_octree *p = &j->part;
+    const int octants = 8 - j->from;
+    const int node_base = o->n_nodes - octants;     /* job node L ≥ octants: node_base + L */
+    const long ref_base = o->n_refs - 1;            /* job slot h ≥ 1: ref_base + h */
+    if (new_nodes(b, p->n_nodes - octants) < 0) return;
+    if (o->n_refs + p->n_refs - 1 > b->cap_refs) {
+        oct_ref *grown = realloc(o->refs, (size_t)(o->n_refs + p->n_refs - 1) * sizeof *grown);
+        if (grown == NULL) {
+            b->oom = true;
+            return;
+        }
+        o->refs = grown;
+        b->cap_refs = o->n_refs + p->n_refs - 1;
+    }
+    for (int L = 0; L < p->n_nodes; L++) {
+        oct_node v = p->nodes[L];
+        if (is_interior(v)) v += node_base;
+        else if (v != OCT_EMPTY) v = ~(oct_node)(~v + ref_base);
+        o->nodes[L < octants ? first + j->from + L : node_base + L] = v;
+    }
+    memcpy(o->refs + o->n_refs, p->refs + 1, (size_t)(p->n_refs - 1) * sizeof *o->refs);
+    o->n_refs += p->n_refs - 1;
+    o->n_listed += p->n_listed;
+    o->n_leaves += p->n_leaves;
+    o->n_empty += p->n_empty;
+    if (p->depth > o->depth) o->depth = p->depth;
+    if (p->max_leaf > o->max_leaf) o->max_leaf = p->max_leaf;
+}
+
+/* The root's octants, split in two runs of about equal counts: 0 .. from − 1 here,
+ * from .. 7 on a second thread (or here after the first run, when no thread starts:
+ * the same tree either way). */
+static void build_octants_on_two_threads(builder *b, int first, long lists, int n, const int count[8], const long c[3])
+{
+    long total = 0, below = 0, best = -1;
+    for (int q = 0; q < 8; q++) total += count[q];
+    int from = 4;
+    for (int q = 1; q < 8; q++) {
+        below += count[q - 1];
+        const long gap = labs((2 * below) - total);
+        if (best < 0 || gap < best) {
+            best = gap;
+            from = q;
+        }
+    }
+    oct_job *j = malloc(sizeof *j);
+    if (j == NULL || !start_job(b, j, from, lists, n, count, c)) {
+        if (j != NULL) free_job(j);
+        free(j);
+        b->oom = true;
+        return;
+    }
+    pthread_t thread;
+    const bool threaded = pthread_create(&thread, NULL, run_job, j) == 0;
+    for (int q = 0; q < from && !b->oom; q++) {
+        const long cc[3] = {(2 * c[0]) + (q & 1), (2 * c[1]) + ((q >> 1) & 1), (2 * c[2]) + ((q >> 2) & 1)};
+        build_node(b, first + q, lists + ((long)q * n), count[q], 1, cc);
+    }
+    if (threaded) pthread_join(thread, NULL);
+    else run_job(j);
+    b->oom = b->oom || j->b.oom;
+    b->full = b->full || j->b.full;
+    if (!b->oom) merge_job(b, first, j);
+    free_job(j);
+    free(j);
+}
+
+rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims, int fork_min, rs_error *err)
 {
     if (max_depth == 0) max_depth = OCT_DEFAULT_DEPTH;
     if (leaf_prims == 0) leaf_prims = OCT_DEFAULT_LEAF;
@@ -283,6 +437,7 @@ rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims,
     memset(&b, 0, sizeof b);
     b.oct = o;
     b.scene = scene;
+    b.fork_min = fork_min == 0 ? OCT_DEFAULT_FORK_MIN : fork_min;
     const size_t np = (size_t)(scene->n_prims > 0 ? scene->n_prims : 1);
     b.plo = malloc(np * sizeof *b.plo);
     b.phi = malloc(np * sizeof *b.phi);
