@@ -90,7 +90,7 @@
  * only cost is this branch. With RS_NO_TRACE it is the constant 0, so the compiler
  * removes every recording block. */
 #ifdef RS_NO_TRACE
-#  define RS_TRACING(tr) 0
+#  define RS_TRACING(tr) ((void)(tr), 0)
 #else
 #  define RS_TRACING(tr) __builtin_expect((tr) != NULL, 0)
 #endif
