@@ -16,6 +16,7 @@ bool rs_camera_setup(rs_camera *cam)
     if (!(rs_length(side) > 1e-9)) return false;
     cam->right = rs_normalize(side);
     cam->up_ = rs_cross(cam->right, cam->towards);
+    cam->tan_theta = tan(cam->half_angle * (RS_PI / 180.0));
     return true;
 }
 
@@ -23,7 +24,7 @@ rs_ray rs_camera_ray_at(const rs_camera *cam, int W, int H, double x, double y, 
 {
     const rs_vec3 P0 = cam->eye;
     const double d = cam->distance;
-    const double tan_theta = tan(cam->half_angle * (RS_PI / 180.0));
+    const double tan_theta = cam->tan_theta;
     /* Vertical half-angle from the aspect ratio: tan Φ = tan Θ · H / W. */
     const double tan_phi = tan_theta * (double)H / (double)W;
     /* Height of this row on the view plane: v = d · tan Φ · (1 − 2y/H). */

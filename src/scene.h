@@ -22,6 +22,7 @@ typedef struct rs_camera {
     rs_vec3 up_;          /* up' = right × towards */
     double half_angle;    /* Θ in degrees, horizontal, in (0, 90) */
     double distance;      /* d, > 0 */
+    double tan_theta;     /* tan Θ, by rs_camera_setup: once per image, not per ray */
 } rs_camera;
 
 typedef enum rs_light_type { RS_LIGHT_POINT, RS_LIGHT_DIRECTIONAL } rs_light_type;
