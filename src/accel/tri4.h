@@ -224,8 +224,20 @@ static inline bool rs_tri4_inside(const rs_scene *scene, rs_tri4_ray *q, int k, 
     return true;
 }
 
+/* The lecture's closest-hit loop over prims[0..n), each by its exact test: traced
+ * (the trace shows every test whole), or when the float test is off for this ray. */
+RS_TWIN bool rs_tri4_exact(const rs_scene *scene, rs_tri4_ray *q, const int32_t *prims, uint32_t n,
+                           const rs_ray *ray, const rs_methods *m, rs_hit *hit, rs_stats *stats, rs_trace *tr)
+{
+    bool found = false;
+    for (uint32_t k = 0; k < n; k++) found |= rs_accel_try_prim(scene, prims[k], ray, m, hit, stats, tr);
+    if (found) q->pending = false;
+    return found;
+}
+
 /* The closest-hit loop of the lecture over prims[0..n). tri_of[i] is prims[i]'s
- * triangle index (or −1), or tri_of is NULL to look it up. With q->on, triangles go
+ * triangle index in scene->tris, or −1 where rs_tri_of_tame says −1 (not a triangle,
+ * or out of the float test's range: q's `tame` covers only the ray). With q->on, triangles go
  * four at a time through rs_edges4: a sure miss is rejected there, a sure inside
  * needs only its exact t (the very rs_triangle_plane_t of the test) and the
  * closest-hit rule, and a hit kept so leaves its barycentric weights to
@@ -235,18 +247,14 @@ RS_TWIN bool rs_tri4_leaf(const rs_scene *scene, rs_tri4_ray *q, const int32_t *
                           uint32_t n, const rs_ray *ray, const rs_methods *m, rs_hit *hit, rs_stats *stats,
                           rs_trace *tr)
 {
+    if (RS_TRACING(tr) || !q->on) return rs_tri4_exact(scene, q, prims, n, ray, m, hit, stats, tr);
     bool found = false;
-    if (RS_TRACING(tr) || !q->on) {
-        for (uint32_t k = 0; k < n; k++) found |= rs_accel_try_prim(scene, prims[k], ray, m, hit, stats, tr);
-        if (found) q->pending = false;
-        return found;
-    }
     for (uint32_t base = 0; base < n; base += 4) {
         const uint32_t lanes = n - base < 4 ? n - base : 4;
         rs_edge_lanes L;
         int32_t ti[4];
         for (uint32_t l = 0; l < 4; l++) {
-            ti[l] = l >= lanes ? -1 : tri_of != NULL ? tri_of[base + l] : rs_tri_of(scene, prims[base + l]);
+            ti[l] = l >= lanes ? -1 : tri_of[base + l];
             if (ti[l] >= 0) rs_edges_gather(scene, &scene->tris[ti[l]], ray, &L, (int)l);
             else rs_edges_clear(&L, (int)l);
         }
@@ -289,12 +297,8 @@ RS_TWIN bool rs_tri4_leaf_pre(const rs_scene *scene, rs_tri4_ray *q, const int32
                               const rs_edges_pre *pre, uint32_t n, const rs_ray *ray, const rs_methods *m,
                               rs_hit *hit, rs_stats *stats, rs_trace *tr)
 {
+    if (RS_TRACING(tr) || !q->on) return rs_tri4_exact(scene, q, prims, n, ray, m, hit, stats, tr);
     bool found = false;
-    if (RS_TRACING(tr) || !q->on) {
-        for (uint32_t k = 0; k < n; k++) found |= rs_accel_try_prim(scene, prims[k], ray, m, hit, stats, tr);
-        if (found) q->pending = false;
-        return found;
-    }
     for (uint32_t base = 0; base < n; base += 4) {
         const uint32_t lanes = n - base < 4 ? n - base : 4;
         rs_edge_lanes L;
