@@ -122,4 +122,46 @@ static inline rs_ray rs_t_ray_at_triangle(const rs_scene *scene, rs_rng *rng, do
     return r;
 }
 
+/* A wavy height field of n × n × 2 triangles sharing edges and vertices over
+ * [−1, 1]², z = 0.25·sin 3x·cos 2y, scaled by `scale` about the origin; with
+ * flat_squares, four more triangles: two squares lying in the planes z = ±0.5·scale.
+ * JSON; P, unless NULL, receives the (n + 1)² vertices, row by row. */
+static inline char *rs_t_wavy_scene(int n, double scale, rs_vec3 *P, bool flat_squares)
+{
+    const size_t cap = ((size_t)n * n * 800) + 8192;
+    size_t len = 0;
+    char *s = malloc(cap);
+    len += (size_t)snprintf(s + len, cap - len, "{\"camera\": {\"eye\": [0, 0, %.17g], \"towards\": [0, 0, -1], "
+                                                "\"up\": [0, 1, 0]}, \"objects\": [", 3.0 * scale);
+    const char *sep = "";
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++) {
+            rs_vec3 C[4];   /* the square's corners (i, j), (i+1, j), (i+1, j+1), (i, j+1) */
+            for (int c = 0; c < 4; c++) {
+                const int ii = i + (c == 1 || c == 2), jj = j + (c >= 2);
+                const double x = (2.0 * ii / n) - 1.0, y = (2.0 * jj / n) - 1.0;
+                C[c] = rs_scale(rs_v3(x, y, 0.25 * sin(3.0 * x) * cos(2.0 * y)), scale);
+                if (P != NULL) P[(jj * (n + 1)) + ii] = C[c];
+            }
+            len += (size_t)snprintf(s + len, cap - len,
+                                    "%s{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, "
+                                    "%.17g], [%.17g, %.17g, %.17g]]},{\"type\": \"triangle\", \"vertices\": [[%.17g, "
+                                    "%.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}",
+                                    sep, C[0].x, C[0].y, C[0].z, C[1].x, C[1].y, C[1].z, C[2].x, C[2].y, C[2].z, C[0].x,
+                                    C[0].y, C[0].z, C[2].x, C[2].y, C[2].z, C[3].x, C[3].y, C[3].z);
+            sep = ",";
+        }
+    for (int k = -1; flat_squares && k <= 1; k += 2)
+        for (int q = 0; q < 2; q++) {
+            const double z = 0.5 * k * scale, a = (q - 0.5) * scale, b = a + (0.5 * scale);
+            len += (size_t)snprintf(s + len, cap - len,
+                                    ",{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], "
+                                    "[%.17g, %.17g, %.17g]]},{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], "
+                                    "[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}",
+                                    a, a, z, b, a, z, b, b, z, a, a, z, b, b, z, a, b, z);
+        }
+    snprintf(s + len, cap - len, "]}");
+    return s;
+}
+
 #endif

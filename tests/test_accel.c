@@ -226,36 +226,6 @@ static void ties_at_equal_t_go_to_the_lower_index_everywhere(void **state)
     rs_scene_destroy(scene);
 }
 
-/* A wavy height field of (n × n × 2) triangles sharing edges and vertices, scaled
- * by `scale` about the origin: JSON triangle objects. *P (n + 1)² vertices, kept. */
-static char *grid_scene(int n, double scale, rs_vec3 *P)
-{
-    for (int j = 0; j <= n; j++)
-        for (int i = 0; i <= n; i++) {
-            const double x = (2.0 * i / n) - 1.0, y = (2.0 * j / n) - 1.0;
-            P[(j * (n + 1)) + i] = rs_scale(rs_v3(x, y, 0.25 * sin(3.0 * x) * cos(2.0 * y)), scale);
-        }
-    size_t cap = ((size_t)n * n * 800) + 1024, len = 0;
-    char *s = malloc(cap);
-    len += (size_t)snprintf(s + len, cap - len, "{\"camera\": {\"eye\": [0, 0, %.17g], \"towards\": [0, 0, -1], "
-                                                "\"up\": [0, 1, 0]}, \"objects\": [", 3.0 * scale);
-    const char *sep = "";
-    for (int j = 0; j < n; j++)
-        for (int i = 0; i < n; i++) {
-            const rs_vec3 a = P[(j * (n + 1)) + i], b = P[(j * (n + 1)) + i + 1], c = P[((j + 1) * (n + 1)) + i + 1],
-                          d = P[((j + 1) * (n + 1)) + i];
-            len += (size_t)snprintf(s + len, cap - len,
-                                    "%s{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, "
-                                    "%.17g], [%.17g, %.17g, %.17g]]},{\"type\": \"triangle\", \"vertices\": [[%.17g, "
-                                    "%.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}",
-                                    sep, a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, a.x, a.y, a.z, c.x, c.y, c.z, d.x,
-                                    d.y, d.z);
-            sep = ",";
-        }
-    snprintf(s + len, cap - len, "]}");
-    return s;
-}
-
 /* Rays at the grid's vertices, edge midpoints and cell centres (where the edge
  * test's signs are exactly or nearly zero), from random origins and straight down
  * with ±0 components; plus rays whose direction has a component of 1e-30 (untame:
@@ -299,7 +269,7 @@ static rs_ray grid_ray(const rs_vec3 *P, int n, double scale, rs_rng *rng, long 
 static void compare_on_grid(int n, double scale, int n_rays, uint64_t seed)
 {
     rs_vec3 *P = malloc((size_t)(n + 1) * (n + 1) * sizeof *P);
-    char *json = grid_scene(n, scale, P);
+    char *json = rs_t_wavy_scene(n, scale, P, false);
     rs_error err = {0};
     rs_scene *scene = rs_scene_parse(json, "grid.json", NULL, &err);
     if (scene == NULL) fail_msg("scale %g: %s: %s", scale, err.path, err.msg);
@@ -511,9 +481,7 @@ static void accelerators_match_brute_force_on_a_mesh(void **state)
             rs_hit want, got;
             rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
             rs_accel_intersect(acc, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
-            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0)
-                fail_msg("ray %d: %s prim %d t %.17g, list prim %d t %.17g", k, rs_accel_kind_name(kinds[a]), got.prim,
-                         got.t, want.prim, want.t);
+            rs_t_assert_same_hit(&got, &want, rs_accel_kind_name(kinds[a]), "mesh", &ray, k);
             hits += want.prim >= 0 && want.prim < scene->n_prims - 1;
         }
         rs_accel_destroy(acc);

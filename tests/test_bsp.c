@@ -489,44 +489,6 @@ static void auto_partition_matches_brute_force_on_the_lesson_scenes(void **state
     }
 }
 
-/* A wavy height field of n × n × 2 triangles sharing edges and vertices, scaled by
- * `scale`, with a few flat squares lying in the planes z = ±0.5·scale: JSON. */
-static char *wavy_scene(int n, double scale)
-{
-    size_t cap = ((size_t)n * n * 800) + 8192, len = 0;
-    char *s = malloc(cap);
-    len += (size_t)snprintf(s + len, cap - len, "{\"camera\": {\"eye\": [0, 0, %.17g], \"towards\": [0, 0, -1], "
-                                                "\"up\": [0, 1, 0]}, \"objects\": [", 3.0 * scale);
-    const char *sep = "";
-    for (int j = 0; j < n; j++)
-        for (int i = 0; i < n; i++) {
-            rs_vec3 P[4];
-            for (int c = 0; c < 4; c++) {
-                const int ii = i + (c == 1 || c == 2), jj = j + (c >= 2);
-                const double x = (2.0 * ii / n) - 1.0, y = (2.0 * jj / n) - 1.0;
-                P[c] = rs_scale(rs_v3(x, y, 0.25 * sin(3.0 * x) * cos(2.0 * y)), scale);
-            }
-            len += (size_t)snprintf(s + len, cap - len,
-                                    "%s{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, "
-                                    "%.17g], [%.17g, %.17g, %.17g]]},{\"type\": \"triangle\", \"vertices\": [[%.17g, "
-                                    "%.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}",
-                                    sep, P[0].x, P[0].y, P[0].z, P[1].x, P[1].y, P[1].z, P[2].x, P[2].y, P[2].z, P[0].x,
-                                    P[0].y, P[0].z, P[2].x, P[2].y, P[2].z, P[3].x, P[3].y, P[3].z);
-            sep = ",";
-        }
-    for (int k = -1; k <= 1; k += 2)
-        for (int q = 0; q < 2; q++) {
-            const double z = 0.5 * k * scale, a = (q - 0.5) * scale, b = a + (0.5 * scale);
-            len += (size_t)snprintf(s + len, cap - len,
-                                    ",{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], "
-                                    "[%.17g, %.17g, %.17g]]},{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], "
-                                    "[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]]}",
-                                    a, a, z, b, a, z, b, b, z, a, a, z, b, b, z, a, b, z);
-        }
-    snprintf(s + len, cap - len, "]}");
-    return s;
-}
-
 /* The planes (N, d) of the interior nodes met on the way down to random points of the
  * box [lo, hi] (rs_accel_locate, one bsp.locate step per node), at most cap. */
 static int tree_planes(const rs_accel *bsp, rs_vec3 lo, rs_vec3 hi, rs_rng *rng, rs_vec3 *N, double *d, int cap)
@@ -567,7 +529,7 @@ static int tree_planes(const rs_accel *bsp, rs_vec3 lo, rs_vec3 hi, rs_rng *rng,
 static void rays_in_and_on_the_split_planes_find_the_hit_of_brute_force(void **state)
 {
     (void)state;
-    char *json = wavy_scene(24, 1.0);
+    char *json = rs_t_wavy_scene(24, 1.0, NULL, true);
     rs_scene *scene = rs_t_parse_scene(json);
     free(json);
     rs_error err = {0};
@@ -632,7 +594,7 @@ static void a_mesh_at_every_scale_finds_the_hit_of_brute_force(void **state)
     (void)state;
     const double scales[] = {1e-30, 1e-17, 1e-6, 1.0, 1e5, 1e12, 1e13, 1e20};
     for (size_t q = 0; q < sizeof scales / sizeof scales[0]; q++) {
-        char *json = wavy_scene(10, scales[q]);
+        char *json = rs_t_wavy_scene(10, scales[q], NULL, true);
         rs_scene *scene = rs_t_parse_scene(json);
         free(json);
         rs_vec3 *aim = malloc((size_t)scene->n_vertices * sizeof *aim);
@@ -679,7 +641,7 @@ static void a_mesh_at_every_scale_finds_the_hit_of_brute_force(void **state)
 static void a_root_built_on_two_threads_is_the_same_tree_and_exact(void **state)
 {
     (void)state;
-    char *json = wavy_scene(80, 1.0);
+    char *json = rs_t_wavy_scene(80, 1.0, NULL, true);
     rs_scene *scene = rs_t_parse_scene(json);
     free(json);
     assert_true(scene->n_prims > 12000);
@@ -735,7 +697,7 @@ static void a_root_built_on_two_threads_is_the_same_tree_and_exact(void **state)
 static void the_mailbox_tests_each_primitive_once_per_ray(void **state)
 {
     (void)state;
-    char *json = wavy_scene(24, 1.0);
+    char *json = rs_t_wavy_scene(24, 1.0, NULL, true);
     rs_scene *scene = rs_t_parse_scene(json);
     free(json);
     rs_rng rng = {77};
@@ -787,7 +749,7 @@ static void the_mailbox_tests_each_primitive_once_per_ray(void **state)
 static void a_lattice_of_shared_faces_finds_the_hit_of_brute_force_with_the_edge_method(void **state)
 {
     (void)state;
-    char *json = wavy_scene(6, 1.0);
+    char *json = rs_t_wavy_scene(6, 1.0, NULL, true);
     rs_scene *scene = rs_t_parse_scene(json);
     free(json);
     rs_vec3 aim[512];

@@ -431,10 +431,9 @@ static void compare_with_list(int nx, int ny, int nz, int n_rays)
             rs_accel_intersect(list, &ray, t_max, &m, "primary", &want, NULL, NULL);
             rs_accel_intersect(grid, &ray, t_max, &m, "primary", &got, NULL, NULL);
             hits += want.prim >= 0;
-            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0)
-                fail_msg("grid %d,%d,%d seed %llu ray %d (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): grid prim %d t %.17g, "
-                         "list prim %d t %.17g", nx, ny, nz, (unsigned long long)seed, k, ray.P0.x, ray.P0.y, ray.P0.z,
-                         ray.V.x, ray.V.y, ray.V.z, got.prim, got.t, want.prim, want.t);
+            char what[64];
+            snprintf(what, sizeof what, "grid %d,%d,%d seed %llu", nx, ny, nz, (unsigned long long)seed);
+            rs_t_assert_same_hit(&got, &want, "grid", what, &ray, k);
         }
         assert_true(hits > n_rays / 4);
         rs_accel_destroy(grid);

@@ -372,10 +372,9 @@ static void compare_with_list(int depth, int leaf, int n_rays)
             rs_accel_intersect(list, &ray, t_max, &m, "primary", &want, NULL, NULL);
             rs_accel_intersect(oct, &ray, t_max, &m, "primary", &got, NULL, NULL);
             hits += want.prim >= 0;
-            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0)
-                fail_msg("octree depth %d leaf %d seed %llu ray %d (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): octree "
-                         "prim %d t %.17g, list prim %d t %.17g", depth, leaf, (unsigned long long)seed, k, ray.P0.x,
-                         ray.P0.y, ray.P0.z, ray.V.x, ray.V.y, ray.V.z, got.prim, got.t, want.prim, want.t);
+            char what[64];
+            snprintf(what, sizeof what, "octree depth %d leaf %d seed %llu", depth, leaf, (unsigned long long)seed);
+            rs_t_assert_same_hit(&got, &want, "octree", what, &ray, k);
         }
         assert_true(hits > n_rays / 4);
         rs_accel_destroy(oct);
@@ -503,10 +502,9 @@ static void the_edge_method_finds_the_hit_of_brute_force_too(void **state)
             rs_hit want, got;
             rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
             rs_accel_intersect(oct, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
-            if (got.prim != want.prim || memcmp(&got.t, &want.t, sizeof got.t) != 0)
-                fail_msg("seed %llu ray %d (P0 %.17g %.17g %.17g, V %.17g %.17g %.17g): octree prim %d t %.17g, list prim "
-                         "%d t %.17g", (unsigned long long)seed, k, ray.P0.x, ray.P0.y, ray.P0.z, ray.V.x, ray.V.y, ray.V.z,
-                         got.prim, got.t, want.prim, want.t);
+            char what[32];
+            snprintf(what, sizeof what, "seed %llu", (unsigned long long)seed);
+            rs_t_assert_same_hit(&got, &want, "octree", what, &ray, k);
         }
         rs_accel_destroy(oct);
         rs_accel_destroy(list);
