@@ -447,14 +447,7 @@ test('odd or missing fields never throw: each field of each new kind removed, nu
 });
 
 /* The real thing, when a built raystep is at hand (make test sets RAYSTEP). */
-function raystepBin() {
-  const cands = [process.env.RAYSTEP, path.join(H.ROOT, 'build', 'raystep')].filter(Boolean);
-  for (const c of cands) {
-    const p = path.resolve(H.ROOT, c);
-    try { fs.accessSync(p, fs.constants.X_OK); return p; } catch (e) { /* next */ }
-  }
-  return null;
-}
+const raystepBin = H.raystepBin;
 
 test('raystep trace --html inlines the new diagrams: a grid, octree and BSP page replays', {skip: raystepBin() ? false : 'no built raystep'}, async () => {
   const bin = raystepBin();

@@ -120,4 +120,15 @@ async function currentStep(page) {
   return page.evaluate(() => window.RS.app.player.index);
 }
 
-module.exports = {ROOT, VIEWER, FIXTURES, launch, site, standalone, newPage, allTraces, loadFixture, tmpDir, currentStep};
+/* The built raystep, when at hand (make test sets RAYSTEP; else build/raystep), or null. */
+function raystepBin() {
+  const cands = [process.env.RAYSTEP, path.join(ROOT, 'build', 'raystep')].filter(Boolean);
+  for (const c of cands) {
+    const p = path.resolve(ROOT, c);
+    try { fs.accessSync(p, fs.constants.X_OK); return p; } catch (e) { /* next */ }
+  }
+  return null;
+}
+
+module.exports = {ROOT, VIEWER, FIXTURES, launch, site, standalone, newPage, allTraces, loadFixture, tmpDir, currentStep,
+  raystepBin};

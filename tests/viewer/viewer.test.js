@@ -347,14 +347,7 @@ test('the lesson list shows each lesson\'s title, text and caption (index.js as 
 });
 
 /* The real thing, when a built raystep is at hand (make test sets RAYSTEP). */
-function raystepBin() {
-  const cands = [process.env.RAYSTEP, path.join(H.ROOT, 'build', 'raystep')].filter(Boolean);
-  for (const c of cands) {
-    const p = path.resolve(H.ROOT, c);
-    try { fs.accessSync(p, fs.constants.X_OK); return p; } catch (e) { /* next */ }
-  }
-  return null;
-}
+const raystepBin = H.raystepBin;
 
 test('raystep trace --html writes a page that replays from a temporary folder', {skip: raystepBin() ? false : 'no built raystep'}, async () => {
   const bin = raystepBin();
