@@ -755,6 +755,17 @@ static double build_node(builder *b, long ni, long at, long n, const float lo[3]
     return BSP_COST_TRAVERSE + ((area(neg_lo, neg_hi) / A) * cn) + ((area(pos_lo, pos_hi) / A) * cp);
 }
 
+/* The build's own arrays (the tree keeps none of them). */
+static void free_builder(builder *b)
+{
+    free(b->slo);
+    free(b->shi);
+    free(b->prim_of);
+    free(b->side);
+    free(b->slots);
+    free(b->events);
+}
+
 rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err)
 {
     rs_bsp *t = calloc(1, sizeof *t);
@@ -827,20 +838,10 @@ rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err)
     } else {
         t->lo = t->hi = rs_v3(0, 0, 0);
     }
-    free(b.slo);
-    free(b.shi);
-    free(b.prim_of);
-    free(b.side);
-    free(b.slots);
-    free(b.events);
+    free_builder(&b);
     return t;
 oom:
-    free(b.slo);
-    free(b.shi);
-    free(b.prim_of);
-    free(b.side);
-    free(b.slots);
-    free(b.events);
+    free_builder(&b);
     rs_bsp_destroy(t);
     rs_error_set(err, 1, NULL, NULL, "out of memory building the BSP tree");
     return NULL;

@@ -123,6 +123,16 @@ typedef struct builder {
     bool oom, full;
 } builder;
 
+/* The build's own arrays (the octree keeps none of them). */
+static void free_builder(builder *b)
+{
+    free(b->plo);
+    free(b->phi);
+    free(b->index);
+    free(b->tame);
+    free(b->arena);
+}
+
 static long arena_push(builder *b, long count)
 {
     if (b->arena_top + count > b->arena_cap) {
@@ -240,8 +250,8 @@ static void build_node(builder *b, int ni, long at, int n, int depth, const long
          * triangle larger than the cell may cross the plane only outside it, so it is
          * tested too. */
         const int wide = (hi_side[0] > lo_side[0]) + (hi_side[1] > lo_side[1]) + (hi_side[2] > lo_side[2]);
-        bool inside = true;
-        for (int a = 0; a < 3; a++) inside = inside && b->plo[slot][a] >= cell_lo[a] && b->phi[slot][a] <= cell_hi[a];
+        bool inside = wide == 1;   /* only asked across one plane */
+        for (int a = 0; a < 3 && inside; a++) inside = b->plo[slot][a] >= cell_lo[a] && b->phi[slot][a] <= cell_hi[a];
         const int32_t tri = wide >= 2 || (wide == 1 && !inside) ? rs_tri_of(b->scene, b->index[slot]) : -1;
         rs_tribox tb;
         if (tri >= 0) {
@@ -508,18 +518,10 @@ rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims,
     } else {
         o->lo = o->hi = o->ext = rs_v3(0, 0, 0);
     }
-    free(b.plo);
-    free(b.phi);
-    free(b.index);
-    free(b.tame);
-    free(b.arena);
+    free_builder(&b);
     return o;
 oom:
-    free(b.plo);
-    free(b.phi);
-    free(b.index);
-    free(b.tame);
-    free(b.arena);
+    free_builder(&b);
     rs_octree_destroy(o);
     rs_error_set(err, 1, NULL, NULL, "out of memory building the octree");
     return NULL;
