@@ -170,7 +170,7 @@ typedef struct rs_tri4_ray {
 
 static inline bool rs_tame_ray(const rs_ray *ray)
 {
-    return rs_tame_point(ray->P0.x) & rs_tame_point(ray->P0.y) & rs_tame_point(ray->P0.z) & rs_tame_dir(ray->V.x) &
+    return (unsigned)rs_tame_point(ray->P0.x) & rs_tame_point(ray->P0.y) & rs_tame_point(ray->P0.z) & rs_tame_dir(ray->V.x) &
            rs_tame_dir(ray->V.y) & rs_tame_dir(ray->V.z);
 }
 
