@@ -3,10 +3,69 @@
 #include "fileio.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+/* The descriptor a path names outright: "-", /dev/stdout, /dev/stderr, /dev/fd/N,
+ * /proc/self/fd/N; −1 for any other path. Such a path is already open (a shell's
+ * redirection): following it to a file and renaming over that file would leave the
+ * redirection writing into a deleted file. */
+static int named_descriptor(const char *path)
+{
+    if (strcmp(path, "-") == 0 || strcmp(path, "/dev/stdout") == 0) return 1;
+    if (strcmp(path, "/dev/stderr") == 0) return 2;
+    const char *digits = strncmp(path, "/dev/fd/", 8) == 0 ? path + 8
+                       : strncmp(path, "/proc/self/fd/", 14) == 0 ? path + 14 : NULL;
+    if (digits == NULL || *digits == '\0' || strlen(digits) > 6 || strspn(digits, "0123456789") != strlen(digits))
+        return -1;
+    return atoi(digits);
+}
+
+/* Copies src into dst of size bytes; false when it does not fit. */
+static bool copy_path(char *dst, size_t size, const char *src)
+{
+    const size_t n = strlen(src);
+    if (n >= size) return false;
+    memcpy(dst, src, n + 1);
+    return true;
+}
+
+/* Follows symbolic links from path to the file they end at (which may not exist yet),
+ * into out. False when the chain is too long, a link cannot be read, or the result
+ * does not fit. */
+static bool follow_links(const char *path, char *out, size_t size)
+{
+    if (!copy_path(out, size, path)) return false;
+    for (int hops = 0; hops < 40; hops++) {
+        struct stat st;
+        if (lstat(out, &st) != 0 || !S_ISLNK(st.st_mode)) return true;
+        char link[4096];
+        const ssize_t n = readlink(out, link, sizeof link - 1);
+        if (n < 0 || (size_t)n >= sizeof link - 1) return false;
+        link[n] = '\0';
+        /* A relative link is relative to the folder holding it. */
+        const char *slash = strrchr(out, '/');
+        const size_t keep = link[0] == '/' || slash == NULL ? 0 : (size_t)(slash - out) + 1;
+        if (keep + (size_t)n >= size) return false;
+        memmove(out + keep, link, (size_t)n + 1);
+    }
+    return false;
+}
+
+static bool open_direct(rs_outfile *out, int fd, rs_error *err)
+{
+    out->direct = 1;
+    out->fp = fd >= 0 ? fdopen(fd, "wb") : NULL;
+    if (out->fp == NULL) {
+        rs_error_set(err, 1, out->shown, NULL, "cannot write: %s", strerror(errno));
+        if (fd >= 0) close(fd);
+        return false;
+    }
+    return true;
+}
 
 bool rs_outfile_open(rs_outfile *out, const char *path, rs_error *err)
 {
@@ -15,11 +74,30 @@ bool rs_outfile_open(rs_outfile *out, const char *path, rs_error *err)
         rs_error_set(err, 1, path, NULL, "output path too long");
         return false;
     }
-    snprintf(out->path, sizeof out->path, "%s", path);
-    snprintf(out->tmp, sizeof out->tmp, "%s.tmp-XXXXXX", path);
+    (void)copy_path(out->shown, sizeof out->shown, strcmp(path, "-") == 0 ? "standard output" : path);
+    const int named = named_descriptor(path);
+    if (named >= 0) {
+        (void)copy_path(out->path, sizeof out->path, out->shown);
+        return open_direct(out, dup(named), err);
+    }
+    if (!follow_links(path, out->path, sizeof out->path - 16)) {
+        rs_error_set(err, 1, path, NULL, "cannot write: too many symbolic links, or one that cannot be read");
+        return false;
+    }
+    struct stat st;
+    if (stat(out->path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))
+            return open_direct(out, open(out->path, O_WRONLY | O_NOCTTY), err);
+        rs_error_set(err, 1, path, NULL, "cannot write: %s", S_ISDIR(st.st_mode) ? "it is a folder"
+                     : "not a regular file, a character device or a FIFO (refusing to replace it)");
+        return false;
+    }
+    memcpy(out->tmp, out->path, strlen(out->path));
+    memcpy(out->tmp + strlen(out->path), ".tmp-XXXXXX", 12);
     int fd = mkstemp(out->tmp);
     if (fd < 0) {
         rs_error_set(err, 1, path, NULL, "cannot write: %s", strerror(errno));
+        out->tmp[0] = '\0';
         return false;
     }
     /* mkstemp creates 0600; give the file the mode fopen would have. */
@@ -38,6 +116,7 @@ bool rs_outfile_open(rs_outfile *out, const char *path, rs_error *err)
 
 bool rs_outfile_commit(rs_outfile *out, rs_error *err)
 {
+    errno = 0;
     bool ok = fflush(out->fp) == 0 && !ferror(out->fp);
     int saved = errno;
     if (fclose(out->fp) != 0 && ok) {
@@ -45,13 +124,13 @@ bool rs_outfile_commit(rs_outfile *out, rs_error *err)
         saved = errno;
     }
     out->fp = NULL;
-    if (ok && rename(out->tmp, out->path) != 0) {
+    if (ok && !out->direct && rename(out->tmp, out->path) != 0) {
         ok = false;
         saved = errno;
     }
     if (!ok) {
-        remove(out->tmp);
-        rs_error_set(err, 1, out->path, NULL, "cannot write: %s", strerror(saved));
+        if (!out->direct) remove(out->tmp);
+        rs_error_set(err, 1, out->shown, NULL, "cannot write: %s", saved != 0 ? strerror(saved) : "write error");
     }
     return ok;
 }
@@ -60,7 +139,7 @@ void rs_outfile_abort(rs_outfile *out)
 {
     if (out->fp != NULL) fclose(out->fp);
     out->fp = NULL;
-    remove(out->tmp);
+    if (!out->direct) remove(out->tmp);
 }
 
 bool rs_write_text_file(const char *path, const char *text, rs_error *err)
@@ -69,8 +148,8 @@ bool rs_write_text_file(const char *path, const char *text, rs_error *err)
     if (!rs_outfile_open(&out, path, err)) return false;
     size_t len = strlen(text);
     if (fwrite(text, 1, len, out.fp) != len) {
+        rs_error_set(err, 1, out.shown, NULL, "cannot write: %s", strerror(errno));
         rs_outfile_abort(&out);
-        rs_error_set(err, 1, path, NULL, "cannot write: %s", strerror(errno));
         return false;
     }
     return rs_outfile_commit(&out, err);

@@ -1,6 +1,7 @@
 /* test_triangle.c: ray–triangle, edge normals and barycentric areas (src/shapes/triangle.c). */
 #include "test_util.h"
 #include "../src/shapes/shape.h"
+#include "../src/camera.h"
 
 /* T1 = (0,0,−1), T2 = (1,0,−1), T3 = (0,1,−1): counter-clockwise seen from the
  * origin, so N = (0, 0, 1) faces a viewer at the origin. */
@@ -144,6 +145,92 @@ static void edge_and_barycentric_tests_agree_on_random_rays(void **state)
     assert_true(hits > 8000);
 }
 
+/* A triangle that looks tiny from the eye (legs 1e-20 to 1e-10 at distance 5, the
+ * issue's case was 1e-15): the edge test's on-edge band must stay a rounding band.
+ * Every ray of a 32×32 camera passes at least 0.02 away and misses, with both
+ * tests; the ray at the centroid hits, and rays aimed a leg's length beyond each
+ * side miss (the edge test at every size). Near the axis through the eye every number involved scales with the
+ * legs, so these answers are decidable in double (see rs_edge_plane_normal). */
+static void a_triangle_tiny_in_view_is_hit_only_where_it_is(void **state)
+{
+    (void)state;
+    const rs_vec3 eye = rs_v3(0, 0, 5);
+    rs_camera cam = {.eye = eye, .towards = {0, 0, -1}, .up = {0, 1, 0}, .half_angle = 30, .distance = 1};
+    assert_true(rs_camera_setup(&cam));
+    for (int e = -20; e <= -10; e++) {
+        const double s = pow(10.0, e);
+        rs_triangle tri = {{{0, 0, 0}, {s, 0, 0}, {0, s, 0}}, {0, 0, 0}, 0, 0};
+        assert_true(rs_triangle_setup(&tri));
+        for (int m = 0; m < 2; m++) {
+            const rs_triangle_method method = m == 0 ? RS_TRIANGLE_EDGES : RS_TRIANGLE_BARYCENTRIC;
+            rs_isect is;
+            int hits = 0;
+            for (int j = 0; j < 32; j++)
+                for (int i = 0; i < 32; i++) {
+                    rs_ray ray = rs_camera_ray(&cam, 32, 32, i, j, NULL);
+                    hits += rs_triangle_intersect(&tri, &ray, method, 0, &is, NULL);
+                }
+            if (hits != 0) fail_msg("legs 1e%d, method %d: %d of 1024 camera rays hit", e, m, hits);
+            const rs_vec3 centroid = rs_v3(s / 3, s / 3, 0);
+            rs_ray at = {eye, rs_normalize(rs_sub(centroid, eye))};
+            if (!rs_triangle_intersect(&tri, &at, method, 0, &is, NULL)) fail_msg("legs 1e%d, method %d: centroid missed", e, m);
+            RS_ASSERT_NEAR(is.t, 5.0, 5.0 * 1e-15);
+            /* The barycentric test's band is ε-relative to the coordinates of P (about
+             * 1e-14 here), wider than such a triangle below legs of about 1e-12. */
+            const rs_vec3 beyond[3] = {{s / 3, -s, 0}, {-s, s / 3, 0}, {s, s, 0}};
+            for (int k = 0; k < 3 && (method == RS_TRIANGLE_EDGES || e >= -12); k++) {
+                rs_ray ray = {eye, rs_normalize(rs_sub(beyond[k], eye))};
+                if (rs_triangle_intersect(&tri, &ray, method, 0, &is, NULL))
+                    fail_msg("legs 1e%d, method %d: the ray beyond side %d hits", e, m, k + 1);
+            }
+        }
+    }
+}
+
+/* Scale invariance: the same scene scaled by 2^k (exact in binary floating point)
+ * from 2^-66 to 2^66 (about 1e-20 to 1e20) gives the same answers as at scale 1,
+ * with t scaled by 2^k, for both tests, on 2000 random rays per scale. */
+static void answers_do_not_change_when_the_scene_is_scaled_by_powers_of_two(void **state)
+{
+    (void)state;
+    rs_rng rng = {77};
+    enum { RAYS = 2000 };
+    rs_vec3 T[3], eyes[RAYS], targets[RAYS];
+    for (int v = 0; v < 3; v++) T[v] = rs_v3(rs_rng_range(&rng, -1, 1), rs_rng_range(&rng, -1, 1), rs_rng_range(&rng, -1, 1));
+    for (int r = 0; r < RAYS; r++) {
+        eyes[r] = rs_v3(rs_rng_range(&rng, -4, 4), rs_rng_range(&rng, -4, 4), rs_rng_range(&rng, -4, 4));
+        const double a = rs_rng_range(&rng, -0.3, 1.3), b = rs_rng_range(&rng, -0.3, 1.3);
+        targets[r] = rs_add(T[0], rs_add(rs_scale(rs_sub(T[1], T[0]), a), rs_scale(rs_sub(T[2], T[0]), b)));
+    }
+    bool hit1[2][RAYS];
+    double t1[2][RAYS];
+    int hits = 0;
+    for (int k = 0; k <= 132; k++) {
+        const int e = k == 0 ? 0 : k <= 66 ? -k : k - 66;
+        const double s = ldexp(1.0, e);
+        rs_triangle tri = {{rs_scale(T[0], s), rs_scale(T[1], s), rs_scale(T[2], s)}, {0, 0, 0}, 0, 0};
+        assert_true(rs_triangle_setup(&tri));
+        for (int m = 0; m < 2; m++)
+            for (int r = 0; r < RAYS; r++) {
+                const rs_vec3 P0 = rs_scale(eyes[r], s);
+                /* The direction from the unscaled points: unit, the same at every scale. */
+                rs_ray ray = {P0, rs_normalize(rs_sub(targets[r], eyes[r]))};
+                rs_isect is;
+                const bool h = rs_triangle_intersect(&tri, &ray, m == 0 ? RS_TRIANGLE_EDGES : RS_TRIANGLE_BARYCENTRIC, 0,
+                                                     &is, NULL);
+                if (k == 0) {
+                    hit1[m][r] = h;
+                    t1[m][r] = is.t;
+                    hits += h;
+                    continue;
+                }
+                if (h != hit1[m][r]) fail_msg("scale 2^%d, method %d, ray %d: hit %d, at scale 1 %d", e, m, r, h, hit1[m][r]);
+                if (h && is.t != t1[m][r] * s) fail_msg("scale 2^%d, ray %d: t %.17g, want %.17g", e, r, is.t, t1[m][r] * s);
+            }
+    }
+    assert_true(hits > 400);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -155,6 +242,8 @@ int main(void)
         cmocka_unit_test(back_facing_triangle_is_hit_from_behind),
         cmocka_unit_test(parallel_ray_misses_and_triangle_behind_gives_negative_t),
         cmocka_unit_test(edge_and_barycentric_tests_agree_on_random_rays),
+        cmocka_unit_test(a_triangle_tiny_in_view_is_hit_only_where_it_is),
+        cmocka_unit_test(answers_do_not_change_when_the_scene_is_scaled_by_powers_of_two),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

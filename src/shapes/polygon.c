@@ -270,14 +270,16 @@ static RS_COLD void record_crossing(rs_step *st, const double A[2], const double
  * P0, T_a and T_b has normal N1 = V2 × V1 (V1 = T_a − P0, V2 = T_b − P0), and P is
  * inside when it lies on the same side of every one: all (P − P0)·N1 = t (V·N1) of one
  * sign (two-sided, like raystep's triangles). Right only for convex polygons. Stops at
- * the first edge whose sign disagrees. */
+ * the first edge whose sign disagrees. N1 comes from rs_edge_plane_normal, well
+ * conditioned however small the polygon looks from the eye. */
 RS_TWIN bool inside_by_edges(const rs_polygon *p, const rs_ray *ray, double t, rs_step *st)
 {
     bool all_pos = true, all_neg = true;
     for (int k = 0; k < p->n && (all_pos || all_neg); k++) {
         const rs_vec3 V1 = rs_sub(p->T[k], ray->P0);
         const rs_vec3 V2 = rs_sub(p->T[k + 1 < p->n ? k + 1 : 0], ray->P0);
-        const rs_vec3 N1 = rs_normalize(rs_cross(V2, V1));
+        rs_vec3 unused_bound;
+        const rs_vec3 N1 = rs_normalize(rs_edge_plane_normal(p->T[k], p->T[k + 1 < p->n ? k + 1 : 0], ray->P0, &unused_bound));
         const double dot = t * rs_dot(ray->V, N1);
         all_pos = all_pos && dot >= 0.0;
         all_neg = all_neg && dot <= 0.0;

@@ -156,6 +156,26 @@ static inline bool rs_triangle_plane_t(rs_vec3 N, double d, const rs_ray *ray, d
     return !parallel;
 }
 
+/* The normal c of the edge plane through P0, T_a and T_b (lesson 06: N1 = V2 × V1
+ * with V1 = T_a − P0, V2 = T_b − P0), computed as E × V1 with E = T_b − T_a: the same
+ * vector (V2 = V1 + E), but its rounding error is about ε|E||V1| instead of ε|V1||V2|,
+ * so it stays small next to |c| when the edge looks tiny from P0 (V2 × V1 of two
+ * nearly equal vectors is mostly rounding). The edge is taken from its
+ * lexicographically smaller end, and c negated for the other direction, so that two
+ * faces sharing an edge get exact opposites, bit for bit (no crack between them).
+ * *bound receives, per component, what that component's rounding error is at most a
+ * few ε of: |E_y||V_z| + |E_z||V_y| for x, and so on (V the end used). */
+static inline rs_vec3 rs_edge_plane_normal(rs_vec3 Ta, rs_vec3 Tb, rs_vec3 P0, rs_vec3 *bound)
+{
+    const bool a_first = Ta.x < Tb.x || (Ta.x == Tb.x && (Ta.y < Tb.y || (Ta.y == Tb.y && Ta.z <= Tb.z)));
+    const rs_vec3 from = a_first ? Ta : Tb, to = a_first ? Tb : Ta;
+    const rs_vec3 E = rs_sub(to, from), V = rs_sub(from, P0);
+    *bound = rs_v3((fabs(E.y) * fabs(V.z)) + (fabs(E.z) * fabs(V.y)), (fabs(E.z) * fabs(V.x)) + (fabs(E.x) * fabs(V.z)),
+                   (fabs(E.x) * fabs(V.y)) + (fabs(E.y) * fabs(V.x)));
+    const rs_vec3 c = rs_cross(E, V);
+    return a_first ? c : rs_neg(c);
+}
+
 /* What rs_triangle_intersect returns (edge method) for a hit at t found inside: t
  * and the barycentric weights of P = P0 + t·V. For accelerators that decided the
  * hit themselves (see bvh.c) and need the very same numbers. */

@@ -37,15 +37,17 @@ static void record_plane(rs_step *st, const rs_triangle *tri, double P0dotN, dou
  * normal N1 = V2 × V1 (V1 = T_a − P0, V2 = T_b − P0); P is inside when it lies on the
  * same side of all three. The lecture's pseudo-code returns FALSE as soon as one
  * (P − P0)·N1 < 0, which only works for triangles facing the ray; raystep's
- * triangles are two-sided and accept three signs that agree. */
+ * triangles are two-sided and accept three signs that agree. N1 is computed as
+ * E × V1 (rs_edge_plane_normal), the same vector with a rounding error that stays
+ * small however tiny the triangle looks from the eye. */
 RS_TWIN bool inside_by_edges(const rs_triangle *tri, const rs_ray *ray, double t, rs_step *st)
 {
     bool all_pos = true, all_neg = true;
-    const double len_V = rs_length(ray->V);
+    const rs_vec3 absV = rs_v3(fabs(ray->V.x), fabs(ray->V.y), fabs(ray->V.z));
     for (int k = 0; k < 3; k++) {
-        const rs_vec3 V1 = rs_sub(tri->T[k], ray->P0);
-        const rs_vec3 V2 = rs_sub(tri->T[(k + 1) % 3], ray->P0);
-        const rs_vec3 c = rs_cross(V2, V1);
+        const rs_vec3 Ta = tri->T[k], Tb = tri->T[(k + 1) % 3];
+        rs_vec3 bound;
+        const rs_vec3 c = rs_edge_plane_normal(Ta, Tb, ray->P0, &bound);
         const double len_c = rs_length(c);
         const rs_vec3 N1 = rs_normalize(c);
         /* (P − P0)·N1, computed as t (V·N1): the same number without the rounding of
@@ -56,16 +58,20 @@ RS_TWIN bool inside_by_edges(const rs_triangle *tri, const rs_ray *ray, double t
          * to rounding, of either sign; if all came out alike, every triangle around the
          * vertex would reject the ray: a hole. So a dot within its rounding bound is
          * taken as 0, on the edge, inside for both triangles sharing it (their bounds
-         * are equal). The bound: |Δc| ≤ 4ε|V1||V2| from the subtractions and the
-         * cross product, and 3ε|V| from the dot, with room to spare. */
-        const double tol = fabs(t) * (16.0 * DBL_EPSILON) * len_V * rs_length(V1) * rs_length(V2) / len_c;
+         * are equal). The bound, per component: |Δc_i| ≤ 4ε·bound_i from the
+         * subtractions and the cross product, then 3ε·Σ|V_i||c_i| from the dot, with
+         * room to spare; normalising and the factor t change the dot only relatively.
+         * It is a band of rounding, scaled by the numbers actually involved: it never
+         * exceeds a few ε of the triangle's size as seen from P0, however small. */
+        const double slack = rs_dot(absV, rs_add(bound, rs_v3(fabs(c.x), fabs(c.y), fabs(c.z))));
+        const double tol = fabs(t) * (16.0 * DBL_EPSILON) * slack / len_c;
         const bool on_edge = fabs(dot) <= tol;
         all_pos = all_pos && (dot >= 0.0 || on_edge);
         all_neg = all_neg && (dot <= 0.0 || on_edge);
         if (st != NULL) {
             rs_step *e = rs_step_push(st, "edges");
-            rs_step_vec(e, "V1", V1);
-            rs_step_vec(e, "V2", V2);
+            rs_step_vec(e, "V1", rs_sub(Ta, ray->P0));
+            rs_step_vec(e, "V2", rs_sub(Tb, ray->P0));
             rs_step_vec(e, "N1", N1);
             rs_step_num(e, "dot", dot);
             rs_step_bool(e, "inside", dot >= 0.0);
