@@ -44,17 +44,23 @@ static bool put_inline(FILE *out, const char *open, const char *close, const rs_
     return true;
 }
 
-/* The trace as a script: "</" becomes "<\/", which JSON reads as the same string. */
+/* The trace as a script. Inside <script> the HTML parser looks for "</script" and,
+ * after "<!--", for "<script" (the "double escaped" state, where "</script>" no
+ * longer ends the element): so no "<" may reach it. "<", ">" and "&" become \u003c,
+ * \u003e and \u0026, and U+2028, U+2029 (line ends to older JavaScript) \u2028,
+ * \u2029: outside its strings JSON has none of these, and inside a string each
+ * escape reads back as the same character. */
 static void put_trace(FILE *out, const char *json)
 {
     fputs("<script>\nwindow.RS_EMBEDDED_TRACE = ", out);
-    for (const char *p = json; *p != '\0'; p++) {
-        if (p[0] == '<' && p[1] == '/') {
-            fputs("<\\/", out);
-            p++;
-        } else {
-            fputc(*p, out);
-        }
+    for (const unsigned char *p = (const unsigned char *)json; *p != '\0'; p++) {
+        if (*p == '<') fputs("\\u003c", out);
+        else if (*p == '>') fputs("\\u003e", out);
+        else if (*p == '&') fputs("\\u0026", out);
+        else if (p[0] == 0xE2 && p[1] == 0x80 && (p[2] == 0xA8 || p[2] == 0xA9)) {
+            fputs(p[2] == 0xA8 ? "\\u2028" : "\\u2029", out);
+            p += 2;
+        } else fputc(*p, out);
     }
     fputs(";\n</script>\n", out);
 }
