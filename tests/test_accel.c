@@ -315,17 +315,13 @@ static void bvh_matches_brute_force_at_every_scale(void **state)
     for (size_t k = 0; k < sizeof scales / sizeof scales[0]; k++) compare_on_grid(12, scales[k], 6000, 100 + k);
 }
 
-/* The shared bunny, when the meshes are at hand (RS_MESH_DIR, or ../shared/data/meshes):
+/* The shared bunny, when the meshes are at hand (rs_t_shared_mesh: RAYSTEP_MESHES):
  * camera rays and rays aimed at its vertices and edge midpoints. */
 static void bvh_matches_brute_force_on_the_bunny(void **state)
 {
     (void)state;
-    const char *dir = getenv("RS_MESH_DIR") != NULL ? getenv("RS_MESH_DIR") : "../shared/data/meshes";
     char obj[1024], json[2048];
-    snprintf(obj, sizeof obj, "%s/stanford-bunny.obj", dir);
-    FILE *fp = fopen(obj, "r");
-    if (fp == NULL) skip();
-    fclose(fp);
+    rs_t_shared_mesh("stanford-bunny.obj", obj, sizeof obj);
     snprintf(json, sizeof json,
              "{\"camera\": {\"eye\": [-0.016, 0.11, 0.27], \"towards\": [0, -0.03, -1], \"up\": [0, 1, 0], "
              "\"half_angle\": 22}, \"image\": {\"width\": 64, \"height\": 48}, "

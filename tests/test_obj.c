@@ -6,7 +6,6 @@
 #include <string.h>
 #include "../src/obj.h"
 
-#define MESH_DIR "../shared/data/meshes/"
 
 /* Parses text (its strlen) as "t.obj"; fails the test with the message if it is refused. */
 static rs_obj_mesh parse_ok(const char *text)
@@ -428,17 +427,14 @@ static void a_missing_file_fails_with_status_1(void **state)
 /* Loads a shared mesh in place; its counts are those of SOURCES.md. */
 static void check_shared_mesh(const char *name, int n_vertices, int n_faces)
 {
-    char path[256];
-    snprintf(path, sizeof path, MESH_DIR "%s", name);
+    char path[1024];
+    rs_t_shared_mesh(name, path, sizeof path);
     rs_obj_mesh m;
     rs_error err;
     if (!rs_obj_load(path, &m, &err)) {
         char buf[1024];
         rs_error_format(&err, buf, sizeof buf);
-        fail_msg("%s\nThe OBJ tests read the shared meshes in place from " MESH_DIR
-                 " (relative to the top folder, where the tests run); that folder must exist "
-                 "and hold %s. They are never copied into the project.",
-                 buf, name);
+        fail_msg("%s", buf);
     }
     assert_int_equal(m.n_vertices, n_vertices);
     assert_int_equal(m.n_faces, n_faces);

@@ -9,6 +9,9 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <cmocka.h>
 
 #define RS_ASSERT_NEAR(a, b, eps)                                                        \
@@ -36,5 +39,28 @@ static inline double rs_rng_uniform(rs_rng *r)
     return (double)((r->s * 2685821657736338717ULL) >> 11) * (1.0 / 9007199254740992.0);
 }
 static inline double rs_rng_range(rs_rng *r, double lo, double hi) { return lo + ((hi - lo) * rs_rng_uniform(r)); }
+
+/* The shared meshes (the Stanford bunny and larger) are read in place from
+ * RAYSTEP_MESHES, by default ../shared/data/meshes (relative to the top folder, where
+ * the tests run); they are never copied into the project. Writes NAME's path into
+ * out. When the file is missing the test is skipped with a message saying where it
+ * looked, so that a clone of the project alone passes; under CI (CI=true) a missing
+ * mesh fails the test instead, so that the tests that need them do run there. */
+static inline void rs_t_shared_mesh(const char *name, char *out, size_t size)
+{
+    const char *dir = getenv("RAYSTEP_MESHES") != NULL ? getenv("RAYSTEP_MESHES") : "../shared/data/meshes";
+    snprintf(out, size, "%s/%s", dir, name);
+    FILE *fp = fopen(out, "rb");
+    if (fp != NULL) {
+        fclose(fp);
+        return;
+    }
+    const char *ci = getenv("CI");
+    if (ci != NULL && strcmp(ci, "true") == 0)
+        fail_msg("no meshes in %s (%s is missing): under CI the shared meshes must be there "
+                 "(set RAYSTEP_MESHES to their folder)", dir, name);
+    print_message("skipped: no meshes in %s (%s is missing; set RAYSTEP_MESHES to their folder)\n", dir, name);
+    skip();
+}
 
 #endif
