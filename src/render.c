@@ -13,11 +13,27 @@
 #include "camera.h"
 #include "shade.h"
 
+/* The trace's last word on a pixel: its colour and where that came from, GetColor
+ * ("shade") or the scene's background (a ray that hit nothing). With several samples
+ * the colour is their mean; "hits" counts the samples that hit, and the source is
+ * "mixed" when some did and some did not. */
+static RS_COLD void record_pixel(rs_trace *tr, int i, int j, int samples, int hits, rs_vec3 color)
+{
+    rs_step *s = rs_trace_step(tr, "pixel");
+    rs_step_int(s, "i", i);
+    rs_step_int(s, "j", j);
+    rs_step_int(s, "samples", samples);
+    rs_step_int(s, "hits", hits);
+    rs_step_str(s, "source", hits == samples ? "shade" : hits == 0 ? "background" : "mixed");
+    rs_step_vec(s, "color", color);
+}
+
 rs_vec3 rs_render_pixel(const rs_scene *scene, const rs_accel *accel, const rs_render_options *opt,
                         int i, int j, rs_sample *first, rs_stats *stats, rs_trace *tr)
 {
     const int k = opt->spp > 1 ? (int)lround(sqrt((double)opt->spp)) : 1;
     rs_vec3 sum = rs_v3(0, 0, 0);
+    int hits = 0;
     for (int sy = 0; sy < k; sy++) {
         for (int sx = 0; sx < k; sx++) {
             /* Sub-pixel position on a k×k grid; k = 1 is the pixel centre, i + 0.5. */
@@ -34,9 +50,12 @@ rs_vec3 rs_render_pixel(const rs_scene *scene, const rs_accel *accel, const rs_r
             }
             const rs_vec3 c = sh.color;
             sum = k == 1 ? c : rs_add(sum, c);
+            hits += hit.prim >= 0;
         }
     }
-    return k == 1 ? sum : rs_scale(sum, 1.0 / (double)(k * k));
+    const rs_vec3 color = k == 1 ? sum : rs_scale(sum, 1.0 / (double)(k * k));
+    if (RS_TRACING(tr)) record_pixel(tr, i, j, k * k, hits, color);
+    return color;
 }
 
 typedef struct render_job {

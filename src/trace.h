@@ -28,13 +28,21 @@
  *   triangle.edges      object T P0 V plane{N d P0dotN VdotN t} P facing
  *                       edges[{V1 V2 N1 dot inside}] inside hit
  *   triangle.barycentric object T P0 V plane{...} P facing area area_alpha area_beta
- *                       alpha beta gamma inside hit
- *   scene.closest       object prim t accepted reason (hit|miss|behind|farther) min_t
- *                       (one per candidate, right after its test; min_t after the decision)
+ *                       alpha beta gamma inside hit  (the slide's symbols: area_alpha =
+ *                       Area(T1 T2 P), area_beta = Area(T1 P T3), signed; alpha =
+ *                       area_alpha / area, beta = area_beta / area, gamma = 1 − α − β, so
+ *                       P = T1 + β(T2 − T1) + α(T3 − T1))
+ *   scene.closest       object prim t accepted reason (hit|miss|behind|self_hit|farther) min_t
+ *                       (one per candidate, right after its test; min_t after the decision;
+ *                       behind: t < 0, behind the eye; self_hit: 0 ≤ t ≤ ε)
  *   shade               object prim P N flipped E material kd ks n ambient
  *                       lights[{light L NdotL facing shadow_step shadowed blocker
  *                       diffuse R RdotE specular}] color; each shadow ray's
  *                       scene.intersect nests inside, its id in shadow_step
+ *   pixel               i j samples hits source (shade|background|mixed) color: always the
+ *                       last step of a pixel (top level; inside its accel.run for
+ *                       --accel all): the colour the pixel takes, GetColor's or the
+ *                       background's (mixed: some of several samples hit)
  *
  * Accelerators (inside scene.intersect; the primitive tests nest in the cell or leaf
  * step that made them; see src/accel/):

@@ -242,8 +242,11 @@ static void back_facing_triangle_gets_the_one_sided_note(void **state)
     release(&r);
 }
 
-/* Barycentric: P = (0, 0, −2) = T1 + α(T2 − T1) + β(T3 − T1) with T2 − T1 = (2, 0, 0),
- * T3 − T1 = (1, 2, 0): β = 1/2, α = 1/4; area = 2. */
+/* Barycentric, with the slide's α = Area(T1 T2 P) / Area(T1 T2 T3) and
+ * β = Area(T1 P T3) / Area(T1 T2 T3): T1 = (−1, −1, −2), T2 = (1, −1, −2),
+ * T3 = (0, 1, −2), P = (0, 0, −2). Area = ½|(2,0,0) × (1,2,0)| = 2;
+ * Area(T1 T2 P) = ½|(2,0,0) × (1,1,0)| = 1, so α = ½; Area(T1 P T3) =
+ * ½|(1,1,0) × (1,2,0)| = ½, so β = ¼; and P = T1 + β(T2 − T1) + α(T3 − T1). */
 static void barycentric_step_has_alpha_and_beta(void **state)
 {
     (void)state;
@@ -251,12 +254,79 @@ static void barycentric_step_has_alpha_and_beta(void **state)
     cJSON *s = rs_t_nth_step(r.doc, "triangle.barycentric", 0);
     assert_non_null(s);
     RS_ASSERT_NEAR(rs_t_num(s, "area"), 2.0, 0.0);
-    RS_ASSERT_NEAR(rs_t_num(s, "alpha"), 0.25, 1e-15);
-    RS_ASSERT_NEAR(rs_t_num(s, "beta"), 0.5, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "area_alpha"), 1.0, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "area_beta"), 0.5, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "alpha"), 0.5, 1e-15);
+    RS_ASSERT_NEAR(rs_t_num(s, "beta"), 0.25, 1e-15);
     RS_ASSERT_NEAR(rs_t_num(s, "gamma"), 0.25, 1e-15);
-    RS_ASSERT_NEAR(rs_t_num(s, "area_alpha"), 0.5, 1e-15);
-    RS_ASSERT_NEAR(rs_t_num(s, "area_beta"), 1.0, 1e-15);
     assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(s, "inside")));
+    /* The weights rebuild P the slide's way: T1 + β(T2 − T1) + α(T3 − T1). */
+    const cJSON *T = cJSON_GetObjectItemCaseSensitive(s, "T");
+    rs_vec3 Tv[3];
+    for (int k = 0; k < 3; k++) {
+        const cJSON *v = cJSON_GetArrayItem(T, k);
+        Tv[k] = rs_v3(cJSON_GetArrayItem(v, 0)->valuedouble, cJSON_GetArrayItem(v, 1)->valuedouble,
+                      cJSON_GetArrayItem(v, 2)->valuedouble);
+    }
+    const double a = rs_t_num(s, "alpha"), b = rs_t_num(s, "beta");
+    const rs_vec3 rebuilt = rs_add(Tv[0], rs_add(rs_scale(rs_sub(Tv[1], Tv[0]), b), rs_scale(rs_sub(Tv[2], Tv[0]), a)));
+    const rs_vec3 P = rs_t_vec(s, "P");
+    RS_ASSERT_NEAR(rs_length(rs_sub(rebuilt, P)), 0.0, 1e-15);
+    release(&r);
+}
+
+/* The last step of a pixel's trace is "pixel": the colour GetColor gave (source
+ * "shade") or, for a ray that hits nothing, the scene's background (source
+ * "background"). The colour is the document's "color", bit for bit. */
+static void pixel_step_ends_the_trace_with_shade_or_background(void **state)
+{
+    (void)state;
+    const char *scenes[2] = {
+        "{" CAMERA ", \"objects\": [{\"type\": \"sphere\", \"center\": [0,0,-5], \"radius\": 1}]}",
+        "{" CAMERA ", \"background\": [0.25, 0.5, 0.75], \"objects\": [{\"type\": \"sphere\", \"center\": [5,0,-5], \"radius\": 1}]}",
+    };
+    const char *sources[2] = {"shade", "background"};
+    for (int k = 0; k < 2; k++) {
+        traced r = trace_pixel(scenes[k], 3, 1, 1, 0, algebraic_edges);
+        const cJSON *steps = cJSON_GetObjectItemCaseSensitive(r.doc, "steps");
+        const cJSON *last = cJSON_GetArrayItem(steps, cJSON_GetArraySize(steps) - 1);
+        assert_string_equal(rs_t_str(last, "kind"), "pixel");
+        assert_true(rs_t_null(last, "parent"));
+        assert_int_equal(rs_t_count(r.doc, "pixel"), 1);
+        assert_string_equal(rs_t_str(last, "source"), sources[k]);
+        RS_ASSERT_NEAR(rs_t_num(last, "i"), 1.0, 0.0);
+        RS_ASSERT_NEAR(rs_t_num(last, "j"), 0.0, 0.0);
+        RS_ASSERT_NEAR(rs_t_num(last, "samples"), 1.0, 0.0);
+        RS_ASSERT_NEAR(rs_t_num(last, "hits"), k == 0 ? 1.0 : 0.0, 0.0);
+        const rs_vec3 c = rs_t_vec(last, "color"), doc_c = rs_t_vec(r.doc, "color");
+        assert_true(c.x == doc_c.x && c.y == doc_c.y && c.z == doc_c.z);
+        assert_true(c.x == r.color.x && c.y == r.color.y && c.z == r.color.z);
+        if (k == 1) assert_true(c.x == 0.25 && c.y == 0.5 && c.z == 0.75);
+        else assert_false(rs_t_null(r.doc, "hit"));
+        release(&r);
+    }
+}
+
+/* A candidate behind the eye (t < 0) is "behind"; one at the eye itself (0 ≤ t ≤ ε)
+ * is the self-hit, "self_hit". The plane z = 5 lies behind the eye at the origin
+ * looking down −z: t = −(P0·N + d)/(V·N) = −(0 − 5)/(−1) = −5. The plane
+ * y + z = 0 holds the eye: t = −(0 + 0)/(V·N) = 0. */
+static void behind_the_eye_and_self_hit_are_told_apart(void **state)
+{
+    (void)state;
+    traced r = trace_pixel("{" CAMERA ", \"objects\": ["
+                           "{\"type\": \"plane\", \"normal\": [0,0,1], \"d\": -5},"
+                           "{\"type\": \"plane\", \"normal\": [0,1,1], \"d\": 0}]}",
+                           3, 1, 1, 0, algebraic_edges);
+    cJSON *behind = rs_t_nth_step(r.doc, "scene.closest", 0), *at_eye = rs_t_nth_step(r.doc, "scene.closest", 1);
+    assert_non_null(behind);
+    assert_non_null(at_eye);
+    RS_ASSERT_NEAR(rs_t_num(behind, "t"), -5.0, 0.0);
+    assert_string_equal(rs_t_str(behind, "reason"), "behind");
+    RS_ASSERT_NEAR(rs_t_num(at_eye, "t"), 0.0, 0.0);
+    assert_string_equal(rs_t_str(at_eye, "reason"), "self_hit");
+    assert_false(rs_t_true(behind, "accepted"));
+    assert_false(rs_t_true(at_eye, "accepted"));
     release(&r);
 }
 
@@ -478,6 +548,8 @@ int main(void)
         cmocka_unit_test(triangle_edges_step_has_each_sides_dot),
         cmocka_unit_test(back_facing_triangle_gets_the_one_sided_note),
         cmocka_unit_test(barycentric_step_has_alpha_and_beta),
+        cmocka_unit_test(pixel_step_ends_the_trace_with_shade_or_background),
+        cmocka_unit_test(behind_the_eye_and_self_hit_are_told_apart),
         cmocka_unit_test(closest_hit_records_each_candidate_and_min_t),
         cmocka_unit_test(shade_step_nests_the_shadow_ray_search),
         cmocka_unit_test(shade_step_has_diffuse_and_reflected_R),

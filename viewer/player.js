@@ -25,6 +25,7 @@
     if (kind === 'scene.intersect') return 'intersect';
     if (kind === 'scene.closest') return 'closest';
     var head = kind.split('.')[0];
+    if (head === 'pixel') return 'shade';   /* the pixel's colour ends the shading */
     if (head === 'camera' || head === 'sphere' || head === 'plane' || head === 'triangle' || head === 'shade' ||
         head === 'box' || head === 'polygon') return head;
     if (head === 'cylinder' || head === 'cone' || head === 'ellipsoid') return 'quadric';
@@ -1055,6 +1056,7 @@
       case 'scene.intersect': return (s.purpose ? this.t('word.' + s.purpose) + ' ' : '') + '\u2192 ' + (s.t === null || s.t === undefined ? this.t('word.nothing') : name(s.object) + ' t=' + F.num(s.t, 3));
       case 'scene.closest': return name(s.object) + ' \u00b7 ' + (s.reason || '');
       case 'shade': return name(s.object);
+      case 'pixel': return '(' + s.i + ', ' + s.j + ') \u00b7 ' + (s.source === 'background' ? this.t('word.background') : s.source === 'mixed' ? this.t('word.mean') : 'GetColor');
       case 'bounds.test': return name(s.object) + (s.hit ? ' \u2713 bv_t=' + F.num(s.bv_t, 3) : ' \u2717');
       case 'bounds.sort': return (Array.isArray(s.order) ? s.order : []).map(name).join(' < ');
       case 'bounds.visit': return name(s.object) + ' \u00b7 ' + (s.decision === 'break' ? 'break' : this.t('word.search'));

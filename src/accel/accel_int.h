@@ -134,7 +134,9 @@ RS_TWIN bool rs_accel_try_prim(const rs_scene *scene, int k, const rs_ray *ray, 
     const bool line_hits = rs_prim_intersect(scene, k, ray, m, object, &is, tr);
     const bool accepted = line_hits && rs_accel_closer(is.t, k, hit);
     if (RS_TRACING(tr)) {
-        const char *reason = !line_hits ? "miss" : !(is.t > RS_T_EPS) ? "behind" : accepted ? "hit" : "farther";
+        /* Rejected as in front of P0 but within ε of it, or behind the eye (t < 0). */
+        const char *reason = !line_hits ? "miss" : is.t < 0.0 ? "behind" : !(is.t > RS_T_EPS) ? "self_hit"
+                           : accepted ? "hit" : "farther";
         rs_accel_record_candidate(tr, k, object, line_hits, is.t, accepted, reason, accepted ? is.t : hit->t);
     }
     if (accepted) {

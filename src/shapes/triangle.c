@@ -81,34 +81,39 @@ RS_TWIN bool inside_by_edges(const rs_triangle *tri, const rs_ray *ray, double t
     return all_pos || all_neg;
 }
 
-/* The barycentric test: P = T1 + α(T2 − T1) + β(T3 − T1) with α = area(T1 P T3) / area
- * and β = area(T1 T2 P) / area (signed areas); inside when α ≥ 0, β ≥ 0, α + β ≤ 1. */
-RS_TWIN bool inside_by_areas(const rs_triangle *tri, const rs_ray *ray, double t, rs_vec3 P, double *alpha,
-                             double *beta, rs_step *st)
+/* The barycentric test with the slide's symbols: α = Area(T1 T2 P) / Area(T1 T2 T3)
+ * and β = Area(T1 P T3) / Area(T1 T2 T3) (signed areas), so that
+ * P = T1 + β(T2 − T1) + α(T3 − T1): α is the weight of T3, β that of T2 and
+ * γ = 1 − α − β that of T1. Inside when α ≥ 0, β ≥ 0, α + β ≤ 1. *w2 and *w3 get the
+ * weights of T2 and T3 (β and α), the order rs_isect keeps them in. */
+RS_TWIN bool inside_by_areas(const rs_triangle *tri, const rs_ray *ray, double t, rs_vec3 P, double *w2,
+                             double *w3, rs_step *st)
 {
     const rs_vec3 *T = tri->T;
-    const double area_alpha = signed_area(T[0], P, T[2], tri->N);
-    const double area_beta = signed_area(T[0], T[1], P, tri->N);
-    *alpha = area_alpha / tri->area;
-    *beta = area_beta / tri->area;
-    const double gamma = 1.0 - *alpha - *beta;
+    const double area_alpha = signed_area(T[0], T[1], P, tri->N);
+    const double area_beta = signed_area(T[0], P, T[2], tri->N);
+    const double alpha = area_alpha / tri->area;
+    const double beta = area_beta / tri->area;
+    const double gamma = 1.0 - alpha - beta;
     /* On an edge a weight is 0 up to the rounding of P (about ε·S, S the size of the
      * coordinates involved) spread over the triangle's height to that edge; within
      * that bound it counts as 0, so neighbours never both miss a ray through their
-     * shared edge or vertex. */
+     * shared edge or vertex. α's sub-triangle stands on the edge T1 T2, β's on T1 T3. */
     const double S = rs_length(ray->P0) + (fabs(t) * rs_length(ray->V)) +
                      fmax(rs_length(T[0]), fmax(rs_length(T[1]), rs_length(T[2])));
     const double unit = (16.0 * DBL_EPSILON) * S / tri->area;
-    const double tol_alpha = unit * rs_length(rs_sub(T[2], T[0]));
-    const double tol_beta = unit * rs_length(rs_sub(T[1], T[0]));
+    const double tol_alpha = unit * rs_length(rs_sub(T[1], T[0]));
+    const double tol_beta = unit * rs_length(rs_sub(T[2], T[0]));
     const double tol_gamma = (unit * rs_length(rs_sub(T[2], T[1]))) + tol_alpha + tol_beta;
-    const bool inside = *alpha >= -tol_alpha && *beta >= -tol_beta && gamma >= -tol_gamma;
+    const bool inside = alpha >= -tol_alpha && beta >= -tol_beta && gamma >= -tol_gamma;
+    *w2 = beta;
+    *w3 = alpha;
     if (st != NULL) {
         rs_step_num(st, "area", tri->area);
         rs_step_num(st, "area_alpha", area_alpha);
         rs_step_num(st, "area_beta", area_beta);
-        rs_step_num(st, "alpha", *alpha);
-        rs_step_num(st, "beta", *beta);
+        rs_step_num(st, "alpha", alpha);
+        rs_step_num(st, "beta", beta);
         rs_step_num(st, "gamma", gamma);
         rs_step_num(st, "tolerance", fmax(tol_alpha, fmax(tol_beta, tol_gamma)));
     }
@@ -149,12 +154,12 @@ RS_TWIN bool triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_tr
         rs_step_vec(st, "P", P);
         rs_step_bool(st, "facing", facing);
     }
-    double alpha = 0.0, beta = 0.0;
+    double w2 = 0.0, w3 = 0.0;   /* the weights of T2 and T3 */
     bool inside;
     if (method == RS_TRIANGLE_EDGES) {
         inside = inside_by_edges(tri, ray, t, st);
     } else {
-        inside = inside_by_areas(tri, ray, t, P, &alpha, &beta, st);
+        inside = inside_by_areas(tri, ray, t, P, &w2, &w3, st);
     }
     if (st != NULL) {
         rs_step_bool(st, "inside", inside);
@@ -173,8 +178,8 @@ RS_TWIN bool triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_tr
         return true;
     }
     out->t = t;
-    out->alpha = alpha;
-    out->beta = beta;
+    out->alpha = w2;
+    out->beta = w3;
     out->part = 0;
     return true;
 }

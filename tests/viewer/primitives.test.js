@@ -233,8 +233,10 @@ test('bvh: boxes by depth in visit order, pruned ones greyed, the interval, the 
       assert.notEqual(b.stroke, rgb(grey));
     }
   });
-  /* Colour by depth: the root and a deep node differ. */
-  assert.notEqual(drawn[0].stroke, drawn.find((b, k) => !nodes[k].pruned && nodes[k].depth >= 8).stroke);
+  /* Colour by depth: the root and the deepest node reached differ. */
+  const deepest = Math.max(...nodes.filter((s) => !s.pruned).map((s) => s.depth));
+  assert.ok(deepest >= 3, 'the fixture reaches depth ' + deepest);
+  assert.notEqual(drawn[0].stroke, drawn.find((b, k) => !nodes[k].pruned && nodes[k].depth === deepest).stroke);
   assert.equal(await page.locator('svg.rs-diagram .rs-interval-now').count(), 1);
   assert.equal(await page.locator('svg.rs-diagram .rs-trow.rs-row-now').count(), 1);
   /* Nodes reached before the current one only: the node before draws one fewer. */
@@ -247,7 +249,8 @@ test('bvh: boxes by depth in visit order, pruned ones greyed, the interval, the 
   assert.equal(await page.locator('svg.rs-diagram-context .rs-obj-mesh .rs-mesh-bounds').count(), 1);
   assert.ok((await page.getAttribute('svg.rs-diagram-context .rs-obj-mesh .rs-mesh-tris', 'd')).split('Z').length - 1 >= 1);
   const info = await page.textContent('.rs-accel-info');
-  assert.match(info, /^bvh · 2609 nodes · depth 12 · SAH cost 29\.54$/);
+  const ai = trace.accel_info;
+  assert.equal(info, `bvh · ${ai.nodes} nodes · depth ${ai.depth} · SAH cost ${ai.sah_cost.toFixed(2)}`);
   assert.deepEqual(errors, []);
   await context.close();
 });

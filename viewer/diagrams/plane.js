@@ -79,7 +79,7 @@
       v.P = G.rayAt(P0, V, t);
       out.push(f('P = P_0 + tV = {P}', v));
     }
-    out.push({node: f('\u2192  ' + (step.hit ? ctx.t('res.hit') : ctx.t('res.miss')) + ' {name}' + (step.hit ? '' : '  (t \u2264 \u03b5)'), v), tone: step.hit ? 'hit' : 'miss'});
+    out.push({node: f('\u2192  ' + (step.hit ? ctx.t('res.hit') : ctx.t('res.miss')) + ' {name}' + (step.hit ? '' : typeof step.t === 'number' && step.t < 0 ? '  (' + ctx.t('word.behindEye') + ')' : '  (t \u2264 \u03b5)'), v), tone: step.hit ? 'hit' : 'miss'});
     return out;
   };
 })(window.RS = window.RS || {});

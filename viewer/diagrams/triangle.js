@@ -193,11 +193,11 @@
     bg.appendChild(S.poly(t, true, 'rs-inset-tri'));
     if (ins.P && !ins.clamped) {
       var aA = G.num(step.area_alpha), aB = G.num(step.area_beta);
-      /* α: T1 P T3; β: T1 T2 P (dashed when the signed area is negative). */
-      bg.appendChild(S.poly([t[0], ins.P, t[2]], true, 'rs-sub rs-sub-alpha' + (aA < 0 ? ' rs-negative' : '')));
-      bg.appendChild(S.poly([t[0], t[1], ins.P], true, 'rs-sub rs-sub-beta' + (aB < 0 ? ' rs-negative' : '')));
-      var ca = [(t[0][0] + ins.P[0] + t[2][0]) / 3, (t[0][1] + ins.P[1] + t[2][1]) / 3];
-      var cb = [(t[0][0] + t[1][0] + ins.P[0]) / 3, (t[0][1] + t[1][1] + ins.P[1]) / 3];
+      /* The slide's α: Area(T1 T2 P); β: Area(T1 P T3) (dashed when the signed area is negative). */
+      bg.appendChild(S.poly([t[0], t[1], ins.P], true, 'rs-sub rs-sub-alpha' + (aA < 0 ? ' rs-negative' : '')));
+      bg.appendChild(S.poly([t[0], ins.P, t[2]], true, 'rs-sub rs-sub-beta' + (aB < 0 ? ' rs-negative' : '')));
+      var ca = [(t[0][0] + t[1][0] + ins.P[0]) / 3, (t[0][1] + t[1][1] + ins.P[1]) / 3];
+      var cb = [(t[0][0] + ins.P[0] + t[2][0]) / 3, (t[0][1] + ins.P[1] + t[2][1]) / 3];
       bg.appendChild(S.text([ca[0] - 8, ca[1] + 4], '\u03b1', 'rs-label rs-label-alpha'));
       bg.appendChild(S.text([cb[0] - 8, cb[1] + 4], '\u03b2', 'rs-label rs-label-beta'));
     }
@@ -244,9 +244,9 @@
   RS.formulas['triangle.barycentric'] = function (step, ctx) {
     var f = F.formula, out = [];
     if (!planeLines(step, ctx, out)) return out;
-    out.push(f('\u03b1 = area(T_1 P T_3) / area(T_1 T_2 T_3) = {area_alpha} / {area} = {alpha}', step));
-    out.push(f('\u03b2 = area(T_1 T_2 P) / area(T_1 T_2 T_3) = {area_beta} / {area} = {beta}', step));
-    out.push(f('\u03b3 = 1 \u2212 \u03b1 \u2212 \u03b2 = {gamma}', step));
+    out.push(f('\u03b1 = Area(T_1 T_2 P) / Area(T_1 T_2 T_3) = {area_alpha} / {area} = {alpha}', step));
+    out.push(f('\u03b2 = Area(T_1 P T_3) / Area(T_1 T_2 T_3) = {area_beta} / {area} = {beta}', step));
+    out.push(f('\u03b3 = 1 \u2212 \u03b1 \u2212 \u03b2 = {gamma};   P = T_1 + \u03b2(T_2 \u2212 T_1) + \u03b1(T_3 \u2212 T_1)', step));
     var name = {text: ctx.objectName(step.object)};
     out.push({node: f('\u03b1 \u2265 0, \u03b2 \u2265 0, \u03b1 + \u03b2 \u2264 1  \u2192  ' + (step.inside ? ctx.t('res.inside') : ctx.t('res.outside')) + (step.hit ? ', ' + ctx.t('res.hit') + ' {name}' : ''), {name: name}), tone: step.hit ? 'hit' : 'miss'});
     return out;
