@@ -62,6 +62,7 @@ test-c: $(TEST_BIN) $(BUILD)/raystep
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; RS_TRACE_DUMP=$(BUILD)/test-traces RAYSTEP=$(BUILD)/raystep ./$$t; done
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_test.sh
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_output_test.sh
+	@RAYSTEP=$(BUILD)/raystep bash tests/cli_limits_test.sh
 
 # Lesson traces: regenerated from lessons/*/lesson.json; the committed copies must stay current.
 traces: $(BUILD)/raystep

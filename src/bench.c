@@ -12,7 +12,7 @@
 #include "fileio.h"
 
 #define RS_BENCH_CHUNK 1024
-#define RS_BENCH_MAX_RAYS (1L << 26)
+#define RS_BENCH_MAX_RAYS (1L << 24)   /* 16.7 million rays: a 384 MiB rays file */
 
 typedef struct bench_job {
     const rs_accel *accel;

@@ -168,7 +168,10 @@ char *rs_read_text_file(const char *path, long max_bytes, long *size, rs_error *
         size_t got = fread(buf + len, 1, cap - len, fp);
         len += got;
         if (len > (size_t)max_bytes) {
-            rs_error_set(err, 2, path, NULL, "file too large (over %ld bytes)", max_bytes);
+            if (max_bytes % (1L << 20) == 0)
+                rs_error_set(err, 2, path, NULL, "file is larger than %ld MiB (the limit for this file)", max_bytes >> 20);
+            else
+                rs_error_set(err, 2, path, NULL, "file is larger than %ld bytes (the limit for this file)", max_bytes);
             free(buf);
             fclose(fp);
             return NULL;

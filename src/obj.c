@@ -14,6 +14,7 @@
  * One pass over the text, no allocation per line: each line is found with memchr and
  * parsed in place; the mesh's arrays grow by doubling and are trimmed at the end. */
 #include "obj.h"
+#include "range.h"
 
 #include <limits.h>
 #include <math.h>
@@ -23,7 +24,7 @@
 #include "fileio.h"
 
 #define OBJ_MAX_COUNT ((1L << 28) - 1)   /* vertices, normals or triangles: a prim's index field */
-#define OBJ_MAX_BYTES LONG_MAX           /* the counts above are the real limit */
+#define OBJ_MAX_BYTES (256L << 20)       /* 256 MiB: ~6 million triangles; a bound on what a read may take */
 #define OBJ_MAX_NUMBER 500               /* longest number token read (digits, sign, exponent) */
 #define OBJ_TOKEN_SHOWN 40               /* characters of a bad token quoted in a message */
 
@@ -274,6 +275,9 @@ static bool parse_vertex(obj_parser *P, const char *s, const char *e)
     if (!parse_coords(P, "v", s, e, x, 6, &n)) return false;
     if (n < 3) return fail(P, "truncated line: v needs 3 coordinates");
     if (n == 5 || n > 6) return fail(P, "v has %d numbers (expected x y z, x y z w or x y z r g b)", n);
+    for (int k = 0; k < 3; k++)
+        if (fabs(x[k]) > RS_MAX_COORD)
+            return fail(P, "coordinate %g is beyond raystep's working range (|x| <= 1e30)", x[k]);
     if (M->n_vertices >= OBJ_MAX_COUNT) return fail(P, "too many vertices (the limit is %ld)", OBJ_MAX_COUNT);
     if ((size_t)M->n_vertices == P->cap_vertices &&
         !grow((void **)&M->vertices, &P->cap_vertices, 1024, sizeof *M->vertices))

@@ -3,6 +3,8 @@
 #include "scene.h"
 #include "camera.h"
 #include "obj.h"
+#include "range.h"
+#include "suggest.h"
 
 #include <assert.h>
 #include <errno.h>
@@ -30,7 +32,11 @@ typedef struct loader {
     char path[256];       /* the current JSON path */
     size_t n;             /* its length */
     size_t cap_prims, cap_shapes, cap_tris, cap_vertices, cap_poly_vertices;   /* allocated room in the scene's arrays */
+    long unknown_keys;    /* how many were found: the first RS_MAX_KEY_WARNINGS are shown */
 } loader;
+
+/* A scene with thousands of misspelt keys gets this many warnings, then a count. */
+enum { RS_MAX_KEY_WARNINGS = 20 };
 
 /* ---- paths and messages ------------------------------------------------------------ */
 
@@ -237,53 +243,6 @@ static bool is_note_key(const char *key)
     return strcmp(key, "comment") == 0 || key[0] == '_';
 }
 
-/* ---- suggestions: the nearest known key ------------------------------------------ */
-
-/* Edit distance with adjacent transpositions ("raduis" is one edit from "radius"). */
-static int edit_distance(const char *a, const char *b)
-{
-    enum { MAX = 32 };
-    size_t la = strlen(a), lb = strlen(b);
-    if (la >= MAX || lb >= MAX) return MAX;
-    int d[MAX + 1][MAX + 1];
-    for (size_t i = 0; i <= la; i++) d[i][0] = (int)i;
-    for (size_t j = 0; j <= lb; j++) d[0][j] = (int)j;
-    for (size_t i = 1; i <= la; i++) {
-        for (size_t j = 1; j <= lb; j++) {
-            int cost = a[i - 1] == b[j - 1] ? 0 : 1;
-            int best = d[i - 1][j] + 1;
-            if (d[i][j - 1] + 1 < best) best = d[i][j - 1] + 1;
-            if (d[i - 1][j - 1] + cost < best) best = d[i - 1][j - 1] + cost;
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
-                d[i - 2][j - 2] + 1 < best)
-                best = d[i - 2][j - 2] + 1;
-            d[i][j] = best;
-        }
-    }
-    return d[la][lb];
-}
-
-/* Keeps cand as *best when it is within 2 edits of word, nearer than *best so far and
- * not a wholesale rewrite ("x" is not a misspelling of "d"). */
-static void consider(const char *word, const char *cand, const char **best, int *best_d)
-{
-    int d = edit_distance(word, cand);
-    size_t longest = strlen(word) > strlen(cand) ? strlen(word) : strlen(cand);
-    if (d <= 2 && d < *best_d && (size_t)d < longest) {
-        *best = cand;
-        *best_d = d;
-    }
-}
-
-/* The nearest candidate within 2 edits of word, or NULL. */
-static const char *nearest(const char *word, const char *const *candidates, int n)
-{
-    const char *best = NULL;
-    int best_d = 3;
-    for (int k = 0; k < n; k++) consider(word, candidates[k], &best, &best_d);
-    return best;
-}
-
 /* ---- object checks: duplicates and unknown keys ------------------------------------ */
 
 typedef struct key_ref {
@@ -338,7 +297,8 @@ static void warn_unknown_keys(loader *ld, const cJSON *obj, const char *const *k
         bool found = false;
         for (int k = 0; k < n_known && !found; k++) found = strcmp(key, known[k]) == 0;
         if (found || ld->warnings == NULL) continue;
-        const char *hint = nearest(key, known, n_known);
+        if (++ld->unknown_keys > RS_MAX_KEY_WARNINGS) continue;
+        const char *hint = rs_suggest_nearest(key, known, n_known);
         size_t old = path_key(ld, key);
         if (ld->file[0] != '\0') fprintf(ld->warnings, "raystep: %s: ", ld->file);
         else fprintf(ld->warnings, "raystep: ");
@@ -366,17 +326,25 @@ static const cJSON *member(const cJSON *obj, const char *key)
     return cJSON_GetObjectItemCaseSensitive(obj, key);
 }
 
-/* A finite number at the current path. */
-static bool get_number(loader *ld, const cJSON *v, double *out)
+/* A finite number at the current path, of magnitude at most limit. */
+static bool get_number_within(loader *ld, const cJSON *v, double limit, double *out)
 {
     if (!cJSON_IsNumber(v)) return fail(ld, "expected a number, got %s", type_name(v));
     if (!isfinite(v->valuedouble)) return fail(ld, "must be finite");
+    if (fabs(v->valuedouble) > limit) {
+        char num[32];
+        return fail(ld, "%s is beyond raystep's working range (|x| <= 1e30)", fmt_num(num, v->valuedouble));
+    }
     *out = v->valuedouble;
     return true;
 }
 
-/* An array of 3 finite numbers at the current path. */
-static bool get_vec3(loader *ld, const cJSON *v, rs_vec3 *out)
+/* A number within the working range (range.h): every number of a scene but the
+ * components of a direction, which is only ever used divided by its length. */
+static bool get_number(loader *ld, const cJSON *v, double *out) { return get_number_within(ld, v, RS_MAX_COORD, out); }
+
+/* An array of 3 finite numbers at the current path, each of magnitude at most limit. */
+static bool get_vec3_within(loader *ld, const cJSON *v, double limit, rs_vec3 *out)
 {
     if (!cJSON_IsArray(v)) return fail(ld, "expected an array of 3 numbers, got %s", type_name(v));
     int n = cJSON_GetArraySize(v);
@@ -386,13 +354,15 @@ static bool get_vec3(loader *ld, const cJSON *v, rs_vec3 *out)
     const cJSON *e;
     cJSON_ArrayForEach(e, v) {
         size_t old = path_index(ld, k);
-        if (!get_number(ld, e, &c[k])) return false;
+        if (!get_number_within(ld, e, limit, &c[k])) return false;
         path_pop(ld, old);
         k++;
     }
     *out = rs_v3(c[0], c[1], c[2]);
     return true;
 }
+
+static bool get_vec3(loader *ld, const cJSON *v, rs_vec3 *out) { return get_vec3_within(ld, v, RS_MAX_COORD, out); }
 
 /* obj[key] as a number: def when absent and not required. */
 static bool number_field(loader *ld, const cJSON *obj, const char *key, bool required, double def,
@@ -472,7 +442,11 @@ static bool unit_vector(rs_vec3 v, rs_vec3 *out, double *len)
 static bool direction_field(loader *ld, const cJSON *obj, const char *key, rs_vec3 *out, double *len)
 {
     rs_vec3 v;
-    if (!vec3_field(ld, obj, key, true, rs_v3(0, 0, 0), &v)) return false;
+    const cJSON *item = member(obj, key);
+    if (item == NULL) return fail_at(ld, key, "missing required field");
+    size_t old = path_key(ld, key);
+    if (!get_vec3_within(ld, item, INFINITY, &v)) return false;
+    path_pop(ld, old);
     if (!unit_vector(v, out, len)) return fail_at(ld, key, "must not be the zero vector");
     return true;
 }
@@ -658,12 +632,23 @@ static const object_kind object_kinds[] = {
     {"ellipsoid", RS_SHAPE_ELLIPSOID}, {"polygon", RS_SHAPE_POLYGON}, {"mesh", -1},
 };
 
-/* obj[key] as a number > 0. */
-static bool positive_field(loader *ld, const cJSON *obj, const char *key, double *out)
+/* Refuses a size (a radius, a height, a scale) that is not positive, or positive but
+ * below the working range (range.h), at the current path. */
+static bool check_size(loader *ld, double v)
 {
     char num[32];
+    if (!(v > 0.0)) return fail(ld, "must be positive, got %s", fmt_num(num, v));
+    if (v < RS_MIN_SIZE) return fail(ld, "%s is below raystep's working range (at least 1e-30)", fmt_num(num, v));
+    return true;
+}
+
+/* obj[key] as a size: a number of at least RS_MIN_SIZE. */
+static bool positive_field(loader *ld, const cJSON *obj, const char *key, double *out)
+{
     if (!number_field(ld, obj, key, true, 0.0, out)) return false;
-    if (!(*out > 0.0)) return fail_at(ld, key, "must be positive, got %s", fmt_num(num, *out));
+    size_t old = path_key(ld, key);
+    if (!check_size(ld, *out)) return false;
+    path_pop(ld, old);
     return true;
 }
 
@@ -728,8 +713,7 @@ static bool load_shape(loader *ld, const cJSON *o, rs_shape_type type, rs_scene 
     case RS_SHAPE_SPHERE: {
         rs_sphere *sp = &s->u.sphere;
         if (!vec3_field(ld, o, "center", true, rs_v3(0, 0, 0), &sp->O)) return false;
-        if (!number_field(ld, o, "radius", true, 0.0, &sp->r)) return false;
-        if (!(sp->r > 0.0)) return fail_at(ld, "radius", "must be positive, got %s", fmt_num(num, sp->r));
+        if (!positive_field(ld, o, "radius", &sp->r)) return false;
         return add_shape(ld, scene, s, object);
     }
     case RS_SHAPE_PLANE: {
@@ -737,10 +721,16 @@ static bool load_shape(loader *ld, const cJSON *o, rs_shape_type type, rs_scene 
         rs_plane *pl = &s->u.plane;
         double len = 1.0, d = 0.0;
         if (!direction_field(ld, o, "normal", &pl->N, &len)) return false;
-        if (!number_field(ld, o, "d", true, 0.0, &d)) return false;
+        /* d is bounded once divided by |normal| (below), like the normal itself. */
+        const cJSON *dv = member(o, "d");
+        if (dv == NULL) return fail_at(ld, "d", "missing required field");
+        size_t at = path_key(ld, "d");
+        if (!get_number_within(ld, dv, INFINITY, &d)) return false;
+        path_pop(ld, at);
         pl->d = d / len;
-        if (!isfinite(pl->d)) return fail_at(ld, "d", "must be finite once divided by |normal|, got %s",
-                                             fmt_num(num, pl->d));
+        if (!(fabs(pl->d) <= RS_MAX_COORD))
+            return fail_at(ld, "d", "d / |normal| = %s is beyond raystep's working range (|x| <= 1e30)",
+                           fmt_num(num, pl->d));
         return add_shape(ld, scene, s, object);
     }
     case RS_SHAPE_TRIANGLE: {
@@ -786,8 +776,6 @@ static bool load_shape(loader *ld, const cJSON *o, rs_shape_type type, rs_scene 
         if (!direction_field(ld, o, "axis", &q->A, NULL)) return false;
         if (!positive_field(ld, o, "radius", &q->r)) return false;
         if (!positive_field(ld, o, "height", &q->h)) return false;
-        if (!rs_vfinite(rs_ray_at(q->B, q->A, q->h)))
-            return fail_at(ld, "height", "too large: base + height·axis overflows, got %s", fmt_num(num, q->h));
         rs_quadric_setup(q);
         return add_shape(ld, scene, s, object);
     }
@@ -796,13 +784,10 @@ static bool load_shape(loader *ld, const cJSON *o, rs_shape_type type, rs_scene 
         if (!vec3_field(ld, o, "center", true, rs_v3(0, 0, 0), &e->C)) return false;
         if (!vec3_field(ld, o, "radii", true, rs_v3(0, 0, 0), &e->R)) return false;
         for (int k = 0; k < 3; k++) {
-            const double r = rs_vget(e->R, k);
-            if (r > 0.0) continue;
             size_t old = path_key(ld, "radii");
             path_index(ld, k);
-            fail(ld, "must be positive, got %s", fmt_num(num, r));
+            if (!check_size(ld, rs_vget(e->R, k))) return false;
             path_pop(ld, old);
-            return false;
         }
         return add_shape(ld, scene, s, object);
     }
@@ -853,8 +838,9 @@ static bool load_transform(loader *ld, const cJSON *o, mesh_transform *tf)
     if (s != NULL) {
         size_t at = path_key(ld, "scale");
         if (cJSON_IsNumber(s)) {
-            if (!isfinite(s->valuedouble)) return fail(ld, "must be finite");
-            tf->scale = rs_v3(s->valuedouble, s->valuedouble, s->valuedouble);
+            double k;
+            if (!get_number(ld, s, &k)) return false;
+            tf->scale = rs_v3(k, k, k);
         } else if (cJSON_IsArray(s)) {
             if (!get_vec3(ld, s, &tf->scale)) return false;
         } else {
@@ -862,6 +848,11 @@ static bool load_transform(loader *ld, const cJSON *o, mesh_transform *tf)
         }
         if (tf->scale.x == 0.0 || tf->scale.y == 0.0 || tf->scale.z == 0.0)
             return fail(ld, "must not be zero (the mesh would collapse flat)");
+        const double smallest = fmin(fabs(tf->scale.x), fmin(fabs(tf->scale.y), fabs(tf->scale.z)));
+        if (smallest < RS_MIN_SIZE) {
+            char num[32];
+            return fail(ld, "%s is below raystep's working range (|scale| at least 1e-30)", fmt_num(num, smallest));
+        }
         path_pop(ld, at);
     }
     rs_vec3 deg;
@@ -941,8 +932,18 @@ static bool load_mesh(loader *ld, const cJSON *o, rs_scene *scene, int object)
         else scene->tri_normals = tri_n;
     }
     const int32_t base_v = scene->n_vertices;
-    for (size_t k = 0; ok && k < nv; k++)
-        scene->vertices[scene->n_vertices++] = rs_add(mat_apply(tf.R, rs_mul(mesh.vertices[k], tf.scale)), tf.translate);
+    for (size_t k = 0; ok && k < nv; k++) {
+        const rs_vec3 p = rs_add(mat_apply(tf.R, rs_mul(mesh.vertices[k], tf.scale)), tf.translate);
+        if (!(fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z))) <= RS_MAX_COORD)) {
+            char x[32], y[32], z[32];
+            size_t at = path_key(ld, member(o, "transform") != NULL ? "transform" : "file");
+            ok = fail(ld, "%s: vertex %zu lands at (%s, %s, %s), beyond raystep's working range (|x| <= 1e30)", path,
+                      k + 1, fmt_num(x, p.x), fmt_num(y, p.y), fmt_num(z, p.z));
+            path_pop(ld, at);
+            break;
+        }
+        scene->vertices[scene->n_vertices++] = p;
+    }
     int degenerate = 0, first_degenerate = 0;
     for (size_t f = 0; ok && f < nf; f++) {
         rs_triangle tri;
@@ -1031,7 +1032,7 @@ static bool load_object(loader *ld, const cJSON *o, const name_index *names, int
             /* Suggest a near name; scanning is fine here, this is the failing path. */
             const char *best = NULL;
             int best_d = 3;
-            for (int k = 0; k < n_names; k++) consider(material, names[k].name, &best, &best_d);
+            for (int k = 0; k < n_names; k++) rs_suggest_consider(material, names[k].name, &best, &best_d);
             char qb[48];
             if (best != NULL)
                 return fail_at(ld, "material", "unknown material \"%s\" (did you mean \"%s\"?)",
@@ -1241,9 +1242,16 @@ static rs_scene *parse_text(const char *text, size_t len, const char *file, FILE
         return NULL;
     }
     snprintf(scene->file, sizeof scene->file, "%s", file);
-    loader ld = {file, warnings, err, "", 0, 0, 0, 0, 0, 0};
+    loader ld = {file, warnings, err, "", 0, 0, 0, 0, 0, 0, 0};
     bool ok = load_root(&ld, root, scene);
     cJSON_Delete(root);
+    if (ld.unknown_keys > RS_MAX_KEY_WARNINGS) {
+        const long more = ld.unknown_keys - RS_MAX_KEY_WARNINGS;
+        if (file[0] != '\0') fprintf(warnings, "raystep: %s: ", file);
+        else fprintf(warnings, "raystep: ");
+        fprintf(warnings, "warning: %ld more unknown key%s not shown (%ld in all)\n", more, more == 1 ? "" : "s",
+                ld.unknown_keys);
+    }
     if (!ok) {
         rs_scene_destroy(scene);
         return NULL;
@@ -1262,6 +1270,11 @@ rs_scene *rs_scene_parse(const char *text, const char *path, FILE *warnings, rs_
     size_t len = 0;
     while (text[len] != '\0' && len <= (size_t)RS_SCENE_MAX_BYTES) len++;
     return parse_text(text, len, file, warnings, err);
+}
+
+rs_scene *rs_scene_parse_bytes(const char *text, size_t len, const char *path, FILE *warnings, rs_error *err)
+{
+    return parse_text(text, len, path != NULL ? path : "", warnings, err);
 }
 
 rs_scene *rs_scene_load(const char *path, FILE *warnings, rs_error *err)

@@ -105,6 +105,10 @@ rs_scene *rs_scene_load(const char *path, FILE *warnings, rs_error *err);
  * resolving relative file names. */
 rs_scene *rs_scene_parse(const char *text, const char *path, FILE *warnings, rs_error *err);
 
+/* Same, from len bytes that may hold a NUL (an error: "unexpected NUL byte"), such as
+ * a scene read from standard input; text[len] must be '\0'. */
+rs_scene *rs_scene_parse_bytes(const char *text, size_t len, const char *path, FILE *warnings, rs_error *err);
+
 void rs_scene_destroy(rs_scene *scene);
 
 /* The material of primitive k. */

@@ -107,6 +107,45 @@ static void a_broken_obj_names_its_own_file_and_line(void **state)
     assert_string_equal(buf, want);
 }
 
+/* A transform that takes the mesh beyond the working range is refused naming the
+ * transform (the scale itself, or the first vertex that lands outside), never loaded
+ * with NaN or infinite vertices. */
+static void a_transform_beyond_the_working_range_is_refused(void **state)
+{
+    (void)state;
+    static const struct { const char *transform, *message; } cases[] = {
+        {"{\"scale\": 1e308}", "objects[0].transform.scale: 1e+308 is beyond raystep's working range (|x| <= 1e30)"},
+        {"{\"scale\": [1, 1e-31, 1]}", "objects[0].transform.scale: 1e-31 is below raystep's working range (|scale| at least 1e-30)"},
+        /* (1, 1, 0) turned 45° about z: (0, √2, 0) up to rounding; (1, 0, 0) stays in range. */
+        {"{\"scale\": 1e30, \"rotate\": [0, 0, 45]}",
+         "objects[0].transform: %s/quad.obj: vertex 3 lands at (*, 1.414213562373095e+30, 0), "
+         "beyond raystep's working range (|x| <= 1e30)"},
+        /* Vertex 1 lands exactly on the bound (allowed), vertex 2 at twice it. */
+        {"{\"scale\": 1e30, \"translate\": [1e30, 0, 0]}",
+         "objects[0].transform: %s/quad.obj: vertex 2 lands at (2e+30, 0, 0), beyond raystep's working range (|x| <= 1e30)"},
+    };
+    write_file("quad.obj", quad_obj);
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        char json[512], buf[800], msg[600], want[900];
+        snprintf(json, sizeof json, "{" CAMERA ", \"objects\": [{\"type\": \"mesh\", \"file\": \"quad.obj\", \"transform\": %s}]}",
+                 cases[k].transform);
+        rs_error err = {0};
+        rs_scene *s = load("far.json", json, &err, NULL);
+        if (s != NULL) fail_msg("case %zu loaded", k);
+        assert_int_equal(err.status, 2);
+        rs_error_format(&err, buf, sizeof buf);
+        snprintf(msg, sizeof msg, cases[k].message, dir);
+        snprintf(want, sizeof want, "%s/far.json: %s", dir, msg);
+        /* A '*' in the message stands for a number that is rounding noise. */
+        const char *star = strchr(want, '*');
+        const bool same = star == NULL ? strcmp(buf, want) == 0
+                                       : strncmp(buf, want, (size_t)(star - want)) == 0 &&
+                                             strlen(buf) > strlen(star + 1) &&
+                                             strcmp(buf + strlen(buf) - strlen(star + 1), star + 1) == 0;
+        if (!same) fail_msg("case %zu:\n  got  %s\n  want %s", k, buf, want);
+    }
+}
+
 static void a_missing_mesh_is_an_invalid_scene_naming_the_field(void **state)
 {
     (void)state;
@@ -268,6 +307,7 @@ int main(void)
         cmocka_unit_test(vertex_normals_are_interpolated),
         cmocka_unit_test(a_broken_obj_names_its_own_file_and_line),
         cmocka_unit_test(a_missing_mesh_is_an_invalid_scene_naming_the_field),
+        cmocka_unit_test(a_transform_beyond_the_working_range_is_refused),
         cmocka_unit_test(degenerate_faces_are_kept_with_a_warning_and_never_hit),
         cmocka_unit_test(rays_from_inside_a_closed_mesh_all_hit_it),
     };

@@ -315,6 +315,8 @@ typedef struct bad_case {
 } bad_case;
 
 static const bad_case bad_cases[] = {
+    /* Beyond the working range (src/range.h): a coordinate over 1e30 in magnitude. */
+    {"v 0 0 0\nv 1e308 0 0\nv 0 -1e308 0\nf 1 2 3\n", "t.obj:2: coordinate 1e+308 is beyond raystep's working range (|x| <= 1e30)"},
     {TRIANGLE_VERTICES "f 1 2 0\n", "t.obj:4: face index 0 is invalid (OBJ indices start at 1)"},
     {"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\nf 1 2 9\n",
      "t.obj:9: face index 9 is out of range (8 vertices so far)"},

@@ -147,8 +147,27 @@ static const bad_scene bad_scenes[] = {
      "bad.json: objects[0].height: must be positive, got 0"},
     {SCENE("{\"type\": \"cone\", \"base\": [0, 0, 0], \"axis\": [0, 1, 0], \"height\": 1}"),
      "bad.json: objects[0].radius: missing required field"},
+    /* The working range (src/range.h): |numbers| up to 1e30, sizes down to 1e-30. */
     {SCENE("{\"type\": \"cone\", \"base\": [0, 1e308, 0], \"axis\": [0, 1, 0], \"radius\": 1, \"height\": 1e308}"),
-     "bad.json: objects[0].height: too large: base + height\xc2\xb7" "axis overflows, got 1e+308"},
+     "bad.json: objects[0].base[1]: 1e+308 is beyond raystep's working range (|x| <= 1e30)"},
+    {SCENE("{\"type\": \"cone\", \"base\": [1e30, 0, 0], \"axis\": [0, 1, 0], \"radius\": 1e308, \"height\": 1e30}"),
+     "bad.json: objects[0].radius: 1e+308 is beyond raystep's working range (|x| <= 1e30)"},
+    {SCENE("{\"type\": \"box\", \"min\": [-1e308, -1e308, -1e308], \"max\": [1e308, 1e308, 1e308]}"),
+     "bad.json: objects[0].min[0]: -1e+308 is beyond raystep's working range (|x| <= 1e30)"},
+    {SCENE("{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 5e-324}"),
+     "bad.json: objects[0].radius: 4.94065645841247e-324 is below raystep's working range (at least 1e-30)"},
+    {SCENE("{\"type\": \"cylinder\", \"base\": [0, 0, 0], \"axis\": [0, 1, 0], \"radius\": 1, \"height\": 1e-31}"),
+     "bad.json: objects[0].height: 1e-31 is below raystep's working range (at least 1e-30)"},
+    {SCENE("{\"type\": \"ellipsoid\", \"center\": [0, 0, 0], \"radii\": [1, 1e-31, 1]}"),
+     "bad.json: objects[0].radii[1]: 1e-31 is below raystep's working range (at least 1e-30)"},
+    {SCENE("{\"type\": \"plane\", \"normal\": [1e-20, 0, 0], \"d\": 1e20}"),
+     "bad.json: objects[0].d: d / |normal| = 1e+40 is beyond raystep's working range (|x| <= 1e30)"},
+    {SCENE("{\"type\": \"triangle\", \"vertices\": [[0, 0, 0], [2e77, 0, 0], [0, 2e77, 0]]}"),
+     "bad.json: objects[0].vertices[1][0]: 2e+77 is beyond raystep's working range (|x| <= 1e30)"},
+    {CAMERA("\"eye\": [0, 0, 1e31], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]"),
+     "bad.json: camera.eye[2]: 1e+31 is beyond raystep's working range (|x| <= 1e30)"},
+    {WITH("\"lights\": [{\"type\": \"point\", \"position\": [-1e300, 0, 0]}]"),
+     "bad.json: lights[0].position[0]: -1e+300 is beyond raystep's working range (|x| <= 1e30)"},
     /* Ellipsoid: three positive radii. */
     {SCENE("{\"type\": \"ellipsoid\", \"center\": [0, 0, 0], \"radii\": [1, 2, -0.5]}"),
      "bad.json: objects[0].radii[2]: must be positive, got -0.5"},
@@ -519,6 +538,31 @@ static void unknown_keys_warn_with_the_nearest_known_key_and_loading_goes_on(voi
     rs_scene_destroy(s);
 }
 
+/* Thousands of unknown keys: the first 20 warnings, then one line with the count. */
+static void unknown_key_warnings_stop_after_twenty_with_a_count(void **state)
+{
+    (void)state;
+    char json[4096] = "{" CAM ", \"objects\": [{\"type\": \"sphere\", \"center\": [0, 0, -5], \"radius\": 1";
+    for (int k = 0; k < 30; k++) snprintf(json + strlen(json), sizeof json - strlen(json), ", \"extra%d\": %d", k, k);
+    strcat(json, "}]}");
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *warnings = open_memstream(&buf, &len);
+    rs_error err;
+    memset(&err, 0, sizeof err);
+    rs_scene *scene = rs_scene_parse(json, "many.json", warnings, &err);
+    fclose(warnings);
+    assert_non_null(scene);
+    int lines = 0;
+    for (size_t k = 0; k < len; k++) lines += buf[k] == '\n';
+    assert_int_equal(lines, 21);
+    assert_non_null(strstr(buf, "raystep: many.json: objects[0].extra19: warning: unknown key"));
+    assert_null(strstr(buf, "extra20"));
+    assert_non_null(strstr(buf, "raystep: many.json: warning: 10 more unknown keys not shown (30 in all)\n"));
+    free(buf);
+    rs_scene_destroy(scene);
+}
+
 static void unknown_keys_of_the_other_primitives_warn_with_their_own_keys(void **state)
 {
     (void)state;
@@ -783,6 +827,7 @@ int main(void)
         cmocka_unit_test(the_largest_allowed_image_loads),
         cmocka_unit_test(unknown_keys_warn_with_the_nearest_known_key_and_loading_goes_on),
         cmocka_unit_test(unknown_keys_in_camera_image_lights_and_materials_warn_too),
+        cmocka_unit_test(unknown_key_warnings_stop_after_twenty_with_a_count),
         cmocka_unit_test(unknown_keys_of_the_other_primitives_warn_with_their_own_keys),
         cmocka_unit_test(loading_a_missing_file_is_a_runtime_error_naming_the_file),
         cmocka_unit_test(loading_a_directory_is_a_runtime_error),

@@ -32,6 +32,21 @@ static void degenerate_triangles_are_refused(void **state)
     assert_false(rs_triangle_setup(&point));
 }
 
+/* Legs from 1e-150 to 1e30: the normal's length is taken through its largest
+ * component, so neither underflow (legs 1e-81: squared components of 1e-324) nor a
+ * large size makes a good triangle look collinear. */
+static void setup_accepts_tiny_and_large_triangles(void **state)
+{
+    (void)state;
+    for (int e = -150; e <= 30; e++) {
+        const double s = pow(10.0, e);
+        rs_triangle tri = {{{0, 0, 0}, {s, 0, 0}, {0, s, 0}}, {0, 0, 0}, 0, 0};
+        if (!rs_triangle_setup(&tri)) fail_msg("legs 1e%d refused", e);
+        RS_ASSERT_VEC_NEAR(tri.N, 0.0, 0.0, 1.0, 1e-15);
+        RS_ASSERT_NEAR(tri.area / (0.5 * s * s), 1.0, 1e-15);
+    }
+}
+
 /* P = (0.25, 0.25, −1): t = |P| = √1.125; α = β = 0.25 (weights of T2 and T3). */
 static void interior_point_hits_with_both_tests(void **state)
 {
@@ -236,6 +251,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(setup_gives_unit_normal_plane_and_area),
         cmocka_unit_test(degenerate_triangles_are_refused),
+        cmocka_unit_test(setup_accepts_tiny_and_large_triangles),
         cmocka_unit_test(interior_point_hits_with_both_tests),
         cmocka_unit_test(point_outside_misses_with_both_tests),
         cmocka_unit_test(hits_on_an_edge_and_a_vertex_count),

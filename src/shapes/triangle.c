@@ -8,7 +8,12 @@
 bool rs_triangle_setup(rs_triangle *tri)
 {
     const rs_vec3 cross = rs_cross(rs_sub(tri->T[1], tri->T[0]), rs_sub(tri->T[2], tri->T[0]));
-    const double len = rs_length(cross);
+    /* Where squaring cross's components could underflow (legs of 1e-81 give squares
+     * of 1e-324) or overflow, |cross| is taken through its largest component, so that
+     * a good triangle never looks collinear; elsewhere the plain length. */
+    const double m = fmax(fabs(cross.x), fmax(fabs(cross.y), fabs(cross.z)));
+    if (!(m > 0.0) || !isfinite(m)) return false;
+    const double len = m >= 0x1p-500 && m <= 0x1p500 ? rs_length(cross) : m * rs_length(rs_scale(cross, 1.0 / m));
     if (!(len > 0.0) || !isfinite(len)) return false;
     tri->N = rs_scale(cross, 1.0 / len);
     tri->d = -rs_dot(tri->N, tri->T[0]);
