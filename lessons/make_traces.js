@@ -6,7 +6,7 @@
 // traces/index.js then gathers them for the viewer, which cannot fetch files from
 // file:// pages:
 //
-//   window.RS_TRACES = [ { lesson: "03-sphere-algebraic", title: {pt, en}, text: {pt: [..], en: [..]},
+//   window.RS_TRACES = [ { lesson: "03-sphere-algebraic", title: {pt, en}, text: {pt: [..], en: [..]}, asides (optional),
 //                          name: "centre", caption: {pt, en}, images: [{src, caption}] (optional),
 //                          file: "03-sphere-algebraic.centre.json", trace: { ...the whole trace... } }, ... ];
 //
@@ -17,11 +17,18 @@
 //
 // A trace entry is {name, pixel: [I, J], args, caption} for `raystep trace`, or
 // {name, point: [X, Y, Z], args, caption} for `raystep locate` (point location).
+// The lesson's "asides" ({pt: [..], en: [..]}, optional) are paragraphs of detail that the
+// viewer shows collapsed under the text.
+//
+// Every number a lesson string quotes from a trace or a stats file is a placeholder such as
+// {2.alpha:.2} (step 2's alpha, two decimals, written per language), filled here from the
+// traces just made (lessons/placeholders.js says the syntax); "{{" and "}}" are braces.
 'use strict';
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const { execFileSync } = require('child_process');
+const { fillLesson } = require('./placeholders.js');
 
 const root = path.resolve(__dirname, '..');
 
@@ -77,14 +84,26 @@ if (args.includes('--list')) {
 
 function generate() {
   fs.mkdirSync(outDir, { recursive: true });
-  const index = [];
-  for (const { name, meta, t, file, args: command } of traceJobs()) {
+  const jobs = traceJobs(), parsed = new Map();
+  for (const { t, file, args: command } of jobs) {
     execFileSync(raystep, [...command, '-o', path.join(outDir, file)], { cwd: root, stdio: ['ignore', 'inherit', 'inherit'] });
-    const trace = JSON.parse(fs.readFileSync(path.join(outDir, file), 'utf8'));
+    parsed.set(file, { name: t.name, trace: JSON.parse(fs.readFileSync(path.join(outDir, file), 'utf8')) });
+  }
+  // Each lesson's strings, with the numbers they quote filled from its traces and stats
+  // files (lessons/placeholders.js); a placeholder that cannot be filled stops the build.
+  const filled = new Map();
+  for (const { name, meta } of lessons()) {
+    const traces = jobs.filter((j) => j.name === name).map((j) => [j.t.name, parsed.get(j.file).trace]);
+    try { filled.set(name, fillLesson(path.join(root, 'lessons', name), meta, traces)); }
+    catch (e) { console.error(`lessons/${e.message}`); process.exit(2); }
+  }
+  const index = [];
+  for (const { name, t, file } of jobs) {
+    const f = filled.get(name);
     // Pictures of the lesson, as paths from viewer/ (where the page is).
-    const images = (meta.images || []).map((img) => ({ src: `../lessons/${name}/${img.file}`, caption: img.caption || null }));
-    index.push({ lesson: name, title: meta.title, text: meta.text, name: t.name, caption: t.caption || null,
-      images: images.length > 0 ? images : undefined, file, trace });
+    const images = f.images.map((img) => ({ src: `../lessons/${name}/${img.file}`, caption: img.caption || null }));
+    index.push({ lesson: name, title: f.title, text: f.text, asides: f.asides || undefined, name: t.name,
+      caption: f.captions.get(t.name) || null, images: images.length > 0 ? images : undefined, file, trace: parsed.get(file).trace });
   }
   fs.writeFileSync(path.join(outDir, 'index.js'), renderIndex(index));
   return index.length;
