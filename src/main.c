@@ -1,4 +1,5 @@
-/* main.c: the raystep command line: render, trace, --help, --version.
+/* main.c: the raystep command line: runs render, trace, bench and locate (the parsing,
+ * the help texts and the standard streams are in cli*.c).
  * Lesson 01: `raystep render` runs the lecture's Image() loop over a scene file. */
 #include <errno.h>
 #include <limits.h>
@@ -12,6 +13,7 @@
 #include "error.h"
 #include "fileio.h"
 #include "bench.h"
+#include "cli.h"
 #include "heatmap.h"
 #include "html.h"
 #include "image.h"
@@ -20,264 +22,13 @@
 #include "trace.h"
 #include "trace_scene.h"
 
-#define RS_VERSION "0.1.0"
-
-static const char usage_text[] =
-    "usage: raystep render SCENE.json -o OUT.png [options]\n"
-    "       raystep trace  SCENE.json --pixel I,J [-o TRACE.json] [options]\n"
-    "       raystep bench  SCENE.json [--accel KIND] [--grid-res ...] [--bsp-planes ...] [--threads N] [--reps R] [--rays FILE]\n"
-    "                      [--dump-hits FILE]\n"
-    "       raystep locate SCENE.json --point X,Y,Z [--accel bsp|octree|grid] [-o TRACE.json]\n"
-    "       raystep --help | --version\n"
-    "\n"
-    "options (render and trace):\n"
-    "  --size WxH              image size (default: the scene's \"image\")\n"
-    "  --accel KIND            list (brute force, default), bounds, bvh, grid, octree, bsp;\n"
-    "                          trace also takes all: the same pixel through all six, in one file\n"
-    "  --grid-res NX,NY,NZ     grid: cells along x, y, z (default: about 4 cells per primitive,\n"
-    "                          in proportion to the scene's extent)\n"
-    "  --bsp-planes axis|auto  bsp: axis-aligned planes by SAH (a kd-tree, default), or the planes\n"
-    "                          of the scene's polygons and triangles (auto-partition)\n"
-    "  --octree-depth N        octree: the deepest level, 1 to 16 (default 10)\n"
-    "  --octree-leaf N         octree: split cells holding more than N primitives (default 8)\n"
-    "  --sphere METHOD         algebraic (default) or geometric: the lecture's two ray-sphere tests\n"
-    "  --triangle METHOD       edges (default) or barycentric: the lecture's two inside tests\n"
-    "  --spp N                 samples per pixel on a regular sub-grid; a square: 1, 4, 9, ... (default 1)\n"
-    "render:\n"
-    "  -o, --output OUT.png    the image to write (required)\n"
-    "  --threads N             worker threads (default: all cores)\n"
-    "  --quiet                 no progress bar\n"
-    "  --stats FILE.json       write rays, primitive tests and node visits per ray, build and cast time\n"
-    "  --heatmap OUT.png       write each pixel's cost (primitive tests + node visits), with a legend\n"
-    "  --heatmap-max N         the cost at the top of the heatmap's scale, to compare images (default: the maximum)\n"
-    "trace:\n"
-    "  --pixel I,J             the pixel to trace: column I from the left, row J from the top\n"
-    "  -o, --output TRACE.json where to write the trace (default: standard output)\n"
-    "  --max-steps N           stop recording after N steps (default 100000)\n"
-    "  --html OUT.html         also write a self-contained viewer page with the trace inlined\n"
-    "locate (point location: the descent to the cell holding a point, traced):\n"
-    "  --point X,Y,Z           the point; --accel bsp (default here), octree or grid\n"
-    "bench (closest hit only, no shading; prints one JSON object):\n"
-    "  --reps R                timed passes (default 5)\n"
-    "  --rays FILE             rays to cast: little-endian float32 records ox oy oz dx dy dz\n"
-    "                          (default: the camera's ray through every pixel centre)\n"
-    "  --dump-hits FILE        per ray float32 t (+inf on a miss) and int32 primitive (-1)\n"
-    "\n"
-    "Exit status: 0 success, 1 run-time failure (I/O), 2 bad usage or invalid scene.\n";
-
-typedef struct cli {
-    const char *command;      /* "render", "trace", "bench" or "locate" */
-    const char *scene_path;
-    const char *output;
-    const char *html;         /* trace: standalone viewer page */
-    const char *stats;        /* render: statistics file */
-    const char *heatmap;      /* render: cost image */
-    long heatmap_max;         /* render: the cost at the top of the scale (0: the image's maximum) */
-    const char *rays;         /* bench: rays file */
-    const char *dump_hits;    /* bench: hits file */
-    int reps;                 /* bench: timed passes */
-    int width, height;        /* 0: from the scene */
-    rs_accel_kind accel;
-    rs_accel_options accel_opt; /* --grid-res and the other build options */
-    rs_methods methods;
-    int spp;
-    int threads;              /* 0: all cores */
-    bool quiet;
-    bool have_pixel;
-    bool accel_all;           /* trace --accel all */
-    bool have_accel;
-    bool have_point;          /* locate --point */
-    rs_vec3 point;
-    int pixel_i, pixel_j;
-    long max_steps;
-} cli;
-
-static int usage_error(const char *fmt, const char *arg)
-{
-    fprintf(stderr, "raystep: ");
-    fprintf(stderr, fmt, arg);
-    fprintf(stderr, "\n(see raystep --help)\n");
-    return 2;
-}
-
-/* A whole decimal number in [lo, hi]; false otherwise. */
-static bool parse_long(const char *s, long lo, long hi, long *out)
-{
-    if (s == NULL || *s == '\0') return false;
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (errno != 0 || *end != '\0' || v < lo || v > hi) return false;
-    *out = v;
-    return true;
-}
-
-/* "A<sep>B" as two whole numbers in [lo, hi]. */
-static bool parse_pair(const char *s, char sep, long lo, long hi, long *a, long *b)
-{
-    const char *mid = strchr(s, sep);
-    if (mid == NULL || mid - s >= 32) return false;
-    char first[32];
-    memcpy(first, s, (size_t)(mid - s));
-    first[mid - s] = '\0';
-    return parse_long(first, lo, hi, a) && parse_long(mid + 1, lo, hi, b);
-}
-
-/* "A,B,C" as three whole numbers in [lo, hi]. */
-static bool parse_triple(const char *s, long lo, long hi, long out[3])
-{
-    const char *start = s;
-    for (int k = 0; k < 3; k++) {
-        const char *end = k < 2 ? strchr(start, ',') : start + strlen(start);
-        if (end == NULL || end - start >= 32) return false;
-        char part[32];
-        memcpy(part, start, (size_t)(end - start));
-        part[end - start] = '\0';
-        if (!parse_long(part, lo, hi, &out[k])) return false;
-        start = end + 1;
-    }
-    return true;
-}
-
-/* "X,Y,Z" as three finite numbers. */
-static bool parse_point(const char *s, rs_vec3 *out)
-{
-    double v[3];
-    const char *p = s;
-    for (int k = 0; k < 3; k++) {
-        char *end;
-        errno = 0;
-        v[k] = strtod(p, &end);
-        if (end == p || errno != 0 || !isfinite(v[k]) || *end != (k < 2 ? ',' : '\0')) return false;
-        p = end + 1;
-    }
-    *out = rs_v3(v[0], v[1], v[2]);
-    return true;
-}
-
-static bool takes_value(const char *opt)
-{
-    static const char *const with_value[] = {"-o", "--output", "--size", "--accel", "--sphere", "--triangle",
-                                             "--spp", "--threads", "--pixel", "--max-steps", "--html",
-                                             "--stats", "--heatmap", "--heatmap-max", "--rays", "--dump-hits",
-                                             "--reps", "--grid-res", "--bsp-planes",
-                                             "--octree-depth", "--octree-leaf", "--point"};
-    for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
-        if (strcmp(opt, with_value[k]) == 0) return true;
-    return false;
-}
-
-static int parse_args(int argc, char **argv, cli *c)
-{
-    memset(c, 0, sizeof *c);
-    c->accel = RS_ACCEL_LIST;
-    c->methods.sphere = RS_SPHERE_ALGEBRAIC;
-    c->methods.triangle = RS_TRIANGLE_EDGES;
-    c->spp = 1;
-    c->max_steps = RS_TRACE_DEFAULT_MAX_STEPS;
-    c->reps = 5;
-    c->command = argv[1];
-    for (int k = 2; k < argc; k++) {
-        const char *a = argv[k];
-        const char *v = (k + 1 < argc) ? argv[k + 1] : NULL;
-        long x, y;
-        if (a[0] != '-' || strcmp(a, "-") == 0) {
-            if (c->scene_path != NULL) return usage_error("unexpected argument '%s'", a);
-            c->scene_path = a;
-            continue;
-        }
-        if (strcmp(a, "--quiet") == 0) { c->quiet = true; continue; }
-        if (!takes_value(a)) return usage_error("unknown option '%s'", a);
-        if (v == NULL) return usage_error("option %s needs a value", a);
-        k++;
-        if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
-            c->output = v;
-        } else if (strcmp(a, "--size") == 0) {
-            if (!parse_pair(v, 'x', 1, RS_MAX_IMAGE_SIDE, &x, &y) || x * y > RS_MAX_IMAGE_PIXELS)
-                return usage_error("--size wants WxH with each side from 1 to 16384 and at most 64 Mpixels, got '%s'", v);
-            c->width = (int)x;
-            c->height = (int)y;
-        } else if (strcmp(a, "--accel") == 0) {
-            c->have_accel = true;
-            c->accel_all = strcmp(v, "all") == 0 && strcmp(c->command, "trace") == 0;
-            if (!c->accel_all && !rs_accel_kind_parse(v, &c->accel))
-                return usage_error("--accel wants list, bounds, bvh, grid, octree or bsp, got '%s'", v);
-        } else if (strcmp(a, "--grid-res") == 0) {
-            long n[3];
-            if (!parse_triple(v, 1, 65536, n))
-                return usage_error("--grid-res wants NX,NY,NZ (three whole numbers from 1 to 65536), got '%s'", v);
-            for (int q = 0; q < 3; q++) c->accel_opt.grid_res[q] = (int)n[q];
-        } else if (strcmp(a, "--bsp-planes") == 0) {
-            if (strcmp(v, "axis") == 0) c->accel_opt.bsp_planes = RS_BSP_AXIS;
-            else if (strcmp(v, "auto") == 0) c->accel_opt.bsp_planes = RS_BSP_AUTO;
-            else return usage_error("--bsp-planes wants axis or auto, got '%s'", v);
-        } else if (strcmp(a, "--point") == 0) {
-            if (!parse_point(v, &c->point)) return usage_error("--point wants X,Y,Z (three numbers), got '%s'", v);
-            c->have_point = true;
-        } else if (strcmp(a, "--octree-depth") == 0) {
-            if (!parse_long(v, 1, 16, &x)) return usage_error("--octree-depth wants a number from 1 to 16, got '%s'", v);
-            c->accel_opt.octree_max_depth = (int)x;
-        } else if (strcmp(a, "--octree-leaf") == 0) {
-            if (!parse_long(v, 1, 1000000, &x))
-                return usage_error("--octree-leaf wants a number from 1 to 1000000, got '%s'", v);
-            c->accel_opt.octree_leaf_prims = (int)x;
-        } else if (strcmp(a, "--sphere") == 0) {
-            if (strcmp(v, "algebraic") == 0) c->methods.sphere = RS_SPHERE_ALGEBRAIC;
-            else if (strcmp(v, "geometric") == 0) c->methods.sphere = RS_SPHERE_GEOMETRIC;
-            else return usage_error("--sphere wants algebraic or geometric, got '%s'", v);
-        } else if (strcmp(a, "--triangle") == 0) {
-            if (strcmp(v, "edges") == 0) c->methods.triangle = RS_TRIANGLE_EDGES;
-            else if (strcmp(v, "barycentric") == 0) c->methods.triangle = RS_TRIANGLE_BARYCENTRIC;
-            else return usage_error("--triangle wants edges or barycentric, got '%s'", v);
-        } else if (strcmp(a, "--spp") == 0) {
-            if (!parse_long(v, 1, 1024, &x)) return usage_error("--spp wants a square from 1 to 1024, got '%s'", v);
-            long k2 = 1;
-            while (k2 * k2 < x) k2++;
-            if (k2 * k2 != x) return usage_error("--spp wants a square (1, 4, 9, 16, ...), got '%s'", v);
-            c->spp = (int)x;
-        } else if (strcmp(a, "--threads") == 0) {
-            if (!parse_long(v, 1, 256, &x)) return usage_error("--threads wants a number from 1 to 256, got '%s'", v);
-            c->threads = (int)x;
-        } else if (strcmp(a, "--pixel") == 0) {
-            if (!parse_pair(v, ',', 0, RS_MAX_IMAGE_SIDE, &x, &y))
-                return usage_error("--pixel wants I,J (two whole numbers), got '%s'", v);
-            c->have_pixel = true;
-            c->pixel_i = (int)x;
-            c->pixel_j = (int)y;
-        } else if (strcmp(a, "--html") == 0) {
-            c->html = v;
-        } else if (strcmp(a, "--stats") == 0) {
-            c->stats = v;
-        } else if (strcmp(a, "--heatmap") == 0) {
-            c->heatmap = v;
-        } else if (strcmp(a, "--heatmap-max") == 0) {
-            if (!parse_long(v, 1, 1000000000, &x)) return usage_error("--heatmap-max wants a positive number, got '%s'", v);
-            c->heatmap_max = x;
-        } else if (strcmp(a, "--rays") == 0) {
-            c->rays = v;
-        } else if (strcmp(a, "--dump-hits") == 0) {
-            c->dump_hits = v;
-        } else if (strcmp(a, "--reps") == 0) {
-            if (!parse_long(v, 1, 1000, &x)) return usage_error("--reps wants a number from 1 to 1000, got '%s'", v);
-            c->reps = (int)x;
-        } else if (strcmp(a, "--max-steps") == 0) {
-            if (!parse_long(v, 1, 100000000, &x))
-                return usage_error("--max-steps wants a number from 1 to 100000000, got '%s'", v);
-            c->max_steps = x;
-        }
-    }
-    if (c->scene_path == NULL) return usage_error("%s needs a scene file", c->command);
-    if (strcmp(c->command, "locate") == 0 && !c->have_accel) c->accel = RS_ACCEL_BSP;
-    return 0;
-}
-
 static int fail(const rs_error *err)
 {
     rs_error_print(err, stderr);
     return err->status != 0 ? err->status : 1;
 }
 
-static void fill_render_options(const cli *c, const rs_scene *scene, rs_render_options *opt)
+static void fill_render_options(const rs_cli *c, const rs_scene *scene, rs_render_options *opt)
 {
     memset(opt, 0, sizeof *opt);
     opt->width = c->width > 0 ? c->width : scene->width;
@@ -311,10 +62,10 @@ static bool write_stats(const char *path, const rs_accel *accel, const rs_stats 
     return rs_write_text_file(path, text, err);
 }
 
-static int run_render(const cli *c, const rs_scene *scene, const rs_accel *accel)
+static int run_render(const rs_cli *c, const rs_scene *scene, const rs_accel *accel)
 {
     rs_error err = {0};
-    if (c->output == NULL) return usage_error("%s", "render needs -o OUT.png");
+    if (c->output == NULL) return rs_cli_usage_error(c->command_name, "render needs -o OUT.png");
     rs_render_options opt;
     fill_render_options(c, scene, &opt);
     if (c->heatmap != NULL) {
@@ -346,7 +97,7 @@ static int run_render(const cli *c, const rs_scene *scene, const rs_accel *accel
     return ok ? 0 : fail(&err);
 }
 
-static int run_bench(const cli *c, const rs_scene *scene, const rs_accel *accel)
+static int run_bench(const rs_cli *c, const rs_scene *scene, const rs_accel *accel)
 {
     rs_error err = {0};
     rs_render_options ropt;
@@ -367,7 +118,7 @@ static int run_bench(const cli *c, const rs_scene *scene, const rs_accel *accel)
 
 /* Prints the trace to -o (default: standard output) and/or the --html page, and
  * destroys it. Returns the exit status. */
-static int emit_trace(const cli *c, rs_trace *tr)
+static int emit_trace(const rs_cli *c, rs_trace *tr)
 {
     rs_error err = {0};
     char *text = rs_trace_print(tr);
@@ -379,8 +130,9 @@ static int emit_trace(const cli *c, rs_trace *tr)
     /* Without -o the trace goes to standard output, unless only a page was asked for. */
     int status = 0;
     if (c->html != NULL && !rs_html_write(c->html, text, &err)) status = fail(&err);
-    const bool to_stdout = (c->output == NULL || strcmp(c->output, "-") == 0) && !(c->html != NULL && c->output == NULL);
-    if (status == 0 && (to_stdout || c->output != NULL)) {
+    if (status == 0 && (c->output == NULL || strcmp(c->output, "-") == 0) && !(c->html != NULL && c->output == NULL)) {
+        if (fputs(text, stdout) == EOF || fputc('\n', stdout) == EOF) status = 1;
+    } else if (status == 0 && c->output != NULL) {
         size_t len = strlen(text);
         char *with_newline = malloc(len + 2);
         if (with_newline == NULL) {
@@ -388,7 +140,7 @@ static int emit_trace(const cli *c, rs_trace *tr)
         } else {
             memcpy(with_newline, text, len);
             memcpy(with_newline + len, "\n", 2);
-            if (!rs_write_text_file(to_stdout ? "-" : c->output, with_newline, &err)) status = fail(&err);
+            if (!rs_write_text_file(c->output, with_newline, &err)) status = fail(&err);
             free(with_newline);
         }
     }
@@ -396,11 +148,11 @@ static int emit_trace(const cli *c, rs_trace *tr)
     return status;
 }
 
-static int run_trace(const cli *c, const rs_scene *scene, const rs_accel *accel)
+static int run_trace(const rs_cli *c, const rs_scene *scene, const rs_accel *accel)
 {
     rs_render_options opt;
     fill_render_options(c, scene, &opt);
-    if (!c->have_pixel) return usage_error("%s", "trace needs --pixel I,J");
+    if (!c->have_pixel) return rs_cli_usage_error(c->command_name, "trace needs --pixel I,J");
     if (c->pixel_i >= opt.width || c->pixel_j >= opt.height) {
         char buf[96];
         snprintf(buf, sizeof buf, "%d,%d", c->pixel_i, c->pixel_j);
@@ -412,7 +164,7 @@ static int run_trace(const cli *c, const rs_scene *scene, const rs_accel *accel)
         fprintf(stderr, "raystep: out of memory\n");
         return 1;
     }
-    rs_trace_describe_run(tr, c->scene_path, scene, &opt, rs_accel_get_kind(accel), c->pixel_i, c->pixel_j);
+    rs_trace_describe_run(tr, rs_cli_scene_name(c), scene, &opt, rs_accel_get_kind(accel), c->pixel_i, c->pixel_j);
     rs_accel_describe(accel, rs_step_obj(rs_trace_header(tr), "accel_info"));
 
     rs_sample first;
@@ -431,11 +183,11 @@ static int run_trace(const cli *c, const rs_scene *scene, const rs_accel *accel)
  * own steps before and "hit" after are those of list, the reference. Each run's hit
  * and colour must be list's, bit for bit; a disagreement is an error, recorded in
  * "errors" and reported (exit status 1, after writing the trace). */
-static int run_trace_all(const cli *c, const rs_scene *scene)
+static int run_trace_all(const rs_cli *c, const rs_scene *scene)
 {
     rs_render_options opt;
     fill_render_options(c, scene, &opt);
-    if (!c->have_pixel) return usage_error("%s", "trace needs --pixel I,J");
+    if (!c->have_pixel) return rs_cli_usage_error(c->command_name, "trace needs --pixel I,J");
     if (c->pixel_i >= opt.width || c->pixel_j >= opt.height) {
         char buf[96];
         snprintf(buf, sizeof buf, "%d,%d", c->pixel_i, c->pixel_j);
@@ -457,7 +209,7 @@ static int run_trace_all(const cli *c, const rs_scene *scene)
         fprintf(stderr, "raystep: out of memory\n");
         return 1;
     }
-    rs_trace_describe_run_named(tr, c->scene_path, scene, &opt, "all", c->pixel_i, c->pixel_j);
+    rs_trace_describe_run_named(tr, rs_cli_scene_name(c), scene, &opt, "all", c->pixel_i, c->pixel_j);
     rs_step *info = rs_step_obj(rs_trace_header(tr), "accel_info");
     rs_step_str(info, "kind", "all");
     rs_step_int(info, "runs", RS_ACCEL_COUNT);
@@ -522,9 +274,9 @@ static int run_trace_all(const cli *c, const rs_scene *scene)
 }
 
 /* Point location: the descent to the cell holding --point, as a trace. */
-static int run_locate(const cli *c, const rs_scene *scene, const rs_accel *accel)
+static int run_locate(const rs_cli *c, const rs_scene *scene, const rs_accel *accel)
 {
-    if (!c->have_point) return usage_error("%s", "locate needs --point X,Y,Z");
+    if (!c->have_point) return rs_cli_usage_error(c->command_name, "locate needs --point X,Y,Z");
     rs_trace *tr = rs_trace_create(c->max_steps);
     if (tr == NULL) {
         fprintf(stderr, "raystep: out of memory\n");
@@ -533,7 +285,7 @@ static int run_locate(const cli *c, const rs_scene *scene, const rs_accel *accel
     rs_step *h = rs_trace_header(tr);
     rs_step_str(h, "format", "raystep-trace");
     rs_step_int(h, "version", 1);
-    rs_step_str(h, "scene", c->scene_path);
+    rs_step_str(h, "scene", rs_cli_scene_name(c));
     rs_step_str(h, "mode", "locate");
     rs_step_vec(h, "point", c->point);
     rs_step_str(h, "accel", rs_accel_kind_name(rs_accel_get_kind(accel)));
@@ -549,27 +301,15 @@ static int run_locate(const cli *c, const rs_scene *scene, const rs_accel *accel
 
 int main(int argc, char **argv)
 {
-    if (argc < 2) {
-        fputs(usage_text, stderr);
+    rs_cli c;
+    int status = rs_cli_parse(argc, argv, &c);
+    if (status != RS_CLI_RUN) return status;
+    /* A PNG is refused on a terminal before the work, not after it. */
+    if (c.command == RS_CMD_RENDER && rs_cli_is_stdout(c.output) && !rs_cli_stdout_takes_binary("a PNG image"))
         return 2;
-    }
-    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
-        fputs(usage_text, stdout);
-        return 0;
-    }
-    if (strcmp(argv[1], "--version") == 0) {
-        printf("raystep %s\n", RS_VERSION);
-        return 0;
-    }
-    if (strcmp(argv[1], "render") != 0 && strcmp(argv[1], "trace") != 0 && strcmp(argv[1], "bench") != 0 &&
-        strcmp(argv[1], "locate") != 0)
-        return usage_error("unknown command '%s' (expected render, trace, bench or locate)", argv[1]);
-    cli c;
-    int status = parse_args(argc, argv, &c);
-    if (status != 0) return status;
 
     rs_error err = {0};
-    rs_scene *scene = rs_scene_load(c.scene_path, stderr, &err);
+    rs_scene *scene = rs_cli_load_scene(&c, stderr, &err);
     if (scene == NULL) return fail(&err);
     if (c.accel_all) {
         status = run_trace_all(&c, scene);
@@ -581,10 +321,13 @@ int main(int argc, char **argv)
         rs_scene_destroy(scene);
         return fail(&err);
     }
-    if (strcmp(c.command, "render") == 0) status = run_render(&c, scene, accel);
-    else if (strcmp(c.command, "bench") == 0) status = run_bench(&c, scene, accel);
-    else if (strcmp(c.command, "locate") == 0) status = run_locate(&c, scene, accel);
-    else status = run_trace(&c, scene, accel);
+    switch (c.command) {
+    case RS_CMD_RENDER: status = run_render(&c, scene, accel); break;
+    case RS_CMD_BENCH: status = run_bench(&c, scene, accel); break;
+    case RS_CMD_LOCATE: status = run_locate(&c, scene, accel); break;
+    case RS_CMD_TRACE:
+    case RS_CMD_COUNT: status = run_trace(&c, scene, accel); break;
+    }
     rs_accel_destroy(accel);
     rs_scene_destroy(scene);
     return status;

@@ -1,0 +1,294 @@
+/* cli_parse.c: argv to rs_cli, with getopt_long over the tables of cli_options.c.
+ * Lesson: none. The conventions of GNU tools: --opt=value or --opt value, short forms
+ * (-o, -p, -s, -j, -q, -h), unambiguous abbreviations, `--` ends the options, and an
+ * unknown option is answered with the nearest one ("did you mean --pixel?"). */
+#include "cli_int.h"
+
+#include <getopt.h>
+#include <stdarg.h>
+#include <string.h>
+
+#include "suggest.h"
+#include "trace.h"
+
+int rs_cli_usage_error(const char *command, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("raystep: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    if (command != NULL) fprintf(stderr, "\n(see raystep %s --help)\n", command);
+    else fputs("\n(see raystep --help)\n", stderr);
+    return 2;
+}
+
+/* The option word as typed, up to any "=value": "--pixle=3" gives "--pixle". */
+static void typed_name(const char *arg, char *out, size_t size)
+{
+    size_t n = strcspn(arg, "=");
+    if (n >= size) n = size - 1;
+    memcpy(out, arg, n);
+    out[n] = '\0';
+}
+
+/* The first other command that takes option id, or -1. */
+static int owner_elsewhere(rs_cli_command cmd, int id)
+{
+    for (int k = 0; k < RS_CMD_COUNT; k++)
+        if (k != (int)cmd && rs_cli_command_takes((rs_cli_command)k, id)) return k;
+    return -1;
+}
+
+/* getopt_long answered '?': say what was wrong with the word it stopped at. */
+static int bad_option(rs_cli_command cmd, const char *arg, int opt)
+{
+    const char *cname = rs_cli_commands[cmd].name;
+    if (strncmp(arg, "--", 2) != 0) {
+        /* A short option: -x, or one letter of a cluster such as -qx. */
+        int other = owner_elsewhere(cmd, opt);
+        if (other >= 0)
+            return rs_cli_usage_error(cname, "unknown option '-%c' for %s (an option of %s)", opt, cname,
+                                      rs_cli_commands[other].name);
+        return rs_cli_usage_error(cname, "unknown option '-%c'", opt);
+    }
+    char typed[64];
+    typed_name(arg, typed, sizeof typed);
+    const char *name = typed + 2;
+    const rs_cli_option *known = rs_cli_option_by_name(name);
+    if (known != NULL && rs_cli_command_takes(cmd, (int)known->id) && !known->takes_value)
+        return rs_cli_usage_error(cname, "option --%s takes no value, got '%s'", name, arg);
+    if (known != NULL && !rs_cli_command_takes(cmd, (int)known->id))
+        return rs_cli_usage_error(cname, "unknown option '%s' for %s (an option of %s)", typed, cname,
+                                  rs_cli_commands[owner_elsewhere(cmd, (int)known->id)].name);
+    /* An abbreviation of two or more of this command's options. */
+    const rs_cli_command_info *info = &rs_cli_commands[cmd];
+    char matches[256] = "";
+    int n_matches = 0;
+    const char *names[64];
+    for (int k = 0; k < info->n_entries && k < 64; k++) {
+        names[k] = rs_cli_option_by_id((int)info->entries[k].id)->name;
+        if (*name != '\0' && strncmp(names[k], name, strlen(name)) == 0) {
+            n_matches++;
+            size_t used = strlen(matches);
+            snprintf(matches + used, sizeof matches - used, "%s--%s", used > 0 ? ", " : "", names[k]);
+        }
+    }
+    if (n_matches > 1) return rs_cli_usage_error(cname, "option '%s' is ambiguous: %s", typed, matches);
+    const char *near = rs_suggest_nearest(name, names, info->n_entries < 64 ? info->n_entries : 64);
+    if (near != NULL) return rs_cli_usage_error(cname, "unknown option '%s' (did you mean --%s?)", typed, near);
+    return rs_cli_usage_error(cname, "unknown option '%s'", typed);
+}
+
+static void set_defaults(rs_cli *c)
+{
+    memset(c, 0, sizeof *c);
+    c->accel = RS_ACCEL_LIST;
+    c->methods.sphere = RS_SPHERE_ALGEBRAIC;
+    c->methods.triangle = RS_TRIANGLE_EDGES;
+    c->spp = 1;
+    c->max_steps = RS_TRACE_DEFAULT_MAX_STEPS;
+    c->reps = 5;
+}
+
+/* Takes option id's value v into c; an exit status (2) when v is not valid, else RS_CLI_RUN. */
+static int take_value(rs_cli *c, int id, const char *v)
+{
+    const char *cname = c->command_name;
+    long x, y;
+    switch ((rs_opt_id)id) {
+    case RS_OPT_OUTPUT: c->output = v; break;
+    case RS_OPT_HTML: c->html = v; break;
+    case RS_OPT_STATS: c->stats = v; break;
+    case RS_OPT_HEATMAP: c->heatmap = v; break;
+    case RS_OPT_RAYS: c->rays = v; break;
+    case RS_OPT_DUMP_HITS: c->dump_hits = v; break;
+    case RS_OPT_QUIET: c->quiet = true; break;
+    case RS_OPT_SIZE:
+        if (!rs_cli_parse_pair(v, 'x', 1, RS_MAX_IMAGE_SIDE, &x, &y) || x * y > RS_MAX_IMAGE_PIXELS)
+            return rs_cli_usage_error(cname, "--size wants WxH with each side from 1 to 16384 and at most 64 Mpixels, got '%s'", v);
+        c->width = (int)x;
+        c->height = (int)y;
+        break;
+    case RS_OPT_ACCEL:
+        c->have_accel = true;
+        c->accel_all = strcmp(v, "all") == 0 && c->command == RS_CMD_TRACE;
+        if (!c->accel_all && !rs_accel_kind_parse(v, &c->accel))
+            return rs_cli_usage_error(cname, "--accel wants list, bounds, bvh, grid, octree or bsp, got '%s'", v);
+        break;
+    case RS_OPT_GRID_RES: {
+        long n[3];
+        if (!rs_cli_parse_triple(v, 1, 65536, n))
+            return rs_cli_usage_error(cname, "--grid-res wants NX,NY,NZ (three whole numbers from 1 to 65536), got '%s'", v);
+        for (int q = 0; q < 3; q++) c->accel_opt.grid_res[q] = (int)n[q];
+        break;
+    }
+    case RS_OPT_BSP_PLANES:
+        if (strcmp(v, "axis") == 0) c->accel_opt.bsp_planes = RS_BSP_AXIS;
+        else if (strcmp(v, "auto") == 0) c->accel_opt.bsp_planes = RS_BSP_AUTO;
+        else return rs_cli_usage_error(cname, "--bsp-planes wants axis or auto, got '%s'", v);
+        break;
+    case RS_OPT_POINT:
+        if (!rs_cli_parse_point(v, &c->point)) return rs_cli_usage_error(cname, "--point wants X,Y,Z (three numbers), got '%s'", v);
+        c->have_point = true;
+        break;
+    case RS_OPT_OCTREE_DEPTH:
+        if (!rs_cli_parse_long(v, 1, 16, &x)) return rs_cli_usage_error(cname, "--octree-depth wants a number from 1 to 16, got '%s'", v);
+        c->accel_opt.octree_max_depth = (int)x;
+        break;
+    case RS_OPT_OCTREE_LEAF:
+        if (!rs_cli_parse_long(v, 1, 1000000, &x))
+            return rs_cli_usage_error(cname, "--octree-leaf wants a number from 1 to 1000000, got '%s'", v);
+        c->accel_opt.octree_leaf_prims = (int)x;
+        break;
+    case RS_OPT_SPHERE:
+        if (strcmp(v, "algebraic") == 0) c->methods.sphere = RS_SPHERE_ALGEBRAIC;
+        else if (strcmp(v, "geometric") == 0) c->methods.sphere = RS_SPHERE_GEOMETRIC;
+        else return rs_cli_usage_error(cname, "--sphere wants algebraic or geometric, got '%s'", v);
+        break;
+    case RS_OPT_TRIANGLE:
+        if (strcmp(v, "edges") == 0) c->methods.triangle = RS_TRIANGLE_EDGES;
+        else if (strcmp(v, "barycentric") == 0) c->methods.triangle = RS_TRIANGLE_BARYCENTRIC;
+        else return rs_cli_usage_error(cname, "--triangle wants edges or barycentric, got '%s'", v);
+        break;
+    case RS_OPT_SPP: {
+        if (!rs_cli_parse_long(v, 1, 1024, &x)) return rs_cli_usage_error(cname, "--spp wants a square from 1 to 1024, got '%s'", v);
+        long k2 = 1;
+        while (k2 * k2 < x) k2++;
+        if (k2 * k2 != x) return rs_cli_usage_error(cname, "--spp wants a square (1, 4, 9, 16, ...), got '%s'", v);
+        c->spp = (int)x;
+        break;
+    }
+    case RS_OPT_THREADS:
+        if (!rs_cli_parse_long(v, 1, 256, &x)) return rs_cli_usage_error(cname, "--threads wants a number from 1 to 256, got '%s'", v);
+        c->threads = (int)x;
+        break;
+    case RS_OPT_PIXEL:
+        if (!rs_cli_parse_pair(v, ',', 0, RS_MAX_IMAGE_SIDE, &x, &y))
+            return rs_cli_usage_error(cname, "--pixel wants I,J (two whole numbers), got '%s'", v);
+        c->have_pixel = true;
+        c->pixel_i = (int)x;
+        c->pixel_j = (int)y;
+        break;
+    case RS_OPT_HEATMAP_MAX:
+        if (!rs_cli_parse_long(v, 1, 1000000000, &x)) return rs_cli_usage_error(cname, "--heatmap-max wants a positive number, got '%s'", v);
+        c->heatmap_max = x;
+        break;
+    case RS_OPT_REPS:
+        if (!rs_cli_parse_long(v, 1, 1000, &x)) return rs_cli_usage_error(cname, "--reps wants a number from 1 to 1000, got '%s'", v);
+        c->reps = (int)x;
+        break;
+    case RS_OPT_MAX_STEPS:
+        if (!rs_cli_parse_long(v, 1, 100000000, &x))
+            return rs_cli_usage_error(cname, "--max-steps wants a number from 1 to 100000000, got '%s'", v);
+        c->max_steps = x;
+        break;
+    case RS_OPT_HELP: break;
+    }
+    return RS_CLI_RUN;
+}
+
+/* A command name that is none: the nearest one as a hint. */
+static int unknown_command(const char *word)
+{
+    const char *names[RS_CMD_COUNT + 1];
+    for (int k = 0; k < RS_CMD_COUNT; k++) names[k] = rs_cli_commands[k].name;
+    names[RS_CMD_COUNT] = "help";
+    const char *near = rs_suggest_nearest(word, names, RS_CMD_COUNT + 1);
+    if (near != NULL)
+        return rs_cli_usage_error(NULL, "unknown command '%s' (expected render, trace, bench or locate; did you mean %s?)",
+                                  word, near);
+    return rs_cli_usage_error(NULL, "unknown command '%s' (expected render, trace, bench or locate)", word);
+}
+
+/* `raystep`, `raystep --help`, `raystep help [COMMAND]`, `raystep --version`: an exit
+ * status, or RS_CLI_RUN when argv[1] is a command to parse. */
+static int top_level(int argc, char **argv)
+{
+    if (argc < 2) {
+        rs_cli_print_overview(stderr);
+        return 2;
+    }
+    const char *first = argv[1];
+    if (strcmp(first, "--help") == 0 || strcmp(first, "-h") == 0 || strcmp(first, "help") == 0) {
+        if (argc == 2 || strcmp(first, "help") != 0) {
+            rs_cli_print_overview(stdout);
+            return 0;
+        }
+        int cmd = rs_cli_command_by_name(argv[2]);
+        if (cmd < 0) return unknown_command(argv[2]);
+        if (argc > 3) return rs_cli_usage_error(NULL, "unexpected argument '%s'", argv[3]);
+        rs_cli_print_command_help((rs_cli_command)cmd, stdout);
+        return 0;
+    }
+    if (strcmp(first, "--version") == 0) {
+        printf("raystep %s\n", RS_VERSION);
+        return 0;
+    }
+    if (rs_cli_command_by_name(first) < 0) return unknown_command(first);
+    return RS_CLI_RUN;
+}
+
+int rs_cli_parse(int argc, char **argv, rs_cli *c)
+{
+    set_defaults(c);
+    int status = top_level(argc, argv);
+    if (status != RS_CLI_RUN) return status;
+    c->command = (rs_cli_command)rs_cli_command_by_name(argv[1]);
+    c->command_name = rs_cli_commands[c->command].name;
+    const rs_cli_command_info *info = &rs_cli_commands[c->command];
+
+    /* getopt_long's tables for this command only, so that an abbreviation can only
+     * mean one of its own options. "-" first: non-options come back in order as 1
+     * (whatever POSIXLY_CORRECT says); ":" next: a missing value comes back as ':'. */
+    struct option longopts[64];
+    char shortopts[3 + (2 * 64) + 1] = "-:";
+    size_t ns = 2;
+    int n = 0;
+    for (int k = 0; k < info->n_entries && n < 63; k++) {
+        const rs_cli_option *o = rs_cli_option_by_id((int)info->entries[k].id);
+        longopts[n++] = (struct option){o->name, o->takes_value ? required_argument : no_argument, NULL, (int)o->id};
+        if (o->id < 256) {
+            shortopts[ns++] = (char)o->id;
+            if (o->takes_value) shortopts[ns++] = ':';
+        }
+    }
+    longopts[n] = (struct option){NULL, 0, NULL, 0};
+    shortopts[ns] = '\0';
+
+    /* argv[1], the command, stands where getopt expects the program's name. optind = 0
+     * makes glibc start afresh, so a second call in one process parses from the start. */
+    int sub_argc = argc - 1;
+    char **sub_argv = argv + 1;
+    optind = 0;
+    opterr = 0;
+    int opt;
+    while ((opt = getopt_long(sub_argc, sub_argv, shortopts, longopts, NULL)) != -1) {
+        const char *word = sub_argv[optind - 1];
+        if (opt == 1) {
+            if (c->scene_path != NULL) return rs_cli_usage_error(c->command_name, "unexpected argument '%s'", optarg);
+            c->scene_path = optarg;
+        } else if (opt == ':') {
+            const rs_cli_option *o = rs_cli_option_by_id(optopt);
+            if (strncmp(word, "--", 2) == 0 && o != NULL)
+                return rs_cli_usage_error(c->command_name, "option --%s needs a value", o->name);
+            return rs_cli_usage_error(c->command_name, "option -%c needs a value", optopt);
+        } else if (opt == '?') {
+            return bad_option(c->command, word, optopt);
+        } else if (opt == RS_OPT_HELP) {
+            rs_cli_print_command_help(c->command, stdout);
+            return 0;
+        } else {
+            status = take_value(c, opt, optarg);
+            if (status != RS_CLI_RUN) return status;
+        }
+    }
+    /* After `--`: everything is an argument, even "-x". */
+    for (int k = optind; k < sub_argc; k++) {
+        if (c->scene_path != NULL) return rs_cli_usage_error(c->command_name, "unexpected argument '%s'", sub_argv[k]);
+        c->scene_path = sub_argv[k];
+    }
+    if (c->scene_path == NULL) return rs_cli_usage_error(c->command_name, "%s needs a scene file", c->command_name);
+    if (c->command == RS_CMD_LOCATE && !c->have_accel) c->accel = RS_ACCEL_BSP;
+    return RS_CLI_RUN;
+}
