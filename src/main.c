@@ -130,9 +130,8 @@ static int emit_trace(const rs_cli *c, rs_trace *tr)
     /* Without -o the trace goes to standard output, unless only a page was asked for. */
     int status = 0;
     if (c->html != NULL && !rs_html_write(c->html, text, &err)) status = fail(&err);
-    if (status == 0 && (c->output == NULL || strcmp(c->output, "-") == 0) && !(c->html != NULL && c->output == NULL)) {
-        if (fputs(text, stdout) == EOF || fputc('\n', stdout) == EOF) status = 1;
-    } else if (status == 0 && c->output != NULL) {
+    const bool to_stdout = (c->output == NULL || strcmp(c->output, "-") == 0) && !(c->html != NULL && c->output == NULL);
+    if (status == 0 && (to_stdout || c->output != NULL)) {
         size_t len = strlen(text);
         char *with_newline = malloc(len + 2);
         if (with_newline == NULL) {
@@ -140,7 +139,7 @@ static int emit_trace(const rs_cli *c, rs_trace *tr)
         } else {
             memcpy(with_newline, text, len);
             memcpy(with_newline + len, "\n", 2);
-            if (!rs_write_text_file(c->output, with_newline, &err)) status = fail(&err);
+            if (!rs_write_text_file(to_stdout ? "-" : c->output, with_newline, &err)) status = fail(&err);
             free(with_newline);
         }
     }
