@@ -63,6 +63,8 @@ test-c: $(TEST_BIN) $(BUILD)/raystep
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_test.sh
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_output_test.sh
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_limits_test.sh
+	@RAYSTEP=$(BUILD)/raystep bash tests/cli_options_test.sh
+	@RAYSTEP=$(BUILD)/raystep bash tests/cli_stdio_test.sh
 
 # Lesson traces: regenerated from lessons/*/lesson.json; the committed copies must stay current.
 traces: $(BUILD)/raystep
