@@ -67,6 +67,7 @@
     'panel.tree': {pt: 'Passos', en: 'Steps'},
     'panel.lesson': {pt: 'Li\u00e7\u00e3o', en: 'Lesson'},
     'panel.thistrace': {pt: 'Este tra\u00e7o', en: 'This trace'},
+    'panel.aside': {pt: 'Detalhes', en: 'Details'},
     'panel.field': {pt: 'campo', en: 'field'},
     'panel.value': {pt: 'valor', en: 'value'},
     'panel.parent': {pt: 'dentro do passo', en: 'inside step'},

@@ -437,6 +437,13 @@
       para = String(para === null || para === undefined ? '' : para).trim();
       if (para) E.lessonText.appendChild(h('p', {text: para}));
     });
+    /* The lesson's asides (implementation detail), collapsed under the text. */
+    var asides = I.pick(m.asides, this.lang);
+    asides = (Array.isArray(asides) ? asides : [asides]).map(function (a) { return String(a || '').trim(); }).filter(Boolean);
+    if (asides.length) {
+      E.lessonText.appendChild(h('details', {'class': 'rs-aside'}, [h('summary', {text: this.t('panel.aside')})].concat(
+        asides.map(function (a) { return h('p', {text: a}); }))));
+    }
     /* The lesson's pictures (the cost maps of lessons 14 and 15), each with its
      * caption. Only plain relative paths to PNG files are shown. */
     var lang = this.lang;
@@ -465,7 +472,7 @@
   Player.prototype.openLesson = function (k) {
     var l = this.lessons[k];
     if (!l || !l.trace) return;
-    this.open(l.trace, {name: l.file || l.lesson, lessonIndex: k, title: l.title, text: l.text, lesson: l.lesson,
+    this.open(l.trace, {name: l.file || l.lesson, lessonIndex: k, title: l.title, text: l.text, asides: l.asides, lesson: l.lesson,
                         caption: l.caption, traceName: l.name, images: l.images});
   };
   /* The lesson the address names (file=..., else lesson=...), or -1. */
