@@ -145,3 +145,6 @@ clean:
 	rm -rf build
 
 -include $(LIB_OBJ:.o=.d) $(BUILD)/src/main.d $(TEST_BIN:=.d)
+
+# libFuzzer targets (make fuzz) and their replay in make test (make test-fuzz).
+include tests/fuzz/fuzz.mk
