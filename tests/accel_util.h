@@ -164,4 +164,60 @@ static inline char *rs_t_wavy_scene(int n, double scale, rs_vec3 *P, bool flat_s
     return s;
 }
 
+/* Fans: n triangles sharing one vertex, the shape that OBJ faces of many vertices
+ * become (v1, vi, vi+1) and that no plane or octant separates near that vertex.
+ * RS_T_FAN_FLAT: the rim vertices on the unit circle in z = 0, the shared vertex one
+ * of them (a convex polygon's fan: n slivers from (1, 0, 0)); RS_T_FAN_TILTED: the
+ * same in the plane z = 0.3x + 0.2y, out of the axis planes; RS_T_FAN_AROUND: around
+ * an inner vertex (0.3, −0.2, 0.1), the rim tilted too. Written to a temporary OBJ
+ * and loaded as one mesh; the test fails when that fails. */
+enum { RS_T_FAN_FLAT, RS_T_FAN_TILTED, RS_T_FAN_AROUND };
+
+static inline rs_scene *rs_t_fan_scene(int n, int kind)
+{
+    char obj[] = "/tmp/raystep-fan-XXXXXX";
+    const int fd = mkstemp(obj);
+    if (fd < 0) fail_msg("mkstemp: cannot make a temporary OBJ");
+    FILE *fp = fdopen(fd, "w");
+    if (fp == NULL) fail_msg("fdopen %s", obj);
+    const double pi = 3.14159265358979323846;
+    const int rim = kind == RS_T_FAN_AROUND ? n : n + 2;
+    if (kind == RS_T_FAN_AROUND) fprintf(fp, "v 0.3 -0.2 0.1\n");
+    for (int i = 0; i < rim; i++) {
+        const double a = 2.0 * pi * i / rim, x = cos(a), y = sin(a);
+        fprintf(fp, "v %.17g %.17g %.17g\n", x, y, kind == RS_T_FAN_FLAT ? 0.0 : (0.3 * x) + (0.2 * y));
+    }
+    for (int i = 0; i < n; i++) {
+        if (kind == RS_T_FAN_AROUND) fprintf(fp, "f 1 %d %d\n", i + 2, ((i + 1) % n) + 2);
+        else fprintf(fp, "f 1 %d %d\n", i + 2, i + 3);
+    }
+    if (fclose(fp) != 0) fail_msg("writing %s", obj);
+    char json[512];
+    snprintf(json, sizeof json,
+             "{\"camera\": {\"eye\": [0, 0, 5], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, "
+             "\"objects\": [{\"type\": \"mesh\", \"file\": \"%s\"}]}", obj);
+    rs_error err = {0};
+    rs_scene *scene = rs_scene_parse(json, "fan.json", NULL, &err);
+    remove(obj);
+    if (scene == NULL) fail_msg("fan: %s", err.msg);
+    if (scene->n_tris != n) fail_msg("fan: %d triangles loaded, %d written", scene->n_tris, n);
+    return scene;
+}
+
+/* A number from the structure's summary (rs_accel_describe): "references", "nodes",
+ * "bytes"... */
+static inline double rs_t_describe_num(const rs_accel *accel, const char *key)
+{
+    rs_trace *tr = rs_trace_create(16);
+    rs_step *info = rs_step_obj(rs_trace_header(tr), "accel_info");
+    rs_accel_describe(accel, info);
+    char *text = rs_trace_print(tr);
+    rs_trace_destroy(tr);
+    cJSON *doc = cJSON_Parse(text);
+    free(text);
+    const double v = rs_t_num(cJSON_GetObjectItemCaseSensitive(doc, "accel_info"), key);
+    cJSON_Delete(doc);
+    return v;
+}
+
 #endif

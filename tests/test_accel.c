@@ -487,6 +487,66 @@ static void accelerators_match_brute_force_on_a_mesh(void **state)
     rs_scene_destroy(scene);
 }
 
+/* Fans of 10^5 triangles sharing a vertex (issue 19: the octree took 584 MB for 10^3
+ * of them, the BSP build n²): every structure stays within a bound on its references
+ * and its bytes, and finds the hit of brute force. The octree and the BSP tree hold
+ * less than 64 bytes a triangle more than the BVH (their own byte counts,
+ * rs_accel_memory); the octree lists at most 8 references a primitive (its first
+ * tree's cap, octree.c), the grid at most its budget of 32 (grid.c). */
+static void fans_of_triangles_sharing_a_vertex_stay_small_and_exact(void **state)
+{
+    (void)state;
+    const int n = 100000;
+    const char *names[] = {"flat", "tilted", "around"};
+    for (int kind = RS_T_FAN_FLAT; kind <= RS_T_FAN_AROUND; kind++) {
+        rs_scene *scene = rs_t_fan_scene(n, kind);
+        rs_error err = {0};
+        rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
+        rs_accel *bvh = rs_accel_build(scene, RS_ACCEL_BVH, &err);
+        assert_non_null(bvh);
+        const double bvh_bytes = (double)rs_accel_memory(bvh);
+        const rs_accel_options axis = {{0, 0, 0}, RS_BSP_AXIS, 0, 0, 0}, autop = {{0, 0, 0}, RS_BSP_AUTO, 0, 0, 0};
+        rs_accel *grid = rs_accel_build(scene, RS_ACCEL_GRID, &err);
+        rs_accel *oct = rs_accel_build(scene, RS_ACCEL_OCTREE, &err);
+        rs_accel *bsp = rs_accel_build_with(scene, RS_ACCEL_BSP, &axis, &err);
+        rs_accel *bsp_auto = rs_accel_build_with(scene, RS_ACCEL_BSP, &autop, &err);
+        rs_accel *const built[] = {grid, oct, bsp, bsp_auto};
+        const char *built_names[] = {"grid", "octree", "bsp", "bsp auto"};
+        for (int b = 0; b < 4; b++) {
+            if (built[b] == NULL) fail_msg("%s fan: %s not built: %s", names[kind], built_names[b], err.msg);
+            printf("%s fan of %d: %s %.1f bytes a triangle, %.2f references a primitive (bvh %.1f bytes)\n",
+                   names[kind], n, built_names[b], (double)rs_accel_memory(built[b]) / n,
+                   rs_t_describe_num(built[b], "references") / n, bvh_bytes / n);
+        }
+        assert_true(rs_t_describe_num(oct, "references") <= (8.0 * n) + 4096);
+        assert_true(rs_t_describe_num(grid, "references") <= 32.0 * n);
+        for (int b = 1; b < 4; b++)
+            if (!((double)rs_accel_memory(built[b]) - bvh_bytes < 64.0 * n))
+                fail_msg("%s fan: %s holds %.1f bytes a triangle more than the bvh", names[kind], built_names[b],
+                         ((double)rs_accel_memory(built[b]) - bvh_bytes) / n);
+        const rs_methods m = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES};
+        rs_rng rng = {1900 + (uint64_t)kind};
+        int hits = 0;
+        for (long k = 0; k < 40; k++) {
+            const rs_ray ray = rs_t_ray_at_triangle(scene, &rng, -2, 2, 3);
+            rs_hit want, got;
+            rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
+            hits += want.prim >= 0;
+            rs_accel_intersect(bvh, &ray, INFINITY, &m, "primary", &got, NULL, NULL);
+            rs_t_assert_same_hit(&got, &want, "bvh", names[kind], &ray, k);
+            for (int b = 0; b < 4; b++) {
+                rs_accel_intersect(built[b], &ray, INFINITY, &m, "primary", &got, NULL, NULL);
+                rs_t_assert_same_hit(&got, &want, built_names[b], names[kind], &ray, k);
+            }
+        }
+        assert_true(hits > 20);   /* the rays do hit the fan */
+        for (int b = 0; b < 4; b++) rs_accel_destroy(built[b]);
+        rs_accel_destroy(bvh);
+        rs_accel_destroy(list);
+        rs_scene_destroy(scene);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -499,6 +559,7 @@ int main(void)
         cmocka_unit_test(bvh_matches_brute_force_at_every_scale),
         cmocka_unit_test(bvh_matches_brute_force_on_the_bunny),
         cmocka_unit_test(lesson_images_are_byte_identical_for_every_accelerator),
+        cmocka_unit_test(fans_of_triangles_sharing_a_vertex_stay_small_and_exact),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -377,6 +377,12 @@ static void compare_with_list(int depth, int leaf, int n_rays)
             rs_t_assert_same_hit(&got, &want, "octree", what, &ray, k);
         }
         assert_true(hits > n_rays / 4);
+        printf("depth %d leaf %d seed %llu: a tree %.0f deep, %.0f references\n", depth, leaf, (unsigned long long)seed,
+               rs_t_describe_num(oct, "depth"), rs_t_describe_num(oct, "references"));
+        /* Deep trees stay deep under the octree's cap on references (octree.c): 86
+         * primitives may list 65536 references, where this scene's uncapped tree took
+         * 44 million. */
+        if (depth == 16) assert_true(rs_t_describe_num(oct, "depth") >= 12);
         rs_accel_destroy(oct);
         rs_accel_destroy(list);
         rs_scene_destroy(scene);

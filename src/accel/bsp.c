@@ -290,6 +290,12 @@ static void gather_slots(builder *b, long at, long n)
  * empty leaf costs nothing beyond the step to it. */
 static inline double leaf_cost(long n) { return (double)(n > 0) * (BSP_COST_LEAF + (BSP_COST_INTERSECT * (double)n)); }
 
+static int compare_prims(const void *a, const void *b)
+{
+    const int32_t x = *(const int32_t *)a, y = *(const int32_t *)b;
+    return (x > y) - (x < y);
+}
+
 /* Node ni becomes a leaf holding the cell's n boxes (their lists at `at`). */
 static double make_leaf(builder *b, long ni, long at, long n, int depth)
 {
@@ -304,17 +310,12 @@ static double make_leaf(builder *b, long ni, long at, long n, int depth)
         if (tri_of == NULL) return 0.0;
         t->tri_of = tri_of;
     }
-    /* In index order: the order of the trace's "prims", and of memory. */
+    /* In index order: the order of the trace's "prims", and of memory. Sorted in
+     * n log n: a leaf can hold most of the scene (a fan of triangles sharing a vertex,
+     * which no plane separates), where sorting by insertion took n². */
     int32_t *out = t->prims + t->n_refs;
-    for (long k = 0; k < n; k++) {
-        const int32_t p = b->prim_of[b->slots[k]];
-        long j = k;
-        while (j > 0 && out[j - 1] > p) {
-            out[j] = out[j - 1];
-            j--;
-        }
-        out[j] = p;
-    }
+    for (long k = 0; k < n; k++) out[k] = b->prim_of[b->slots[k]];
+    qsort(out, (size_t)n, sizeof *out, compare_prims);
     for (long k = 0; k < n; k++) t->tri_of[t->n_refs + k] = rs_tri_of_tame(b->scene, out[k]);
     t->nodes[ni].u.index = (uint32_t)t->n_refs;
     t->nodes[ni].bits = ((uint32_t)n << 3) | BSP_OTHER;

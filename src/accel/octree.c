@@ -6,8 +6,20 @@
  * Choices, stated:
  *  - Subdivision: a cell holding more than `leaf_prims` primitives (default 8) is
  *    split into its 8 octants, down to `max_depth` (default 10; the root is depth 0),
- *    unless every octant would hold all of them (nothing would be gained). Planes
+ *    unless every octant would hold all of them (nothing would be gained) or they
+ *    would list each primitive more than 4 times on average (a flat cell's triangles lie
+ *    in both halves of its thin axis at every depth: nothing is separated). Planes
  *    (unbounded) are tested for every ray, before the walk.
+ *  - A cap on references: triangles sharing a vertex (a fan: an OBJ face of many
+ *    vertices) are slivers that every leaf along them lists, n² references for n of
+ *    them (10^3 took 584 MB). A first tree listing more than 8 references a primitive
+ *    (8·8/leaf_prims for smaller leaves) beyond 65536 is abandoned as soon as it does,
+ *    and built again with each path's duplication bounded: a cell splits only while
+ *    the product, over the splits above and its own, of (references made)/(primitives
+ *    split) stays within max(4, 65536/N). By induction each subtree then lists at most
+ *    that bound over its path's product times its primitives: the tree at most
+ *    max(4N, 65536) references. Scenes within the first cap get the tree the rules
+ *    above make, unchanged.
  *  - Indexing: a primitive goes to every octant its padded bounds touch
  *    (rs_accel_padded_bounds), as in the grid, except that a triangle whose box reaches
  *    across two of the middle planes or more goes only to the octants it meets grown
@@ -62,6 +74,11 @@
 #define OCT_DEFAULT_LEAF 8
 #define OCT_DEFAULT_FORK_MIN 4096   /* a root with this many primitives builds its octants on two threads */
 #define OCT_MAX_REFS (1L << 26)
+#define OCT_REFS_PER_PRIM 8         /* a first tree listing more than this many references a primitive... */
+#define OCT_REFS_SLACK (1L << 16)   /* ...beyond 65536 of them (512 KB: small scenes never)... */
+#define OCT_PATH_DUPLICATION 4.0    /* ...is built again with each path's duplication bounded by this */
+#define OCT_SEPARATES 4             /* a split listing each primitive more often than this on average
+                                       separates nothing: the cell stays a leaf */
 
 /* A leaf's primitives are rs_cell_refs (cell_search.h), after a header slot whose
  * `prim` holds their count (and whose tri is −1). */
@@ -120,7 +137,10 @@ typedef struct builder {
     int cap_nodes;
     long cap_refs;
     int fork_min;             /* a root holding this many or more builds its octants on two threads */
-    bool oom, full;
+    long ref_cap;             /* first build: more references than this abandons it (over) */
+    double dup_cap;           /* second build: a path's duplication (references over primitives) stays within
+                                 this; 0 in the first */
+    bool oom, full, over;
 } builder;
 
 /* The build's own arrays (the octree keeps none of them). */
@@ -171,6 +191,7 @@ static int new_nodes(builder *b, int n)
 static void make_leaf(builder *b, int ni, long at, int n, int depth)
 {
     rs_octree *o = b->oct;
+    if (b->over) return;   /* the first build is abandoned: nothing more is written */
     if (o->n_refs + n + 1 > b->cap_refs) {
         const long cap = (b->cap_refs * 2) + n + 1;
         oct_ref *grown = realloc(o->refs, (size_t)cap * sizeof *grown);
@@ -196,18 +217,21 @@ static void make_leaf(builder *b, int ni, long at, int n, int depth)
     }
     o->n_leaves++;
     o->n_empty += n == 0;
+    b->over = b->ref_cap > 0 && o->n_listed > b->ref_cap;
     if (n > o->max_leaf) o->max_leaf = n;
     if (depth > o->depth) o->depth = depth;
 }
 
 static void build_octants_on_two_threads(builder *b, int first, long lists, int n, const int count[8],
-                                         const long c[3]);
+                                         const long c[3], double dup);
 
 /* Builds node ni, the cell at depth `depth` with coordinates c, over the n slots at
- * arena offset `at`. */
-static void build_node(builder *b, int ni, long at, int n, int depth, const long c[3])
+ * arena offset `at`; dup: the references its ancestors' splits made of each
+ * primitive (the product of their total/n along the path, 1 at the root). */
+static void build_node(builder *b, int ni, long at, int n, int depth, const long c[3], double dup)
 {
     rs_octree *o = b->oct;
+    if (b->over) return;
     if (n <= o->leaf_prims || depth >= o->max_depth || b->full) {
         make_leaf(b, ni, at, n, depth);
         return;
@@ -272,6 +296,15 @@ static void build_node(builder *b, int ni, long at, int n, int depth, const long
         total += count[q];
         progress = progress || count[q] < n;
     }
+    /* The second build's bound: along any path the splits multiply a primitive's
+     * references by at most dup_cap, so that the leaves hold at most dup_cap times the
+     * primitives (each child's share of the bound is its share of the references). */
+    const double child_dup = dup * ((double)total / n);
+    if (b->dup_cap > 0.0 && child_dup > b->dup_cap) progress = false;
+    /* Nor does a split separate when its octants list each primitive more than
+     * OCT_SEPARATES times on average (more than half of them): a flat cell's
+     * triangles, all in both halves of its thin axis, at every depth. */
+    if (total > OCT_SEPARATES * (long)n) progress = false;
     if (!progress || o->n_refs + total > OCT_MAX_REFS) {
         b->full = b->full || o->n_refs + total > OCT_MAX_REFS;
         b->arena_top = lists;
@@ -282,11 +315,11 @@ static void build_node(builder *b, int ni, long at, int n, int depth, const long
     if (first < 0) return;
     o->nodes[ni] = first;
     if (depth == 0 && b->fork_min > 0 && n >= b->fork_min) {
-        build_octants_on_two_threads(b, first, lists, n, count, c);
+        build_octants_on_two_threads(b, first, lists, n, count, c, child_dup);
     } else {
         for (int q = 0; q < 8 && !b->oom; q++) {
             const long cc[3] = {(2 * c[0]) + (q & 1), (2 * c[1]) + ((q >> 1) & 1), (2 * c[2]) + ((q >> 2) & 1)};
-            build_node(b, first + q, lists + ((long)q * n), count[q], depth + 1, cc);
+            build_node(b, first + q, lists + ((long)q * n), count[q], depth + 1, cc, child_dup);
         }
     }
     b->arena_top = lists;
@@ -306,6 +339,7 @@ typedef struct oct_job {
     int from, n;        /* octant q's list is at (q − from)·n in its arena */
     int count[8];
     long c[3];          /* the root's coordinates: 0, 0, 0 */
+    double dup;         /* the octants' duplication (build_node's dup) */
 } oct_job;
 
 static void *run_job(void *arg)
@@ -313,7 +347,7 @@ static void *run_job(void *arg)
     oct_job *j = arg;
     for (int q = j->from; q < 8 && !j->b.oom; q++) {
         const long cc[3] = {(2 * j->c[0]) + (q & 1), (2 * j->c[1]) + ((q >> 1) & 1), (2 * j->c[2]) + ((q >> 2) & 1)};
-        build_node(&j->b, q - j->from, (long)(q - j->from) * j->n, j->count[q], 1, cc);
+        build_node(&j->b, q - j->from, (long)(q - j->from) * j->n, j->count[q], 1, cc, j->dup);
     }
     return NULL;
 }
@@ -398,7 +432,8 @@ static void merge_job(builder *b, int first, const oct_job *j)
 /* The root's octants, split in two runs of about equal counts: 0 .. from − 1 here,
  * from .. 7 on a second thread (or here after the first run, when no thread starts:
  * the same tree either way). */
-static void build_octants_on_two_threads(builder *b, int first, long lists, int n, const int count[8], const long c[3])
+static void build_octants_on_two_threads(builder *b, int first, long lists, int n, const int count[8], const long c[3],
+                                         double dup)
 {
     long total = 0, below = 0, best = -1;
     for (int q = 0; q < 8; q++) total += count[q];
@@ -418,17 +453,21 @@ static void build_octants_on_two_threads(builder *b, int first, long lists, int 
         b->oom = true;
         return;
     }
+    j->dup = dup;
     pthread_t thread;
     const bool threaded = pthread_create(&thread, NULL, run_job, j) == 0;
     for (int q = 0; q < from && !b->oom; q++) {
         const long cc[3] = {(2 * c[0]) + (q & 1), (2 * c[1]) + ((q >> 1) & 1), (2 * c[2]) + ((q >> 2) & 1)};
-        build_node(b, first + q, lists + ((long)q * n), count[q], 1, cc);
+        build_node(b, first + q, lists + ((long)q * n), count[q], 1, cc, dup);
     }
     if (threaded) pthread_join(thread, NULL);
     else run_job(j);
     b->oom = b->oom || j->b.oom;
     b->full = b->full || j->b.full;
-    if (!b->oom) merge_job(b, first, j);
+    b->over = b->over || j->b.over;
+    if (!b->oom && !b->over) merge_job(b, first, j);
+    /* Each part was held to the cap alone: the one-thread build's test is on the sum. */
+    b->over = b->over || (b->ref_cap > 0 && b->oct->n_listed > b->ref_cap);
     free_job(j);
     free(j);
 }
@@ -503,11 +542,30 @@ rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims,
         if (o->nodes == NULL || o->refs == NULL) goto oom;
         o->refs[0].prim = 0;   /* the empty leaves' header */
         o->refs[0].tri = -1;
-        o->n_refs = 1;
-        new_nodes(&b, 1);
-        const long root[3] = {0, 0, 0};
-        build_node(&b, 0, 0, o->n_bounded, 0, root);
-        if (b.oom) goto oom;
+        /* The tree the rules above make, unless it lists more than OCT_REFS_PER_PRIM
+         * references a primitive (fans of slivers, whose every leaf along a sliver lists
+         * it, take n² of them): then it is abandoned as soon as it does, and built again
+         * with every path's duplication bounded, which bounds the references by
+         * OCT_PATH_DUPLICATION a primitive. Leaves smaller than the default need more
+         * references: the cap grows as they shrink (8 / leaf_prims times). */
+        const long finer = leaf_prims < OCT_DEFAULT_LEAF ? OCT_DEFAULT_LEAF / leaf_prims : 1;
+        b.ref_cap = (OCT_REFS_PER_PRIM * finer * (long)o->n_bounded) + OCT_REFS_SLACK;
+        for (int pass = 0; pass < 2; pass++) {
+            o->n_nodes = o->n_leaves = o->n_empty = o->depth = o->max_leaf = 0;
+            o->n_refs = 1;
+            o->n_listed = 0;
+            b.arena_top = o->n_bounded;
+            b.full = b.over = false;
+            new_nodes(&b, 1);
+            const long root[3] = {0, 0, 0};
+            build_node(&b, 0, 0, o->n_bounded, 0, root, 1.0);
+            if (b.oom) goto oom;
+            if (!b.over) break;
+            b.ref_cap = 0;
+            /* At most OCT_PATH_DUPLICATION·n references, or the slack's worth in a small
+             * scene (which then still goes deep where its splits separate). */
+            b.dup_cap = fmax(OCT_PATH_DUPLICATION, (double)OCT_REFS_SLACK / o->n_bounded);
+        }
         if (!rs_cell_refs_renumber(&o->pre, scene->n_tris, o->refs, o->n_refs, &o->n_pre)) goto oom;
         const size_t bytes = (((size_t)o->n_nodes + 7) * sizeof *o->nodes + 63) & ~(size_t)63;
         o->node_block = aligned_alloc(64, bytes);
