@@ -65,6 +65,10 @@ test-c: $(TEST_BIN) $(BUILD)/raystep
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_limits_test.sh
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_options_test.sh
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_stdio_test.sh
+	@RAYSTEP=$(BUILD)/raystep bash tests/cli_man_test.sh
+	@RAYSTEP=$(BUILD)/raystep bash tests/cli_completion_test.sh
+	@RAYSTEP=$(BUILD)/raystep bash tests/cli_readme_test.sh
+	@RAYSTEP=$(BUILD)/raystep BUILD=$(BUILD) bash tests/cli_install_test.sh
 
 # Lesson traces: regenerated from lessons/*/lesson.json; the committed copies must stay current.
 traces: $(BUILD)/raystep
@@ -137,9 +141,18 @@ bench: $(BUILD)/raystep notrace
 	RAYSTEP=$(BUILD)/raystep NOTRACE=$(BUILD)/notrace/raystep BENCH_OUT=$(BUILD)/bench \
 	EMBREE=$$(test -x $(BUILD)/bench/embree_bench && echo $(BUILD)/bench/embree_bench) bash tests/bench/run.sh
 
+# The command, its manual page and bash completion, and the teaching material under
+# PREFIX/share/raystep: lessons/, traces/ and viewer/ side by side, as the viewer's
+# relative links (../traces/index.js, ../lessons/NN/heatmap-*.png) expect.
+RS_SHARE = $(DESTDIR)$(PREFIX)/share/raystep
+SHARE_FILES = $(wildcard lessons/*/*) $(wildcard traces/*.json traces/*.js) $(VIEWER_FILES)
 install: $(BUILD)/raystep
 	install -d $(DESTDIR)$(PREFIX)/bin
 	install -m 755 $(BUILD)/raystep $(DESTDIR)$(PREFIX)/bin/raystep
+	install -D -m 644 src/raystep.1 $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
+	install -D -m 644 src/raystep.bash-completion $(DESTDIR)$(PREFIX)/share/bash-completion/completions/raystep
+	@set -e; for f in $(SHARE_FILES); do install -D -m 644 "$$f" "$(RS_SHARE)/$$f"; done
+	@echo "installed $(PREFIX)/bin/raystep, its manual page and completion, and $(PREFIX)/share/raystep"
 
 clean:
 	rm -rf build
