@@ -32,29 +32,35 @@ static inline bool rs_fuzz_same_hit(const rs_hit *got, const rs_hit *want)
                                memcmp(&got->is.beta, &want->is.beta, sizeof got->is.beta) == 0));
 }
 
-/* List's hit lies outside the primitive's own box, by more than the rounding of
- * P = P0 + tV: a rounding artefact of the lecture's test (seen from 1e39 away, the
- * quadratic of a quadric or the barycentric weights of a triangle lose every digit),
- * which a structure that culls by box is right not to repeat. Found by fuzz_extreme
- * (tests/fuzz/README.md, findings 1 and 2): known, issue 19 item 2 (huge extents). */
-static inline bool rs_fuzz_outside_its_box(const rs_scene *scene, const rs_ray *ray, const rs_hit *want)
+/* List's hit is an artefact of a test seen from far away: the ray starts more than
+ * 1e6 times the primitive's size from it (where the lecture's tests lose digits: from
+ * 1e9 away, d² = L·L − t_ca² of a unit sphere is all rounding), and the hit lies
+ * outside the primitive's own box by more than the rounding of P0 + tV, so it cannot be
+ * a point of the primitive; a structure that culls by box is right not to repeat it.
+ * Nearer than that, a hit outside the box is compared like any other (a box too tight
+ * is a bug). Found by fuzz_extreme: tests/fuzz/README.md, finding 3 (open). */
+static inline bool rs_fuzz_far_artefact(const rs_scene *scene, const rs_ray *ray, const rs_hit *want)
 {
     if (want->prim < 0) return false;
     rs_vec3 lo, hi;
     rs_prim_bounds(scene, want->prim, &lo, &hi);
     const double P0[3] = {ray->P0.x, ray->P0.y, ray->P0.z}, V[3] = {ray->V.x, ray->V.y, ray->V.z};
     const double L[3] = {lo.x, lo.y, lo.z}, H[3] = {hi.x, hi.y, hi.z};
+    double size = 0.0, dist = 0.0;
+    bool outside = false;
     for (int a = 0; a < 3; a++) {
         const double step = want->t * V[a], P = P0[a] + step;
         const double tol = 1e-9 * (fabs(P0[a]) + fabs(step) + fabs(L[a]) + fabs(H[a])) + 1e-300;
-        if (P < L[a] - tol || P > H[a] + tol) return true;
+        outside = outside || P < L[a] - tol || P > H[a] + tol;
+        size = fmax(size, H[a] - L[a]);
+        dist = fmax(dist, fabs(P0[a] - ((L[a] * 0.5) + (H[a] * 0.5))));
     }
-    return false;
+    return outside && isfinite(size) && dist > 1e6 * size;
 }
 
 /* Known, not new findings: rays on which list's hit is an artefact (below), skipped
  * rather than compared. Define RS_FUZZ_STRICT to compare these rays too.
- * - The hit lies outside the primitive's own box (rs_fuzz_outside_its_box).
+ * - The hit lies outside the primitive's box, seen from far away (rs_fuzz_far_artefact).
  * - Issue 19 item 1 (being fixed in triangle.c): the hit is a triangle's, at a point
  *   outside it by more than rounding, because the edge test's tolerance grows with the
  *   distance over the triangle's size; the same exception as test_accel.c's
@@ -67,7 +73,7 @@ static inline bool rs_fuzz_known_artefact(const rs_scene *scene, const rs_ray *r
     (void)want;
     return false;
 #else
-    if (rs_fuzz_outside_its_box(scene, ray, want)) return true;
+    if (rs_fuzz_far_artefact(scene, ray, want)) return true;
     if (want->prim < 0 || rs_prim_kind(scene->prims[want->prim]) != RS_SHAPE_TRIANGLE) return false;
     return !(want->is.alpha >= -1e-4 && want->is.beta >= -1e-4 && want->is.alpha + want->is.beta <= 1 + 1e-4);
 #endif
