@@ -2,7 +2,7 @@
 #   make fuzz [FUZZ_SECONDS=60] [FUZZ_TARGETS="scene obj"]  build with clang into build/fuzz, run each
 #                     target FUZZ_SECONDS on a copy of its seed corpus (the tree's corpus is never written)
 #   make test-fuzz    replay tests/fuzz/regressions/ and the seed corpora with the ordinary compiler
-#                     (no clang needed; part of make test)
+#                     (no clang needed; part of make test, and of make asan under the sanitizers)
 
 FUZZ_TARGETS ?= scene obj cli accel extreme
 FUZZ_SECONDS ?= 60
@@ -66,5 +66,12 @@ test-fuzz: $(FUZZ_REPLAY)
 	        { tail -n 40 $(BUILD)/tests/fuzz/replay_$$t.log; exit 1; }; done
 
 test: test-fuzz
+
+# make asan replays them too, under AddressSanitizer and UndefinedBehaviorSanitizer (gcc's):
+# a finding that was undefined behaviour fails there, not only under clang.
+.PHONY: asan-fuzz
+asan-fuzz:
+	$(MAKE) --no-print-directory BUILD=build/asan SANITIZE=1 OPT=-O1 test-fuzz
+asan: asan-fuzz
 
 -include $(FUZZ_MAIN:.o=.d) $(FUZZ_TARGETS:%=$(BUILD)/tests/fuzz/fuzz_%.d)
