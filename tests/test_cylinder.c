@@ -393,9 +393,30 @@ static void root_above_the_top_gets_the_beyond_height_note(void **state)
     cJSON_Delete(doc);
 }
 
+/* An eye far away (10^k radii, k up to 12) across the axis: rays off the axis by 0.9
+ * and 1.1 of the radius hit and miss the body; written as b² − 4ac the discriminant
+ * would be rounding from about 1e8 on (the fuzzers' finding for the sphere). */
+static void a_far_eye_sees_the_cylinder_exactly_where_it_is(void **state)
+{
+    (void)state;
+    const rs_quadric q = cylinder(rs_v3(0, 0, 0), rs_v3(0, 1, 0), 1.0, 2.0);
+    for (int k = 0; k <= 12; k++) {
+        const double far = pow(10.0, k) + 3.0;
+        for (int m = 0; m < 2; m++) {
+            const double f = m == 0 ? 0.9 : 1.1;
+            rs_ray ray = {{far, 1.0, f}, {-1, 0, 0}};
+            rs_isect is;
+            const bool h = rs_cylinder_intersect(&q, &ray, 0, &is, NULL);
+            if (h != (m == 0)) fail_msg("eye %.3g away, %.1f of the radius off: hit %d", far, f, h);
+            if (h) RS_ASSERT_NEAR(is.t, far - sqrt(1.0 - (f * f)), 1e-12 * far + 1e-9);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(a_far_eye_sees_the_cylinder_exactly_where_it_is),
         cmocka_unit_test(ray_hits_the_body_at_the_near_root),
         cmocka_unit_test(ray_along_the_axis_hits_the_top_cap),
         cmocka_unit_test(ray_entering_through_the_top_takes_the_cap_not_the_far_wall),

@@ -257,9 +257,33 @@ static void tangent_ray_gets_the_grazing_note_and_a_miss_has_null_roots(void **s
     cJSON_Delete(doc);
 }
 
+/* An eye far away along x (10^k radii, k up to 12): rays parallel to x, off the
+ * centre by 0.9 and 1.1 of the radius across them, hit and miss; written as b² − 4ac
+ * the discriminant would be rounding from about 1e8 on (a fuzzers' finding). */
+static void a_far_eye_sees_the_ellipsoid_exactly_where_it_is(void **state)
+{
+    (void)state;
+    for (int k = 0; k <= 12; k++) {
+        const double far = pow(10.0, k) + 3.0;
+        for (int side = 0; side < 2; side++) {
+            /* E: centre (0, 0, −5), radii (2, 1, 0.5); across x the radii are 1 (y) and 0.5 (z). */
+            const rs_vec3 off = side == 0 ? rs_v3(0, 1.0, 0) : rs_v3(0, 0, 0.5);
+            for (int m = 0; m < 2; m++) {
+                const double f = m == 0 ? 0.9 : 1.1;
+                rs_ray ray = {rs_add(rs_v3(far, 0, -5), rs_scale(off, f)), {-1, 0, 0}};
+                rs_isect is;
+                const bool h = hit_ell(ray, &is);
+                if (h != (m == 0)) fail_msg("eye %.3g away, %.1f of the radius off: hit %d", far, f, h);
+                if (h) RS_ASSERT_NEAR(is.t, far - (2.0 * sqrt(1.0 - (f * f))), 1e-12 * far + 1e-9);
+            }
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(a_far_eye_sees_the_ellipsoid_exactly_where_it_is),
         cmocka_unit_test(ray_hits_at_the_near_root_like_the_sphere),
         cmocka_unit_test(ray_along_the_long_axis_hits_its_end),
         cmocka_unit_test(normal_is_the_gradient_not_the_radius),

@@ -136,9 +136,50 @@ static void both_methods_agree_on_random_rays(void **state)
     assert_true(inside > 100);
 }
 
+/* An eye far from a small sphere (10^k radii away, k up to 12, well inside the working
+ * range): a ray aimed through O + d·n (n ⟂ the line of sight) passes the centre at
+ * D = d·far/√(far² + d²). Independent reasoning: it hits exactly when D < r, first at
+ * t = t_ca − √(r² − D²) with t_ca = far²/√(far² + d²). Written as b² − 4ac, the
+ * discriminant is rounding from about 1e8 radii on (the fuzzers' finding: a ray 4.5
+ * radii off hit from 1e9 away); both methods must be right at every distance.
+ * Distances within 1e-6 r of r are left out. */
+static void a_far_eye_sees_the_sphere_exactly_where_it_is(void **state)
+{
+    (void)state;
+    const rs_sphere s = {{0, 1.5, 1.25}, 1.0};
+    rs_rng rng = {1234};
+    int hits = 0, misses = 0;
+    for (int k = 0; k <= 12; k++) {
+        const double far = pow(10.0, k) + 2.0;
+        for (int n = 0; n < 400; n++) {
+            const double d = rs_rng_range(&rng, 0.0, 5.0);
+            const double len = sqrt((far * far) + (d * d)), D = d * far / len;
+            if (fabs(D - s.r) < 1e-6) continue;
+            const double ang = rs_rng_range(&rng, 0.0, 6.283185307179586);
+            const rs_vec3 eye = rs_add(s.O, rs_v3(far, 0, 0));
+            const rs_vec3 aim = rs_add(s.O, rs_v3(0, d * cos(ang), d * sin(ang)));
+            rs_ray ray = {eye, rs_normalize(rs_sub(aim, eye))};
+            rs_isect ia, ig;
+            const bool ha = both(&s, ray, RS_SPHERE_ALGEBRAIC, &ia), hg = both(&s, ray, RS_SPHERE_GEOMETRIC, &ig);
+            if (ha != (D < s.r) || hg != (D < s.r))
+                fail_msg("eye %.3g away, offset %.6g: algebraic %d, geometric %d, want %d", far, D, ha, hg, D < s.r);
+            if (ha) {
+                const double want = (far * far / len) - sqrt((s.r * s.r) - (D * D));
+                RS_ASSERT_NEAR(ia.t, want, 1e-12 * far + 1e-9);
+                RS_ASSERT_NEAR(ig.t, want, 1e-12 * far + 1e-9);
+                hits++;
+            } else {
+                misses++;
+            }
+        }
+    }
+    assert_true(hits > 800 && misses > 3000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(a_far_eye_sees_the_sphere_exactly_where_it_is),
         cmocka_unit_test(algebraic_hits_at_the_near_root),
         cmocka_unit_test(geometric_hits_at_t_ca_minus_t_hc),
         cmocka_unit_test(tangent_ray_hits_once_with_both_methods),

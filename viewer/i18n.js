@@ -259,6 +259,8 @@
     'note.box.axis_parallel': {pt: 'V tem uma componente nula: esse eixo n\u00e3o tem face da frente', en: 'V has a zero component: that axis has no front face'},
     'note.box.origin_inside': {pt: 'A origem est\u00e1 dentro da caixa', en: 'The origin is inside the box'},
     'note.quadric.grazing': {pt: 'Raio rasante (\u0394 \u2248 0)', en: 'Grazing ray (\u0394 \u2248 0)'},
+    'note.quadric.cancellation': {pt: 'b\u00b2 \u2212 4ac sem cancelamento', en: 'b\u00b2 \u2212 4ac without cancellation'},
+    'note.sphere.cancellation': {pt: 'd\u00b2 sem cancelamento', en: 'd\u00b2 without cancellation'},
     'note.quadric.beyond_height': {pt: 'Raiz fora da altura', en: 'Root beyond the height'},
     'note.quadric.cap_missed_by_body': {pt: 'A tampa que s\u00f3 o corpo n\u00e3o veria', en: 'A cap that the body alone would miss'},
     'note.quadric.a_zero': {pt: 'a = 0: a equa\u00e7\u00e3o \u00e9 linear', en: 'a = 0: the equation is linear'},

@@ -65,6 +65,7 @@ static void record_notes(rs_step *st, bool cone, const rs_quadric *q, const rs_r
                          "has no roots (the formula would divide by 2a = 0); only the caps can be hit.");
     } else {
         rs_note_grazing(st, v->discriminant, v->b);
+        if (!cone) rs_note_cancellation(st, v->a, v->b, v->c, v->discriminant);
     }
     for (int k = 0; k < v->n_roots && k < 2; k++) {
         /* Only a root a test without the height check would take: in front, and
@@ -163,7 +164,9 @@ RS_TWIN bool cylinder_intersect(const rs_quadric *q, const rs_ray *ray, long id,
     v.a = (V.x * V.x) + (V.y * V.y);
     v.b = 2.0 * ((P.x * V.x) + (P.y * V.y));
     v.c = (P.x * P.x) + (P.y * P.y) - (q->r * q->r);
-    v.discriminant = (v.b * v.b) - (4.0 * v.a * v.c);
+    /* b² − 4ac without its cancellation (rs_sphere_discriminant, in the plane z = 0). */
+    v.discriminant = v.a > 0.0 ? rs_sphere_discriminant(rs_v3(P.x, P.y, 0.0), rs_v3(V.x, V.y, 0.0), v.a, q->r * q->r)
+                               : (v.b * v.b) - (4.0 * v.a * v.c);
     v.t[0] = v.t[1] = NAN;
     v.n_roots = rs_quadratic_roots(v.a, v.b, v.c, v.discriminant, &v.t[0], &v.t[1]);
     rs_nearest best = rs_nearest_none();

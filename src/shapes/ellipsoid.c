@@ -39,6 +39,7 @@ static RS_COLD void record(rs_trace *tr, const rs_ellipsoid *e, const rs_ray *ra
     rs_step_bool(st, "hit", n_roots > 0 && t > RS_T_EPS);
     rs_step_str(st, "part", n_roots > 0 ? "body" : NULL);
     rs_note_grazing(st, discriminant, b);
+    rs_note_cancellation(st, a, b, c, discriminant);
     rs_note_direction(st, ray);
     if (n_roots > 0 && t != t0) rs_note_self_hit(st, "t0", t0);
 }
@@ -54,7 +55,8 @@ RS_TWIN bool ellipsoid_intersect(const rs_ellipsoid *e, const rs_ray *ray, long 
     const double a = rs_dot(Vl, Vl);
     const double b = 2.0 * rs_dot(Vl, P0l);
     const double c = rs_dot(P0l, P0l) - 1.0;
-    const double discriminant = (b * b) - (4.0 * a * c);
+    /* b² − 4ac without its cancellation (rs_sphere_discriminant). */
+    const double discriminant = rs_sphere_discriminant(P0l, Vl, a, 1.0);
     double t0 = NAN, t1 = NAN;
     const int n_roots = rs_quadratic_roots(a, b, c, discriminant, &t0, &t1);
     /* The nearest root in front, else the farther one (both behind). */

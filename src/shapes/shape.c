@@ -110,4 +110,16 @@ void rs_note_grazing(rs_step *s, double discriminant, double b)
                      discriminant, b * b);
 }
 
+void rs_note_cancellation(rs_step *st, double a, double b, double c, double discriminant)
+{
+    const double as_written = (b * b) - (4.0 * a * c);
+    if (fabs(as_written - discriminant) > 1e-9 * fmax(b * b, fabs(4.0 * a * c)))
+        rs_step_note(st, "quadric.cancellation",
+                     "b² − 4ac computed as written gives %.6g, not %.6g: b² = %.6g and 4ac = %.6g agree in nearly "
+                     "all their digits (the eye is far from the surface), so their difference is mostly rounding. "
+                     "raystep computes the same discriminant as 4a(r² − d²), with d the distance from the centre "
+                     "to the ray's line, which keeps the digits that matter.",
+                     as_written, discriminant, b * b, 4.0 * a * c);
+}
+
 _Static_assert(sizeof(rs_shape) <= 96, "rs_shape must stay small: the accelerators copy and index it");

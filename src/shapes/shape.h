@@ -156,6 +156,26 @@ static inline bool rs_triangle_plane_t(rs_vec3 N, double d, const rs_ray *ray, d
     return !parallel;
 }
 
+/* The discriminant b² − 4ac of |w + tV|² = r² (a = V·V, b = 2 V·w, c = w·w − r²),
+ * computed as 4a (r² − |w − (V·w / a) V|²): the same number, since
+ * |w − (V·w/a)V|² = w·w − (V·w)²/a is the squared distance from the centre to the
+ * ray's line. Written as the lecture writes it, b² and 4ac agree in all their digits
+ * once the eye is far from a small sphere (1e9 away, r = 1: b² ≈ 4e18, whose rounding
+ * alone is ≈ 500), so their difference is noise and a ray 4.5 radii off can "hit";
+ * the perpendicular vector keeps the digits that matter. w is P0 − O in the shape's
+ * frame; r2 = r². */
+static inline double rs_sphere_discriminant(rs_vec3 w, rs_vec3 V, double a, double r2)
+{
+    const rs_vec3 perp = rs_sub(w, rs_scale(V, rs_dot(V, w) / a));
+    return 4.0 * a * (r2 - rs_dot(perp, perp));
+}
+
+/* Adds the note "quadric.cancellation" when b² − 4ac, computed as written, differs
+ * from the discriminant the test used (rs_sphere_discriminant) by more than 1e-9 of
+ * its terms: the student sees why the trace's number is not the one their calculator
+ * gives from a, b and c. */
+void rs_note_cancellation(rs_step *st, double a, double b, double c, double discriminant);
+
 /* The normal c of the edge plane through P0, T_a and T_b (lesson 06: N1 = V2 × V1
  * with V1 = T_a − P0, V2 = T_b − P0), computed as E × V1 with E = T_b − T_a: the same
  * vector (V2 = V1 + E), but its rounding error is about ε|E||V1| instead of ε|V1||V2|,

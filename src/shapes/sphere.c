@@ -40,6 +40,7 @@ static RS_COLD void record_algebraic(rs_trace *tr, const rs_sphere *s, const rs_
     rs_step_num(st, "c", c);
     rs_step_num(st, "discriminant", discriminant);
     record_roots(st, line_hits, t0, t1, t);
+    rs_note_cancellation(st, a, b, c, discriminant);
     rs_step_bool(st, "hit", line_hits && t > RS_T_EPS);
     rs_note_direction(st, ray);
     if (line_hits) {
@@ -57,7 +58,8 @@ RS_TWIN bool algebraic(const rs_sphere *s, const rs_ray *ray, long id, rs_isect 
     const double a = rs_dot(V, V);
     const double b = 2.0 * rs_dot(V, P0_O);
     const double c = rs_dot(P0_O, P0_O) - (s->r * s->r);
-    const double discriminant = (b * b) - (4.0 * a * c);
+    /* b² − 4ac, computed without its cancellation (rs_sphere_discriminant). */
+    const double discriminant = rs_sphere_discriminant(P0_O, V, a, s->r * s->r);
     if (!(discriminant >= 0.0)) {
         if (RS_TRACING(tr)) record_algebraic(tr, s, ray, id, a, b, c, discriminant, NAN, NAN, NAN);
         return false;
@@ -102,6 +104,13 @@ static RS_COLD void record_geometric(rs_trace *tr, const rs_sphere *s, const rs_
     record_roots(st, g->exit == NULL, g->t0, g->t1, g->t);
     rs_step_str(st, "exit", g->exit);
     rs_step_bool(st, "hit", g->exit == NULL && g->t > RS_T_EPS);
+    if (fabs((g->L2 - (g->t_ca * g->t_ca)) - g->d2) > 1e-9 * g->L2)
+        rs_step_note(st, "sphere.cancellation",
+                     "L·L − t_ca² computed as written gives %.6g, not d² = %.6g: L·L = %.6g and t_ca² agree in "
+                     "nearly all their digits (the eye is far from the sphere), so their difference is mostly "
+                     "rounding. raystep computes d² as |L − t_ca·V|², the squared length of the perpendicular "
+                     "from the ray to O, the same number with the digits that matter.",
+                     g->L2 - (g->t_ca * g->t_ca), g->d2, g->L2);
     if (g->t_ca < 0.0 && g->inside)
         rs_step_note(st, "sphere.t_ca_negative_inside",
                      "t_ca = %.6g < 0, but the origin is inside the sphere (|L|² = %.6g < r² = %.6g): "
@@ -127,8 +136,11 @@ RS_TWIN bool geometric(const rs_sphere *s, const rs_ray *ray, long id, rs_isect 
     g.r2 = s->r * s->r;
     /* The origin is inside when |L|² < r²: then the ray always hits, whatever t_ca. */
     g.inside = g.L2 < g.r2;
-    /* Squared distance from O to the ray: d² = L·L − t_ca² */
-    g.d2 = g.L2 - (g.t_ca * g.t_ca);
+    /* Squared distance from O to the ray: d² = L·L − t_ca², computed as |L − t_ca V|²
+     * (the same number: L − t_ca V is the perpendicular from the ray to O), which
+     * keeps its digits when the eye is far (L·L and t_ca² then agree in all of theirs). */
+    const rs_vec3 perp = rs_sub(g.L, rs_scale(g.V, g.t_ca));
+    g.d2 = rs_dot(perp, perp);
     g.exit = NULL;
     g.t_hc = g.t0 = g.t1 = g.t = NAN;
     if (g.t_ca < 0.0 && !g.inside) {
