@@ -4,20 +4,7 @@
 # scene's numbers stay within the working range; a triangle tiny in view is hit by
 # no camera ray, with every accelerator and both triangle methods.
 set -u
-RAYSTEP=${RAYSTEP:-build/raystep}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-pass=0 fail=0
-ok()  { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
-# expect STATUS STDERR-SUBSTRING -- command...
-expect() {
-    local want=$1 text=$2; shift 3
-    "$@" >"$TMP/out" 2>"$TMP/err"; local got=$?
-    if [ "$got" != "$want" ]; then bad "$* -> status $got, want $want ($(head -c 300 "$TMP/err"))"; return; fi
-    if [ -n "$text" ] && ! grep -qF -- "$text" "$TMP/err"; then bad "$* -> stderr lacks '$text': $(head -c 300 "$TMP/err")"; return; fi
-    ok
-}
+source "$(dirname "$0")/cli_util.sh"
 CAM='"camera": {"eye": [0, 0, 5], "towards": [0, 0, -1], "up": [0, 1, 0]}'
 
 # A mesh file that never ends stops at the 256 MiB cap; so does a rays file at 384 MiB.
@@ -46,5 +33,4 @@ for accel in list bounds bvh grid octree bsp; do
     done
 done
 
-echo "cli limits: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish "cli limits"

@@ -5,15 +5,10 @@
 # folder is refused. Run as root, it runs itself again as an unprivileged user
 # (root may replace what a user cannot, which is where the old rename went wrong).
 set -u
-RAYSTEP=${RAYSTEP:-build/raystep}
-RAYSTEP=$(cd "$(dirname "$RAYSTEP")" && pwd)/$(basename "$RAYSTEP")
+source "$(dirname "$0")/cli_util.sh"
 SCENE=$(pwd)/lessons/01-first-image/scene.json
-TMP=$(mktemp -d)
 chmod 755 "$TMP"
-trap 'rm -rf "$TMP"' EXIT
-pass=0 fail=0
 who=$(id -un)
-ok()  { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL ($who): $*"; }
 is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]; }
 
@@ -66,9 +61,8 @@ mkdir "$TMP/folder"
 [ "$st" -eq 1 ] && [ -d "$TMP/folder" ] && grep -qF "it is a folder" "$TMP/err" && ok || bad "a folder: status $st, $(cat "$TMP/err")"
 [ -z "$(find "$TMP" -name '*.tmp-*')" ] && ok || bad "temporary files left behind: $(find "$TMP" -name '*.tmp-*')"
 
-echo "cli output paths ($who): $pass passed, $fail failed"
 status=0
-[ "$fail" -eq 0 ] || status=1
+finish "cli output paths ($who)" || status=1
 # As root, once more as an unprivileged user.
 if [ "$(id -u)" -eq 0 ] && [ "${RS_OUTPUT_TEST_INNER:-}" = "" ]; then
     if command -v setpriv >/dev/null; then
