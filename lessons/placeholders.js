@@ -10,21 +10,27 @@
 //                         2.alpha            step 2's field alpha (steps by id)
 //                         12.lights.0.NdotL  a path: numeric parts index arrays
 //                         hit.t, stats.primitive_tests, accel_info.cells, epsilon
+//                         objects.length     (an array's length)
 //                                            the trace's own top-level fields
 //   SOURCE@REF          the same in a named source: a trace of the lesson by name or file
 //                       slug ("torus@5.t", "through-the-hole@stats.rays"), one of the
 //                       lesson's stats files by base name ("stats-bvh@primitive_tests_per_ray"),
-//                       or an OBJ file of the lesson ("torus.obj@v": its count of v lines)
+//                       an OBJ file of the lesson ("torus.obj@v": its count of v lines), or a
+//                       table ("scaling.tsv@max.1": the largest number of column 1; also min, rows)
 //   count(SEL)          how many steps SEL selects
 //   min(SEL|F) max(..) sum(..) distinct(..)   over the field F of the selected steps
 //                       (distinct counts different values)
 //   list(SEL|F)         the values themselves, printed "a, b, c" (only as a whole placeholder)
+//   positions(REF[f=v]) the places, counted from 1, of the elements of the list REF that
+//                       pass the filters ("{positions(4.edges[crossed=true])}": 5, 6, 7)
+//   shared(SEL|F, SEL|F)  how many different values of the first are also values of the
+//                       second (two neighbouring pixels' traces: the nodes both visit)
 //
 // and SEL is [SOURCE@]ROOT>KIND[filter][filter]...: the steps of kind KIND below step ROOT
 // (ROOT a step id, or * for the whole trace), each [field=value] keeping the steps whose
 // field prints as value ("[reason=hit]", "[hit=true]", "[purpose=primary]").
 //
-// FORMAT: .2 or .2f  two decimals; .3g  three significant digits; pow10  10⁻⁶ for an exact
+// FORMAT: .2 or .2f  two decimals; .3g  at most three significant digits (no trailing zeros); pow10  10⁻⁶ for an exact
 // power of ten; n  an integer with its thousands grouped; none  an integer (anything else
 // is an error: a quoted number must say how it is rounded). Each language writes its own
 // numbers: Portuguese with the decimal comma and vectors as (a; b; c), English (a, b, c);
@@ -83,7 +89,23 @@ class LessonSources {
       }
       return { kind: 'obj', value: counts };
     }
-    throw new Error(`unknown source "${name}" (a trace of the lesson, stats-NAME or FILE.obj)`);
+    if (/^[A-Za-z0-9_-]+\.tsv$/.test(name)) {
+      // A table of measurements (lesson 19's scaling.tsv): rows, and per column its
+      // smallest and largest number.
+      const file = path.join(this.dir, name);
+      if (!fs.existsSync(file)) throw new Error(`no table ${name} in the lesson`);
+      const rows = fs.readFileSync(file, 'utf8').split('\n').filter((l) => l.trim()).map((l) => l.split('\t').map((c) => (/^-?\d+(\.\d+)?$/.test(c) ? Number(c) : c)));
+      const width = Math.max(...rows.map((r) => r.length));
+      const column = (k) => rows.map((r) => r[k]).filter((v) => typeof v === 'number');
+      const min = [], max = [];
+      for (let k = 0; k < width; k++) {
+        const c = column(k);
+        min.push(c.length ? Math.min(...c) : null);
+        max.push(c.length ? Math.max(...c) : null);
+      }
+      return { kind: 'tsv', value: { rows, min, max } };
+    }
+    throw new Error(`unknown source "${name}" (a trace of the lesson, stats-NAME, FILE.obj or FILE.tsv)`);
   }
 }
 
@@ -96,17 +118,17 @@ function tokenize(src) {
     const c = src[k];
     if (/\s/.test(c)) { k++; continue; }
     // "*>" is the whole trace in a selector, not a product.
-    if (('()+-*/'.includes(c) || c === MINUS) && src.slice(k, k + 2) !== '*>') { out.push({ op: c === MINUS ? '-' : c }); k++; continue; }
+    if ((',()+-*/'.includes(c) || c === MINUS) && src.slice(k, k + 2) !== '*>') { out.push({ op: c === MINUS ? '-' : c }); k++; continue; }
     // A reference or a selector runs up to the next operator outside brackets; a
     // function name is a word directly followed by "(".
-    const fn = /^(count|min|max|sum|distinct|list)\(/.exec(src.slice(k));
+    const fn = /^(count|min|max|sum|distinct|list|shared|positions)\(/.exec(src.slice(k));
     if (fn) { out.push({ fn: fn[1] }); k += fn[1].length; continue; }
     let j = k, depth = 0;
     while (j < src.length) {
       const d = src[j];
       if (d === '[') depth++;
       else if (d === ']') depth--;
-      else if (depth === 0 && (/\s/.test(d) || '()+*/'.includes(d) || d === MINUS) && !(j === k && d === '*')) break;
+      else if (depth === 0 && (/\s/.test(d) || ',()+*/'.includes(d) || d === MINUS) && !(j === k && d === '*')) break;
       // '-' inside names (slugs, stats-bvh, kinds) is part of the word; as an operator it
       // must stand apart: "a - b".
       j++;
@@ -140,6 +162,8 @@ function formatNumber(v, fmt, lang) {
     else {
       const decimals = Math.max(0, digits - 1 - Math.floor(Math.log10(Math.abs(v))));
       s = Math.abs(Number(v.toPrecision(digits))).toFixed(decimals);
+      // As printf's %g: no trailing zeros ("9", not "9.00").
+      if (s.includes('.')) s = s.replace(/\.?0+$/, '');
     }
   } else throw new Error(`unknown format ":${fmt}"`);
   if (lang === 'pt') s = s.replace('.', ',');
@@ -174,6 +198,7 @@ class Evaluator {
     for (const p of parts) {
       if (value === null || value === undefined || typeof value !== 'object') throw new Error(`"${word}": no field ${p}`);
       if (Array.isArray(value)) {
+        if (p === 'length') { value = value.length; continue; }
         if (!/^\d+$/.test(p) || Number(p) >= value.length) throw new Error(`"${word}": no element ${p}`);
         value = value[Number(p)];
       } else {
@@ -227,6 +252,34 @@ class Evaluator {
       if (!tok) throw new Error('an expression ends too early');
       if (tok.num !== undefined) return tok.num;
       if (tok.op === '(') { const v = expr(); expect(')'); return v; }
+      if (tok.fn === 'positions') {
+        // positions(REF[field=value]): the places, counted from 1 as a student counts,
+        // of the elements of the array REF that pass the filters ("edges 5, 6 and 7").
+        expect('(');
+        const arg = tokens[k++];
+        expect(')');
+        const m = arg && arg.word !== undefined && /^([^[\]]+)((?:\[[A-Za-z0-9_]+=[^\]]*\])*)$/.exec(arg.word);
+        if (!m) throw new Error('positions() takes REF[field=value]...');
+        const arr = this.ref(m[1]);
+        if (!Array.isArray(arr)) throw new Error(`positions(): "${m[1]}" is not a list`);
+        const filters = [...m[2].matchAll(/\[([A-Za-z0-9_]+)=([^\]]*)\]/g)].map((f) => [f[1], f[2]]);
+        const out = [];
+        arr.forEach((e, i) => { if (filters.every(([f, v]) => e && String(e[f]) === v)) out.push(i + 1); });
+        return { list: out };
+      }
+      if (tok.fn === 'shared') {
+        // shared(A|f, B|f): how many different values of A's field are also B's.
+        expect('(');
+        const a = tokens[k++];
+        expect(',');
+        const b = tokens[k++];
+        expect(')');
+        if (!a || a.word === undefined || !b || b.word === undefined) throw new Error('shared() takes two selectors');
+        const va = this.select(a.word).values, vb = this.select(b.word).values;
+        if (va === null || vb === null) throw new Error('shared() takes SELECTOR|field twice');
+        const inB = new Set(vb.map((v) => JSON.stringify(v)));
+        return new Set(va.map((v) => JSON.stringify(v)).filter((v) => inB.has(v))).size;
+      }
       if (tok.fn) {
         expect('(');
         const arg = tokens[k++];
@@ -293,7 +346,7 @@ function fill(str, lang, sources, defaultSource) {
     if (all === '}}') return '}';
     try {
       const { value, fmt } = ev.evaluate(body);
-      if (value && value.list) return value.list.map((x) => formatValue(x, fmt, lang)).join(', ');
+      if (value && value.list) return value.list.flat().map((x) => formatValue(x, fmt, lang)).join(', ');
       return formatValue(value, fmt, lang);
     } catch (e) {
       throw new Error(`{${body}}: ${e.message}`);

@@ -28,6 +28,8 @@ test('a step field, rounded and written per language', () => {
   assert.strictEqual(en('α ≈ {2.alpha:.2}'), 'α ≈ 0.32');
   assert.strictEqual(en('{2.alpha:.2g}'), '0.32');
   assert.strictEqual(en('{hit.t:.3g}'), '4.85');
+  assert.strictEqual(en('{stats.rays:.3g}'), '3', '%g drops trailing zeros');
+  assert.strictEqual(pt('{2.P2d.1:.1g}'), '\u22120,02');
   assert.strictEqual(pt('{2.P2d:.2}'), '(0,93; \u22120,02)');
   assert.strictEqual(en('{2.P2d:.2}'), '(0.93, \u22120.02)');
   assert.strictEqual(en('{3.alpha:.2}'), '0.00', 'a value that rounds to zero has no minus sign');
@@ -44,6 +46,16 @@ test('selectors count, take extremes and list the steps below a step', () => {
   assert.strictEqual(en('{min(0>node|depth)} to {max(0>node|depth)}'), '3 to 7');
   assert.strictEqual(en('{list(0>triangle.edges|prim)}'), '1312, 1311');
   assert.strictEqual(en('{count(*>scene.intersect[purpose=shadow])}'), '1');
+  // primary-ray prims {1312, 1311}, shadow-ray prims {1312}: one in common.
+  assert.strictEqual(en('{shared(0>triangle.edges|prim, 5>triangle.edges|prim)}'), '1');
+  assert.strictEqual(en('{shared(0>node|depth, *>node|depth)}'), '2');
+});
+
+test('positions count from 1', () => {
+  const t2 = { steps: [{ id: 0, parent: null, kind: 'polygon', edges: [{ crossed: false }, { crossed: true }, { crossed: true }] }] };
+  sources.addTrace('star', t2);
+  assert.strictEqual(en('{positions(0.edges[crossed=true])}', 'star'), '2, 3');
+  assert.strictEqual(en('{count(*>polygon)} of {0.edges.length}', 'star'), '1 of 3');
 });
 
 test('arithmetic and named sources', () => {
