@@ -101,8 +101,9 @@ figures: $(BUILD)/raystep
 test-traces: $(BUILD)/raystep
 	node lessons/make_traces.js --check --raystep $(BUILD)/raystep
 
-# JavaScript tests (Node's runner): the trace schema, and the viewer in headless Chromium.
-JS_TESTS := $(wildcard tests/schema/*.test.js tests/viewer/*.test.js)
+# JavaScript tests (Node's runner): the trace schema, the viewer in headless Chromium, and the
+# lessons (numbers from placeholders, the lecture's Portuguese).
+JS_TESTS := $(wildcard tests/schema/*.test.js tests/viewer/*.test.js tests/lessons/*.test.js)
 test-js: $(BUILD)/raystep test-c
 	@test -d node_modules || { echo "node_modules missing: run npm ci (bash .ci/install-deps does)"; exit 1; }
 	RAYSTEP=$(BUILD)/raystep node --test $(JS_TESTS)
