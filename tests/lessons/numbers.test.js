@@ -168,3 +168,25 @@ test('the checker itself: what it lets through and what it stops', () => {
   assert.strictEqual(text('--grid-res 4,4,4').length, 1, 'an option value no trace uses');
   assert.strictEqual(text('{hit.t:.2} e 41 testes').length, 1);
 });
+
+test('every cost a cost map states comes from that map\'s own stats file', () => {
+  const problems = [];
+  for (const l of lessons()) {
+    (l.meta.images || []).forEach((img, k) => {
+      const m = /^heatmap-(.+)\.png$/.exec(img.file || '');
+      if (!m) return;
+      for (const lang of ['pt', 'en']) {
+        const text = (img.caption || {})[lang] || '';
+        const holders = text.match(/\{[^{}]*\}/g) || [];
+        // A cost map's caption states its per-ray costs, read from stats-NAME.json (the
+        // default source of its placeholders), not from another file or a trace.
+        if (!holders.some((h) => /primitive_tests_per_ray/.test(h))) problems.push(`${l.name} images[${k}].${lang}: no tests per ray from stats-${m[1]}.json`);
+        for (const h of holders) {
+          const named = /([A-Za-z0-9_.-]+)@/.exec(h);
+          if (/per_ray/.test(h) && named && named[1] !== `stats-${m[1]}`) problems.push(`${l.name} images[${k}].${lang}: ${h} reads ${named[1]}, not stats-${m[1]}`);
+        }
+      }
+    });
+  }
+  assert.deepStrictEqual(problems, []);
+});
