@@ -103,7 +103,7 @@ test-traces: $(BUILD)/raystep
 
 # JavaScript tests (Node's runner): the trace schema, the viewer in headless Chromium, and the
 # lessons (numbers from placeholders, the lecture's Portuguese).
-JS_TESTS := $(wildcard tests/schema/*.test.js tests/viewer/*.test.js tests/lessons/*.test.js)
+JS_TESTS := $(wildcard tests/schema/*.test.js tests/viewer/*.test.js tests/lessons/*.test.js tests/install/*.test.js)
 test-js: $(BUILD)/raystep test-c
 	@test -d node_modules || { echo "node_modules missing: run npm ci (bash .ci/install-deps does)"; exit 1; }
 	RAYSTEP=$(BUILD)/raystep node --test $(JS_TESTS)
