@@ -76,8 +76,9 @@ const char *rs_cli_scene_name(const rs_cli *c);
 /* True when path means standard output ("-"). */
 bool rs_cli_is_stdout(const char *path);
 
-/* For `-o -` with binary output: false, with a message on stderr, when standard output
- * is a terminal (a PNG there would fill the screen with bytes). */
-bool rs_cli_stdout_takes_binary(const char *what);
+/* Before any work: at most one output may be standard output ("-", or a trace's and
+ * bench's default), and a binary one (a PNG, --dump-hits) not when it is a terminal,
+ * where it would fill the screen with bytes. RS_CLI_RUN, or 2 after a message. */
+int rs_cli_check_stdout(const rs_cli *c);
 
 #endif

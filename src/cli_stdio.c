@@ -73,10 +73,47 @@ rs_scene *rs_cli_load_scene(const rs_cli *c, FILE *warnings, rs_error *err)
     return scene;
 }
 
-bool rs_cli_stdout_takes_binary(const char *what)
+/* One output of the command: the option that names it, its path, whether it is binary. */
+typedef struct stdout_user {
+    const char *option;
+    const char *path;     /* "-" for standard output */
+    const char *binary;   /* what it is when binary ("a PNG image"), NULL for text */
+} stdout_user;
+
+int rs_cli_check_stdout(const rs_cli *c)
 {
-    if (!isatty(STDOUT_FILENO)) return true;
-    fprintf(stderr, "raystep: -o -: standard output is a terminal; not writing %s there\n"
-                    "(redirect it to a file or a pipe, or give -o FILE)\n", what);
-    return false;
+    stdout_user users[4];
+    int n = 0;
+    switch (c->command) {
+    case RS_CMD_RENDER:
+        users[n++] = (stdout_user){"-o", c->output, "a PNG image"};
+        users[n++] = (stdout_user){"--heatmap", c->heatmap, "a PNG image"};
+        users[n++] = (stdout_user){"--stats", c->stats, NULL};
+        break;
+    case RS_CMD_TRACE:
+    case RS_CMD_LOCATE:
+        /* Without -o the trace goes to standard output, unless only a page was asked for. */
+        users[n++] = (stdout_user){"-o", c->output == NULL && c->html == NULL ? "-" : c->output, NULL};
+        users[n++] = (stdout_user){"--html", c->html, NULL};
+        break;
+    case RS_CMD_BENCH:
+        users[n++] = (stdout_user){"the JSON result", "-", NULL};
+        users[n++] = (stdout_user){"--dump-hits", c->dump_hits, "binary hits"};
+        break;
+    case RS_CMD_COUNT: break;
+    }
+    const stdout_user *first = NULL;
+    for (int k = 0; k < n; k++) {
+        if (!rs_cli_is_stdout(users[k].path)) continue;
+        if (first != NULL)
+            return rs_cli_usage_error(c->command_name, "%s and %s cannot both go to standard output (-)", first->option,
+                                      users[k].option);
+        first = &users[k];
+    }
+    if (first != NULL && first->binary != NULL && isatty(STDOUT_FILENO)) {
+        fprintf(stderr, "raystep: %s -: standard output is a terminal; not writing %s there\n"
+                        "(redirect it to a file or a pipe, or give %s FILE)\n", first->option, first->binary, first->option);
+        return 2;
+    }
+    return RS_CLI_RUN;
 }

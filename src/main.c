@@ -303,9 +303,9 @@ int main(int argc, char **argv)
     rs_cli c;
     int status = rs_cli_parse(argc, argv, &c);
     if (status != RS_CLI_RUN) return status;
-    /* A PNG is refused on a terminal before the work, not after it. */
-    if (c.command == RS_CMD_RENDER && rs_cli_is_stdout(c.output) && !rs_cli_stdout_takes_binary("a PNG image"))
-        return 2;
+    /* Standard output is checked before the work, not after it. */
+    status = rs_cli_check_stdout(&c);
+    if (status != RS_CLI_RUN) return status;
 
     rs_error err = {0};
     rs_scene *scene = rs_cli_load_scene(&c, stderr, &err);

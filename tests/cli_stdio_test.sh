@@ -32,6 +32,25 @@ else
     bad "script(1) cannot make a terminal here (util-linux's script is needed)"
 fi
 
+# One output at most on standard output, checked before any work (nothing printed).
+expect 2 "-o and --heatmap cannot both go to standard output" -- "$RAYSTEP" render "$SCENE" -o - --heatmap - -s 8x6
+[ ! -s "$TMP/out" ] && ok || bad "render -o - --heatmap - printed something"
+expect 2 "-o and --stats cannot both go to standard output" -- "$RAYSTEP" render "$SCENE" -o - --stats - -s 8x6
+expect 2 "the JSON result and --dump-hits cannot both go to standard output" -- "$RAYSTEP" bench "$SCENE" --dump-hits - -s 8x6
+[ ! -s "$TMP/out" ] && ok || bad "bench --dump-hits - printed something"
+expect 2 "-o and --html cannot both go to standard output" -- "$RAYSTEP" trace "$SCENE" -p 1,1 -s 8x6 -o - --html -
+# Each alone is fine: the heatmap, the stats and the viewer page on standard output.
+expect 0 "" -- "$RAYSTEP" render "$SCENE" -o "$TMP/h.png" -s 8x6 --heatmap "$TMP/heat.png"
+"$RAYSTEP" render "$SCENE" -o "$TMP/h2.png" -s 8x6 --heatmap - > "$TMP/heat-stdout.png" && cmp -s "$TMP/heat.png" "$TMP/heat-stdout.png" && ok \
+    || bad "--heatmap - differs from --heatmap FILE"
+"$RAYSTEP" render "$SCENE" -o "$TMP/h3.png" -s 8x6 --stats - | grep -q '"primitive_tests_per_ray"' && ok || bad "--stats - prints the statistics"
+"$RAYSTEP" trace "$SCENE" -p 1,1 -s 8x6 --html - | grep -q 'window.RS_EMBEDDED_TRACE = {' && ok || bad "--html - prints the page"
+if script -qec "true" /dev/null > /dev/null 2>&1; then
+    script -qec "'$RAYSTEP' render '$SCENE' -o '$TMP/h4.png' -s 8x6 --heatmap -; echo \"status=\$?\"" /dev/null > "$TMP/tty" 2>&1
+    grep -q -- "--heatmap -: standard output is a terminal" "$TMP/tty" && grep -q "status=2" "$TMP/tty" && ok || bad "--heatmap - on a terminal: $(head -c 200 "$TMP/tty")"
+    [ ! -e "$TMP/h4.png" ] && ok || bad "--heatmap - on a terminal still rendered the image"
+fi
+
 # Traces: -o - and no -o are the same text; from standard input the scene is "<stdin>".
 expect 0 "" -- "$RAYSTEP" trace "$SCENE" -p 20,15 -s 40x30 -o "$TMP/t-file.json"
 "$RAYSTEP" trace "$SCENE" -p 20,15 -s 40x30 -o - > "$TMP/t-dash.json" && ok || bad "trace -o - failed"
