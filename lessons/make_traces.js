@@ -18,7 +18,8 @@
 // A trace entry is {name, pixel: [I, J], args, caption} for `raystep trace`, or
 // {name, point: [X, Y, Z], args, caption} for `raystep locate` (point location).
 // The lesson's "asides" ({pt: [..], en: [..]}, optional) are paragraphs of detail that the
-// viewer shows collapsed under the text.
+// viewer shows collapsed under the text. A trace entry may carry "asserts": the claims its
+// caption makes in words ("count(1>triangle.edges) = 0"), checked when the lesson is built.
 //
 // Every number a lesson string quotes from a trace or a stats file is a placeholder such as
 // {2.alpha:.2} (step 2's alpha, two decimals, written per language), filled here from the

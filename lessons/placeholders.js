@@ -128,7 +128,7 @@ function tokenize(src) {
       const d = src[j];
       if (d === '[') depth++;
       else if (d === ']') depth--;
-      else if (depth === 0 && (/\s/.test(d) || ',()+*/'.includes(d) || d === MINUS) && !(j === k && d === '*')) break;
+      else if (depth === 0 && (/\s/.test(d) || ',()+*/'.includes(d) || d === MINUS) && !(d === '*' && src[j + 1] === '>')) break;
       // '-' inside names (slugs, stats-bvh, kinds) is part of the word; as an operator it
       // must stand apart: "a - b".
       j++;
@@ -209,6 +209,10 @@ class Evaluator {
     return value;
   }
   ref(word) {
+    // In an assert: 'text' is a string; null, true and false are themselves.
+    if (/^'[^']*'$/.test(word)) return word.slice(1, -1);
+    if (word === 'null') return null;
+    if (word === 'true' || word === 'false') return word === 'true';
     const { src, rest } = this.split(word);
     const parts = rest.split('.');
     if (src.kind === 'trace' && /^\d+$/.test(parts[0])) {
@@ -382,6 +386,29 @@ function strip(str) {
 
 module.exports = { LessonSources, fill, fillLang, imageSource, strip, slugOf, formatValue };
 
+/* The claims a caption makes in words ("the primary ray tests no triangle", "the right
+ * face has the largest t"), written beside it as "asserts": ["count(1>triangle.edges) = 0",
+ * "4.faces.2.t > 4.faces.0.t"]: each is EXPR OP EXPR (OP one of = ≠ < ≤ > ≥, or != <= >=)
+ * over the same expressions as the placeholders. Returns the claims that do not hold. */
+const OPS = { '=': (a, b) => a === b, '\u2260': (a, b) => a !== b, '!=': (a, b) => a !== b, '<': (a, b) => a < b,
+  '\u2264': (a, b) => a <= b, '<=': (a, b) => a <= b, '>': (a, b) => a > b, '\u2265': (a, b) => a >= b, '>=': (a, b) => a >= b };
+function failedAsserts(asserts, sources, defaultSource) {
+  const ev = new Evaluator(sources, defaultSource);
+  const bad = [];
+  for (const claim of asserts || []) {
+    const m = /^(.*?)\s(!=|<=|>=|=|\u2260|<|\u2264|>|\u2265)\s(.*)$/.exec(claim);
+    if (!m) { bad.push(`"${claim}": not EXPR OP EXPR`); continue; }
+    let a, b;
+    try {
+      a = ev.parse(tokenize(m[1]));
+      b = ev.parse(tokenize(m[3]));
+    } catch (e) { bad.push(`"${claim}": ${e.message}`); continue; }
+    const val = (v) => (typeof v === 'boolean' || typeof v === 'number' ? v : v === 'true' ? true : v === 'false' ? false : v);
+    if (!OPS[m[2]](val(a), val(b))) bad.push(`"${claim}" does not hold (${JSON.stringify(a)} ${m[2]} ${JSON.stringify(b)})`);
+  }
+  return bad;
+}
+
 /* One lesson with every placeholder filled: its title, text and asides (no default source),
  * each trace's caption (its own trace) and each image's caption (its stats file).
  * `traces` maps each trace entry's name to the parsed trace. */
@@ -389,6 +416,10 @@ function fillLesson(dir, meta, traces) {
   const sources = new LessonSources(dir);
   for (const [name, trace] of traces) sources.addTrace(name, trace);
   const lesson = path.basename(dir);
+  (meta.traces || []).forEach((t, k) => {
+    const bad = failedAsserts(t.asserts, sources, t.name);
+    if (bad.length) throw new Error(`${lesson}/lesson.json: traces[${k}].asserts: ${bad.join('; ')}`);
+  });
   return {
     title: fillLang(meta.title, sources, null, `${lesson}/lesson.json: title`),
     text: fillLang(meta.text, sources, null, `${lesson}/lesson.json: text`),
@@ -400,3 +431,4 @@ function fillLesson(dir, meta, traces) {
   };
 }
 module.exports.fillLesson = fillLesson;
+module.exports.failedAsserts = failedAsserts;

@@ -4,7 +4,7 @@
 const test = require('node:test');
 const assert = require('node:assert');
 const path = require('path');
-const { LessonSources, fill, strip } = require('../../lessons/placeholders.js');
+const { LessonSources, fill, strip, failedAsserts } = require('../../lessons/placeholders.js');
 
 const trace = {
   epsilon: 1e-6, hit: { t: 4.854707848865424 }, stats: { rays: 3, primitive_tests: 19766550 },
@@ -81,4 +81,15 @@ test('what cannot be filled is an error naming the placeholder', () => {
 
 test('strip leaves the text around the placeholders', () => {
   assert.strictEqual(strip('t ≈ {2.t:.2}, {{x}}'), 't ≈ \u2039\u203a, {x}');
+});
+
+test('asserts: the claims a caption makes in words, checked against the trace', () => {
+  const ok = ['count(0>triangle.edges) = 2', 'count(5>triangle.edges) < count(0>triangle.edges)', '3.hit = true',
+    "0.purpose = 'primary'", '2.alpha ≥ 0.3', 'hit.t > 4', 'count(*>node) != 3'];
+  assert.deepStrictEqual(failedAsserts(ok, sources, 'through the hole'), []);
+  const bad = failedAsserts(['count(0>triangle.edges) = 0', '2.hit = true', "0.purpose = 'shadow'", '9.t > 0', 'no operator'],
+    sources, 'through the hole');
+  assert.strictEqual(bad.length, 5, bad.join('\n'));
+  assert.match(bad[0], /does not hold \(2 = 0\)/);
+  assert.match(bad[3], /no step 9/);
 });
