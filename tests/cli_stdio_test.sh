@@ -44,7 +44,9 @@ expect 0 "" -- "$RAYSTEP" render "$SCENE" -o "$TMP/h.png" -s 8x6 --heatmap "$TMP
 "$RAYSTEP" render "$SCENE" -o "$TMP/h2.png" -s 8x6 --heatmap - > "$TMP/heat-stdout.png" && cmp -s "$TMP/heat.png" "$TMP/heat-stdout.png" && ok \
     || bad "--heatmap - differs from --heatmap FILE"
 "$RAYSTEP" render "$SCENE" -o "$TMP/h3.png" -s 8x6 --stats - | grep -q '"primitive_tests_per_ray"' && ok || bad "--stats - prints the statistics"
-"$RAYSTEP" trace "$SCENE" -p 1,1 -s 8x6 --html - | grep -q '<script type="application/json" id="rs-embedded-trace">' && ok || bad "--html - prints the page"
+expect 0 "" -- "$RAYSTEP" trace "$SCENE" -p 1,1 -s 8x6 --html "$TMP/page.html"
+"$RAYSTEP" trace "$SCENE" -p 1,1 -s 8x6 --html - > "$TMP/page-stdout.html" && [ -s "$TMP/page.html" ] && cmp -s "$TMP/page.html" "$TMP/page-stdout.html" && ok \
+    || bad "--html - differs from --html FILE"
 if script -qec "true" /dev/null > /dev/null 2>&1; then
     script -qec "'$RAYSTEP' render '$SCENE' -o '$TMP/h4.png' -s 8x6 --heatmap -; echo \"status=\$?\"" /dev/null > "$TMP/tty" 2>&1
     grep -q -- "--heatmap -: standard output is a terminal" "$TMP/tty" && grep -q "status=2" "$TMP/tty" && ok || bad "--heatmap - on a terminal: $(head -c 200 "$TMP/tty")"
