@@ -44,15 +44,18 @@ static bool put_inline(FILE *out, const char *open, const char *close, const rs_
     return true;
 }
 
-/* The trace as a script. Inside <script> the HTML parser looks for "</script" and,
- * after "<!--", for "<script" (the "double escaped" state, where "</script>" no
- * longer ends the element): so no "<" may reach it. "<", ">" and "&" become \u003c,
- * \u003e and \u0026, and U+2028, U+2029 (line ends to older JavaScript) \u2028,
- * \u2029: outside its strings JSON has none of these, and inside a string each
- * escape reads back as the same character. */
+/* The trace as JSON text in a <script type="application/json"> element, which the
+ * page reads with JSON.parse (app.js: a string RS_EMBEDDED_TRACE): engines parse JSON
+ * text several times faster than the same object written as a script, which matters
+ * for a trace of 100,000 steps. Inside any <script> the HTML parser still looks for
+ * "</script" and, after "<!--", for "<script" (the "double escaped" state, where
+ * "</script>" no longer ends the element): so no "<" may reach it. "<", ">" and "&"
+ * become \u003c, \u003e and \u0026, and U+2028, U+2029 \u2028, \u2029: outside its
+ * strings JSON has none of these, and inside a string each escape reads back as the
+ * same character. */
 static void put_trace(FILE *out, const char *json)
 {
-    fputs("<script>\nwindow.RS_EMBEDDED_TRACE = ", out);
+    fputs("<script type=\"application/json\" id=\"rs-embedded-trace\">\n", out);
     for (const unsigned char *p = (const unsigned char *)json; *p != '\0'; p++) {
         if (*p == '<') fputs("\\u003c", out);
         else if (*p == '>') fputs("\\u003e", out);
@@ -62,7 +65,8 @@ static void put_trace(FILE *out, const char *json)
             p += 2;
         } else fputc(*p, out);
     }
-    fputs(";\n</script>\n", out);
+    fputs("\n</script>\n<script>window.RS_EMBEDDED_TRACE = document.getElementById('rs-embedded-trace').textContent;</script>\n",
+          out);
 }
 
 bool rs_html_write(const char *path, const char *trace_json, rs_error *err)

@@ -123,7 +123,7 @@ expect 2 "24-byte records" -- "$RAYSTEP" bench "$SCENE" --rays "$TMP/bad.rays"
 
 # --html: one self-contained page, the trace inlined, nothing fetched.
 expect 0 "" -- "$RAYSTEP" trace "$SCENE" --pixel 100,150 --html "$TMP/page.html"
-grep -q 'window.RS_EMBEDDED_TRACE = {' "$TMP/page.html" && ok || bad "the page embeds the trace"
+grep -q '<script type="application/json" id="rs-embedded-trace">' "$TMP/page.html" && ok || bad "the page embeds the trace as JSON text"
 grep -q '<script src=' "$TMP/page.html" && bad "the page still loads scripts from files" || ok
 [ ! -s "$TMP/out" ] && ok || bad "--html alone prints no trace"
 

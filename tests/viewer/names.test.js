@@ -34,9 +34,13 @@ test('awkward object names keep the standalone page whole', async (t) => {
   /* Pixel 20,15 looks down the axis at the middle sphere. */
   execFileSync(bin, ['trace', sceneFile, '--pixel', '20,15', '-o', path.join(dir, 'names.trace.json'), '--html', page]);
   const html = fs.readFileSync(page, 'utf8');
-  const embedded = html.slice(html.indexOf('window.RS_EMBEDDED_TRACE'));
-  const script = embedded.slice(0, embedded.indexOf('</script>'));
-  assert.ok(!/[<>&\u2028\u2029]/.test(script.slice(script.indexOf('=') + 1)), 'the inlined trace holds no <, >, &, U+2028, U+2029');
+  const open = '<script type="application/json" id="rs-embedded-trace">';
+  assert.ok(html.includes(open), 'the trace is inlined as JSON text');
+  const embedded = html.slice(html.indexOf(open) + open.length);
+  const json = embedded.slice(0, embedded.indexOf('</script>'));
+  assert.ok(!/[<>&\u2028\u2029]/.test(json), 'the inlined trace holds no <, >, &, U+2028, U+2029');
+  assert.equal(JSON.parse(json).steps.length, JSON.parse(fs.readFileSync(path.join(dir, 'names.trace.json'), 'utf8')).steps.length,
+    'the element holds the whole trace');
 
   const {page: p, errors, context} = await H.newPage(browser);
   await p.goto(pathToFileURL(page).href + '#step=0');
