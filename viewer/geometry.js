@@ -84,6 +84,50 @@
     return {mode: 'ray', Q: Q, ex: ex, ey: ey, n: cross(ex, ey)};
   }
 
+  /* The plane that shows a quadric test's decision: through the test's ray P0 + tV
+   * and the centre (a sphere's O, an ellipsoid's centre; for a cylinder or a cone the
+   * point of its axis nearest the ray). In it the sphere's section is its great circle
+   * and the ray's distance d to the centre is true, so a miss shows as d > r. Null when
+   * the step is not such a test, or the centre lies on the ray (any plane through the
+   * ray then holds it: the camera's will do). ey is turned to agree with `base`'s. */
+  var TEST_KINDS = {'sphere.algebraic': 1, 'sphere.geometric': 1, ellipsoid: 1, cylinder: 1, cone: 1};
+  function testCentre(step) {
+    if (step.kind === 'ellipsoid') return vec(step.center);
+    if (step.kind === 'cylinder' || step.kind === 'cone') {
+      var B = vec(step.base), A = vec(step.axis), P0 = vec(step.P0), V = vec(step.V);
+      if (!finite(B) || !finite(A) || !finite(P0) || !finite(V)) return null;
+      /* Closest points of the lines B + sA and P0 + tV. */
+      var w = sub(B, P0), a = dot(A, A), b = dot(A, V), c = dot(V, V), d = dot(A, w), e = dot(V, w);
+      var den = a * c - b * b;
+      var sAx = den > 1e-12 * a * c ? (b * e - c * d) / den : 0;
+      return add(B, scale(A, sAx));
+    }
+    return vec(step.O);
+  }
+  function testFrame(step, base) {
+    if (!step || !TEST_KINDS[step.kind]) return null;
+    var P0 = vec(step.P0), V = vec(step.V), C = testCentre(step);
+    if (!finite(P0) || !finite(V) || !finite(C) || !(len(V) > 0)) return null;
+    var ex = norm(V), w = sub(C, P0);
+    var ey = sub(w, scale(ex, dot(w, ex)));
+    if (!(len(ey) > 1e-9 * Math.max(1, len(w)))) return null;
+    ey = norm(ey);
+    if (base && finite(base.ey) && dot(ey, base.ey) < 0) ey = scale(ey, -1);
+    return {mode: 'ray', Q: P0, ex: ex, ey: ey, n: cross(ex, ey), test: true, centre: C};
+  }
+
+  /* What a test frame is fitted to: the ray's origin and the tested solid (its
+   * centre and size), so that the decision fills the picture. */
+  function testBounds(frame, step) {
+    var C = frame.centre, P0 = vec(step.P0);
+    var size = num(step.r);
+    if (step.kind === 'ellipsoid' && Array.isArray(step.radii)) size = Math.max.apply(null, step.radii.map(num));
+    if (step.kind === 'cylinder' || step.kind === 'cone') size = Math.max(num(step.radius), num(step.height));
+    if (!(size > 0) || !isFinite(size)) return null;
+    var c = to2(frame, C), p = to2(frame, P0), e = size * 1.25;
+    return {a0: Math.min(p[0], c[0] - e), a1: Math.max(p[0], c[0] + e), b0: Math.min(p[1], c[1] - e), b1: Math.max(p[1], c[1] + e)};
+  }
+
   function to2(frame, P) { var r = sub(P, frame.Q); return [dot(r, frame.ex), dot(r, frame.ey)]; }
 
   /* Bounds of the scene as drawn: eye, view plane, finite objects, point lights. */
@@ -392,7 +436,7 @@
     num: num, vec: vec, isVec: isVec, finite: finite,
     add: add, sub: sub, scale: scale, dot: dot, cross: cross, len: len, norm: norm,
     lerpPoint: lerpPoint, rayAt: rayAt, niceStep: niceStep,
-    cameraInfo: cameraInfo, makeFrame: makeFrame, to2: to2, contextBounds: contextBounds,
+    cameraInfo: cameraInfo, makeFrame: makeFrame, testFrame: testFrame, testCentre: testCentre, testBounds: testBounds, to2: to2, contextBounds: contextBounds,
     sphereSection: sphereSection, planeSection: planeSection, triangleSection: triangleSection,
     polygonSection: polygonSection, hull2: hull2, clipPolygon: clipPolygon, clipSegment: clipSegment, boxCorners: boxCorners, boxSection: boxSection, contour: contour,
     View: View

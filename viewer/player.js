@@ -127,10 +127,29 @@
     this.ctxCache = null;
     this.lastError = null;
     this.sub = null;           /* the current sub-step (an edge of a polygon test), or null */
+    this.insetState = {collapsed: this._loadInsets()};   /* insets collapsed to their titles, by title */
     this._build();
     this._bindGlobal();
   }
 
+  Player.prototype._loadInsets = function () {
+    try {
+      var v = JSON.parse((window.localStorage && window.localStorage.getItem('raystep.insets')) || '{}');
+      return v && typeof v === 'object' && !Array.isArray(v) ? v : {};
+    } catch (e) { return {}; }
+  };
+  /* Collapses or opens one inset (by its title), or all of them (key null: the key I). */
+  Player.prototype.toggleInset = function (key) {
+    var c = this.insetState.collapsed;
+    if (key === null || key === undefined) {
+      var keys = Array.prototype.map.call(this.el.svg.querySelectorAll('.rs-inset[data-inset]'), function (g) { return g.getAttribute('data-inset'); });
+      var anyOpen = keys.some(function (k) { return !c[k]; });
+      keys.forEach(function (k) { if (anyOpen) c[k] = true; else delete c[k]; });
+    } else if (c[key]) delete c[key];
+    else c[key] = true;
+    this._save('insets', JSON.stringify(c));
+    if (this.trace) this._renderDiagram();
+  };
   Player.prototype._pref = function (name, dflt) {
     try {
       var v = window.localStorage && window.localStorage.getItem('raystep.' + name);
@@ -178,7 +197,7 @@
     ]);
 
     /* stage: toolbar + diagram */
-    E.modeBtns = ['ray', 'top'].map(function (m) {
+    E.modeBtns = ['ray', 'camera', 'top'].map(function (m) {
       return h('button', {type: 'button', 'class': 'rs-seg', 'data-mode': m, on: {click: function () { self.setMode(m); }}});
     });
     E.resetBtn = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet', on: {click: function () { self.resetView(); }}});
@@ -284,7 +303,7 @@
     E.themeBtn.title = this.t('app.theme') + ': ' + this.t(this.theme === 'dark' ? 'app.theme.light' : 'app.theme.dark');
     E.modeBtns.forEach(function (b) {
       var m = b.getAttribute('data-mode');
-      b.textContent = self.t(m === 'ray' ? 'view.ray' : 'view.top');
+      b.textContent = self.t(m === 'ray' ? 'view.ray' : m === 'camera' ? 'view.camera' : 'view.top');
       b.setAttribute('aria-pressed', String(m === self.mode));
     });
     E.resetBtn.textContent = this.t('view.reset');
@@ -572,6 +591,7 @@
         case ' ': case 'Spacebar': if (!ev.repeat) self.togglePlay(); break;
         case 'ArrowDown': handled = self.subStep(1); break;
         case 'ArrowUp': handled = self.subStep(-1); break;
+        case 'i': case 'I': self.toggleInset(null); break;
         default: handled = false;
       }
       if (handled) ev.preventDefault();
@@ -662,7 +682,7 @@
     this._labels();
   };
   Player.prototype.setMode = function (m) {
-    this.mode = m === 'top' ? 'top' : 'ray';
+    this.mode = m === 'top' || m === 'camera' ? m : 'ray';
     this.zoom = 1; this.pan = [0, 0];
     this.ctxCache = null;
     this._labels();
@@ -749,13 +769,42 @@
     /* The stage's size, measured once per size (reading it would force a layout). */
     if (!this._wrapSize) this._wrapSize = [Math.round(E.svgWrap.clientWidth) || 820, Math.round(E.svgWrap.clientHeight) || 560];
     var w = this._wrapSize[0], hgt = this._wrapSize[1];
-    if (!this._frame || this._frameKey !== this.mode || this._frameTrace !== this.trace) {
-      this._frame = G.makeFrame(this.trace, this.mode);
+    var frameMode = this.mode === 'top' ? 'top' : 'ray';
+    if (!this._frame || this._frameKey !== frameMode || this._frameTrace !== this.trace) {
+      this._frame = G.makeFrame(this.trace, frameMode);
       this._bounds = G.contextBounds(this.trace, this._frame);
-      this._frameKey = this.mode;
+      this._frameKey = frameMode;
       this._frameTrace = this.trace;
     }
-    var view = new G.View(this._frame, {width: w, height: hgt, bounds: this._bounds, zoom: this.zoom, pan: this.pan, margin: [36, 40, 44, 48]});
+    /* "Ray plane": a quadric test is drawn in the plane of its ray and its centre,
+     * where a miss is visibly a miss (d > r); "Camera plane" keeps the lecture's
+     * plane of P0, V and right for every step. */
+    var frame = this._frame, bounds = this._bounds, frameId = 'camera';
+    var step = this.step();
+    var tf = this.mode === 'ray' ? G.testFrame(step, this._frame) : null;
+    if (tf) {
+      frameId = 'test:' + step.id;
+      if (!this._testFrame || this._testFrame.id !== frameId || this._testFrame.trace !== this.trace)
+        this._testFrame = {id: frameId, trace: this.trace, frame: tf, bounds: G.testBounds(tf, step) || G.contextBounds(this.trace, tf)};
+      frame = this._testFrame.frame;
+      bounds = this._testFrame.bounds;
+    }
+    var opts = {width: w, height: hgt, bounds: bounds, zoom: this.zoom, pan: this.pan, margin: [36, 40, 44, 48]};
+    var view = new G.View(frame, opts);
+    /* A test's hit point off the picture: widen the picture to it (unless the user
+     * zoomed or panned), so that a hit is drawn where the ray meets the object. */
+    var hitT = step && step.hit === true ? G.num(step.t !== undefined ? step.t : step.plane && step.plane.t) : NaN;
+    var sP0 = step && G.vec(step.P0), sV = step && G.vec(step.V);
+    if (isFinite(hitT) && G.finite(sP0) && G.finite(sV) && this.zoom === 1 && !this.pan[0] && !this.pan[1]) {
+      var HP = G.rayAt(sP0, sV, hitT), q = view.pt(HP);
+      if (q[0] < 40 || q[0] > view.width - 40 || q[1] < 40 || q[1] > view.height - 60) {
+        var p2 = G.to2(frame, HP);
+        opts.bounds = {a0: Math.min(bounds.a0, p2[0]), a1: Math.max(bounds.a1, p2[0]), b0: Math.min(bounds.b0, p2[1]), b1: Math.max(bounds.b1, p2[1])};
+        view = new G.View(frame, opts);
+        frameId += ':fit' + step.id;
+      }
+    }
+    view.frameId = frameId;
     view.trace = this.trace;
     view.ix = this.ix;
     view.lang = this.lang;
@@ -769,7 +818,7 @@
     if (!this.trace) return;
     var view = this._makeView();
     this.view = view;
-    var key = [view.mode, view.width, view.height, this.zoom, this.pan[0], this.pan[1], this.lang].join('|');
+    var key = [view.mode, view.frameId, view.width, view.height, this.zoom, this.pan[0], this.pan[1], this.lang].join('|');
     if (!this.ctxCache || this.ctxCache.key !== key) {
       var ctxNode;
       try { ctxNode = RS.draw.context(view); } catch (e) { ctxNode = S.g('rs-context'); this.lastError = e; }
@@ -782,6 +831,8 @@
       try { node = fn(step, view); } catch (e) { node = null; placeholder = true; this.lastError = e; }
     }
     if (!node) node = RS.diagrams._placeholder(step || {}, view);
+    /* Outlines a step diagram drew itself are those of the step's object. */
+    if (step && typeof step.object === 'number') RS.draw.tagOutlines(node, step.object, view);
     var size = view.width + ' ' + view.height;
     if (E.svg.getAttribute('data-size') !== size) {
       [E.svg, E.svgCtx].forEach(function (el) {
@@ -810,7 +861,7 @@
       while (Ly.bg.firstChild) Ly.bg.removeChild(Ly.bg.firstChild);
       Ly.bg.appendChild(S.rect(0, 0, view.width, view.height, 'rs-bg'));
       while (Ly.over.firstChild) Ly.over.removeChild(Ly.over.firstChild);
-      Ly.over.appendChild(RS.draw.caption(view, this.t(view.mode === 'top' ? 'view.caption.top' : this.trace.mode === 'locate' ? 'view.caption.locate' : 'view.caption.ray')));
+      Ly.over.appendChild(RS.draw.caption(view, this.t(view.mode === 'top' ? 'view.caption.top' : view.frame.test ? 'view.caption.test' : this.trace.mode === 'locate' ? 'view.caption.locate' : 'view.caption.ray')));
       Ly.over.appendChild(RS.draw.scaleBar(view));
       Ly.over.appendChild(Ly.tag = S.text([14, 24], '', 'rs-step-tag'));
     }
@@ -824,6 +875,13 @@
     }
     while (Ly.step.firstChild) Ly.step.removeChild(Ly.step.firstChild);
     Ly.step.appendChild(node);
+    /* Insets clear of the subject, then labels clear of each other and of the insets. */
+    var self = this;
+    try {
+      RS.layout.insets(Ly.step, view, step, this.insetState, function (key) { self.toggleInset(key); });
+      RS.layout.tables(Ly.step);
+      RS.layout.labels(Ly.step, Ly.ctx, Ly.over, view);
+    } catch (e) { this.lastError = e; }
   };
 
   Player.prototype._ctx = function () {
@@ -841,7 +899,7 @@
     /* head: step N of M, the kind, the parent */
     while (E.stepHead.firstChild) E.stepHead.removeChild(E.stepHead.firstChild);
     E.stepHead.appendChild(h('span', {'class': 'rs-chip rs-k-' + fam, text: String(step.kind)}));
-    E.stepHead.appendChild(h('span', {'class': 'rs-step-no', text: this.t('tr.step') + ' ' + this.index + ' ' + this.t('tr.of') + ' ' + (this.ix.n - 1)}));
+    E.stepHead.appendChild(h('span', {'class': 'rs-step-no', text: this.t('tr.step') + ' ' + (this.index + 1) + ' ' + this.t('tr.of') + ' ' + this.ix.n}));
     var pp = this.ix.parent[this.index];
     if (pp >= 0) {
       var ps = this.ix.steps[pp];
@@ -936,7 +994,9 @@
   Player.prototype._renderTransport = function () {
     var E = this.el, n = this.ix.n;
     E.slider.value = String(this.index);
-    E.counter.textContent = this.index + ' / ' + Math.max(0, n - 1);
+    /* Counted from 1, like everything students count; #N in the tree and the
+     * diagram's tag are the trace's 0-based ids. */
+    E.counter.textContent = (n ? this.index + 1 : 0) + ' / ' + n;
     E.first.disabled = E.prev.disabled = this.index <= 0;
     E.last.disabled = E.next.disabled = this.index >= n - 1;
   };

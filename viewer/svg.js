@@ -43,6 +43,11 @@
     return append(setAttrs(document.createElementNS(NS, name), attrs), children);
   }
 
+  /* A text that names a mark of the drawing (class rs-label) says so: data-role="label". */
+  function labelRole(cls) {
+    return /(^|\s)rs-label(\s|$)/.test(cls || '') ? {'data-role': 'label'} : {};
+  }
+
   var S = {
     NS: NS,
     f: f,
@@ -75,13 +80,13 @@
     },
     /* A text label; `str` is shown literally. */
     text: function (p, str, cls, attrs) {
-      var t = el('text', Object.assign({x: f(p[0]), y: f(p[1]), 'class': cls}, attrs || {}));
+      var t = el('text', Object.assign({x: f(p[0]), y: f(p[1]), 'class': cls}, labelRole(cls), attrs || {}));
       t.textContent = String(str);
       return t;
     },
     /* A label made of parts: strings, {sub: "0"} and {sup: "2"} become tspans. */
     rich: function (p, parts, cls, attrs) {
-      var t = el('text', Object.assign({x: f(p[0]), y: f(p[1]), 'class': cls}, attrs || {}));
+      var t = el('text', Object.assign({x: f(p[0]), y: f(p[1]), 'class': cls}, labelRole(cls), attrs || {}));
       for (var i = 0; i < parts.length; i++) {
         var part = parts[i];
         if (typeof part === 'string') { t.appendChild(document.createTextNode(part)); continue; }

@@ -75,7 +75,7 @@ test('every trace loads and draws every step with no console error', async () =>
         const known = ['camera.ray', 'scene.intersect', 'scene.closest', 'sphere.algebraic', 'sphere.geometric', 'plane',
           'triangle.edges', 'triangle.barycentric', 'shade', 'box', 'cylinder', 'cone', 'ellipsoid', 'polygon',
           'bounds.test', 'bounds.sort', 'bounds.visit', 'bvh.node', 'grid.setup', 'grid.cell', 'octree.cell', 'bsp.node',
-          'bsp.locate', 'octree.locate', 'grid.locate', 'accel.run'].indexOf(p.step().kind) >= 0;
+          'bsp.locate', 'octree.locate', 'grid.locate', 'accel.run', 'pixel'].indexOf(p.step().kind) >= 0;
         if (svg.getAttribute('data-step') !== String(i)) bad.push(i + ': data-step');
         if (known && svg.classList.contains('rs-is-placeholder')) bad.push(i + ': placeholder for ' + p.step().kind);
         if (svg.querySelectorAll('.rs-step *').length === 0) bad.push(i + ': empty diagram');
@@ -147,7 +147,7 @@ test('buttons and the timeline visit every step; the tree jumps', async () => {
   for (let i = 1; i < n; i++) {
     await page.click('button.rs-next');
     assert.equal(await H.currentStep(page), i);
-    assert.equal(await page.textContent('.rs-counter'), i + ' / ' + (n - 1));
+    assert.equal(await page.textContent('.rs-counter'), (i + 1) + ' / ' + n, 'counted from 1');
   }
   assert.equal(await page.isDisabled('button.rs-next'), true);
   for (let i = n - 2; i >= 0; i -= 7) {

@@ -67,7 +67,7 @@
    * tick marks at round values of t (opts.ticks). Dashed when it leaves the plane. */
   function ray(view, P0, V, opts) {
     opts = opts || {};
-    var g = S.g('rs-ray ' + (opts.cls || ''));
+    var g = S.g('rs-ray ' + (opts.cls || ''), null, {'data-role': 'ray'});
     if (!G.finite(P0) || !G.finite(V)) return g;
     var tmin = opts.tmin === undefined ? 0 : Math.max(0, opts.tmin);
     var tmax = opts.tmax === undefined ? Infinity : opts.tmax;
@@ -76,6 +76,8 @@
     if (!planar) g.setAttribute('class', g.getAttribute('class') + ' rs-projected');
     if (!range) return g;
     var a = view.pt(G.rayAt(P0, V, range[0])), b = view.pt(G.rayAt(P0, V, range[1]));
+    /* The stretch drawn, in SVG px, for tests that check the picture against the step. */
+    g.setAttribute('data-seg', [a[0], a[1], b[0], b[1]].map(S.f).join(' '));
     var endsAtEdge = !isFinite(tmax) || tmax > range[1];
     if (endsAtEdge && opts.arrow !== false) g.appendChild(S.arrow(a, b, 'rs-ray-line', 10));
     else g.appendChild(S.line(a, b, 'rs-ray-line'));
@@ -135,7 +137,7 @@
     if (corner !== 'br' && corner !== 'tl') {
       view.topCards = {bottom: Math.max(view.topCards ? view.topCards.bottom : 0, y + h), left: Math.min(view.topCards ? view.topCards.left : view.width, x)};
     }
-    var g = S.g('rs-inset', null, {transform: 'translate(' + S.f(x) + ' ' + S.f(y) + ')'});
+    var g = S.g('rs-inset', null, {transform: 'translate(' + S.f(x) + ' ' + S.f(y) + ')', 'data-inset': title || ''});
     g.appendChild(S.rect(0, 0, w, h, 'rs-inset-card', {rx: 8, ry: 8}));
     if (title) g.appendChild(S.text([12, 20], title, 'rs-inset-title'));
     return {g: g, w: w, h: h, x: x, y: y};
@@ -189,6 +191,25 @@
     return best;
   }
 
+  /* Marks what a drawn outline is, so that a test can check a picture against its
+   * step: data-object (the object's id) and data-section: "cut" for the exact section
+   * of the object by the drawing plane, "projected" for an outline seen along the
+   * plane's normal (dashed in the ray plane; every outline of the top view). An
+   * outline already marked keeps its marks. */
+  function tagOutlines(node, id, view) {
+    if (!node || !node.querySelectorAll) return node;
+    var list = node.querySelectorAll('.rs-shape, .rs-mesh-tris, .rs-mesh-bounds');
+    for (var i = 0; i < list.length; i++) {
+      var e = list[i];
+      if (e.hasAttribute('data-object') || id === undefined || id === null) continue;
+      var cls = e.getAttribute('class') || '';
+      var projected = view.mode === 'top' || /rs-projected|rs-mesh-tris|rs-mesh-bounds/.test(cls) || e.closest && e.closest('.rs-projected');
+      e.setAttribute('data-object', String(id));
+      e.setAttribute('data-section', projected ? 'projected' : 'cut');
+    }
+    return node;
+  }
+
   /* One object of the scene, drawn by its type's drawer (or the generic one). */
   function object(view, obj, cls) {
     if (!obj) return null;
@@ -197,6 +218,7 @@
     try {
       var node = fn(obj, view, cls || '');
       if (node && obj.id !== undefined) node.setAttribute('data-obj', String(obj.id));
+      tagOutlines(node, obj.id, view);
       return node;
     } catch (e) {
       return null;
@@ -284,7 +306,7 @@
     tr: tr, objectName: objectName, objectById: objectById, vecArrow: vecArrow, tMark: tMark, ray: ray,
     point: point, segment: segment, dimension: dimension, inset: inset, object: object,
     boxPoints: boxPoints, boxShape: boxShape, topLeft: topLeft, table: table,
-    focusObject: focusObject, lightGlyph: lightGlyph, camera: camera, context: context,
+    focusObject: focusObject, tagOutlines: tagOutlines, lightGlyph: lightGlyph, camera: camera, context: context,
     caption: caption, scaleBar: scaleBar
   };
 

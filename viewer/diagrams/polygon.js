@@ -103,16 +103,15 @@
     /* The polygon, filled, then its edges one by one. */
     g.appendChild(S.poly(edges.map(function (e) { return X(e.A.map(G.num)); }), true, 'rs-inset-tri'));
     var xmax = Math.max.apply(null, pts.map(function (p) { return X(p)[0]; }));
-    var crossK = 0;
     var marks = [];
     edges.forEach(function (e, k) {
       var A = e.A.map(G.num), B = e.B.map(G.num);
       var cls = 'rs-edge2 ' + (e.crossed ? 'rs-edge2-cross' : 'rs-edge2-plain') + (k === cur ? ' rs-edge2-now' : '') + (cur >= 0 && k > cur ? ' rs-edge2-later' : '');
       g.appendChild(S.line(X(A), X(B), cls));
       if (e.crossed && P2) {
-        crossK++;
         var xc = A[0] + (P2[1] - A[1]) * (B[0] - A[0]) / (B[1] - A[1]);
-        marks.push({p: X([xc, P2[1]]), n: crossK, later: cur >= 0 && k > cur, now: k === cur});
+        /* Named by its edge's number (from 1, as in the strip and the captions). */
+        marks.push({p: X([xc, P2[1]]), n: k + 1, later: cur >= 0 && k > cur, now: k === cur});
       }
       if (k === cur) {
         var m = X([(A[0] + B[0]) / 2, (A[1] + B[1]) / 2]);

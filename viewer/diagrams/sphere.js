@@ -26,7 +26,8 @@
     if (name) {
       var RL = sec && /rs-focus/.test(cls || '') ? Math.max(R, view.len(r)) : R;
       var p = [sc[0] + RL * 0.71 + 4, sc[1] - RL * 0.71 - 4];
-      g.appendChild(S.text(p, name, 'rs-label rs-label-obj'));
+      /* An outline the plane does not cut says so. */
+      g.appendChild(S.text(p, projected && /rs-focus/.test(cls || '') ? name + ' (' + RS.i18n.t('view.projected', view.lang) + ')' : name, 'rs-label rs-label-obj'));
     }
     return g;
   }
@@ -35,13 +36,29 @@
     return drawSphere(view, G.vec(obj.center), G.num(obj.radius), D.objectName(view, obj.id), cls);
   };
 
-  function offPlaneCaption(view, g, O, key) {
+  /* The note under a sphere whose centre is off the drawing plane: the circle is its
+   * slice when the plane cuts it (|off| < r), else the plane misses the sphere and
+   * its outline is only projected. */
+  function offPlaneCaption(view, g, O, key, r) {
     if (view.mode === 'top' || !G.finite(O)) return;
     var off = view.off(O);
     if (Math.abs(off) > view.world(1.5)) {
-      g.appendChild(D.caption(view, RS.i18n.t(key || 'view.offplane', view.lang).replace('{d}', F.num(Math.abs(off))), 1));
+      var k = key === 'view.offplane.slice' && !(Math.abs(off) < r) ? 'view.offplane.nocut' : key || 'view.offplane';
+      g.appendChild(D.caption(view, RS.i18n.t(k, view.lang).replace('{d}', F.num(Math.abs(off))).replace('{r}', F.num(r)), 1));
     }
   }
+
+  /* A miss: where the ray passes closest to O (t = −b / 2a for a unit-free quadratic;
+   * the foot of O on the line), with the distance d beside it, so that d > r shows. */
+  function closestApproach(view, g, P0, V, O, r) {
+    if (!G.finite(P0) || !G.finite(V) || !G.finite(O)) return;
+    var t = G.dot(G.sub(O, P0), V) / G.dot(V, V);
+    var F0 = G.rayAt(P0, V, t);
+    var d = G.len(G.sub(O, F0));
+    g.appendChild(D.segment(view, O, F0, 'rs-measure rs-closest-approach'));
+    g.appendChild(D.point(view, F0, 'd = ' + F.num(d, 3) + (d > r ? ' > r = ' : ' ≤ r = ') + F.num(r, 3), 'rs-root rs-missed rs-closest', 8, -10, 3.5));
+  }
+  D.closestApproach = closestApproach;
 
   /* ---- sphere.algebraic ----------------------------------------------------- */
 
@@ -113,8 +130,9 @@
         g.appendChild(D.point(view, P, ['t', {sub: rt[1]}], chosen ? 'rs-root-chosen' : 'rs-root', rt[2] < 0 ? -22 : 9, rt[2] < 0 ? -9 : 17, chosen ? 5.5 : 4.5));
       });
     }
+    if (!(isFinite(t0) && isFinite(t1))) closestApproach(view, g, P0, V, O, r);
     g.appendChild(quadraticInset(view, step));
-    offPlaneCaption(view, g, O, 'view.offplane.slice');
+    offPlaneCaption(view, g, O, 'view.offplane.slice', r);
     return g;
   };
 
@@ -217,7 +235,8 @@
     /* The whole construction in the main view only when it lies in the drawing plane. */
     var planar = view.inPlane(P0, V) && Math.abs(view.off(O)) < view.world(1.5);
     construction(view, step, g, planar);
-    g.appendChild(geometricInset(step, view));
+    /* In the test's own plane the main view already is that inset's picture. */
+    if (!view.frame.test) g.appendChild(geometricInset(step, view));
     return g;
   };
 
