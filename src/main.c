@@ -20,6 +20,7 @@
 #include "render.h"
 #include "scene.h"
 #include "trace.h"
+#include "trace_pixel.h"
 #include "trace_scene.h"
 
 static int fail(const rs_error *err)
@@ -116,17 +117,11 @@ static int run_bench(const rs_cli *c, const rs_scene *scene, const rs_accel *acc
     return 0;
 }
 
-/* Prints the trace to -o (default: standard output) and/or the --html page, and
- * destroys it. Returns the exit status. */
-static int emit_trace(const rs_cli *c, rs_trace *tr)
+/* Writes the printed trace to -o (default: standard output) and/or the --html page,
+ * and frees it. Returns the exit status. */
+static int emit_text(const rs_cli *c, char *text)
 {
     rs_error err = {0};
-    char *text = rs_trace_print(tr);
-    rs_trace_destroy(tr);
-    if (text == NULL) {
-        fprintf(stderr, "raystep: out of memory printing the trace\n");
-        return 1;
-    }
     /* Without -o the trace goes to standard output, unless only a page was asked for. */
     int status = 0;
     if (c->html != NULL && !rs_html_write(c->html, text, &err)) status = fail(&err);
@@ -147,41 +142,31 @@ static int emit_trace(const rs_cli *c, rs_trace *tr)
     return status;
 }
 
+static int emit_trace(const rs_cli *c, rs_trace *tr)
+{
+    char *text = rs_trace_print(tr);
+    rs_trace_destroy(tr);
+    if (text == NULL) {
+        fprintf(stderr, "raystep: out of memory printing the trace\n");
+        return 1;
+    }
+    return emit_text(c, text);
+}
+
+/* The trace document itself comes from rs_trace_pixel (trace_pixel.c), shared with serve. */
 static int run_trace(const rs_cli *c, const rs_scene *scene, const rs_accel *accel)
 {
     rs_render_options opt;
     fill_render_options(c, scene, &opt);
     if (!c->have_pixel) return rs_cli_usage_error(c->command_name, "trace needs --pixel I,J");
-    if (c->pixel_i >= opt.width || c->pixel_j >= opt.height) {
-        char buf[96];
-        snprintf(buf, sizeof buf, "%d,%d", c->pixel_i, c->pixel_j);
-        fprintf(stderr, "raystep: --pixel %s is outside the %dx%d image\n", buf, opt.width, opt.height);
-        return 2;
-    }
-    rs_trace *tr = rs_trace_create(c->max_steps);
-    if (tr == NULL) {
-        fprintf(stderr, "raystep: out of memory\n");
-        return 1;
-    }
-    rs_trace_describe_run(tr, rs_cli_scene_name(c), scene, &opt, rs_accel_get_kind(accel), c->pixel_i, c->pixel_j);
-    rs_accel_describe(accel, rs_step_obj(rs_trace_header(tr), "accel_info"));
-
-    rs_sample first;
-    rs_stats stats = {0};
-    const rs_vec3 color = rs_render_pixel(scene, accel, &opt, c->pixel_i, c->pixel_j, &first, &stats, tr);
-    rs_trace_describe_hit(tr, &first, color);
-    rs_step *st = rs_step_obj(rs_trace_footer(tr), "stats");
-    rs_step_int(st, "rays", (long)stats.rays);
-    rs_step_int(st, "primitive_tests", (long)stats.prim_tests);
-    rs_step_int(st, "node_visits", (long)stats.node_visits);
-    return emit_trace(c, tr);
+    rs_error err = {0};
+    char *text = rs_trace_pixel(scene, accel, &opt, rs_cli_scene_name(c), c->pixel_i, c->pixel_j, c->max_steps, &err);
+    return text != NULL ? emit_text(c, text) : fail(&err);
 }
 
-/* The same pixel through every accelerator, in one trace: each run is an accel.run
- * step holding that accelerator's camera ray, closest hit and shading; the document's
- * own steps before and "hit" after are those of list, the reference. Each run's hit
- * and colour must be list's, bit for bit; a disagreement is an error, recorded in
- * "errors" and reported (exit status 1, after writing the trace). */
+/* The same pixel through every accelerator, in one trace (rs_trace_pixel_all). Each
+ * run's hit and colour must be list's, bit for bit; a disagreement is an error,
+ * recorded in "errors" and reported (exit status 1, after writing the trace). */
 static int run_trace_all(const rs_cli *c, const rs_scene *scene)
 {
     rs_render_options opt;
@@ -202,73 +187,12 @@ static int run_trace_all(const rs_cli *c, const rs_scene *scene)
             return fail(&err);
         }
     }
-    rs_trace *tr = rs_trace_create(c->max_steps);
-    if (tr == NULL) {
-        for (int k = 0; k < RS_ACCEL_COUNT; k++) rs_accel_destroy(accels[k]);
-        fprintf(stderr, "raystep: out of memory\n");
-        return 1;
-    }
-    rs_trace_describe_run_named(tr, rs_cli_scene_name(c), scene, &opt, "all", c->pixel_i, c->pixel_j);
-    rs_step *info = rs_step_obj(rs_trace_header(tr), "accel_info");
-    rs_step_str(info, "kind", "all");
-    rs_step_int(info, "runs", RS_ACCEL_COUNT);
-    rs_sample ref;
-    rs_vec3 ref_color = rs_v3(0, 0, 0);
     bool agree = true;
-    for (int k = 0; k < RS_ACCEL_COUNT; k++) {
-        const char *name = rs_accel_kind_name((rs_accel_kind)k);
-        rs_step *run = rs_trace_open(tr, "accel.run");
-        rs_step_str(run, "accel", name);
-        rs_accel_describe(accels[k], rs_step_obj(run, "accel_info"));
-        rs_sample first;
-        rs_stats stats = {0};
-        const rs_vec3 color = rs_render_pixel(scene, accels[k], &opt, c->pixel_i, c->pixel_j, &first, &stats, tr);
-        rs_trace_close(tr);
-        if (k == 0) {
-            ref = first;
-            ref_color = color;
-        }
-        const bool same = first.hit.prim == ref.hit.prim && memcmp(&first.hit.t, &ref.hit.t, sizeof ref.hit.t) == 0 &&
-                          memcmp(&color, &ref_color, sizeof color) == 0;
-        if (first.hit.prim >= 0) {
-            rs_step_int(run, "prim", first.hit.prim);
-            rs_step_int(run, "object", first.hit.object);
-            rs_step_num(run, "t", first.hit.t);
-        } else {
-            rs_step_null(run, "prim");
-            rs_step_null(run, "object");
-            rs_step_null(run, "t");
-        }
-        rs_step_vec(run, "color", color);
-        rs_step_int(run, "rays", (long)stats.rays);
-        rs_step_int(run, "primitive_tests", (long)stats.prim_tests);
-        rs_step_int(run, "node_visits", (long)stats.node_visits);
-        rs_step_bool(run, "agrees", same);
-        rs_step *r = rs_step_push(rs_trace_footer(tr), "runs");
-        rs_step_str(r, "accel", name);
-        rs_step_int(r, "step", rs_step_id(run));
-        if (first.hit.prim >= 0) rs_step_int(r, "prim", first.hit.prim);
-        else rs_step_null(r, "prim");
-        if (first.hit.prim >= 0) rs_step_num(r, "t", first.hit.t);
-        else rs_step_null(r, "t");
-        rs_step_vec(r, "color", color);
-        rs_step_int(r, "rays", (long)stats.rays);
-        rs_step_int(r, "primitive_tests", (long)stats.prim_tests);
-        rs_step_int(r, "node_visits", (long)stats.node_visits);
-        rs_step_bool(r, "agrees", same);
-        if (!same) {
-            agree = false;
-            rs_step *e = rs_step_push(rs_trace_footer(tr), "errors");
-            rs_step_str(e, "accel", name);
-            rs_step_str(e, "message", "the hit or the colour differs from list's");
-            fprintf(stderr, "raystep: --accel all: %s disagrees with list on pixel %d,%d (prim %d t %.17g, list prim %d t %.17g)\n",
-                    name, c->pixel_i, c->pixel_j, first.hit.prim, first.hit.t, ref.hit.prim, ref.hit.t);
-        }
-    }
-    rs_trace_describe_hit(tr, &ref, ref_color);
-    rs_step_bool(rs_trace_footer(tr), "agree", agree);
+    char *text = rs_trace_pixel_all(scene, accels, &opt, rs_cli_scene_name(c), c->pixel_i, c->pixel_j, c->max_steps,
+                                    &agree, stderr, &err);
     for (int k = 0; k < RS_ACCEL_COUNT; k++) rs_accel_destroy(accels[k]);
-    const int status = emit_trace(c, tr);
+    if (text == NULL) return fail(&err);
+    const int status = emit_text(c, text);
     return status != 0 ? status : agree ? 0 : 1;
 }
 
