@@ -38,7 +38,8 @@ static inline bool rs_fuzz_same_hit(const rs_hit *got, const rs_hit *want)
  * outside the primitive's own box by more than the rounding of P0 + tV, so it cannot be
  * a point of the primitive; a structure that culls by box is right not to repeat it.
  * Nearer than that, a hit outside the box is compared like any other (a box too tight
- * is a bug). Found by fuzz_extreme: tests/fuzz/README.md, finding 3 (open). */
+ * is a bug), unless the ray is edge-on to a flat primitive. Found by fuzz_extreme:
+ * tests/fuzz/README.md, findings 3 and 4 (open). */
 static inline bool rs_fuzz_far_artefact(const rs_scene *scene, const rs_ray *ray, const rs_hit *want)
 {
     if (want->prim < 0) return false;
@@ -55,7 +56,15 @@ static inline bool rs_fuzz_far_artefact(const rs_scene *scene, const rs_ray *ray
         size = fmax(size, H[a] - L[a]);
         dist = fmax(dist, fabs(P0[a] - ((L[a] * 0.5) + (H[a] * 0.5))));
     }
-    return outside && isfinite(size) && dist > 1e6 * size;
+    if (!outside) return false;
+    if (isfinite(size) && dist > 1e6 * size) return true;
+    /* Or the ray lies (nearly) in the plane of a triangle or polygon: edge-on, t is
+     * the quotient of two roundings (finding 4, open). */
+    const rs_shape_type kind = rs_prim_kind(scene->prims[want->prim]);
+    if (kind != RS_SHAPE_TRIANGLE && kind != RS_SHAPE_POLYGON) return false;
+    const rs_vec3 P = rs_add(ray->P0, rs_scale(ray->V, want->t));
+    const rs_vec3 N = rs_prim_normal(scene, want->prim, P, &want->is);
+    return fabs(rs_dot(N, ray->V)) < 1e-9 * rs_length(ray->V);
 }
 
 /* Known, not new findings: rays on which list's hit is an artefact (below), skipped

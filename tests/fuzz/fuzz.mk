@@ -18,6 +18,7 @@ FUZZ_OPTS_extreme := -max_len=512
 # The command's target links main.c itself, its main renamed (tests/fuzz/raystep_main.h).
 FUZZ_MAIN = $(BUILD)/tests/fuzz/main_renamed.o
 fuzz_extra = $(if $(filter cli,$(1)),$(FUZZ_MAIN))
+$(BUILD)/tests/fuzz/fuzz_cli $(BUILD)/tests/fuzz/replay_cli: $(FUZZ_MAIN)
 
 .PHONY: fuzz fuzz-build test-fuzz
 
@@ -29,7 +30,7 @@ $(BUILD)/tests/fuzz/main_renamed.o: src/main.c tests/fuzz/raystep_main.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -Dmain=raystep_main -include tests/fuzz/raystep_main.h -MMD -MP -c -o $@ $<
 
-$(BUILD)/tests/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(LIB_OBJ) $(FUZZ_MAIN) tests/fuzz/fuzz_util.h tests/fuzz/accel_check.h
+$(BUILD)/tests/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(LIB_OBJ) tests/fuzz/fuzz_util.h tests/fuzz/accel_check.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -fsanitize=fuzzer -MMD -MP -o $@ $< $(call fuzz_extra,$*) $(LIB_OBJ) \
 	    -fsanitize=fuzzer $(FUZZ_SAN) $(LDLIBS_ALL)
@@ -53,7 +54,7 @@ fuzz:
 # The replays, with the ordinary compiler and flags.
 FUZZ_REPLAY := $(FUZZ_TARGETS:%=$(BUILD)/tests/fuzz/replay_%)
 
-$(BUILD)/tests/fuzz/replay_%: tests/fuzz/replay.c tests/fuzz/fuzz_%.c $(LIB_OBJ) $(FUZZ_MAIN) tests/fuzz/fuzz_util.h \
+$(BUILD)/tests/fuzz/replay_%: tests/fuzz/replay.c tests/fuzz/fuzz_%.c $(LIB_OBJ) tests/fuzz/fuzz_util.h \
                               tests/fuzz/accel_check.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -o $@ tests/fuzz/replay.c tests/fuzz/fuzz_$*.c $(call fuzz_extra,$*) $(LIB_OBJ) \
