@@ -67,7 +67,10 @@ RS_TWIN bool inside_by_edges(const rs_triangle *tri, const rs_ray *ray, double t
          * subtractions and the cross product, then 3ε·Σ|V_i||c_i| from the dot, with
          * room to spare; normalising and the factor t change the dot only relatively.
          * It is a band of rounding, scaled by the numbers actually involved: it never
-         * exceeds a few ε of the triangle's size as seen from P0, however small. */
+         * exceeds a few ε of the triangle's size as seen from P0, however small.
+         * tri4.h's float pre-test needs this band (times |c|/|t|) below
+         * 48·2^-52·‖V‖₁(R + 2E)², R and E its bounds on |T1 − P0| and the edges: it is,
+         * since B_i, |c_i| ≤ 2E(R + 2E) give 16ε·Σ|V_i|(B_i + |c_i|) ≤ 64ε‖V‖₁E(R + 2E). */
         const double slack = rs_dot(absV, rs_add(bound, rs_v3(fabs(c.x), fabs(c.y), fabs(c.z))));
         const double tol = fabs(t) * (16.0 * DBL_EPSILON) * slack / len_c;
         const bool on_edge = fabs(dot) <= tol;
