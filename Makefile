@@ -6,7 +6,7 @@ CC       ?= cc
 BUILD    ?= build
 PREFIX   ?= /usr/local
 DESTDIR  ?=
-PKGS     := libcjson libpng
+PKGS     := libcjson libpng libmicrohttpd
 OPT      ?= -O2
 SANITIZE ?=
 
@@ -101,9 +101,10 @@ figures: $(BUILD)/raystep
 test-traces: $(BUILD)/raystep
 	node lessons/make_traces.js --check --raystep $(BUILD)/raystep
 
-# JavaScript tests (Node's runner): the trace schema, the viewer in headless Chromium, and the
-# lessons (numbers from placeholders, the lecture's Portuguese).
-JS_TESTS := $(wildcard tests/schema/*.test.js tests/viewer/*.test.js tests/lessons/*.test.js tests/install/*.test.js)
+# JavaScript tests (Node's runner): the trace schema, the viewer in headless Chromium, the
+# lessons (numbers from placeholders, the lecture's Portuguese) and raystep serve's API.
+JS_TESTS := $(wildcard tests/schema/*.test.js tests/viewer/*.test.js tests/lessons/*.test.js tests/install/*.test.js \
+    tests/serve/*.test.js)
 test-js: $(BUILD)/raystep test-c
 	@test -d node_modules || { echo "node_modules missing: run npm ci (bash .ci/install-deps does)"; exit 1; }
 	RAYSTEP=$(BUILD)/raystep node --test $(JS_TESTS)

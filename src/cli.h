@@ -22,12 +22,13 @@ typedef enum rs_cli_command {
     RS_CMD_TRACE,
     RS_CMD_BENCH,
     RS_CMD_LOCATE,
+    RS_CMD_SERVE,
     RS_CMD_COUNT
 } rs_cli_command;
 
 typedef struct rs_cli {
     rs_cli_command command;
-    const char *command_name; /* "render", "trace", "bench" or "locate" */
+    const char *command_name; /* "render", "trace", "bench", "locate" or "serve" */
     const char *scene_path;   /* "-": standard input */
     const char *output;       /* "-": standard output */
     const char *html;         /* trace, locate: standalone viewer page */
@@ -51,6 +52,10 @@ typedef struct rs_cli {
     rs_vec3 point;
     int pixel_i, pixel_j;
     long max_steps;
+    int port;                 /* serve: TCP port (0: the system picks one) */
+    const char *host;         /* serve: address to listen on */
+    bool open_browser;        /* serve --open */
+    bool writable;            /* serve --writable: PUT /api/scene may write the scene file */
 } rs_cli;
 
 /* What rs_cli_parse leaves to the caller. */

@@ -32,7 +32,11 @@ typedef enum rs_opt_id {
     RS_OPT_POINT,
     RS_OPT_REPS,
     RS_OPT_RAYS,
-    RS_OPT_DUMP_HITS
+    RS_OPT_DUMP_HITS,
+    RS_OPT_PORT,
+    RS_OPT_HOST,
+    RS_OPT_OPEN,
+    RS_OPT_WRITABLE
 } rs_opt_id;
 
 /* One long option (and its short letter, if any). */

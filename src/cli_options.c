@@ -29,6 +29,10 @@ const rs_cli_option rs_cli_options[] = {
     {"reps", RS_OPT_REPS, true},
     {"rays", RS_OPT_RAYS, true},
     {"dump-hits", RS_OPT_DUMP_HITS, true},
+    {"port", RS_OPT_PORT, true},
+    {"host", RS_OPT_HOST, true},
+    {"open", RS_OPT_OPEN, false},
+    {"writable", RS_OPT_WRITABLE, false},
 };
 const int rs_cli_n_options = (int)(sizeof rs_cli_options / sizeof rs_cli_options[0]);
 
@@ -113,6 +117,14 @@ static const rs_cli_entry locate_entries[] = {
     HELP_ENTRY,
 };
 
+static const rs_cli_entry serve_entries[] = {
+    {RS_OPT_PORT, "N", "the TCP port, 0 to 65535 (default 8426; 0: the system picks a free one, printed)"},
+    {RS_OPT_HOST, "ADDRESS", "the IP address to listen on (default 127.0.0.1: this machine only; another one is warned about)"},
+    {RS_OPT_OPEN, NULL, "open the page in the desktop's browser (xdg-open)"},
+    {RS_OPT_WRITABLE, NULL, "let PUT /api/scene write the edited scene to its file (default: refused)"},
+    HELP_ENTRY,
+};
+
 #define ENTRIES(a) a, (int)(sizeof(a) / sizeof((a)[0]))
 
 const rs_cli_command_info rs_cli_commands[RS_CMD_COUNT] = {
@@ -137,6 +149,13 @@ const rs_cli_command_info rs_cli_commands[RS_CMD_COUNT] = {
                        "Point location: the descent through a BSP tree, an octree or a grid to\n"
                        "the cell holding the point, recorded as a trace.",
                        ENTRIES(locate_entries)},
+    [RS_CMD_SERVE] = {"serve", "SCENE.json|DIR [--port 8426] [--host 127.0.0.1] [--open] [--writable]",
+                      "serve the studio: the render, click a pixel, replay its trace",
+                      "Serves the viewer and a JSON API over HTTP (GET /api/render, /api/trace,\n"
+                      "/api/heatmap, /api/stats, /api/scene; PUT /api/scene): the same images and\n"
+                      "traces as render and trace. DIR: a lessons folder (each DIR/NAME/scene.json).\n"
+                      "Ctrl-C stops it.",
+                      ENTRIES(serve_entries)},
 };
 
 const rs_cli_option *rs_cli_option_by_id(int id)

@@ -89,6 +89,8 @@ static void set_defaults(rs_cli *c)
     c->spp = 1;
     c->max_steps = RS_TRACE_DEFAULT_MAX_STEPS;
     c->reps = 5;
+    c->port = 8426;
+    c->host = "127.0.0.1";
 }
 
 /* Takes option id's value v into c; an exit status (2) when v is not valid, else RS_CLI_RUN. */
@@ -183,6 +185,13 @@ static int take_value(rs_cli *c, int id, const char *v)
             return rs_cli_usage_error(cname, "--max-steps wants a number from 1 to 100000000, got '%s'", v);
         c->max_steps = x;
         break;
+    case RS_OPT_PORT:
+        if (!rs_cli_parse_long(v, 0, 65535, &x)) return rs_cli_usage_error(cname, "--port wants a number from 0 to 65535, got '%s'", v);
+        c->port = (int)x;
+        break;
+    case RS_OPT_HOST: c->host = v; break;
+    case RS_OPT_OPEN: c->open_browser = true; break;
+    case RS_OPT_WRITABLE: c->writable = true; break;
     case RS_OPT_HELP: break;
     }
     return RS_CLI_RUN;

@@ -100,6 +100,7 @@ int rs_cli_check_stdout(const rs_cli *c)
         users[n++] = (stdout_user){"the JSON result", "-", NULL};
         users[n++] = (stdout_user){"--dump-hits", c->dump_hits, "binary hits"};
         break;
+    case RS_CMD_SERVE:
     case RS_CMD_COUNT: break;
     }
     const stdout_user *first = NULL;

@@ -24,6 +24,8 @@ void rs_color_to_srgb8(rs_vec3 c, uint8_t out[3]);
 /* Writes the image as PNG: to a temporary file beside `path`, then renamed, so a
  * failure leaves no partial file. False with err (status 1) on failure. */
 bool rs_png_write(const char *path, const rs_image *img, rs_error *err);
+/* The same bytes into an open stream (serve's open_memstream). */
+bool rs_png_write_fp(FILE *fp, const rs_image *img, rs_error *err);
 
 /* Reads an 8-bit RGB or RGBA PNG (alpha dropped) into img. False with err on failure. */
 bool rs_png_read(const char *path, rs_image *img, rs_error *err);

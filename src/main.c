@@ -19,6 +19,7 @@
 #include "image.h"
 #include "render.h"
 #include "scene.h"
+#include "serve.h"
 #include "trace.h"
 #include "trace_pixel.h"
 #include "trace_scene.h"
@@ -230,6 +231,7 @@ int main(int argc, char **argv)
     /* Standard output is checked before the work, not after it. */
     status = rs_cli_check_stdout(&c);
     if (status != RS_CLI_RUN) return status;
+    if (c.command == RS_CMD_SERVE) return rs_serve_run(&c);
 
     rs_error err = {0};
     rs_scene *scene = rs_cli_load_scene(&c, stderr, &err);
@@ -248,6 +250,7 @@ int main(int argc, char **argv)
     case RS_CMD_RENDER: status = run_render(&c, scene, accel); break;
     case RS_CMD_BENCH: status = run_bench(&c, scene, accel); break;
     case RS_CMD_LOCATE: status = run_locate(&c, scene, accel); break;
+    case RS_CMD_SERVE: break; /* run above, before any scene is loaded */
     case RS_CMD_TRACE:
     case RS_CMD_COUNT: status = run_trace(&c, scene, accel); break;
     }

@@ -95,6 +95,17 @@ bool rs_png_write(const char *path, const rs_image *img, rs_error *err)
     return rs_outfile_commit(&out, err);
 }
 
+bool rs_png_write_fp(FILE *fp, const rs_image *img, rs_error *err)
+{
+    png_failure f;
+    f.msg[0] = '\0';
+    if (!write_rows(fp, img, &f)) {
+        rs_error_set(err, 1, NULL, NULL, "cannot write PNG: %s", f.msg);
+        return false;
+    }
+    return true;
+}
+
 static bool read_rows(FILE *fp, rs_image *img, png_failure *f)
 {
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, f, on_png_error, on_png_warning);

@@ -1,0 +1,727 @@
+/* serve.c: `raystep serve`, the HTTP side: libmicrohttpd parses every request (no HTTP
+ * parsing here); this file routes it to an embedded viewer file or to the API, whose
+ * images and traces are those `raystep render` and `raystep trace` write.
+ *
+ *   GET /api/render?size=&accel=&sphere=&triangle=&spp=...   the PNG of render -o
+ *   GET /api/heatmap?...&heatmap-max=N                        the PNG of render --heatmap
+ *   GET /api/stats?...                                        the JSON of render --stats
+ *   GET /api/trace?pixel=I,J&accel=&sphere=&triangle=...      the JSON of trace (byte for byte)
+ *   GET /api/scene, PUT /api/scene                            the scene's text; a new one (--writable)
+ *   GET /api/lessons                                          the scenes served
+ * Errors: {"error": the CLI's message, "status": its exit status, ...} with 4xx/5xx.
+ * Lesson: none. */
+#define _DEFAULT_SOURCE /* DT_DIR, strdup */
+#include "serve.h"
+
+#include <arpa/inet.h>
+#include <dirent.h>
+#include <errno.h>
+#include <microhttpd.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "assets.h"
+#include "fileio.h"
+#include "heatmap.h"
+#include "image.h"
+#include "serve_int.h"
+#include "suggest.h"
+#include "trace_pixel.h"
+
+extern char **environ;
+
+/* Renders run one at a time (each on every core); this many more may wait, then 503. */
+enum { MAX_QUEUED_RENDERS = 8, MAX_LESSONS = 256, MAX_CONNECTIONS = 128 };
+/* A body over RS_SERVE_MAX_BODY is read and dropped up to this size, then cut off. */
+#define DISCARD_LIMIT (8ull * RS_SERVE_MAX_BODY)
+
+typedef struct server {
+    rs_served_scene *scenes;
+    int n_scenes;
+    bool writable;
+    int threads;
+    pthread_mutex_t render_lock;
+    pthread_mutex_t queue_lock;
+    int queued;
+} server;
+
+/* A reply being built: status, bytes, type. */
+typedef struct reply {
+    unsigned code;
+    char *body;
+    size_t len;
+    const char *type;
+} reply;
+
+/* One connection's request body, gathered across the handler's calls. */
+typedef struct request {
+    char *body;
+    size_t len;
+    bool too_large;
+    bool answered;
+} request;
+
+/* ---- JSON bits ---------------------------------------------------------------- */
+
+/* Appends s as a JSON string literal to buf (of size cap, used so far *n). */
+static void put_json_string(char *buf, size_t cap, size_t *n, const char *s)
+{
+    if (*n + 1 < cap) buf[(*n)++] = '"';
+    for (const unsigned char *p = (const unsigned char *)s; *p != '\0' && *n + 8 < cap; p++) {
+        if (*p == '"' || *p == '\\') {
+            buf[(*n)++] = '\\';
+            buf[(*n)++] = (char)*p;
+        } else if (*p < 0x20) {
+            *n += (size_t)snprintf(buf + *n, cap - *n, "\\u%04x", *p);
+        } else {
+            buf[(*n)++] = (char)*p;
+        }
+    }
+    if (*n + 1 < cap) buf[(*n)++] = '"';
+    buf[*n] = '\0';
+}
+
+static void set_reply(reply *r, unsigned code, char *body, size_t len, const char *type)
+{
+    free(r->body);
+    r->code = code;
+    r->body = body;
+    r->len = len;
+    r->type = type;
+}
+
+/* An error reply: the CLI's message (as rs_error_format words it, without "raystep: "),
+ * and where it points: the file, line and column, the JSON path. */
+static void error_reply(reply *r, unsigned code, const rs_error *err)
+{
+    char msg[1024];
+    rs_error_format(err, msg, sizeof msg);
+    const size_t cap = 4096;
+    char *buf = malloc(cap);
+    if (buf == NULL) {
+        set_reply(r, 500, NULL, 0, "application/json");
+        return;
+    }
+    size_t n = 0;
+    n += (size_t)snprintf(buf + n, cap - n, "{\"error\": ");
+    put_json_string(buf, cap, &n, msg);
+    n += (size_t)snprintf(buf + n, cap - n, ", \"status\": %d", err->status != 0 ? err->status : 1);
+    if (err->file[0] != '\0') {
+        n += (size_t)snprintf(buf + n, cap - n, ", \"file\": ");
+        put_json_string(buf, cap, &n, err->file);
+    }
+    if (err->line > 0) n += (size_t)snprintf(buf + n, cap - n, ", \"line\": %d", err->line);
+    if (err->col > 0) n += (size_t)snprintf(buf + n, cap - n, ", \"col\": %d", err->col);
+    if (err->path[0] != '\0') {
+        n += (size_t)snprintf(buf + n, cap - n, ", \"path\": ");
+        put_json_string(buf, cap, &n, err->path);
+    }
+    n += (size_t)snprintf(buf + n, cap - n, "}\n");
+    set_reply(r, code, buf, n, "application/json");
+}
+
+static void error_replyf(reply *r, unsigned code, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void error_replyf(reply *r, unsigned code, const char *fmt, ...)
+{
+    rs_error err;
+    memset(&err, 0, sizeof err);
+    err.status = code >= 500 ? 1 : 2;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err.msg, sizeof err.msg, fmt, ap);
+    va_end(ap);
+    error_reply(r, code, &err);
+}
+
+/* Status 2 (bad input) is the client's fault, status 1 the server's. */
+static void fail_reply(reply *r, const rs_error *err) { error_reply(r, err->status == 2 ? 400 : 500, err); }
+
+static void text_reply(reply *r, unsigned code, const char *text, const char *type)
+{
+    char *copy = strdup(text);
+    if (copy == NULL) error_replyf(r, 500, "out of memory");
+    else set_reply(r, code, copy, strlen(copy), type);
+}
+
+/* ---- the API ---------------------------------------------------------------- */
+
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ((double)ts.tv_sec * 1e3) + ((double)ts.tv_nsec * 1e-6);
+}
+
+/* The scene a request names (?lesson=NAME; the first without one), or NULL after an
+ * error reply. */
+static rs_served_scene *pick_scene(server *sv, const rs_serve_query *q, reply *r)
+{
+    if (q->lesson == NULL) return &sv->scenes[0];
+    for (int k = 0; k < sv->n_scenes; k++)
+        if (strcmp(sv->scenes[k].name, q->lesson) == 0) return &sv->scenes[k];
+    const char *names[MAX_LESSONS];
+    for (int k = 0; k < sv->n_scenes; k++) names[k] = sv->scenes[k].name;
+    const char *near = rs_suggest_nearest(q->lesson, names, sv->n_scenes);
+    if (near != NULL) error_replyf(r, 404, "no lesson '%s' (did you mean %s?)", q->lesson, near);
+    else error_replyf(r, 404, "no lesson '%s'", q->lesson);
+    return NULL;
+}
+
+static void fill_options(const server *sv, const rs_serve_query *q, const rs_scene *scene, rs_render_options *opt)
+{
+    memset(opt, 0, sizeof *opt);
+    opt->width = q->width > 0 ? q->width : scene->width;
+    opt->height = q->height > 0 ? q->height : scene->height;
+    opt->spp = q->spp;
+    opt->methods = q->methods;
+    opt->threads = sv->threads;
+}
+
+static void api_trace(server *sv, const rs_serve_query *q, reply *r)
+{
+    if (!q->have_pixel) {
+        error_replyf(r, 400, "trace needs --pixel I,J");
+        return;
+    }
+    rs_served_scene *s = pick_scene(sv, q, r);
+    if (s == NULL) return;
+    rs_error err = {0};
+    const rs_scene *scene = rs_served_scene_acquire(s, &err);
+    if (scene == NULL) {
+        fail_reply(r, &err);
+        return;
+    }
+    rs_render_options opt;
+    fill_options(sv, q, scene, &opt);
+    char *text = NULL;
+    bool owned[RS_ACCEL_COUNT] = {false};
+    rs_accel *accels[RS_ACCEL_COUNT] = {NULL};
+    const int first = q->accel_all ? 0 : (int)q->accel, last = q->accel_all ? RS_ACCEL_COUNT - 1 : (int)q->accel;
+    bool built = true;
+    for (int k = first; k <= last && built; k++) {
+        accels[k] = rs_served_scene_accel(s, (rs_accel_kind)k, &q->accel_opt, &owned[k], &err);
+        built = accels[k] != NULL;
+    }
+    bool agree = true;
+    if (built && q->accel_all)
+        text = rs_trace_pixel_all(scene, accels, &opt, s->path, q->pixel_i, q->pixel_j, q->max_steps, &agree, stderr, &err);
+    else if (built)
+        text = rs_trace_pixel(scene, accels[q->accel], &opt, s->path, q->pixel_i, q->pixel_j, q->max_steps, &err);
+    for (int k = 0; k < RS_ACCEL_COUNT; k++)
+        if (owned[k]) rs_accel_destroy(accels[k]);
+    rs_served_scene_release(s);
+    if (text == NULL) {
+        fail_reply(r, &err);
+        return;
+    }
+    /* The CLI ends the file with a newline; so does this answer. */
+    size_t len = strlen(text);
+    char *body = realloc(text, len + 2);
+    if (body == NULL) {
+        free(text);
+        error_replyf(r, 500, "out of memory");
+        return;
+    }
+    memcpy(body + len, "\n", 2);
+    set_reply(r, 200, body, len + 1, "application/json");
+}
+
+/* A PNG in memory, the bytes rs_png_write would put in a file. */
+static bool png_bytes(const rs_image *img, reply *r)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&buf, &len);
+    rs_error err = {0};
+    bool ok = fp != NULL && rs_png_write_fp(fp, img, &err);
+    if (fp != NULL && fclose(fp) != 0) ok = false;
+    if (!ok) {
+        free(buf);
+        if (err.msg[0] != '\0') fail_reply(r, &err);
+        else error_replyf(r, 500, "out of memory writing the PNG");
+        return false;
+    }
+    set_reply(r, 200, buf, len, "image/png");
+    return true;
+}
+
+/* Waits for the render slot; false (503) when too many wait already. */
+static bool enter_render(server *sv, reply *r)
+{
+    pthread_mutex_lock(&sv->queue_lock);
+    const bool room = sv->queued < MAX_QUEUED_RENDERS + 1;
+    if (room) sv->queued++;
+    pthread_mutex_unlock(&sv->queue_lock);
+    if (!room) {
+        error_replyf(r, 503, "busy: %d renders are waiting already, try again", MAX_QUEUED_RENDERS);
+        return false;
+    }
+    pthread_mutex_lock(&sv->render_lock);
+    return true;
+}
+
+static void leave_render(server *sv)
+{
+    pthread_mutex_unlock(&sv->render_lock);
+    pthread_mutex_lock(&sv->queue_lock);
+    sv->queued--;
+    pthread_mutex_unlock(&sv->queue_lock);
+}
+
+typedef enum { WANT_IMAGE, WANT_HEATMAP, WANT_STATS } render_want;
+
+static void api_render(server *sv, const rs_serve_query *q, render_want want, reply *r)
+{
+    rs_served_scene *s = pick_scene(sv, q, r);
+    if (s == NULL) return;
+    rs_error err = {0};
+    const rs_scene *scene = rs_served_scene_acquire(s, &err);
+    if (scene == NULL) {
+        fail_reply(r, &err);
+        return;
+    }
+    bool owned = false;
+    rs_accel *accel = rs_served_scene_accel(s, q->accel, &q->accel_opt, &owned, &err);
+    if (accel == NULL) {
+        rs_served_scene_release(s);
+        fail_reply(r, &err);
+        return;
+    }
+    rs_render_options opt;
+    fill_options(sv, q, scene, &opt);
+    const size_t pixels = (size_t)opt.width * (size_t)opt.height;
+    if (want != WANT_IMAGE) opt.cost = calloc(pixels, sizeof *opt.cost);
+    rs_image img = {0, 0, NULL};
+    rs_stats stats = {0};
+    if (want != WANT_IMAGE && opt.cost == NULL) {
+        error_replyf(r, 500, "out of memory for the heatmap");
+    } else if (enter_render(sv, r)) {
+        const double start = now_ms();
+        const bool ok = rs_render(scene, accel, &opt, &img, &stats, &err);
+        const double cast_ms = now_ms() - start;
+        leave_render(sv);
+        if (!ok) {
+            fail_reply(r, &err);
+        } else if (want == WANT_IMAGE) {
+            png_bytes(&img, r);
+        } else if (want == WANT_HEATMAP) {
+            rs_image map = {0, 0, NULL};
+            if (rs_heatmap_image(opt.cost, opt.width, opt.height, (uint32_t)q->heatmap_max, &map)) png_bytes(&map, r);
+            else error_replyf(r, 500, "out of memory for the heatmap");
+            if (map.rgb != NULL) rs_image_free(&map);
+        } else {
+            /* The fields of render --stats. */
+            char text[1024];
+            const double rays = stats.rays > 0 ? (double)stats.rays : 1.0;
+            snprintf(text, sizeof text,
+                     "{\n  \"accel\": \"%s\",\n  \"pixels\": %ld,\n  \"rays\": %llu,\n  \"primitive_tests\": %llu,\n"
+                     "  \"node_visits\": %llu,\n  \"primitive_tests_per_ray\": %.6g,\n  \"node_visits_per_ray\": %.6g,\n"
+                     "  \"build_ms\": %.3f,\n  \"cast_ms\": %.3f\n}\n",
+                     rs_accel_kind_name(rs_accel_get_kind(accel)), (long)pixels, (unsigned long long)stats.rays,
+                     (unsigned long long)stats.prim_tests, (unsigned long long)stats.node_visits,
+                     (double)stats.prim_tests / rays, (double)stats.node_visits / rays, rs_accel_build_ms(accel), cast_ms);
+            text_reply(r, 200, text, "application/json");
+        }
+        if (ok) rs_image_free(&img);
+    }
+    free(opt.cost);
+    if (owned) rs_accel_destroy(accel);
+    rs_served_scene_release(s);
+}
+
+static void api_get_scene(server *sv, const rs_serve_query *q, reply *r)
+{
+    rs_served_scene *s = pick_scene(sv, q, r);
+    if (s == NULL) return;
+    rs_error err = {0};
+    long size = 0;
+    char *text = rs_read_text_file(s->path, RS_SERVE_MAX_BODY, &size, &err);
+    if (text == NULL) fail_reply(r, &err);
+    else set_reply(r, 200, text, (size_t)size, "application/json");
+}
+
+static void api_put_scene(server *sv, const rs_serve_query *q, const request *rq, reply *r)
+{
+    rs_served_scene *s = pick_scene(sv, q, r);
+    if (s == NULL) return;
+    if (!sv->writable) {
+        error_replyf(r, 403, "the scene is read-only: start raystep serve with --writable to save it from the page");
+        return;
+    }
+    if (rq->len > 0 && memchr(rq->body, '\0', rq->len) != NULL) {
+        error_replyf(r, 400, "the scene holds a NUL byte");
+        return;
+    }
+    rs_error err = {0};
+    if (!rs_served_scene_replace(s, rq->body != NULL ? rq->body : "", rq->len, &err)) fail_reply(r, &err);
+    else text_reply(r, 200, "{\"saved\": true}\n", "application/json");
+}
+
+static void api_lessons(const server *sv, reply *r)
+{
+    size_t cap = 64 + (size_t)sv->n_scenes * 1100, n = 0;
+    char *buf = malloc(cap);
+    if (buf == NULL) {
+        error_replyf(r, 500, "out of memory");
+        return;
+    }
+    n += (size_t)snprintf(buf, cap, "{\"lessons\": [");
+    for (int k = 0; k < sv->n_scenes; k++) {
+        n += (size_t)snprintf(buf + n, cap - n, "%s{\"name\": ", k > 0 ? ", " : "");
+        put_json_string(buf, cap, &n, sv->scenes[k].name);
+        n += (size_t)snprintf(buf + n, cap - n, ", \"scene\": ");
+        put_json_string(buf, cap, &n, sv->scenes[k].path);
+        n += (size_t)snprintf(buf + n, cap - n, "}");
+    }
+    n += (size_t)snprintf(buf + n, cap - n, "]}\n");
+    set_reply(r, 200, buf, n, "application/json");
+}
+
+/* ---- routing ---------------------------------------------------------------- */
+
+typedef struct params {
+    rs_serve_param list[RS_SERVE_MAX_PARAMS];
+    int n;
+    bool too_many;
+} params;
+
+static enum MHD_Result collect_param(void *cls, enum MHD_ValueKind kind, const char *key, const char *value)
+{
+    (void)kind;
+    params *p = cls;
+    if (p->n == RS_SERVE_MAX_PARAMS) {
+        p->too_many = true;
+        return MHD_NO;
+    }
+    p->list[p->n++] = (rs_serve_param){key, value != NULL ? value : ""};
+    return MHD_YES;
+}
+
+static const char *asset_type(const char *name)
+{
+    const char *dot = strrchr(name, '.');
+    if (dot == NULL) return "application/octet-stream";
+    if (strcmp(dot, ".html") == 0) return "text/html; charset=utf-8";
+    if (strcmp(dot, ".js") == 0) return "text/javascript; charset=utf-8";
+    if (strcmp(dot, ".css") == 0) return "text/css; charset=utf-8";
+    if (strcmp(dot, ".json") == 0) return "application/json";
+    if (strcmp(dot, ".svg") == 0) return "image/svg+xml";
+    if (strcmp(dot, ".png") == 0) return "image/png";
+    return "application/octet-stream";
+}
+
+/* Only the embedded viewer files: a name is looked up among them, never on disk. */
+static void serve_asset(const char *url, reply *r)
+{
+    const char *name = url[0] == '/' ? url + 1 : url;
+    if (name[0] == '\0') name = rs_asset_find("studio.html") != NULL ? "studio.html" : "index.html";
+    const rs_asset *a = rs_asset_find(name);
+    if (a == NULL) {
+        error_replyf(r, 404, "not found: %s", url);
+        return;
+    }
+    char *copy = malloc((size_t)a->size + 1);
+    if (copy == NULL) {
+        error_replyf(r, 500, "out of memory");
+        return;
+    }
+    memcpy(copy, a->data, (size_t)a->size);
+    set_reply(r, 200, copy, (size_t)a->size, asset_type(name));
+}
+
+static void route(server *sv, struct MHD_Connection *conn, const char *url, const char *method, const request *rq,
+                  reply *r)
+{
+    const bool get = strcmp(method, "GET") == 0 || strcmp(method, "HEAD") == 0;
+    const bool put = strcmp(method, "PUT") == 0;
+    if (strncmp(url, "/api/", 5) != 0) {
+        if (get) serve_asset(url, r);
+        else error_replyf(r, 405, "%s is not allowed on %s", method, url);
+        return;
+    }
+    const char *what = url + 5;
+    static const char *const endpoints[] = {"render", "trace", "heatmap", "stats", "scene", "lessons"};
+    int e = -1;
+    for (int k = 0; k < 6; k++)
+        if (strcmp(what, endpoints[k]) == 0) e = k;
+    if (e < 0) {
+        const char *near = rs_suggest_nearest(what, endpoints, 6);
+        if (near != NULL) error_replyf(r, 404, "no such API: %s (did you mean /api/%s?)", url, near);
+        else error_replyf(r, 404, "no such API: %s", url);
+        return;
+    }
+    if (!(get || (put && e == 4))) {
+        error_replyf(r, 405, "%s is not allowed on %s", method, url);
+        return;
+    }
+    params p = {.n = 0, .too_many = false};
+    MHD_get_connection_values(conn, MHD_GET_ARGUMENT_KIND, collect_param, &p);
+    if (p.too_many) {
+        error_replyf(r, 400, "more than %d parameters", RS_SERVE_MAX_PARAMS);
+        return;
+    }
+    rs_serve_query q;
+    rs_error err = {0};
+    if (!rs_serve_query_parse(p.list, p.n, e == 1, &q, &err)) {
+        fail_reply(r, &err);
+        return;
+    }
+    switch (e) {
+    case 0: api_render(sv, &q, WANT_IMAGE, r); break;
+    case 1: api_trace(sv, &q, r); break;
+    case 2: api_render(sv, &q, WANT_HEATMAP, r); break;
+    case 3: api_render(sv, &q, WANT_STATS, r); break;
+    case 4:
+        if (put) api_put_scene(sv, &q, rq, r);
+        else api_get_scene(sv, &q, r);
+        break;
+    default: api_lessons(sv, r); break;
+    }
+}
+
+static enum MHD_Result send_reply(struct MHD_Connection *conn, reply *r)
+{
+    struct MHD_Response *resp = MHD_create_response_from_buffer(r->len, r->body, MHD_RESPMEM_MUST_FREE);
+    if (resp == NULL) {
+        free(r->body);
+        return MHD_NO;
+    }
+    r->body = NULL;
+    MHD_add_response_header(resp, MHD_HTTP_HEADER_CONTENT_TYPE, r->type);
+    MHD_add_response_header(resp, MHD_HTTP_HEADER_CACHE_CONTROL, "no-store");
+    MHD_add_response_header(resp, "X-Content-Type-Options", "nosniff");
+    const enum MHD_Result ok = MHD_queue_response(conn, r->code, resp);
+    MHD_destroy_response(resp);
+    return ok;
+}
+
+static enum MHD_Result on_request(void *cls, struct MHD_Connection *conn, const char *url, const char *method,
+                                  const char *version, const char *upload_data, size_t *upload_data_size, void **con_cls)
+{
+    (void)version;
+    server *sv = cls;
+    request *rq = *con_cls;
+    reply r = {500, NULL, 0, "application/json"};
+    if (rq == NULL) {
+        rq = calloc(1, sizeof *rq);
+        if (rq == NULL) return MHD_NO;
+        *con_cls = rq;
+        /* A body announced far too large is refused before it is read (the client may
+         * then see the connection reset); one a little too large is read and dropped,
+         * so that the client, still sending, gets the answer. */
+        const char *length = MHD_lookup_connection_value(conn, MHD_HEADER_KIND, MHD_HTTP_HEADER_CONTENT_LENGTH);
+        if (length != NULL && strtoull(length, NULL, 10) > DISCARD_LIMIT) {
+            rq->answered = true;
+            error_replyf(&r, 413, "the request body is over %d bytes", RS_SERVE_MAX_BODY);
+            return send_reply(conn, &r);
+        }
+        return MHD_YES;
+    }
+    if (*upload_data_size > 0) {
+        if (rq->len + *upload_data_size > RS_SERVE_MAX_BODY && !rq->too_large) {
+            rq->too_large = true;
+            free(rq->body);
+            rq->body = NULL;
+        }
+        if (rq->too_large) {
+            rq->len += *upload_data_size;
+            *upload_data_size = 0;
+            if (rq->len > DISCARD_LIMIT && !rq->answered) {
+                rq->answered = true;
+                error_replyf(&r, 413, "the request body is over %d bytes", RS_SERVE_MAX_BODY);
+                return send_reply(conn, &r);
+            }
+            return MHD_YES;
+        }
+        if (!rq->answered) {
+            char *grown = realloc(rq->body, rq->len + *upload_data_size + 1);
+            if (grown == NULL) return MHD_NO;
+            rq->body = grown;
+            memcpy(rq->body + rq->len, upload_data, *upload_data_size);
+            rq->len += *upload_data_size;
+            rq->body[rq->len] = '\0';
+        }
+        *upload_data_size = 0;
+        return MHD_YES;
+    }
+    if (rq->answered) return MHD_YES;
+    rq->answered = true;
+    if (rq->too_large) error_replyf(&r, 413, "the request body is over %d bytes", RS_SERVE_MAX_BODY);
+    else route(sv, conn, url, method, rq, &r);
+    return send_reply(conn, &r);
+}
+
+static void on_completed(void *cls, struct MHD_Connection *conn, void **con_cls, enum MHD_RequestTerminationCode why)
+{
+    (void)cls;
+    (void)conn;
+    (void)why;
+    request *rq = *con_cls;
+    if (rq != NULL) {
+        free(rq->body);
+        free(rq);
+    }
+    *con_cls = NULL;
+}
+
+/* ---- start and stop ------------------------------------------------------------- */
+
+static int by_name(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
+
+/* SCENE.json: one scene; DIR: each DIR/NAME/scene.json, in name order. */
+static int find_scenes(const char *path, server *sv)
+{
+    struct stat st;
+    if (strcmp(path, "-") == 0) {
+        fprintf(stderr, "raystep: serve needs a scene file or a lessons folder (it watches the file), not -\n");
+        return 2;
+    }
+    if (stat(path, &st) != 0) {
+        fprintf(stderr, "raystep: %s: cannot open: %s\n", path, strerror(errno));
+        return 2;
+    }
+    sv->scenes = calloc(MAX_LESSONS, sizeof *sv->scenes);
+    if (sv->scenes == NULL) return 1;
+    if (!S_ISDIR(st.st_mode)) {
+        const char *base = strrchr(path, '/');
+        if (!rs_served_scene_init(&sv->scenes[0], path, base != NULL ? base + 1 : path)) return 1;
+        sv->n_scenes = 1;
+        return 0;
+    }
+    DIR *dir = opendir(path);
+    if (dir == NULL) {
+        fprintf(stderr, "raystep: %s: cannot open: %s\n", path, strerror(errno));
+        return 2;
+    }
+    char *names[MAX_LESSONS];
+    int n = 0;
+    struct dirent *e;
+    while ((e = readdir(dir)) != NULL && n < MAX_LESSONS) {
+        if (e->d_name[0] == '.') continue;
+        char scene[4096];
+        snprintf(scene, sizeof scene, "%s/%s/scene.json", path, e->d_name);
+        if (stat(scene, &st) == 0 && S_ISREG(st.st_mode)) names[n++] = strdup(e->d_name);
+    }
+    closedir(dir);
+    qsort(names, (size_t)n, sizeof names[0], by_name);
+    for (int k = 0; k < n; k++) {
+        char scene[4096];
+        const size_t len = strlen(path);
+        snprintf(scene, sizeof scene, "%s%s%s/scene.json", path, len > 0 && path[len - 1] == '/' ? "" : "/",
+                 names[k] != NULL ? names[k] : "");
+        if (names[k] != NULL && rs_served_scene_init(&sv->scenes[sv->n_scenes], scene, names[k])) sv->n_scenes++;
+        free(names[k]);
+    }
+    if (sv->n_scenes == 0) {
+        fprintf(stderr, "raystep: %s: no NAME/scene.json in this folder\n", path);
+        return 2;
+    }
+    return 0;
+}
+
+static bool is_loopback(const struct sockaddr_storage *addr)
+{
+    if (addr->ss_family == AF_INET)
+        return (ntohl(((const struct sockaddr_in *)addr)->sin_addr.s_addr) >> 24) == 127;
+    return IN6_IS_ADDR_LOOPBACK(&((const struct sockaddr_in6 *)addr)->sin6_addr);
+}
+
+static void open_browser(const char *url)
+{
+    char *argv[] = {(char *)"xdg-open", (char *)url, NULL};
+    pid_t pid;
+    if (posix_spawnp(&pid, "xdg-open", NULL, NULL, argv, environ) != 0)
+        fprintf(stderr, "raystep: --open: cannot run xdg-open; open %s yourself\n", url);
+}
+
+int rs_serve_run(const rs_cli *c)
+{
+    struct sockaddr_storage addr;
+    memset(&addr, 0, sizeof addr);
+    struct sockaddr_in *v4 = (struct sockaddr_in *)&addr;
+    struct sockaddr_in6 *v6 = (struct sockaddr_in6 *)&addr;
+    bool ipv6 = false;
+    if (inet_pton(AF_INET, c->host, &v4->sin_addr) == 1) {
+        v4->sin_family = AF_INET;
+        v4->sin_port = htons((uint16_t)c->port);
+    } else if (inet_pton(AF_INET6, c->host, &v6->sin6_addr) == 1) {
+        v6->sin6_family = AF_INET6;
+        v6->sin6_port = htons((uint16_t)c->port);
+        ipv6 = true;
+    } else {
+        return rs_cli_usage_error(c->command_name, "--host wants an IP address such as 127.0.0.1 or ::1, got '%s'", c->host);
+    }
+    if (!is_loopback(&addr))
+        fprintf(stderr, "raystep: warning: --host %s: the server is reachable from other machines, "
+                        "and anyone who reaches it can render and trace (and, with --writable, save the scene)\n",
+                c->host);
+
+    server sv;
+    memset(&sv, 0, sizeof sv);
+    sv.writable = c->writable;
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    sv.threads = (int)(cores > 0 ? (cores < 256 ? cores : 256) : 1);
+    pthread_mutex_init(&sv.render_lock, NULL);
+    pthread_mutex_init(&sv.queue_lock, NULL);
+    int status = find_scenes(c->scene_path, &sv);
+    /* The first scene is loaded now: an invalid one stops here, as render would. */
+    if (status == 0) {
+        rs_error err = {0};
+        if (rs_served_scene_acquire(&sv.scenes[0], &err) == NULL) {
+            rs_error_print(&err, stderr);
+            status = err.status != 0 ? err.status : 1;
+        } else {
+            rs_served_scene_release(&sv.scenes[0]);
+        }
+    }
+
+    /* SIGINT and SIGTERM are waited for below, by this thread; the server's threads,
+     * started after, inherit the mask and never see them. SIGPIPE: a client gone. */
+    sigset_t stop, old;
+    sigemptyset(&stop);
+    sigaddset(&stop, SIGINT);
+    sigaddset(&stop, SIGTERM);
+    sigaddset(&stop, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &stop, &old);
+    struct MHD_Daemon *d = NULL;
+    if (status == 0) {
+        d = MHD_start_daemon(MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_THREAD_PER_CONNECTION | (ipv6 ? MHD_USE_IPv6 : 0),
+                             (uint16_t)c->port, NULL, NULL, on_request, &sv, MHD_OPTION_SOCK_ADDR, &addr,
+                             MHD_OPTION_NOTIFY_COMPLETED, on_completed, NULL, MHD_OPTION_CONNECTION_LIMIT,
+                             (unsigned)MAX_CONNECTIONS, MHD_OPTION_CONNECTION_TIMEOUT, 30u, MHD_OPTION_END);
+        if (d == NULL) {
+            fprintf(stderr, "raystep: cannot listen on %s port %d (in use? --port 0 picks a free one)\n", c->host, c->port);
+            status = 1;
+        }
+    }
+    if (status == 0) {
+        const union MHD_DaemonInfo *info = MHD_get_daemon_info(d, MHD_DAEMON_INFO_BIND_PORT);
+        const int port = info != NULL ? (int)info->port : c->port;
+        char url[128];
+        snprintf(url, sizeof url, ipv6 ? "http://[%s]:%d/" : "http://%s:%d/", c->host, port);
+        printf("raystep serve: %s (%d scene%s; Ctrl-C stops)\n", url, sv.n_scenes, sv.n_scenes == 1 ? "" : "s");
+        fflush(stdout);
+        if (c->open_browser) open_browser(url);
+        sigset_t wait_for;
+        sigemptyset(&wait_for);
+        sigaddset(&wait_for, SIGINT);
+        sigaddset(&wait_for, SIGTERM);
+        int sig = 0;
+        sigwait(&wait_for, &sig);
+        fprintf(stderr, "raystep serve: stopping (%s)\n", sig == SIGINT ? "SIGINT" : "SIGTERM");
+        MHD_stop_daemon(d);
+    }
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
+    for (int k = 0; k < sv.n_scenes; k++) rs_served_scene_destroy(&sv.scenes[k]);
+    free(sv.scenes);
+    pthread_mutex_destroy(&sv.render_lock);
+    pthread_mutex_destroy(&sv.queue_lock);
+    return status;
+}

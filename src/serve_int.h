@@ -1,0 +1,84 @@
+/* serve_int.h: the parts of `raystep serve` (serve.c the HTTP side, serve_query.c a
+ * request's options, serve_scene.c the served scenes and their built accelerators).
+ * Lesson: none; the studio lets a class click a pixel instead of typing its I,J. */
+#ifndef RS_SERVE_INT_H
+#define RS_SERVE_INT_H
+
+#include <pthread.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <time.h>
+
+#include "accel/accel.h"
+#include "error.h"
+#include "render.h"
+#include "scene.h"
+
+/* Request bodies (PUT /api/scene) hold at most this many bytes. */
+enum { RS_SERVE_MAX_BODY = 1 << 20, RS_SERVE_MAX_PARAMS = 32 };
+
+/* One query parameter, decoded ("pixel", "3,4"). */
+typedef struct rs_serve_param {
+    const char *key;
+    const char *value;   /* "" when given without a value */
+} rs_serve_param;
+
+/* A request's options: the CLI's, by the CLI's names without the dashes. */
+typedef struct rs_serve_query {
+    bool have_pixel;
+    int pixel_i, pixel_j;
+    int width, height;         /* 0: the scene's */
+    rs_accel_kind accel;
+    bool accel_all;            /* accel=all (trace only) */
+    rs_accel_options accel_opt;
+    rs_methods methods;
+    int spp;
+    long max_steps;
+    long heatmap_max;          /* 0: the image's maximum */
+    const char *lesson;        /* with a lessons folder: which one (NULL: the first) */
+} rs_serve_query;
+
+/* Reads params into q. allow_all: whether accel=all is accepted (trace). False with
+ * err (status 2) holding the CLI's message for the same value given as an option
+ * ("--accel wants list, bounds, ...") or naming an unknown parameter. */
+bool rs_serve_query_parse(const rs_serve_param *params, int n, bool allow_all, rs_serve_query *q, rs_error *err);
+
+/* One scene the server serves: a file, watched for changes, with the accelerators
+ * built over it kept (per kind and options) so that a click does not rebuild. */
+typedef struct rs_served_scene {
+    char *path;                /* as traces name it: the path given on the command line */
+    char *name;                /* a lesson's folder name, or the file's */
+    pthread_rwlock_t lock;     /* readers: requests; writer: a reload or a PUT */
+    rs_scene *scene;           /* NULL when the file failed to load: then load_err */
+    rs_error load_err;
+    bool loaded;
+    struct timespec mtime;     /* of the file when loaded */
+    long long size;
+    pthread_mutex_t cache_lock;
+    int n_cache;
+    struct rs_cached_accel {
+        rs_accel_kind kind;
+        rs_accel_options opt;
+        rs_accel *accel;
+    } cache[24];
+} rs_served_scene;
+
+bool rs_served_scene_init(rs_served_scene *s, const char *path, const char *name);
+void rs_served_scene_destroy(rs_served_scene *s);
+
+/* Takes s for reading (reloading the file first when it changed on disk) and returns
+ * its scene, or NULL with err (the scene's own error; s is then not held). Release
+ * with rs_served_scene_release. */
+const rs_scene *rs_served_scene_acquire(rs_served_scene *s, rs_error *err);
+void rs_served_scene_release(rs_served_scene *s);
+
+/* While s is held: the accelerator of this kind and options, built once and kept; when
+ * the cache is full a fresh one is built and *owned set (the caller destroys it). */
+rs_accel *rs_served_scene_accel(rs_served_scene *s, rs_accel_kind kind, const rs_accel_options *opt, bool *owned,
+                                rs_error *err);
+
+/* Replaces the scene with text (validated first; written to the file atomically).
+ * False with err: the scene's error (status 2) or the write's (status 1). */
+bool rs_served_scene_replace(rs_served_scene *s, const char *text, size_t len, rs_error *err);
+
+#endif

@@ -1,0 +1,278 @@
+/* serve.test.js: `raystep serve` on 127.0.0.1, on a port the system picks (--port 0),
+ * against the command line: /api/trace gives the bytes of `raystep trace`, /api/render
+ * and /api/heatmap the PNG of `raystep render`, errors carry the CLI's own messages;
+ * oversized and malformed requests are refused and the server keeps answering; 200
+ * traces from 20 clients at once are all correct; the scene edited on disk or through
+ * PUT (--writable only) is the one rendered; SIGTERM stops it cleanly. */
+'use strict';
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const net = require('net');
+const http = require('http');
+const {spawn, spawnSync} = require('child_process');
+
+const ROOT = path.resolve(__dirname, '..', '..');
+const BIN = path.resolve(ROOT, process.env.RAYSTEP || 'build/raystep');
+const LESSON = 'lessons/01-first-image/scene.json';
+
+function cli(args) {
+  const r = spawnSync(BIN, args, {cwd: ROOT, maxBuffer: 256 << 20});
+  return {status: r.status, stdout: r.stdout, stderr: r.stderr.toString()};
+}
+
+/* The CLI's message, as serve's "error" carries it: the first line, without "raystep: ". */
+function cliMessage(args) {
+  const r = cli(args);
+  assert.notEqual(r.status, 0, 'the CLI refuses ' + args.join(' '));
+  return {status: r.status, message: r.stderr.split('\n')[0].replace(/^raystep: /, '')};
+}
+
+/* Starts the server; resolves with {url, port, proc, stderr()} once it printed its URL. */
+function start(args) {
+  return new Promise((resolve, reject) => {
+    const proc = spawn(BIN, ['serve', ...args, '--port', '0'], {cwd: ROOT});
+    let out = '', err = '';
+    const timer = setTimeout(() => { proc.kill('SIGKILL'); reject(new Error('no URL after 20 s: ' + err)); }, 20000);
+    proc.stderr.on('data', (d) => { err += d; });
+    proc.stdout.on('data', (d) => {
+      out += d;
+      const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(out);
+      if (m) {
+        clearTimeout(timer);
+        resolve({url: m[0], port: Number(m[1]), proc, stdout: () => out, stderr: () => err});
+      }
+    });
+    proc.on('exit', (code) => { clearTimeout(timer); reject(new Error('serve exited ' + code + ': ' + err)); });
+  });
+}
+
+function stop(s) {
+  return new Promise((resolve) => {
+    s.proc.removeAllListeners('exit');
+    s.proc.on('exit', (code, signal) => resolve({code, signal}));
+    s.proc.kill('SIGTERM');
+  });
+}
+
+function request(s, method, url, body) {
+  return new Promise((resolve, reject) => {
+    const req = http.request({host: '127.0.0.1', port: s.port, method, path: url, agent: false}, (res) => {
+      const chunks = [];
+      res.on('data', (c) => chunks.push(c));
+      res.on('end', () => resolve({code: res.statusCode, type: res.headers['content-type'], body: Buffer.concat(chunks)}));
+    });
+    req.setTimeout(60000, () => req.destroy(new Error('timeout ' + url)));
+    req.on('error', reject);
+    if (body !== undefined) req.write(body);
+    req.end();
+  });
+}
+const get = (s, url) => request(s, 'GET', url);
+const json = (r) => JSON.parse(r.body.toString());
+
+/* Raw bytes to the port; resolves with whatever came back (or '' at a reset), bounded by a timeout. */
+function raw(s, bytes) {
+  return new Promise((resolve) => {
+    const sock = net.connect(s.port, '127.0.0.1');
+    let got = '';
+    const done = () => { sock.destroy(); resolve(got); };
+    sock.setTimeout(5000, done);
+    sock.on('data', (d) => { got += d; });
+    sock.on('end', done);
+    sock.on('error', done);
+    sock.on('connect', () => { sock.end(bytes); });
+  });
+}
+
+test('raystep serve answers as the command line does', async (t) => {
+  const s = await start([LESSON]);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+
+  await t.test('/api/trace is raystep trace, byte for byte', async () => {
+    for (const q of [['120,110', []], ['5,7', ['--accel', 'bvh']], ['200,150', ['--sphere', 'geometric', '--triangle', 'barycentric', '--accel', 'grid']],
+      ['120,110', ['--accel', 'all']], ['31,17', ['--size', '64x48', '--spp', '4', '--accel', 'octree']]]) {
+      const [pixel, opts] = q;
+      const params = new URLSearchParams({pixel});
+      for (let k = 0; k < opts.length; k += 2) params.set(opts[k].slice(2), opts[k + 1]);
+      const r = await get(s, '/api/trace?' + params);
+      assert.equal(r.code, 200, r.body.toString());
+      assert.equal(r.type, 'application/json');
+      const want = cli(['trace', LESSON, '--pixel', pixel, ...opts]);
+      assert.equal(want.status, 0);
+      assert.ok(r.body.equals(want.stdout), 'trace ' + pixel + ' ' + opts.join(' '));
+      const [i, j] = pixel.split(',').map(Number);
+      assert.deepEqual(json(r).pixel, [i, j]);
+    }
+  });
+
+  await t.test('/api/render and /api/heatmap are raystep render\'s PNGs, byte for byte', async () => {
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'raystep-serve-'));
+    t.after(() => fs.rmSync(dir, {recursive: true, force: true}));
+    const png = path.join(dir, 'r.png'), map = path.join(dir, 'h.png');
+    const r = await get(s, '/api/render?size=96x72&accel=bvh&spp=4');
+    assert.equal(r.code, 200);
+    assert.equal(r.type, 'image/png');
+    assert.equal(cli(['render', LESSON, '-o', png, '--size', '96x72', '--accel', 'bvh', '--spp', '4', '-q']).status, 0);
+    assert.ok(r.body.equals(fs.readFileSync(png)));
+    const h = await get(s, '/api/heatmap?size=96x72&accel=grid&heatmap-max=40');
+    assert.equal(cli(['render', LESSON, '-o', png, '--size', '96x72', '--accel', 'grid', '-q', '--heatmap', map, '--heatmap-max', '40']).status, 0);
+    assert.ok(h.body.equals(fs.readFileSync(map)));
+    // The render with the scene's own size differs from the small one: the size was used.
+    const full = await get(s, '/api/render');
+    assert.equal(full.body.readUInt32BE(16), 320, 'the scene\'s width in the PNG header');
+    const st = json(await get(s, '/api/stats?size=40x30&accel=bvh'));
+    assert.equal(st.accel, 'bvh');
+    assert.equal(st.pixels, 1200);
+  });
+
+  await t.test('errors are JSON with the CLI\'s messages', async () => {
+    const cases = [
+      ['/api/trace?pixel=320,0', ['trace', LESSON, '--pixel', '320,0']],
+      ['/api/trace?pixel=1,1&accel=bvhh', ['trace', LESSON, '--pixel', '1,1', '--accel', 'bvhh']],
+      ['/api/trace?pixel=1;1', ['trace', LESSON, '--pixel', '1;1']],
+      ['/api/render?size=16384x16384', ['render', LESSON, '-o', '/dev/null', '--size', '16384x16384']],
+      ['/api/render?spp=3', ['render', LESSON, '-o', '/dev/null', '--spp', '3']],
+      ['/api/trace?pixel=1,1&sphere=round', ['trace', LESSON, '--pixel', '1,1', '--sphere', 'round']],
+      ['/api/render?accel=all', ['render', LESSON, '-o', '/dev/null', '--accel', 'all']],
+    ];
+    for (const [url, args] of cases) {
+      const r = await get(s, url);
+      assert.equal(r.code, 400, url);
+      assert.equal(r.type, 'application/json');
+      const want = cliMessage(args);
+      assert.deepEqual(json(r), {error: want.message, status: want.status}, url);
+    }
+    assert.match(json(await get(s, '/api/trace?pixle=1,1')).error, /unknown parameter 'pixle' \(did you mean pixel\?\)/);
+    assert.equal((await get(s, '/api/trace')).code, 400);
+    assert.equal((await get(s, '/api/nothing')).code, 404);
+    assert.equal((await request(s, 'DELETE', '/api/scene')).code, 405);
+  });
+
+  await t.test('only the viewer\'s files and the API are served', async () => {
+    const index = await get(s, '/index.html');
+    assert.equal(index.code, 200);
+    assert.ok(index.body.equals(fs.readFileSync(path.join(ROOT, 'viewer', 'index.html'))));
+    assert.equal((await get(s, '/diagrams/sphere.js')).code, 200);
+    for (const p of ['/../../../../etc/passwd', '/%2e%2e/%2e%2e/etc/passwd', '/lessons/01-first-image/scene.json',
+      '/src/main.c', '//etc/passwd', '/api/../../etc/passwd']) {
+      const got = await raw(s, 'GET ' + p + ' HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n');
+      assert.match(got, /^HTTP\/1\.1 404 /, p);
+      assert.doesNotMatch(got, /root:|#include|"camera"/, p);
+    }
+  });
+
+  await t.test('a body over 1 MB is refused, and the scene is read-only without --writable', async () => {
+    const big = await request(s, 'PUT', '/api/scene', Buffer.alloc((1 << 20) + 1, 0x20));
+    assert.equal(big.code, 413);
+    assert.match(json(big).error, /over 1048576 bytes/);
+    // Announced far too large: refused before a byte of the body is read.
+    const huge = await raw(s, 'PUT /api/scene HTTP/1.1\r\nHost: x\r\nContent-Length: 1000000000000\r\n\r\n');
+    assert.match(huge, /^HTTP\/1\.1 413 /);
+    const ro = await request(s, 'PUT', '/api/scene', fs.readFileSync(path.join(ROOT, LESSON)));
+    assert.equal(ro.code, 403);
+    assert.match(json(ro).error, /--writable/);
+  });
+
+  await t.test('50 malformed requests, and the server still answers', async () => {
+    const junk = ['\r\n\r\n', 'GARBAGE\r\n\r\n', 'GET\r\n\r\n', 'GET / HTTP/9.9\r\n\r\n', '\x00\x01\x02\xff\r\n\r\n',
+      'GET / HTTP/1.1\r\nHost: x\r\nContent-Length: -5\r\n\r\n', 'GET /' + 'a'.repeat(70000) + ' HTTP/1.1\r\n\r\n',
+      'GET / HTTP/1.1\r\n' + 'X: y\r\n'.repeat(5000) + '\r\n', 'PUT /api/scene HTTP/1.1\r\nHost: x\r\nContent-Length: 10\r\n\r\nab',
+      'GET /api/trace?pixel=%zz HTTP/1.1\r\nHost: x\r\n\r\n'];
+    for (let k = 0; k < 50; k++) await raw(s, junk[k % junk.length]);
+    assert.equal(s.proc.exitCode, null, 'still running');
+    const r = await get(s, '/api/trace?pixel=120,110');
+    assert.ok(r.body.equals(cli(['trace', LESSON, '--pixel', '120,110']).stdout));
+  });
+
+  await t.test('200 traces from 20 clients at once, all correct', async () => {
+    const pixels = ['0,0', '319,239', '120,110', '160,120', '40,200', '250,60', '10,100', '300,10', '77,133', '200,200'];
+    const accels = ['list', 'bvh', 'grid', 'octree', 'bsp'];
+    const want = new Map();
+    for (const p of pixels) for (const a of accels) want.set(p + ' ' + a, cli(['trace', LESSON, '--pixel', p, '--accel', a]).stdout);
+    let next = 0, bad = 0, done = 0;
+    const client = async () => {
+      while (next < 200) {
+        const k = next++;
+        const p = pixels[k % pixels.length], a = accels[Math.floor(k / pixels.length) % accels.length];
+        const r = await get(s, '/api/trace?pixel=' + p + '&accel=' + a);
+        if (r.code !== 200 || !r.body.equals(want.get(p + ' ' + a))) bad++;
+        done++;
+      }
+    };
+    await Promise.all(Array.from({length: 20}, client));
+    assert.equal(done, 200);
+    assert.equal(bad, 0);
+  });
+
+  const end = await stop(s);
+  assert.deepEqual(end, {code: 0, signal: null}, 'SIGTERM stops it cleanly');
+  assert.match(s.stderr(), /stopping \(SIGTERM\)/);
+});
+
+test('the scene edited on disk or through PUT --writable is the one served', async (t) => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'raystep-serve-'));
+  t.after(() => fs.rmSync(dir, {recursive: true, force: true}));
+  const scene = path.join(dir, 'scene.json'), png = path.join(dir, 'r.png');
+  const text = fs.readFileSync(path.join(ROOT, LESSON), 'utf8');
+  fs.writeFileSync(scene, text);
+  const s = await start([scene, '--writable']);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const render = async () => (await get(s, '/api/render?size=48x36')).body;
+  const cliRender = () => { assert.equal(cli(['render', scene, '-o', png, '--size', '48x36', '-q']).status, 0); return fs.readFileSync(png); };
+  assert.ok((await render()).equals(cliRender()));
+
+  // On disk: another background; the next render is of the new file (a new mtime and size).
+  const blue = JSON.parse(text);
+  blue.background = [0, 0, 1];
+  fs.writeFileSync(scene, JSON.stringify(blue));
+  const after = await render();
+  assert.ok(after.equals(cliRender()));
+
+  // PUT: an invalid scene is refused with its location and leaves the file alone.
+  const broken = '{"camera": {"eye": [0, 0, 5],\n "towards": [0, 0, -1] "up": [0, 1, 0]}}';
+  const r = await request(s, 'PUT', '/api/scene', broken);
+  assert.equal(r.code, 400);
+  const e = json(r);
+  assert.equal(e.file, scene);
+  assert.equal(e.line, 2);
+  assert.ok(e.col > 0);
+  fs.writeFileSync(path.join(dir, 'broken.json'), broken);
+  assert.equal(e.error.replace(scene, path.join(dir, 'broken.json')), cliMessage(['render', path.join(dir, 'broken.json'), '-o', png]).message);
+  assert.equal(fs.readFileSync(scene, 'utf8'), JSON.stringify(blue));
+
+  // PUT: a valid one is written to the file and served.
+  const red = JSON.parse(text);
+  red.background = [1, 0, 0];
+  const ok = await request(s, 'PUT', '/api/scene', JSON.stringify(red));
+  assert.equal(ok.code, 200, ok.body.toString());
+  assert.equal(fs.readFileSync(scene, 'utf8'), JSON.stringify(red));
+  assert.equal((await get(s, '/api/scene')).body.toString(), JSON.stringify(red));
+  assert.ok((await render()).equals(cliRender()));
+  assert.ok(!after.equals(await render()), 'the red scene renders otherwise than the blue');
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
+
+test('a lessons folder: each lesson\'s scene by ?lesson=NAME', async (t) => {
+  const s = await start(['lessons']);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const list = json(await get(s, '/api/lessons')).lessons;
+  const want = fs.readdirSync(path.join(ROOT, 'lessons')).filter((d) => fs.existsSync(path.join(ROOT, 'lessons', d, 'scene.json'))).sort();
+  assert.deepEqual(list.map((l) => l.name), want);
+  const r = await get(s, '/api/trace?lesson=02-ray-through-pixel&pixel=3,4');
+  assert.ok(r.body.equals(cli(['trace', 'lessons/02-ray-through-pixel/scene.json', '--pixel', '3,4']).stdout));
+  assert.match(json(await get(s, '/api/trace?lesson=02-ray-through-pixe&pixel=3,4')).error, /did you mean 02-ray-through-pixel/);
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
+
+test('bad usage of serve: exit 2 with a message', () => {
+  for (const [args, re] of [[['serve', LESSON, '--host', 'localhost'], /--host wants an IP address/],
+    [['serve', LESSON, '--port', '70000'], /--port wants a number from 0 to 65535/],
+    [['serve', 'no/such.json'], /no\/such\.json: cannot open/], [['serve', '-'], /not -/]]) {
+    const r = cli(args);
+    assert.equal(r.status, 2, args.join(' '));
+    assert.match(r.stderr, re);
+  }
+});
