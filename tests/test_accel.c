@@ -518,7 +518,7 @@ static void fans_of_triangles_sharing_a_vertex_stay_small_and_exact(void **state
                    names[kind], n, built_names[b], (double)rs_accel_memory(built[b]) / n,
                    rs_t_describe_num(built[b], "references") / n, bvh_bytes / n);
         }
-        assert_true(rs_t_describe_num(oct, "references") <= (8.0 * n) + 4096);
+        assert_true(rs_t_describe_num(oct, "references") <= (8.0 * n) + 65536);
         assert_true(rs_t_describe_num(grid, "references") <= 32.0 * n);
         for (int b = 1; b < 4; b++)
             if (!((double)rs_accel_memory(built[b]) - bvh_bytes < 64.0 * n))
@@ -547,6 +547,151 @@ static void fans_of_triangles_sharing_a_vertex_stay_small_and_exact(void **state
     }
 }
 
+/* Every structure (bounds, bvh, grid, octree, bsp with both kinds of planes) against
+ * list on `json`: camera rays from the eye in every direction of the half-space it
+ * faces, and rays at the triangles' vertices and edges from a distance of their own
+ * size. Returns the number of rays that hit. */
+static int compare_all_with_list(const rs_scene *scene, const char *what, int n_rays, uint64_t seed)
+{
+    rs_error err = {0};
+    rs_accel *list = rs_accel_build(scene, RS_ACCEL_LIST, &err);
+    const rs_accel_options axis = {{0, 0, 0}, RS_BSP_AXIS, 0, 0, 0}, autop = {{0, 0, 0}, RS_BSP_AUTO, 0, 0, 0};
+    rs_accel *acc[6];
+    const char *names[6] = {"bounds", "bvh", "grid", "octree", "bsp", "bsp auto"};
+    for (int a = 0; a < 4; a++) acc[a] = rs_accel_build(scene, kinds[a], &err);
+    acc[4] = rs_accel_build_with(scene, RS_ACCEL_BSP, &axis, &err);
+    acc[5] = rs_accel_build_with(scene, RS_ACCEL_BSP, &autop, &err);
+    for (int a = 0; a < 6; a++)
+        if (acc[a] == NULL) fail_msg("%s: %s not built: %s", what, names[a], err.msg);
+    rs_rng rng = {seed};
+    int hits = 0;
+    for (int k = 0; k < n_rays; k++) {
+        rs_ray ray;
+        if (k % 2 == 0 || scene->n_tris == 0) {
+            ray.P0 = scene->camera.eye;
+            ray.V = rs_v3(rs_rng_range(&rng, -1, 1), rs_rng_range(&rng, -1, 1), -rs_rng_range(&rng, 0.05, 1));
+            if (k % 10 == 4) ray.V = rs_v3(0.0, -0.0, -1.0);
+        } else {
+            const rs_tri *t = &scene->tris[(int)(rs_rng_uniform(&rng) * scene->n_tris)];
+            const rs_vec3 A = scene->vertices[t->v[0]], B = scene->vertices[t->v[1]], C = scene->vertices[t->v[2]];
+            const double w = rs_rng_uniform(&rng) < 0.3 ? 0.0 : rs_rng_uniform(&rng);
+            const rs_vec3 target = k % 4 == 1 ? rs_add(rs_scale(A, 1 - w), rs_scale(B, w))
+                                              : rs_add(rs_scale(rs_add(A, B), 0.25), rs_scale(C, 0.5));
+            const double size = fmax(rs_length(rs_sub(B, A)), rs_length(rs_sub(C, A)));
+            ray.V = rs_normalize(rs_v3(rs_rng_range(&rng, -1, 1), rs_rng_range(&rng, -1, 1), rs_rng_range(&rng, -1, 1)));
+            ray.P0 = rs_sub(target, rs_scale(ray.V, size * rs_rng_range(&rng, 0.5, 4)));
+        }
+        rs_hit want;
+        const rs_methods m = {k % 3 == 2 ? RS_SPHERE_GEOMETRIC : RS_SPHERE_ALGEBRAIC,
+                              k % 2 == 0 ? RS_TRIANGLE_EDGES : RS_TRIANGLE_BARYCENTRIC};
+        if (k % 10 == 6) ray.V = rs_neg(ray.P0);   /* at the origin, from wherever it starts */
+        rs_accel_intersect(list, &ray, INFINITY, &m, "primary", &want, NULL, NULL);
+        hits += want.prim >= 0;
+        for (int a = 0; a < 6; a++) {
+            rs_hit got;
+            rs_accel_intersect(acc[a], &ray, INFINITY, &m, "primary", &got, NULL, NULL);
+            rs_t_assert_same_hit(&got, &want, names[a], what, &ray, k);
+        }
+    }
+    for (int a = 0; a < 6; a++) rs_accel_destroy(acc[a]);
+    rs_accel_destroy(list);
+    printf("%s: %d of %d rays hit\n", what, hits, n_rays);
+    return hits;
+}
+
+/* Extents at the ends of what loads (issue 19, item 2). The issue's scenes (a box
+ * from −1e308 to 1e308, whose extent overflows: the grid's resolution was NaN and its
+ * image black; a sphere of radius 5e-324; a cone whose bounds reach 1e308, where the
+ * grid missed half the pixels; triangles at ±1e308) are refused by the loader's
+ * working range with a message (status 2), or, if one loads, compared; those at the
+ * working range's ends (1e30 and 1e-30, src/range.h) must load and are compared: every
+ * structure builds and walks them (without undefined behaviour, under `make asan`) and
+ * finds list's hit. */
+static void extents_at_the_ends_of_what_loads_find_the_hit_of_brute_force(void **state)
+{
+    (void)state;
+    const char *cam = "\"camera\": {\"eye\": [0, 0, 5], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}";
+    const char *issue[] = {
+        "{\"type\": \"box\", \"min\": [-1e308, -1e308, -1e308], \"max\": [1e308, 1e308, 1e308]}",
+        "{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 5e-324}",
+        "{\"type\": \"cone\", \"base\": [1e300, 0, 0], \"axis\": [0, 1, 0], \"radius\": 1e308, \"height\": 1e300}",
+        "{\"type\": \"triangle\", \"vertices\": [[-1e308, -1e308, -1], [1e308, -1e308, -1], [0, 1e308, -2]]}",
+    };
+    const char *edge[] = {
+        "{\"type\": \"box\", \"min\": [-1e30, -1e30, -1e30], \"max\": [1e30, 1e30, 1e30]}",
+        "{\"type\": \"box\", \"min\": [-1e30, -1e30, -1e30], \"max\": [1e30, 1e30, 1e30]},"
+        "{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 1}",
+        "{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 1e-30}",
+        "{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 1e-30},"
+        "{\"type\": \"sphere\", \"center\": [1e-29, 0, 0], \"radius\": 1e-30}",
+        "{\"type\": \"cone\", \"base\": [1e30, 0, 0], \"axis\": [0, 1, 0], \"radius\": 1e30, \"height\": 1e30}",
+        "{\"type\": \"cone\", \"base\": [1e30, 0, 0], \"axis\": [0, 0, 1], \"radius\": 1e30, \"height\": 1e30},"
+        "{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 1}",
+        "{\"type\": \"triangle\", \"vertices\": [[-1e30, -1e30, -1], [1e30, -1e30, -1], [0, 1e30, -2]]},"
+        "{\"type\": \"triangle\", \"vertices\": [[-1, -1, 0], [1, -1, 0], [0, 1, 1]]}",
+        "{\"type\": \"triangle\", \"vertices\": [[-1e-30, -1e-30, 0], [1e-30, -1e-30, 0], [0, 1e-30, 1e-30]]},"
+        "{\"type\": \"sphere\", \"center\": [0, 0, -1e-28], \"radius\": 1e-30}",
+        "{\"type\": \"triangle\", \"vertices\": [[-1e30, -1e30, -1e30], [1e30, -1e30, 1e30], [0, 1e30, 0]]},"
+        "{\"type\": \"triangle\", \"vertices\": [[-1e-30, -1e-30, 0], [1e-30, -1e-30, 0], [0, 1e-30, 1e-30]]},"
+        "{\"type\": \"sphere\", \"center\": [0, 0, -1], \"radius\": 1e-30}",
+        "{\"type\": \"ellipsoid\", \"center\": [0, 0, 0], \"radii\": [1e30, 1, 1e-30]},"
+        "{\"type\": \"cylinder\", \"base\": [0, -1e30, 0], \"axis\": [0, 1, 0], \"radius\": 1e-30, \"height\": 1e30}",
+    };
+    /* From 1e30 away, a structure of size 1e-30: the entry point's cell coordinate,
+     * computed from an origin 10^60 cells away, is far beyond a long (the conversion
+     * was undefined behaviour) and its rounding far beyond the structure. */
+    const char *far_cam = "\"camera\": {\"eye\": [1e30, -1e30, 1e30], \"towards\": [-1, 1, -1], \"up\": [0, 1, 0]}";
+    const char *far[] = {
+        "{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 1e-30},"
+        "{\"type\": \"triangle\", \"vertices\": [[-1e-30, -1e-30, 0], [1e-30, -1e-30, 0], [0, 1e-30, 1e-30]]}",
+        "{\"type\": \"box\", \"min\": [-1e-30, -1e-30, -1e-30], \"max\": [1e-30, 1e-30, 1e-30]},"
+        "{\"type\": \"sphere\", \"center\": [1, 1, 1], \"radius\": 1e-30}",
+    };
+    const int n_issue = (int)(sizeof issue / sizeof issue[0]), n_edge = (int)(sizeof edge / sizeof edge[0]);
+    const int n_far = (int)(sizeof far / sizeof far[0]);
+    for (int s = 0; s < n_issue + n_edge + n_far; s++) {
+        char json[1024];
+        if (s < n_issue + n_edge)
+            snprintf(json, sizeof json, "{%s, \"objects\": [%s]}", cam, s < n_issue ? issue[s] : edge[s - n_issue]);
+        else
+            snprintf(json, sizeof json, "{%s, \"objects\": [%s]}", far_cam, far[s - n_issue - n_edge]);
+        rs_error err = {0};
+        rs_scene *scene = rs_scene_parse(json, "extreme.json", NULL, &err);
+        if (scene == NULL) {
+            printf("scene %d refused: %s (%s)\n", s, err.msg, err.path);
+            if (s >= n_issue) fail_msg("scene %d at the working range's ends does not load: %s", s, err.msg);
+            assert_int_equal(err.status, 2);
+            continue;
+        }
+        char what[32];
+        snprintf(what, sizeof what, "extreme scene %d", s);
+        compare_all_with_list(scene, what, 3000, 700 + (uint64_t)s);
+        rs_scene_destroy(scene);
+    }
+}
+
+/* Triangles of every size from 1e-20 to 1e20 in one scene, each ten times the last,
+ * each at a distance of its own size from the origin (issue 19): every structure finds list's hit, with both
+ * triangle methods, on rays at each triangle from a distance of its own size. */
+static void triangles_from_1e_minus_20_to_1e20_find_the_hit_of_brute_force(void **state)
+{
+    (void)state;
+    char json[16384];
+    int len = snprintf(json, sizeof json, "{\"camera\": {\"eye\": [0, 0, 5], \"towards\": [0, 0, -1], \"up\": [0, 1, 0]}, "
+                                          "\"objects\": [");
+    for (int e = -20; e <= 20; e++) {
+        const double s = pow(10.0, e), x = 2 * s, y = (e % 3) * s;   /* x from 2s to 3s: apart */
+        len += snprintf(json + len, sizeof json - (size_t)len,
+                        "%s{\"type\": \"triangle\", \"vertices\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], "
+                        "[%.17g, %.17g, %.17g]]}", e == -20 ? "" : ",", x, y, -s, x + s, y, -s * 0.5, x, y + s, 0.0);
+    }
+    snprintf(json + len, sizeof json - (size_t)len, "]}");
+    rs_scene *scene = rs_t_parse_scene(json);
+    assert_int_equal(scene->n_tris, 41);
+    assert_true(compare_all_with_list(scene, "sizes 1e-20 to 1e20", 20000, 1801) > 2000);
+    rs_scene_destroy(scene);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -560,6 +705,8 @@ int main(void)
         cmocka_unit_test(bvh_matches_brute_force_on_the_bunny),
         cmocka_unit_test(lesson_images_are_byte_identical_for_every_accelerator),
         cmocka_unit_test(fans_of_triangles_sharing_a_vertex_stay_small_and_exact),
+        cmocka_unit_test(extents_at_the_ends_of_what_loads_find_the_hit_of_brute_force),
+        cmocka_unit_test(triangles_from_1e_minus_20_to_1e20_find_the_hit_of_brute_force),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

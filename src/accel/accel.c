@@ -40,6 +40,8 @@ rs_accel *rs_accel_build(const rs_scene *scene, rs_accel_kind kind, rs_error *er
     return rs_accel_build_with(scene, kind, NULL, err);
 }
 
+static double scene_scale(const rs_scene *scene);
+
 rs_accel *rs_accel_build_with(const rs_scene *scene, rs_accel_kind kind, const rs_accel_options *opt,
                               rs_error *err)
 {
@@ -56,6 +58,15 @@ rs_accel *rs_accel_build_with(const rs_scene *scene, rs_accel_kind kind, const r
     }
     accel->kind = kind;
     accel->scene = scene;
+    /* A cell structure's walk places the ray's points with a rounding of a few ulps
+     * of the origin's coordinates; its cells are padded by 10^-9 of the scene's scale
+     * (rs_accel_scene_pad) against that rounding, which holds while the origin lies
+     * within 2^16 scales (a factor 280 to spare). From farther out (a camera 10^60
+     * cells away) the walk cannot tell its cells apart: such a ray is searched as
+     * list does, which is the hit to return. */
+    const bool cells = kind == RS_ACCEL_GRID || kind == RS_ACCEL_OCTREE || kind == RS_ACCEL_BSP;
+    const double scale = cells ? scene_scale(scene) : 0.0;
+    accel->reach = scale > 0.0 ? ldexp(scale, 16) : INFINITY;
     const double start = now_ms();
     bool ok = true;
     if (kind == RS_ACCEL_BOUNDS) ok = (accel->bounds = rs_bounds_build(scene, err)) != NULL;
@@ -106,10 +117,13 @@ void rs_accel_describe(const rs_accel *accel, rs_step *out)
     if (accel->octree != NULL) rs_octree_describe(accel->octree, out);
 }
 
-/* The structure's own search (the closest-hit loop over what it selects). */
+/* The structure's own search (the closest-hit loop over what it selects); list's for
+ * a ray from beyond the structure's reach (rs_accel_build_with). */
 RS_TWIN bool search(const rs_accel *accel, const rs_ray *ray, const rs_methods *m, rs_hit *hit, rs_stats *stats,
                     rs_trace *tr)
 {
+    const double far = fmax(fabs(ray->P0.x), fmax(fabs(ray->P0.y), fabs(ray->P0.z)));
+    if (!(far <= accel->reach)) return rs_list_intersect(accel, ray, m, hit, stats, tr);
     switch (accel->kind) {
     case RS_ACCEL_BOUNDS: return rs_bounds_intersect(accel, ray, m, hit, stats, tr);
     case RS_ACCEL_BVH: return rs_bvh_intersect(accel, ray, m, hit, stats, tr);
@@ -132,7 +146,9 @@ int rs_accel_locate(const rs_accel *accel, rs_vec3 P, rs_step *cell, rs_trace *t
     return -2;
 }
 
-double rs_accel_scene_pad(const rs_scene *scene)
+/* The largest coordinate or extent of the box of the scene's bounded primitives (0
+ * when there are none); ∞ when the extent overflows. */
+static double scene_scale(const rs_scene *scene)
 {
     rs_vec3 lo = rs_v3(INFINITY, INFINITY, INFINITY), hi = rs_neg(lo);
     for (int k = 0; k < scene->n_prims; k++) {
@@ -144,9 +160,20 @@ double rs_accel_scene_pad(const rs_scene *scene)
     }
     if (!rs_vfinite(lo)) return 0.0;
     const rs_vec3 ext = rs_sub(hi, lo);
-    const double scale = fmax(fmax(fmax(fabs(lo.x), fabs(hi.x)), fmax(fabs(lo.y), fabs(hi.y))),
-                              fmax(fmax(fabs(lo.z), fabs(hi.z)), fmax(ext.x, fmax(ext.y, ext.z))));
-    return 1e-9 * scale;
+    return fmax(fmax(fmax(fabs(lo.x), fabs(hi.x)), fmax(fabs(lo.y), fabs(hi.y))),
+                fmax(fmax(fabs(lo.z), fabs(hi.z)), fmax(ext.x, fmax(ext.y, ext.z))));
+}
+
+double rs_accel_scene_pad(const rs_scene *scene)
+{
+    const double scale = scene_scale(scene);
+    return scale < INFINITY ? 1e-9 * scale : 0.0;
+}
+
+bool rs_accel_cells_tame(const rs_scene *scene, int limit)
+{
+    const double scale = scene_scale(scene);
+    return scale == 0.0 || (scale >= ldexp(1.0, -limit) && scale <= ldexp(1.0, limit));
 }
 
 bool rs_accel_padded_bounds(const rs_scene *scene, int k, double pad, rs_vec3 *lo, rs_vec3 *hi)

@@ -24,6 +24,8 @@ struct rs_accel {
     rs_grid *grid;            /* kind == RS_ACCEL_GRID */
     rs_octree *octree;        /* kind == RS_ACCEL_OCTREE */
     rs_bsp *bsp;              /* kind == RS_ACCEL_BSP */
+    double reach;             /* grid, octree, BSP: a ray whose origin lies farther out (any coordinate) is
+                                 searched as list does (see search in accel.c); ∞ for the others */
 };
 
 /* The interval [t_in, t_out] of the ray inside the box [lo, hi], clipped to
@@ -69,15 +71,15 @@ static inline void rs_pad_box(rs_vec3 *lo, rs_vec3 *hi)
     *hi = rs_add(*hi, rs_v3(pad, pad, pad));
 }
 
-/* floor(x) clamped to [first, last] (0 ≤ first ≤ last), for |x| < 2^62 (callers' x
- * are coordinates inside their structure's box, give or take rounding): truncated,
- * then clamped, it is the same whole number (truncation and floor differ only below
- * 0, where both clamp to first), without a call to floor (not inlined without
- * SSE4.1) or a conversion of the bounds. */
+/* floor(x) clamped to [first, last] (0 ≤ first ≤ last), for every x: clamped as a
+ * double first, so that an x beyond the range of long (a ray's origin far outside the
+ * structure, ∞) or NaN (clamped to first) is never converted; inside, truncation is
+ * floor (x > first ≥ 0). No call to floor (not inlined without SSE4.1). */
 static inline long rs_floor_clamp(double x, long first, long last)
 {
-    const long k = (long)x;
-    return k < first ? first : k > last ? last : k;
+    if (!(x > (double)first)) return first;
+    if (x >= (double)last) return last;
+    return (long)x;
 }
 
 static inline rs_vec3 rs_inverse_dir(rs_vec3 V) { return rs_v3(1.0 / V.x, 1.0 / V.y, 1.0 / V.z); }
@@ -177,6 +179,16 @@ bool rs_accel_padded_bounds(const rs_scene *scene, int k, double pad, rs_vec3 *l
 /* The absolute margin for rs_accel_padded_bounds: 1e-9 of the largest coordinate
  * or extent of the box of the scene's bounded primitives (0 when there are none). */
 double rs_accel_scene_pad(const rs_scene *scene);
+
+/* Whether the cell structures (grid, octree, BSP) can cut the scene into cells: the
+ * largest coordinate or extent of its bounded primitives' box lies within
+ * [2^−limit, 2^limit] (or there are none). There, cell sizes, their inverses, lattice
+ * coordinates and float splits stay finite and normal; outside (a box from −1e308 to
+ * 1e308, whose extent overflows; a sphere of radius 5e-324, whose cells underflow)
+ * they list every primitive as unbounded: tested for every ray, as list does. */
+bool rs_accel_cells_tame(const rs_scene *scene, int limit);
+#define RS_CELLS_LIMIT 400        /* grid and octree: doubles */
+#define RS_CELLS_LIMIT_FLOAT 120  /* BSP: its bounds and splits are floats (below 2^128) */
 
 /* grid.c: a uniform grid walked by 3D-DDA. res: cells per axis, or all 0 for the
  * heuristic. NULL with err (status 2) when res asks for too many cells or

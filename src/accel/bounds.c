@@ -4,6 +4,8 @@
  *     sort the volumes hit by bv_t; for each: if (min_t < bv_t[i]) break; search it. */
 #include "accel_int.h"
 
+#include <float.h>
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -122,12 +124,23 @@ static bool volume_entry(const volume *v, const rs_ray *ray, rs_vec3 inv, double
     const rs_vec3 Vn = rs_scale(ray->V, 1.0 / len);
     const rs_vec3 L = rs_sub(v->O, ray->P0);
     const double t_ca = rs_dot(L, Vn);
-    const double d2 = rs_dot(L, L) - (t_ca * t_ca);
+    const double LL = rs_dot(L, L);
+    const double d2 = LL - (t_ca * t_ca);
     const double r2 = v->r * v->r;
-    if (d2 > r2) return false;
-    const double t_hc = sqrt(r2 - d2);
-    if (t_ca + t_hc < 0.0) return false;
-    *bv_t = fmax(0.0, (t_ca - t_hc) / len) * (1.0 - 1e-12);
+    /* d2 is a difference of two numbers near |L|²: from far away (|L| ≫ r) its
+     * rounding, err below (a few ulps of |L|², with room), dwarfs r², and the test
+     * would cull a sphere the ray passes through. Culled only beyond that rounding;
+     * the entry is taken at most at its lowest value within it (slack: t_ca's). */
+    const double err = 16.0 * DBL_EPSILON * LL, slack = 8.0 * DBL_EPSILON * sqrt(LL);
+    if (d2 - err > r2) return false;
+    const double t_hc_hi = sqrt(r2 - d2 + err);
+    if (t_ca + t_hc_hi + slack < 0.0) return false;
+    const double lowest = (t_ca - t_hc_hi - slack) / len;
+    /* The lecture's entry, kept when it is already at or below the lowest value (as
+     * it is but for grazing or far rays), so that the traces show the usual number. */
+    const double t_hc = sqrt(fmax(0.0, r2 - d2));
+    const double usual = fmax(0.0, (t_ca - t_hc) / len) * (1.0 - 1e-12);
+    *bv_t = usual <= lowest ? usual : fmax(0.0, lowest) * (1.0 - 1e-12);
     return true;
 }
 

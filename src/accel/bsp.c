@@ -788,12 +788,13 @@ rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err)
         goto oom;
     t->planes = planes;
     b.pad = rs_accel_scene_pad(scene);
+    const bool tame = rs_accel_cells_tame(scene, RS_CELLS_LIMIT_FLOAT);   /* else no cells: every primitive for every ray */
     float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     t->lo = rs_v3(INFINITY, INFINITY, INFINITY);
     t->hi = rs_neg(t->lo);
     for (int k = 0; k < scene->n_prims; k++) {
         rs_vec3 a, c;
-        if (!rs_accel_padded_bounds(scene, k, b.pad, &a, &c)) {
+        if (!tame || !rs_accel_padded_bounds(scene, k, b.pad, &a, &c)) {
             t->unbounded[t->n_unbounded++] = k;
             continue;
         }

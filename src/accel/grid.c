@@ -109,7 +109,7 @@ static void heuristic_resolution(rs_vec3 ext, int n_prims, int n[3])
     }
     for (int a = 0; a < 3; a++) {
         const double c = active[a] ? floor((e[a] * k) + 0.5) : 1.0;
-        n[a] = c < 1.0 ? 1 : c > GRID_MAX_AXIS ? GRID_MAX_AXIS : (int)c;
+        n[a] = !(c >= 1.0) ? 1 : c > GRID_MAX_AXIS ? GRID_MAX_AXIS : (int)c;   /* NaN: 1 */
     }
     while ((long)n[0] * n[1] * n[2] > GRID_AUTO_MAX_CELLS)
         for (int a = 0; a < 3; a++) n[a] = n[a] > 1 ? (int)(n[a] * 0.9) : 1;
@@ -211,8 +211,9 @@ rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], rs_error *err)
 
     /* Each primitive's padded box (planes apart). */
     const double pad = rs_accel_scene_pad(scene);
+    const bool tame = rs_accel_cells_tame(scene, RS_CELLS_LIMIT);   /* else no cells: every primitive for every ray */
     for (int k = 0; k < scene->n_prims; k++) {
-        if (rs_accel_padded_bounds(scene, k, pad, &plo[g->n_bounded], &phi[g->n_bounded])) {
+        if (tame && rs_accel_padded_bounds(scene, k, pad, &plo[g->n_bounded], &phi[g->n_bounded])) {
             index[g->n_bounded++] = k;
         } else {
             g->unbounded[g->n_unbounded++] = k;

@@ -501,6 +501,7 @@ rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims,
     o->max_depth = max_depth;
     o->leaf_prims = leaf_prims;
     const double pad = rs_accel_scene_pad(scene);
+    const bool tame = rs_accel_cells_tame(scene, RS_CELLS_LIMIT);   /* else no cells: every primitive for every ray */
     b.pad = pad;
     o->pre = malloc((size_t)(scene->n_tris > 0 ? scene->n_tris : 1) * sizeof *o->pre);
     if (o->pre == NULL) goto oom;
@@ -510,7 +511,7 @@ rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims,
     o->hi = rs_neg(o->lo);
     for (int k = 0; k < scene->n_prims; k++) {
         rs_vec3 a, c;
-        if (!rs_accel_padded_bounds(scene, k, pad, &a, &c)) {
+        if (!tame || !rs_accel_padded_bounds(scene, k, pad, &a, &c)) {
             o->unbounded[o->n_unbounded++] = k;
             continue;
         }
@@ -722,8 +723,8 @@ RS_TWIN long lattice_at(const oct_walk *w, int a, double t, long first, double s
 {
     const double lo = (double)first, hi = lo + span_1;
     double x = w->lat0[a] + (w->lat_dt[a] * t);
-    x = x < lo ? lo : x;
-    x = x > hi ? hi : x;
+    x = x > lo ? x : lo;   /* NaN (∞ − ∞ from an origin far outside): lo, never converted */
+    x = x < hi ? x : hi;
     return (long)x;
 }
 

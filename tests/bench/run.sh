@@ -10,9 +10,11 @@
 #     agree with ours;
 #   - time per ray against the number of primitives, 10^3 to 10^6 (synthetic scenes
 #     from scaling_scene.js), as BENCH_OUT/scaling.md and BENCH_OUT/scaling.svg.
+#   - fans of 10^3 to 10^6 triangles sharing a vertex (fan_scene.js, issue 19): build
+#     time and bytes of bvh, grid, octree and bsp (8x8 pixels, 1 thread).
 # Environment: RAYSTEP, NOTRACE, EMBREE (empty: no Embree), REPS, MESH_REPS (3),
 # MESH_DIR (../shared/data/meshes), BENCH_OUT (build/bench), SCALING_SIZES,
-# BENCH_SECTIONS (default "render traces meshes scaling": the parts to run).
+# FAN_SIZES, BENCH_SECTIONS (default "render traces meshes scaling fans": the parts to run).
 set -eu
 RAYSTEP=${RAYSTEP:-build/raystep}
 NOTRACE=${NOTRACE:-build/notrace/raystep}
@@ -22,7 +24,8 @@ MESH_REPS=${MESH_REPS:-3}
 BENCH_OUT=${BENCH_OUT:-build/bench}
 SCALING_SIZES=${SCALING_SIZES:-1000 3000 10000 30000 100000 300000 1000000}
 MESH_DIR=${MESH_DIR:-../shared/data/meshes}
-BENCH_SECTIONS=${BENCH_SECTIONS:-render traces meshes scaling}
+BENCH_SECTIONS=${BENCH_SECTIONS:-render traces meshes scaling fans}
+FAN_SIZES=${FAN_SIZES:-1000 10000 100000 1000000}
 want() { case " $BENCH_SECTIONS " in *" $1 "*) return 0 ;; esac; return 1; }
 [ -d "$MESH_DIR" ] || MESH_DIR=/work/shared/data/meshes
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -184,4 +187,27 @@ done
 node "$HERE/chart.js" "$BENCH_OUT/scaling.tsv" "$BENCH_OUT/scaling.svg" "$BENCH_OUT/scaling.md"
 echo
 cat "$BENCH_OUT/scaling.md"
+fi
+
+# ---------------------------------------------------------------- fans
+if want fans; then
+echo
+echo "fans (triangles sharing a vertex, 8x8 pixels, 1 thread): build ms and bytes a triangle"
+echo
+echo "| fan                | accel  | build ms | bytes/tri | tests/ray |"
+echo "|--------------------|--------|---------:|----------:|----------:|"
+for kind in flat tilted; do
+    for n in $FAN_SIZES; do
+        scene=$(node "$HERE/fan_scene.js" "$n" "$TMP/fan" "$kind")
+        for accel in bvh grid octree bsp; do
+            line=$("$RAYSTEP" bench "$scene" --accel "$accel" --threads 1 --reps 1 --size 8x8 2>/dev/null || true)
+            b=$(printf '%s' "$line" | field build_ms)
+            [ -n "$b" ] || { echo "warning: $accel on a $kind fan of $n failed" >&2; continue; }
+            printf '| %-18s | %-6s | %8.1f | %9.1f | %9.0f |\n' "$kind $n" "$accel" "$b" \
+                "$(printf '%s' "$line" | field accel_bytes | awk -v n="$n" '{ print $1 / n }')" \
+                "$(printf '%s' "$line" | field primitive_tests_per_ray)"
+        done
+    done
+done
+rm -f "$TMP/fan.obj" "$TMP/fan.json"
 fi
