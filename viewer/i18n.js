@@ -27,6 +27,7 @@
     'view.inset.show': {pt: 'Abrir este quadro', en: 'Open this inset'},
     'view.label.one': {pt: 'nome oculto (sobreposto)', en: 'name hidden (crowded)'},
     'view.label.more': {pt: 'nomes ocultos (sobrepostos)', en: 'names hidden (crowded)'},
+    'view.closeup': {pt: 'De perto', en: 'Close up'},
     'view.camera': {pt: 'Plano da c\u00e2mera', en: 'Camera plane'},
     'view.caption.test': {pt: 'Plano do raio e do centro (P\u2080, V, O): o corte \u00e9 o c\u00edrculo m\u00e1ximo \u00b7 arrastar: mover \u00b7 roda: ampliar',
                           en: 'Plane of the ray and the centre (P\u2080, V, O): the section is the great circle \u00b7 drag: pan \u00b7 wheel: zoom'},

@@ -56,7 +56,36 @@
     var F0 = G.rayAt(P0, V, t);
     var d = G.len(G.sub(O, F0));
     g.appendChild(D.segment(view, O, F0, 'rs-measure rs-closest-approach'));
-    g.appendChild(D.point(view, F0, 'd = ' + F.num(d, 3) + (d > r ? ' > r = ' : ' ≤ r = ') + F.num(r, 3), 'rs-root rs-missed rs-closest', 8, -10, 3.5));
+    /* A gap too thin to see at this scale gets a close-up: the ray and the section
+     * around the closest approach, magnified until d − r is some 24 px. */
+    var gapPx = view.len(Math.abs(d - r));
+    if (gapPx < 8 && view.mode !== 'top' && Math.abs(d - r) > 0) {
+      var w = 210, h = 130, half = Math.max(Math.abs(d - r) * 4, 1e-12);
+      var box = D.inset(view, w, h, RS.i18n.t('view.closeup', view.lang) + ' \u00d7' + F.num(view.len(1) ? (w / (4 * half)) / view.len(1) : 1, 3), 0, 'br');
+      var c2 = view.to2(F0), o2 = view.to2(O);
+      var v2 = new G.View(view.frame, {width: w, height: h, bounds: {a0: c2[0] - half * 2, a1: c2[0] + half * 2, b0: c2[1] - half, b1: c2[1] + half}, pad: 0, margin: [30, 8, 8, 8]});
+      var cg = S.g('rs-detail');
+      var sec = G.sphereSection(view.frame, O, r);
+      if (sec) {
+        /* Only the arc near the closest approach: the whole circle would reach far
+         * beyond the card at this magnification. */
+        var a0 = Math.atan2(c2[1] - sec.c[1], c2[0] - sec.c[0]), span = 1.8 * half / sec.r, arc = [];
+        for (var k = -24; k <= 24; k++) {
+          var a = a0 + span * k / 24;
+          arc.push(v2.s2([sec.c[0] + sec.r * Math.cos(a), sec.c[1] + sec.r * Math.sin(a)]));
+        }
+        cg.appendChild(S.g('rs-obj rs-focus', [S.poly(arc, false, 'rs-shape rs-closeup-arc')]));
+      }
+      var rr = v2.rayRange(P0, V, 0, Infinity, 0);
+      if (rr) cg.appendChild(S.g('rs-ray rs-ray-active', [S.line(v2.pt(G.rayAt(P0, V, Math.max(rr[0], t - 4 * half * G.len(V) / G.dot(V, V)))), v2.pt(G.rayAt(P0, V, Math.min(rr[1], t + 4 * half * G.len(V) / G.dot(V, V)))), 'rs-ray-line')]));
+      var gq = v2.pt(F0), oq = v2.s2(o2);
+      var dir = [oq[0] - gq[0], oq[1] - gq[1]], dl = Math.hypot(dir[0], dir[1]) || 1;
+      cg.appendChild(S.line(gq, [gq[0] + dir[0] / dl * v2.len(Math.abs(d - r)), gq[1] + dir[1] / dl * v2.len(Math.abs(d - r))], 'rs-measure rs-closest-approach'));
+      cg.appendChild(S.text([10, h - 10], 'd \u2212 r = ' + F.num(d - r, 3), 'rs-caption'));
+      box.g.appendChild(cg);
+      g.appendChild(box.g);
+    }
+    g.appendChild(D.point(view, F0, 'd = ' + F.num(d, 5) + (d > r ? ' > r = ' : ' ≤ r = ') + F.num(r, 5), 'rs-root rs-missed rs-closest', 8, -10, 3.5));
   }
   D.closestApproach = closestApproach;
 
