@@ -477,6 +477,10 @@ static bool load_camera(loader *ld, const cJSON *root, rs_camera *cam)
     if (!number_field(ld, c, "distance", false, 1.0, &cam->distance)) return false;
     if (!(cam->distance > 0.0))
         return fail_at(ld, "distance", "must be positive, got %s", fmt_num(num, cam->distance));
+    /* A size like any other: below it the camera's rays have |V| ≈ d (fuzz finding 6). */
+    if (cam->distance < RS_MIN_SIZE)
+        return fail_at(ld, "distance", "%s is below raystep's working range (at least 1e-30)",
+                       fmt_num(num, cam->distance));
     /* right = normalize(towards × up), up' = right × towards; needs up not along towards. */
     if (!rs_camera_setup(cam)) return fail_at(ld, "up", "must not be parallel to camera.towards");
     path_pop(ld, old);
