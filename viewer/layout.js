@@ -230,7 +230,7 @@
    * edge, are cut with an ellipsis; the whole text stays in a tooltip. */
   function tables(layer) {
     layer.querySelectorAll('.rs-trow').forEach(function (row) {
-      var cells = Array.prototype.slice.call(row.querySelectorAll('.rs-tcell'));
+      var cells = Array.prototype.slice.call(row.querySelectorAll('.rs-tcell, .rs-tcell-head'));
       var card = row.closest('.rs-inset');
       card = card && card.querySelector('.rs-inset-card');
       var limit = card ? card.getBoundingClientRect().right - 6 : Infinity;

@@ -85,11 +85,14 @@
     var maxP = 0, maxN = 0;
     runs.forEach(function (r) { maxP = Math.max(maxP, G.num(r.primitive_tests) || 0); maxN = Math.max(maxN, G.num(r.node_visits) || 0); });
     var cx = [x0, x0 + nameW, x0 + nameW + hitW, x0 + nameW + hitW + barW + 10, W - 18];
-    box.g.appendChild(S.text([cx[0], 40], 'accel', 'rs-caption'));
-    box.g.appendChild(S.text([cx[1], 40], tr(view.lang, 'word.hit'), 'rs-caption'));
-    box.g.appendChild(S.text([cx[2], 40], tr(view.lang, 'word.primtests'), 'rs-caption'));
-    box.g.appendChild(S.text([cx[3], 40], tr(view.lang, 'word.nodevisits'), 'rs-caption'));
-    box.g.appendChild(S.text([cx[4], 40], '=list', 'rs-caption', {'text-anchor': 'middle'}));
+    /* The header as a table row: layout.js cuts a heading that would run into the next. */
+    var headRow = S.g('rs-trow rs-compare-head');
+    headRow.appendChild(S.text([cx[0], 40], 'accel', 'rs-caption rs-tcell-head'));
+    headRow.appendChild(S.text([cx[1], 40], tr(view.lang, 'word.hit'), 'rs-caption rs-tcell-head'));
+    headRow.appendChild(S.text([cx[2], 40], tr(view.lang, 'word.primtests'), 'rs-caption rs-tcell-head'));
+    headRow.appendChild(S.text([cx[3], 40], tr(view.lang, 'word.nodevisits'), 'rs-caption rs-tcell-head'));
+    headRow.appendChild(S.text([cx[4], 40], '=list', 'rs-caption rs-tcell-head', {'text-anchor': 'middle'}));
+    box.g.appendChild(headRow);
     var y = 50;
     runs.forEach(function (r) {
       var now = r.step === step.id || (r.step === undefined && r.accel === step.accel);
