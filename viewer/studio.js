@@ -9,10 +9,10 @@
   var $ = function (id) { return document.getElementById(id); };
   var state = {width: 0, height: 0, sizeOf: undefined, pixel: null, cursor: null, lesson: null, seq: 0};
 
-  function options(forTrace) {
+  /* The chosen accelerator and methods as query parameters (loadImage sets its own accel). */
+  function options() {
     var p = new URLSearchParams();
-    var accel = $('rs-studio-accel').value;
-    if (accel !== 'all' || forTrace) p.set('accel', accel === 'all' && !forTrace ? 'list' : accel);
+    p.set('accel', $('rs-studio-accel').value);
     p.set('sphere', $('rs-studio-sphere').value);
     p.set('triangle', $('rs-studio-triangle').value);
     if (state.lesson) p.set('lesson', state.lesson);
@@ -30,9 +30,12 @@
   /* The picture: the render, or the cost map (the render's rows, then a legend below
    * them). The pixel grid is the render's: its size is learnt from the render. */
   function loadImage() {
-    var p = options(false);
-    if ((p.get('accel') || 'list') === 'all') p.set('accel', 'list');
+    var p = options();
     var heat = $('rs-studio-heatmap').checked;
+    /* Every accelerator gives the same image, byte for byte, so the render is the BVH's
+     * (list over a 70,000-triangle mesh takes a minute); the cost map is the chosen one's. */
+    var chosen = $('rs-studio-accel').value;
+    p.set('accel', heat && chosen !== 'all' ? chosen : 'bvh');
     var url = (heat ? 'api/heatmap?' : 'api/render?') + p;
     var img = $('rs-studio-image');
     var show = function () {
@@ -81,7 +84,7 @@
     state.pixel = pixel;
     state.cursor = pixel;
     drawCursor();
-    var p = options(true);
+    var p = options();
     p.set('pixel', pixel[0] + ',' + pixel[1]);
     var seq = ++state.seq, started = performance.now();
     $('rs-studio-status').textContent = 'pixel ' + pixel[0] + ',' + pixel[1] + ' …';
@@ -145,7 +148,10 @@
       loadImage();
     });
     ['rs-studio-accel', 'rs-studio-sphere', 'rs-studio-triangle'].forEach(function (id) {
-      $(id).addEventListener('change', function () { if (state.pixel) trace(state.pixel); });
+      $(id).addEventListener('change', function () {
+        if ($('rs-studio-heatmap').checked) loadImage(); /* the cost depends on them */
+        if (state.pixel) trace(state.pixel);
+      });
     });
     $('rs-studio-heatmap').addEventListener('change', loadImage);
     loadLessons().catch(function () { /* one scene */ }).then(loadImage);
