@@ -34,8 +34,32 @@ TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 .PHONY: chart heatmaps figures notrace traces test-traces test-js all test test-c test-js asan demo traces bench install clean
 all: $(BUILD)/raystep
 
-$(BUILD)/raystep: $(LIB_OBJ) $(BUILD)/src/main.o
-	$(CC) $(LDFLAGS_ALL) -o $@ $^ $(LDLIBS_ALL)
+# The messages' translations (GNU gettext, src/po/*.po; see src/po/README): each language's
+# catalogue is built beside the command, where it finds it when run from the build folder.
+PO_FILES := $(wildcard src/po/*.po)
+MO_FILES := $(PO_FILES:src/po/%.po=$(BUILD)/locale/%/LC_MESSAGES/raystep.mo)
+$(BUILD)/locale/%/LC_MESSAGES/raystep.mo: src/po/%.po
+	@mkdir -p $(dir $@)
+	msgfmt --check -o $@ $<
+
+$(BUILD)/raystep: $(LIB_OBJ) $(BUILD)/src/main.o | $(MO_FILES)
+	$(CC) $(LDFLAGS_ALL) -o $@ $(LIB_OBJ) $(BUILD)/src/main.o $(LDLIBS_ALL)
+
+# An installed raystep finds its catalogues here (or in ../share/locale beside its bin/).
+$(BUILD)/src/i18n.o: CFLAGS_ALL += -DRS_LOCALEDIR='"$(PREFIX)/share/locale"'
+
+# After changing messages: src/po/raystep.pot from the sources, merged into each .po
+# (then translate the new and "fuzzy" entries; make test checks none is left).
+# The setters that translate their own format (i18n.h) are keywords beside _ and N_.
+XGETTEXT_KEYWORDS := -k_ -kN_ -kngettext:1,2 -krs_error_set:5 -krs_error_set_at:6 \
+	-krs_cli_usage_error:2 -kfail:2 -kfail_at:3 --flag=rs_error_set:5:c-format \
+	--flag=rs_error_set_at:6:c-format --flag=rs_cli_usage_error:2:c-format \
+	--flag=fail:2:c-format --flag=fail_at:3:c-format
+.PHONY: po
+po:
+	xgettext --from-code=UTF-8 --language=C $(XGETTEXT_KEYWORDS) --package-name=raystep \
+	    --msgid-bugs-address= --sort-by-file -o src/po/raystep.pot $(sort $(LIB_SRC) src/main.c)
+	@set -e; for po in $(PO_FILES); do msgmerge --quiet --update --backup=none "$$po" src/po/raystep.pot; done
 
 $(BUILD)/embed: src/embed/embed.c
 	@mkdir -p $(dir $@)
@@ -68,6 +92,7 @@ test-c: $(TEST_BIN) $(BUILD)/raystep
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_man_test.sh
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_completion_test.sh
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_readme_test.sh
+	@RAYSTEP=$(BUILD)/raystep bash tests/cli_i18n_test.sh
 	@RAYSTEP=$(BUILD)/raystep BUILD=$(BUILD) bash tests/cli_install_test.sh
 
 # Lesson traces: regenerated from lessons/*/lesson.json; the committed copies must stay current.
@@ -154,6 +179,8 @@ install: $(BUILD)/raystep
 	install -D -m 644 src/raystep.1 $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
 	install -D -m 644 src/raystep.bash-completion $(DESTDIR)$(PREFIX)/share/bash-completion/completions/raystep
 	@set -e; for f in $(SHARE_FILES); do install -D -m 644 "$$f" "$(RS_SHARE)/$$f"; done
+	@set -e; for mo in $(MO_FILES); do rel=$${mo#$(BUILD)/locale/}; \
+	    install -D -m 644 "$$mo" "$(DESTDIR)$(PREFIX)/share/locale/$$rel"; done
 	@echo "installed $(PREFIX)/bin/raystep, its manual page and completion, and $(PREFIX)/share/raystep"
 
 clean:

@@ -1,6 +1,7 @@
 /* cli_help.c: `raystep --help` (the commands) and `raystep COMMAND --help` (its options).
  * Lesson: none. Every sentence is its own string, ready to be wrapped in gettext. */
 #include "cli_int.h"
+#include "i18n.h"
 
 #include <string.h>
 
@@ -8,23 +9,42 @@
 enum { OPTION_COLUMN = 28, LINE_WIDTH = 79 };
 
 static const char stdin_note[] =
-    "SCENE.json may be - to read the scene from standard input; mesh files are then\n"
-    "found relative to the current folder.\n";
-static const char exit_note[] = "Exit status: 0 success, 1 run-time failure (I/O), 2 bad usage or invalid scene.\n";
+    N_("SCENE.json may be - to read the scene from standard input; mesh files are then\n"
+       "found relative to the current folder.\n");
+static const char exit_note[] = N_("Exit status: 0 success, 1 run-time failure (I/O), 2 bad usage or invalid scene.\n");
+
+/* The columns a UTF-8 string takes on a terminal: its characters, not its bytes (every
+ * character of raystep's languages is one column wide). */
+static size_t display_width_n(const char *s, size_t len)
+{
+    size_t n = 0;
+    for (size_t k = 0; k < len; k++)
+        if (((unsigned char)s[k] & 0xC0) != 0x80) n++;
+    return n;
+}
+
+static size_t display_width(const char *s)
+{
+    return display_width_n(s, strlen(s));
+}
 
 void rs_cli_print_overview(FILE *out)
 {
-    fputs("usage: raystep COMMAND SCENE.json [options]\n", out);
+    fputs(_("usage: raystep COMMAND SCENE.json [options]\n"), out);
+    /* "usage: " and its translation ("uso: ") have different widths: align under it. */
+    const int indent = (int)display_width(_("usage: "));
     for (int k = 0; k < RS_CMD_COUNT; k++)
-        fprintf(out, "       raystep %-6s %s\n", rs_cli_commands[k].name, rs_cli_commands[k].usage);
-    fputs("       raystep help COMMAND | --help | --version\n\n", out);
-    fputs("commands:\n", out);
+        fprintf(out, "%*sraystep %-6s %s\n", indent, "", rs_cli_commands[k].name, _(rs_cli_commands[k].usage));
+    fprintf(out, "%*s%s\n\n", indent, "", _("raystep help COMMAND | --help | --version"));
+    fputs(_("commands:\n"), out);
     for (int k = 0; k < RS_CMD_COUNT; k++)
-        fprintf(out, "  %-14s %s\n", rs_cli_commands[k].name, rs_cli_commands[k].summary);
-    fprintf(out, "  %-14s %s\n\n", "help COMMAND", "the options of COMMAND (the same as raystep COMMAND --help)");
-    fputs(stdin_note, out);
-    fputs(exit_note, out);
-    fputs("The manual: man raystep.\n", out);
+        fprintf(out, "  %-14s %s\n", rs_cli_commands[k].name, _(rs_cli_commands[k].summary));
+    const char *help_word = _("help COMMAND");
+    fprintf(out, "  %s%*s %s\n\n", help_word, 14 - (int)display_width(help_word), "",
+            _("the options of COMMAND (the same as raystep COMMAND --help)"));
+    fputs(_(stdin_note), out);
+    fputs(_(exit_note), out);
+    fputs(_("The manual: man raystep.\n"), out);
 }
 
 /* "  -o, --output OUT.png" or "      --accel KIND", padded, then the help, wrapped at
@@ -40,10 +60,11 @@ static void print_entry(const rs_cli_entry *e, FILE *out)
     if (strlen(left) + 2 > OPTION_COLUMN) fprintf(out, "%s\n%*s", left, OPTION_COLUMN, "");
     else fprintf(out, "%-*s", OPTION_COLUMN, left);
     int column = OPTION_COLUMN;
-    const char *p = e->help;
+    const char *p = _(e->help);
     while (*p != '\0') {
         size_t word = strcspn(p, " ");
-        if (column > OPTION_COLUMN && column + 1 + (int)word > LINE_WIDTH) {
+        const int word_width = (int)display_width_n(p, word);
+        if (column > OPTION_COLUMN && column + 1 + word_width > LINE_WIDTH) {
             fprintf(out, "\n%*s", OPTION_COLUMN, "");
             column = OPTION_COLUMN;
         } else if (column > OPTION_COLUMN) {
@@ -51,7 +72,7 @@ static void print_entry(const rs_cli_entry *e, FILE *out)
             column++;
         }
         fwrite(p, 1, word, out);
-        column += (int)word;
+        column += word_width;
         p += word;
         while (*p == ' ') p++;
     }
@@ -61,11 +82,11 @@ static void print_entry(const rs_cli_entry *e, FILE *out)
 void rs_cli_print_command_help(rs_cli_command cmd, FILE *out)
 {
     const rs_cli_command_info *info = &rs_cli_commands[cmd];
-    fprintf(out, "usage: raystep %s %s\n\n", info->name, info->usage);
-    fprintf(out, "%s\n\n", info->about);
-    fputs("options:\n", out);
+    fprintf(out, _("usage: raystep %s %s\n\n"), info->name, _(info->usage));
+    fprintf(out, "%s\n\n", _(info->about));
+    fputs(_("options:\n"), out);
     for (int k = 0; k < info->n_entries; k++) print_entry(&info->entries[k], out);
     fputs("\n", out);
-    fputs(stdin_note, out);
-    fputs(exit_note, out);
+    fputs(_(stdin_note), out);
+    fputs(_(exit_note), out);
 }

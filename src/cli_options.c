@@ -1,7 +1,9 @@
 /* cli_options.c: every command and option of the raystep command line, with its help.
  * Lesson: none. One table drives the parser (cli_parse.c), the help (cli_help.c), and
- * is what the manual page, the bash completion and the README are tested against. */
+ * is what the manual page, the bash completion and the README are tested against. The
+ * help texts are marked N_() for xgettext and translated where they are printed. */
 #include "cli_int.h"
+#include "i18n.h"
 
 #include <string.h>
 
@@ -37,25 +39,25 @@ const rs_cli_option rs_cli_options[] = {
 const int rs_cli_n_options = (int)(sizeof rs_cli_options / sizeof rs_cli_options[0]);
 
 /* Help lines more than one command shares. */
-#define SIZE_ENTRY {RS_OPT_SIZE, "WxH", "image size (default: the scene's \"image\")"}
+#define SIZE_ENTRY {RS_OPT_SIZE, "WxH", N_("image size (default: the scene's \"image\")")}
 #define GRID_RES_ENTRY {RS_OPT_GRID_RES, "NX,NY,NZ", \
-    "grid: cells along x, y, z (default: about 4 cells per primitive, in proportion to the scene's extent)"}
+    N_("grid: cells along x, y, z (default: about 4 cells per primitive, in proportion to the scene's extent)")}
 #define BSP_PLANES_ENTRY {RS_OPT_BSP_PLANES, "axis|auto", \
-    "bsp: axis-aligned planes by SAH (a kd-tree, default), or the planes of the scene's polygons and triangles (auto-partition)"}
-#define OCTREE_DEPTH_ENTRY {RS_OPT_OCTREE_DEPTH, "N", "octree: the deepest level, 1 to 16 (default 10)"}
-#define OCTREE_LEAF_ENTRY {RS_OPT_OCTREE_LEAF, "N", "octree: split cells holding more than N primitives (default 8)"}
-#define SPHERE_ENTRY {RS_OPT_SPHERE, "METHOD", "algebraic (default) or geometric: the lecture's two ray-sphere tests"}
-#define TRIANGLE_ENTRY {RS_OPT_TRIANGLE, "METHOD", "edges (default) or barycentric: the lecture's two inside tests"}
-#define SPP_ENTRY {RS_OPT_SPP, "N", "samples per pixel on a regular sub-grid; a square: 1, 4, 9, ... (default 1)"}
-#define THREADS_ENTRY {RS_OPT_THREADS, "N", "worker threads, 1 to 256 (default: all cores)"}
-#define MAX_STEPS_ENTRY {RS_OPT_MAX_STEPS, "N", "stop recording after N steps (default 100000)"}
-#define HTML_ENTRY {RS_OPT_HTML, "OUT.html", "also write a self-contained viewer page with the trace inlined"}
-#define HELP_ENTRY {RS_OPT_HELP, NULL, "show this help and exit"}
+    N_("bsp: axis-aligned planes by SAH (a kd-tree, default), or the planes of the scene's polygons and triangles (auto-partition)")}
+#define OCTREE_DEPTH_ENTRY {RS_OPT_OCTREE_DEPTH, "N", N_("octree: the deepest level, 1 to 16 (default 10)")}
+#define OCTREE_LEAF_ENTRY {RS_OPT_OCTREE_LEAF, "N", N_("octree: split cells holding more than N primitives (default 8)")}
+#define SPHERE_ENTRY {RS_OPT_SPHERE, "METHOD", N_("algebraic (default) or geometric: the lecture's two ray-sphere tests")}
+#define TRIANGLE_ENTRY {RS_OPT_TRIANGLE, "METHOD", N_("edges (default) or barycentric: the lecture's two inside tests")}
+#define SPP_ENTRY {RS_OPT_SPP, "N", N_("samples per pixel on a regular sub-grid; a square: 1, 4, 9, ... (default 1)")}
+#define THREADS_ENTRY {RS_OPT_THREADS, "N", N_("worker threads, 1 to 256 (default: all cores)")}
+#define MAX_STEPS_ENTRY {RS_OPT_MAX_STEPS, "N", N_("stop recording after N steps (default 100000)")}
+#define HTML_ENTRY {RS_OPT_HTML, "OUT.html", N_("also write a self-contained viewer page with the trace inlined")}
+#define HELP_ENTRY {RS_OPT_HELP, NULL, N_("show this help and exit")}
 
 static const rs_cli_entry render_entries[] = {
-    {RS_OPT_OUTPUT, "OUT.png", "the image to write (required); - writes it to standard output"},
+    {RS_OPT_OUTPUT, "OUT.png", N_("the image to write (required); - writes it to standard output")},
     SIZE_ENTRY,
-    {RS_OPT_ACCEL, "KIND", "list (brute force, default), bounds, bvh, grid, octree or bsp"},
+    {RS_OPT_ACCEL, "KIND", N_("list (brute force, default), bounds, bvh, grid, octree or bsp")},
     GRID_RES_ENTRY,
     BSP_PLANES_ENTRY,
     OCTREE_DEPTH_ENTRY,
@@ -64,20 +66,20 @@ static const rs_cli_entry render_entries[] = {
     TRIANGLE_ENTRY,
     SPP_ENTRY,
     THREADS_ENTRY,
-    {RS_OPT_QUIET, NULL, "no progress bar"},
-    {RS_OPT_STATS, "FILE.json", "write rays, primitive tests and node visits per ray, build and cast time"},
-    {RS_OPT_HEATMAP, "OUT.png", "write each pixel's cost (primitive tests + node visits), with a legend"},
-    {RS_OPT_HEATMAP_MAX, "N", "the cost at the top of the heatmap's scale, to compare images (default: the maximum)"},
+    {RS_OPT_QUIET, NULL, N_("no progress bar")},
+    {RS_OPT_STATS, "FILE.json", N_("write rays, primitive tests and node visits per ray, build and cast time")},
+    {RS_OPT_HEATMAP, "OUT.png", N_("write each pixel's cost (primitive tests + node visits), with a legend")},
+    {RS_OPT_HEATMAP_MAX, "N", N_("the cost at the top of the heatmap's scale, to compare images (default: the maximum)")},
     HELP_ENTRY,
 };
 
 static const rs_cli_entry trace_entries[] = {
-    {RS_OPT_PIXEL, "I,J", "the pixel to trace: column I from the left, row J from the top (required)"},
-    {RS_OPT_OUTPUT, "TRACE.json", "where to write the trace (default, or -: standard output)"},
-    {RS_OPT_HTML, "OUT.html", "also write a self-contained viewer page with the trace inlined (then without -o no trace is printed)"},
+    {RS_OPT_PIXEL, "I,J", N_("the pixel to trace: column I from the left, row J from the top (required)")},
+    {RS_OPT_OUTPUT, "TRACE.json", N_("where to write the trace (default, or -: standard output)")},
+    {RS_OPT_HTML, "OUT.html", N_("also write a self-contained viewer page with the trace inlined (then without -o no trace is printed)")},
     MAX_STEPS_ENTRY,
     SIZE_ENTRY,
-    {RS_OPT_ACCEL, "KIND", "list (brute force, default), bounds, bvh, grid, octree, bsp, or all: the same pixel through all six, in one file"},
+    {RS_OPT_ACCEL, "KIND", N_("list (brute force, default), bounds, bvh, grid, octree, bsp, or all: the same pixel through all six, in one file")},
     GRID_RES_ENTRY,
     BSP_PLANES_ENTRY,
     OCTREE_DEPTH_ENTRY,
@@ -90,7 +92,7 @@ static const rs_cli_entry trace_entries[] = {
 
 static const rs_cli_entry bench_entries[] = {
     SIZE_ENTRY,
-    {RS_OPT_ACCEL, "KIND", "list (brute force, default), bounds, bvh, grid, octree or bsp"},
+    {RS_OPT_ACCEL, "KIND", N_("list (brute force, default), bounds, bvh, grid, octree or bsp")},
     GRID_RES_ENTRY,
     BSP_PLANES_ENTRY,
     OCTREE_DEPTH_ENTRY,
@@ -98,16 +100,16 @@ static const rs_cli_entry bench_entries[] = {
     SPHERE_ENTRY,
     TRIANGLE_ENTRY,
     THREADS_ENTRY,
-    {RS_OPT_REPS, "R", "timed passes, 1 to 1000 (default 5)"},
-    {RS_OPT_RAYS, "FILE", "rays to cast: little-endian float32 records ox oy oz dx dy dz (default: the camera's ray through every pixel centre)"},
-    {RS_OPT_DUMP_HITS, "FILE", "write per ray float32 t (+inf on a miss) and int32 primitive (-1)"},
+    {RS_OPT_REPS, "R", N_("timed passes, 1 to 1000 (default 5)")},
+    {RS_OPT_RAYS, "FILE", N_("rays to cast: little-endian float32 records ox oy oz dx dy dz (default: the camera's ray through every pixel centre)")},
+    {RS_OPT_DUMP_HITS, "FILE", N_("write per ray float32 t (+inf on a miss) and int32 primitive (-1)")},
     HELP_ENTRY,
 };
 
 static const rs_cli_entry locate_entries[] = {
-    {RS_OPT_POINT, "X,Y,Z", "the point to locate (required)"},
-    {RS_OPT_ACCEL, "KIND", "bsp (default), octree or grid"},
-    {RS_OPT_OUTPUT, "TRACE.json", "where to write the trace (default, or -: standard output)"},
+    {RS_OPT_POINT, "X,Y,Z", N_("the point to locate (required)")},
+    {RS_OPT_ACCEL, "KIND", N_("bsp (default), octree or grid")},
+    {RS_OPT_OUTPUT, "TRACE.json", N_("where to write the trace (default, or -: standard output)")},
     HTML_ENTRY,
     MAX_STEPS_ENTRY,
     GRID_RES_ENTRY,
@@ -118,43 +120,43 @@ static const rs_cli_entry locate_entries[] = {
 };
 
 static const rs_cli_entry serve_entries[] = {
-    {RS_OPT_PORT, "N", "the TCP port, 0 to 65535 (default 8426; 0: the system picks a free one, printed)"},
-    {RS_OPT_HOST, "ADDRESS", "the IP address to listen on (default 127.0.0.1: this machine only; another one is warned about)"},
-    {RS_OPT_OPEN, NULL, "open the page in the desktop's browser (xdg-open)"},
-    {RS_OPT_WRITABLE, NULL, "let PUT /api/scene write the edited scene to its file (default: refused)"},
+    {RS_OPT_PORT, "N", N_("the TCP port, 0 to 65535 (default 8426; 0: the system picks a free one, printed)")},
+    {RS_OPT_HOST, "ADDRESS", N_("the IP address to listen on (default 127.0.0.1: this machine only; another one is warned about)")},
+    {RS_OPT_OPEN, NULL, N_("open the page in the desktop's browser (xdg-open)")},
+    {RS_OPT_WRITABLE, NULL, N_("let PUT /api/scene write the edited scene to its file (default: refused)")},
     HELP_ENTRY,
 };
 
 #define ENTRIES(a) a, (int)(sizeof(a) / sizeof((a)[0]))
 
 const rs_cli_command_info rs_cli_commands[RS_CMD_COUNT] = {
-    [RS_CMD_RENDER] = {"render", "SCENE.json -o OUT.png [options]", "render the scene to a PNG image",
-                       "Casts one ray through every pixel (the lecture's Image() loop), shades the\n"
+    [RS_CMD_RENDER] = {"render", N_("SCENE.json -o OUT.png [options]"), N_("render the scene to a PNG image"),
+                       N_("Casts one ray through every pixel (the lecture's Image() loop), shades the\n"
                        "closest hit and writes the image as PNG. The image is the same, byte for\n"
-                       "byte, for every accelerator and thread count.",
+                       "byte, for every accelerator and thread count."),
                        ENTRIES(render_entries)},
-    [RS_CMD_TRACE] = {"trace", "SCENE.json --pixel I,J [-o TRACE.json] [options]",
-                      "record every step of one pixel's ray as a JSON trace",
-                      "Records the ray through one pixel step by step (the ray's construction,\n"
+    [RS_CMD_TRACE] = {"trace", N_("SCENE.json --pixel I,J [-o TRACE.json] [options]"),
+                      N_("record every step of one pixel's ray as a JSON trace"),
+                      N_("Records the ray through one pixel step by step (the ray's construction,\n"
                       "every intersection test with its numbers, the closest hit, the shading),\n"
-                      "as JSON for the viewer.",
+                      "as JSON for the viewer."),
                       ENTRIES(trace_entries)},
-    [RS_CMD_BENCH] = {"bench", "SCENE.json [options]", "time the closest-hit search, print one JSON object",
-                      "Closest hit only, no shading: casts the camera's ray through every pixel\n"
+    [RS_CMD_BENCH] = {"bench", N_("SCENE.json [options]"), N_("time the closest-hit search, print one JSON object"),
+                      N_("Closest hit only, no shading: casts the camera's ray through every pixel\n"
                       "centre (or the rays of --rays) R times and prints one JSON object\n"
-                      "(mrays_best, mrays_median, build_ms, primitive_tests_per_ray, ...).",
+                      "(mrays_best, mrays_median, build_ms, primitive_tests_per_ray, ...)."),
                       ENTRIES(bench_entries)},
-    [RS_CMD_LOCATE] = {"locate", "SCENE.json --point X,Y,Z [-o TRACE.json] [options]",
-                       "trace the descent to the cell holding a point",
-                       "Point location: the descent through a BSP tree, an octree or a grid to\n"
-                       "the cell holding the point, recorded as a trace.",
+    [RS_CMD_LOCATE] = {"locate", N_("SCENE.json --point X,Y,Z [-o TRACE.json] [options]"),
+                       N_("trace the descent to the cell holding a point"),
+                       N_("Point location: the descent through a BSP tree, an octree or a grid to\n"
+                       "the cell holding the point, recorded as a trace."),
                        ENTRIES(locate_entries)},
-    [RS_CMD_SERVE] = {"serve", "SCENE.json|DIR [--port 8426] [--host 127.0.0.1] [--open] [--writable]",
-                      "serve the studio: the render, click a pixel, replay its trace",
-                      "Serves the viewer and a JSON API over HTTP (GET /api/render, /api/trace,\n"
+    [RS_CMD_SERVE] = {"serve", N_("SCENE.json|DIR [--port 8426] [--host 127.0.0.1] [--open] [--writable]"),
+                      N_("serve the studio: the render, click a pixel, replay its trace"),
+                      N_("Serves the viewer and a JSON API over HTTP (GET /api/render, /api/trace,\n"
                       "/api/heatmap, /api/stats, /api/scene; PUT /api/scene): the same images and\n"
                       "traces as render and trace. DIR: a lessons folder (each DIR/NAME/scene.json).\n"
-                      "Ctrl-C stops it.",
+                      "Ctrl-C stops it."),
                       ENTRIES(serve_entries)},
 };
 

@@ -8,6 +8,7 @@
 #include <stdarg.h>
 #include <string.h>
 
+#include "i18n.h"
 #include "suggest.h"
 #include "trace.h"
 
@@ -16,10 +17,11 @@ int rs_cli_usage_error(const char *command, const char *fmt, ...)
     va_list ap;
     va_start(ap, fmt);
     fputs("raystep: ", stderr);
-    vfprintf(stderr, fmt, ap);
+    vfprintf(stderr, _(fmt), ap);
     va_end(ap);
-    if (command != NULL) fprintf(stderr, "\n(see raystep %s --help)\n", command);
-    else fputs("\n(see raystep --help)\n", stderr);
+    fputc('\n', stderr);
+    if (command != NULL) fprintf(stderr, _("(see raystep %s --help)\n"), command);
+    else fputs(_("(see raystep --help)\n"), stderr);
     return 2;
 }
 

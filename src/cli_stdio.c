@@ -2,6 +2,7 @@
  * binary output to `-o -` refused on a terminal.
  * Lesson: none; `generate | raystep render - -o - | display` works like other tools. */
 #include "cli.h"
+#include "i18n.h"
 
 #include <errno.h>
 #include <stdlib.h>
@@ -86,8 +87,8 @@ int rs_cli_check_stdout(const rs_cli *c)
     int n = 0;
     switch (c->command) {
     case RS_CMD_RENDER:
-        users[n++] = (stdout_user){"-o", c->output, "a PNG image"};
-        users[n++] = (stdout_user){"--heatmap", c->heatmap, "a PNG image"};
+        users[n++] = (stdout_user){"-o", c->output, N_("a PNG image")};
+        users[n++] = (stdout_user){"--heatmap", c->heatmap, N_("a PNG image")};
         users[n++] = (stdout_user){"--stats", c->stats, NULL};
         break;
     case RS_CMD_TRACE:
@@ -97,8 +98,8 @@ int rs_cli_check_stdout(const rs_cli *c)
         users[n++] = (stdout_user){"--html", c->html, NULL};
         break;
     case RS_CMD_BENCH:
-        users[n++] = (stdout_user){"the JSON result", "-", NULL};
-        users[n++] = (stdout_user){"--dump-hits", c->dump_hits, "binary hits"};
+        users[n++] = (stdout_user){N_("the JSON result"), "-", NULL};
+        users[n++] = (stdout_user){"--dump-hits", c->dump_hits, N_("binary hits")};
         break;
     case RS_CMD_SERVE:
     case RS_CMD_COUNT: break;
@@ -107,13 +108,13 @@ int rs_cli_check_stdout(const rs_cli *c)
     for (int k = 0; k < n; k++) {
         if (!rs_cli_is_stdout(users[k].path)) continue;
         if (first != NULL)
-            return rs_cli_usage_error(c->command_name, "%s and %s cannot both go to standard output (-)", first->option,
-                                      users[k].option);
+            return rs_cli_usage_error(c->command_name, "%s and %s cannot both go to standard output (-)", _(first->option),
+                                      _(users[k].option));
         first = &users[k];
     }
     if (first != NULL && first->binary != NULL && isatty(STDOUT_FILENO)) {
-        fprintf(stderr, "raystep: %s -: standard output is a terminal; not writing %s there\n"
-                        "(redirect it to a file or a pipe, or give %s FILE)\n", first->option, first->binary, first->option);
+        fprintf(stderr, _("raystep: %s -: standard output is a terminal; not writing %s there\n"
+                          "(redirect it to a file or a pipe, or give %s FILE)\n"), first->option, _(first->binary), first->option);
         return 2;
     }
     return RS_CLI_RUN;

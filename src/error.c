@@ -1,6 +1,7 @@
-/* error.c: filling and printing rs_error.
+/* error.c: filling and printing rs_error (the format translated here: see i18n.h).
  * Lesson: none; one function prints every error so they all look alike. */
 #include "error.h"
+#include "i18n.h"
 
 #include <stdarg.h>
 #include <string.h>
@@ -20,7 +21,7 @@ void rs_error_set(rs_error *err, int status, const char *file, const char *path,
     err->line = err->col = 0;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err->msg, sizeof err->msg, fmt, ap);
+    vsnprintf(err->msg, sizeof err->msg, _(fmt), ap);
     va_end(ap);
 }
 
@@ -34,7 +35,7 @@ void rs_error_set_at(rs_error *err, int status, const char *file, int line, int 
     err->col = col;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err->msg, sizeof err->msg, fmt, ap);
+    vsnprintf(err->msg, sizeof err->msg, _(fmt), ap);
     va_end(ap);
 }
 

@@ -15,7 +15,8 @@ typedef struct rs_error {
     char msg[256];
 } rs_error;
 
-/* Fills err (if not NULL) with a formatted message; file and path may be NULL. */
+/* Fills err (if not NULL) with a formatted message; file and path may be NULL. fmt is
+ * English, translated here (gettext) into the user's language once rs_i18n_init ran. */
 void rs_error_set(rs_error *err, int status, const char *file, const char *path,
                   const char *fmt, ...) __attribute__((format(printf, 5, 6)));
 

@@ -16,6 +16,7 @@
 #include "cli.h"
 #include "heatmap.h"
 #include "html.h"
+#include "i18n.h"
 #include "image.h"
 #include "render.h"
 #include "scene.h"
@@ -73,7 +74,7 @@ static int run_render(const rs_cli *c, const rs_scene *scene, const rs_accel *ac
     if (c->heatmap != NULL) {
         opt.cost = calloc((size_t)opt.width * (size_t)opt.height, sizeof *opt.cost);
         if (opt.cost == NULL) {
-            fprintf(stderr, "raystep: out of memory for the heatmap\n");
+            fputs(_("raystep: out of memory for the heatmap\n"), stderr);
             return 1;
         }
     }
@@ -148,7 +149,7 @@ static int emit_trace(const rs_cli *c, rs_trace *tr)
     char *text = rs_trace_print(tr);
     rs_trace_destroy(tr);
     if (text == NULL) {
-        fprintf(stderr, "raystep: out of memory printing the trace\n");
+        fputs(_("raystep: out of memory printing the trace\n"), stderr);
         return 1;
     }
     return emit_text(c, text);
@@ -176,7 +177,7 @@ static int run_trace_all(const rs_cli *c, const rs_scene *scene)
     if (c->pixel_i >= opt.width || c->pixel_j >= opt.height) {
         char buf[96];
         snprintf(buf, sizeof buf, "%d,%d", c->pixel_i, c->pixel_j);
-        fprintf(stderr, "raystep: --pixel %s is outside the %dx%d image\n", buf, opt.width, opt.height);
+        fprintf(stderr, _("raystep: --pixel %s is outside the %dx%d image\n"), buf, opt.width, opt.height);
         return 2;
     }
     rs_accel *accels[RS_ACCEL_COUNT] = {NULL};
@@ -203,7 +204,7 @@ static int run_locate(const rs_cli *c, const rs_scene *scene, const rs_accel *ac
     if (!c->have_point) return rs_cli_usage_error(c->command_name, "locate needs --point X,Y,Z");
     rs_trace *tr = rs_trace_create(c->max_steps);
     if (tr == NULL) {
-        fprintf(stderr, "raystep: out of memory\n");
+        fputs(_("raystep: out of memory\n"), stderr);
         return 1;
     }
     rs_step *h = rs_trace_header(tr);
@@ -225,6 +226,7 @@ static int run_locate(const rs_cli *c, const rs_scene *scene, const rs_accel *ac
 
 int main(int argc, char **argv)
 {
+    rs_i18n_init();
     rs_cli c;
     int status = rs_cli_parse(argc, argv, &c);
     if (status != RS_CLI_RUN) return status;

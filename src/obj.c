@@ -14,6 +14,7 @@
  * One pass over the text, no allocation per line: each line is found with memchr and
  * parsed in place; the mesh's arrays grow by doubling and are trimmed at the end. */
 #include "obj.h"
+#include "i18n.h"
 #include "range.h"
 
 #include <limits.h>
@@ -84,7 +85,7 @@ static bool fail(obj_parser *P, const char *fmt, ...)
     char msg[256];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    vsnprintf(msg, sizeof msg, _(fmt), ap);
     va_end(ap);
     rs_error_set_at(P->err, RS_ERR_INPUT, P->path, P->line, 0, "%s", msg);
     return false;
@@ -359,11 +360,11 @@ static bool resolve(obj_parser *P, const char *what, long long k, const char *to
                     const char *one, const char *many, int32_t *out)
 {
     if (k == 0)
-        return fail(P, "%s index %.*s is invalid (OBJ indices start at 1)", what, index_len(tok, e), tok);
+        return fail(P, "%s index %.*s is invalid (OBJ indices start at 1)", _(what), index_len(tok, e), tok);
     long long r = k > 0 ? k - 1 : count + k;
     if (r < 0 || r >= count)
-        return fail(P, "%s index %.*s is out of range (%ld %s so far)", what, index_len(tok, e), tok, count,
-                    count == 1 ? one : many);
+        return fail(P, "%s index %.*s is out of range (%ld %s so far)", _(what), index_len(tok, e), tok, count,
+                    count == 1 ? _(one) : _(many));
     *out = (int32_t)r;
     return true;
 }
@@ -390,14 +391,14 @@ static bool parse_face(obj_parser *P, const char *s, const char *e)
         obj_corner c;
         int32_t ignored;
         if (!parse_corner(P, s, e, &c, &s)) return false;
-        if (!resolve(P, "face", c.v, c.v_tok, e, M->n_vertices, "vertex", "vertices", &v[2])) return false;
+        if (!resolve(P, N_("face"), c.v, c.v_tok, e, M->n_vertices, N_("vertex"), N_("vertices"), &v[2])) return false;
         if (c.t_tok != NULL &&
-            !resolve(P, "texture", c.t, c.t_tok, e, P->n_texcoords, "texture coordinate", "texture coordinates",
+            !resolve(P, N_("texture"), c.t, c.t_tok, e, P->n_texcoords, N_("texture coordinate"), N_("texture coordinates"),
                      &ignored))
             return false;
         n[2] = -1;
         if (c.n_tok != NULL) {
-            if (!resolve(P, "normal", c.n, c.n_tok, e, M->n_normals, "normal", "normals", &n[2])) return false;
+            if (!resolve(P, N_("normal"), c.n, c.n_tok, e, M->n_normals, N_("normal"), N_("normals"), &n[2])) return false;
             if (M->face_normals == NULL && !start_face_normals(P)) return false;
         }
         if (n_corners >= 2 && !add_triangle(P, v, n)) return false;

@@ -2,6 +2,7 @@
  * Lesson: the scene every lecture example is cast into; a bad value is named by its path. */
 #include "scene.h"
 #include "camera.h"
+#include "i18n.h"
 #include "obj.h"
 #include "range.h"
 #include "suggest.h"
@@ -115,7 +116,7 @@ static bool fail(loader *ld, const char *fmt, ...)
     char msg[256];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    vsnprintf(msg, sizeof msg, _(fmt), ap);
     va_end(ap);
     rs_error_set(ld->err, RS_ERR_INPUT, ld->file, ld->path, "%s", msg);
     return false;
@@ -128,7 +129,7 @@ static bool fail_at(loader *ld, const char *key, const char *fmt, ...)
     char msg[256];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    vsnprintf(msg, sizeof msg, _(fmt), ap);
     va_end(ap);
     size_t old = path_key(ld, key);
     rs_error_set(ld->err, RS_ERR_INPUT, ld->file, ld->path, "%s", msg);
@@ -228,14 +229,14 @@ static const char *quoted(char buf[48], const char *s)
 
 static const char *type_name(const cJSON *v)
 {
-    if (cJSON_IsNumber(v)) return "a number";
-    if (cJSON_IsString(v)) return "a string";
-    if (cJSON_IsArray(v)) return "an array";
-    if (cJSON_IsObject(v)) return "an object";
+    if (cJSON_IsNumber(v)) return _("a number");
+    if (cJSON_IsString(v)) return _("a string");
+    if (cJSON_IsArray(v)) return _("an array");
+    if (cJSON_IsObject(v)) return _("an object");
     if (cJSON_IsTrue(v)) return "true";
     if (cJSON_IsFalse(v)) return "false";
     if (cJSON_IsNull(v)) return "null";
-    return "an invalid value";
+    return _("an invalid value");
 }
 
 static bool is_note_key(const char *key)
@@ -302,8 +303,8 @@ static void warn_unknown_keys(loader *ld, const cJSON *obj, const char *const *k
         size_t old = path_key(ld, key);
         if (ld->file[0] != '\0') fprintf(ld->warnings, "raystep: %s: ", ld->file);
         else fprintf(ld->warnings, "raystep: ");
-        fprintf(ld->warnings, "%s: warning: unknown key", ld->path);
-        if (hint != NULL) fprintf(ld->warnings, " (did you mean \"%s\"?)", hint);
+        fprintf(ld->warnings, _("%s: warning: unknown key"), ld->path);
+        if (hint != NULL) fprintf(ld->warnings, _(" (did you mean \"%s\"?)"), hint);
         fprintf(ld->warnings, "\n");
         path_pop(ld, old);
     }
@@ -976,9 +977,12 @@ static bool load_mesh(loader *ld, const cJSON *o, rs_scene *scene, int object)
     }
     if (ok && degenerate > 0 && ld->warnings != NULL) {
         size_t at = path_key(ld, "file");
-        fprintf(ld->warnings, "raystep: %s: %s: warning: %s has %d degenerate triangle%s (the first on line %d): "
-                "kept, but no ray can hit them\n", ld->file, ld->path, path, degenerate, degenerate == 1 ? "" : "s",
-                first_degenerate);
+        fprintf(ld->warnings, "raystep: %s: %s: ", ld->file, ld->path);
+        fprintf(ld->warnings,
+                ngettext("warning: %s has %d degenerate triangle (the first on line %d): kept, but no ray can hit it\n",
+                         "warning: %s has %d degenerate triangles (the first on line %d): kept, but no ray can hit them\n",
+                         (unsigned long)degenerate),
+                path, degenerate, first_degenerate);
         path_pop(ld, at);
     }
     rs_obj_free(&mesh);
@@ -1133,7 +1137,7 @@ static void syntax_error(rs_error *err, const char *file, const char *text, size
     int line, col;
     line_col(text, at, &line, &col);
     if (what != NULL) {
-        rs_error_set_at(err, RS_ERR_INPUT, file, line, col, "JSON syntax error: %s", what);
+        rs_error_set_at(err, RS_ERR_INPUT, file, line, col, "JSON syntax error: %s", _(what));
         return;
     }
     char near[16];
@@ -1188,7 +1192,7 @@ static size_t fix_error_offset(const char *text, size_t len, size_t at, const ch
     *what = NULL;
     json_state all = scan_json(text, len);
     if (all.string_at >= 0 && at == (size_t)all.string_at + 1) {
-        *what = "unterminated string";
+        *what = N_("unterminated string");
         return (size_t)all.string_at;
     }
     if (at == 0) return at;
@@ -1215,7 +1219,7 @@ static rs_scene *parse_text(const char *text, size_t len, const char *file, FILE
     }
     const char *nul = memchr(text, '\0', len);
     if (nul != NULL) {
-        syntax_error(err, file, text, (size_t)(nul - text), "unexpected NUL byte");
+        syntax_error(err, file, text, (size_t)(nul - text), N_("unexpected NUL byte"));
         return NULL;
     }
     size_t k = 0;
@@ -1253,8 +1257,10 @@ static rs_scene *parse_text(const char *text, size_t len, const char *file, FILE
         const long more = ld.unknown_keys - RS_MAX_KEY_WARNINGS;
         if (file[0] != '\0') fprintf(warnings, "raystep: %s: ", file);
         else fprintf(warnings, "raystep: ");
-        fprintf(warnings, "warning: %ld more unknown key%s not shown (%ld in all)\n", more, more == 1 ? "" : "s",
-                ld.unknown_keys);
+        fprintf(warnings,
+                ngettext("warning: %ld more unknown key not shown (%ld in all)\n",
+                         "warning: %ld more unknown keys not shown (%ld in all)\n", (unsigned long)more),
+                more, ld.unknown_keys);
     }
     if (!ok) {
         rs_scene_destroy(scene);

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # cli_install_test.sh: `make install` into a DESTDIR: the command, its manual page (found
 # by man under share/man), the bash completion, and the lessons, traces and viewer under
-# share/raystep, byte for byte; the installed command renders the installed lessons
-# (meshes found through their relative paths) and the installed viewer's index.html
-# loads scripts that are all there and a lesson list naming every installed lesson.
+# share/raystep, byte for byte, and the messages' catalogue (Portuguese); the installed
+# command renders the installed lessons (meshes found through their relative paths)
+# and the installed viewer's index.html loads scripts that are all there and a lesson
+# list naming every installed lesson.
 set -u
 source "$(dirname "$0")/cli_util.sh"
 BUILD=${BUILD:-build}
@@ -28,6 +29,12 @@ done
 MANPATH=$ROOT/usr/share/man MANWIDTH=80 man raystep > "$TMP/man.txt" 2> "$TMP/man.err"
 grep -q "raystep - a teaching ray caster" "$TMP/man.txt" && [ ! -s "$TMP/man.err" ] && ok || bad "man raystep from the install: $(head -c 200 "$TMP/man.err")"
 "$ROOT/usr/bin/raystep" --version | grep -q "^raystep " && ok || bad "the installed raystep does not run"
+# The messages' catalogue (make builds it from src/po/pt_BR.po), found by the installed
+# command beside its bin/ (../share/locale), whatever the PREFIX it was built for.
+cmp -s "$ROOT/usr/share/locale/pt_BR/LC_MESSAGES/raystep.mo" "$BUILD/locale/pt_BR/LC_MESSAGES/raystep.mo" && ok \
+    || bad "usr/share/locale/pt_BR/LC_MESSAGES/raystep.mo is not installed"
+LANG=pt_BR.UTF-8 "$ROOT/usr/bin/raystep" render --help 2>&1 | grep -q "^uso: raystep render" && ok \
+    || bad "the installed raystep does not speak Portuguese under LANG=pt_BR.UTF-8"
 bash -c "source '$ROOT/usr/share/bash-completion/completions/raystep' && complete -p raystep" > /dev/null 2>&1 && ok || bad "the installed completion does not load"
 
 # The installed lessons render with the installed command, from another folder; 15's
