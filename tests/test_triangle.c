@@ -1,5 +1,7 @@
 /* test_triangle.c: ray–triangle, edge normals and barycentric areas (src/shapes/triangle.c). */
 #include "test_util.h"
+
+#include <float.h>
 #include "../src/shapes/shape.h"
 #include "../src/camera.h"
 
@@ -246,9 +248,36 @@ static void answers_do_not_change_when_the_scene_is_scaled_by_powers_of_two(void
     assert_true(hits > 400);
 }
 
+/* The fuzzers' finding 4: an eye in the triangle's plane up to rounding
+ * (P0·N + d = −8e-14) looking along it (V·N = 8.5e-17, below the 4ε rounding of N):
+ * every edge plane is then the triangle's own plane, t = 991.6 is a quotient of two
+ * roundings, and the edge test used to accept P = (−3.125, 6.13, 2.44), far outside
+ * the triangle (y from −3.55 to −0.95). The ray runs along the plane: a miss for both
+ * methods. A ray just beyond the rounding band, V·N = 1e-14, meets the plane where it
+ * truly does, and is judged there. */
+static void a_ray_along_the_triangles_plane_misses(void **state)
+{
+    (void)state;
+    rs_triangle tri = {{{-3.5, -2.25, 1.5}, {-2.75, -3.549038105676658, 3.375}, {-2.75, -0.9509618943233424, 3.3750000000000004}},
+                       {0, 0, 0}, 0, 0};
+    assert_true(rs_triangle_setup(&tri));
+    rs_ray along = {{-3.125, 997.75, 2.4375}, {0, -1, 0}};
+    assert_true(fabs(rs_dot(along.V, tri.N)) < 4.0 * DBL_EPSILON);
+    rs_isect is;
+    assert_false(rs_triangle_intersect(&tri, &along, RS_TRIANGLE_EDGES, 0, &is, NULL));
+    assert_false(rs_triangle_intersect(&tri, &along, RS_TRIANGLE_BARYCENTRIC, 0, &is, NULL));
+    /* Tilted off the plane by 1e-3 toward the triangle's centroid: a plain hit. */
+    const rs_vec3 G = rs_scale(rs_add(tri.T[0], rs_add(tri.T[1], tri.T[2])), 1.0 / 3.0);
+    rs_ray toward = {rs_add(G, rs_scale(rs_normalize(rs_add(rs_v3(0, 1, 0), rs_scale(tri.N, 1e-3))), 100.0)), {0, 0, 0}};
+    toward.V = rs_normalize(rs_sub(G, toward.P0));
+    assert_true(rs_triangle_intersect(&tri, &toward, RS_TRIANGLE_EDGES, 0, &is, NULL));
+    RS_ASSERT_NEAR(is.t, 100.0, 1e-9);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(a_ray_along_the_triangles_plane_misses),
         cmocka_unit_test(setup_gives_unit_normal_plane_and_area),
         cmocka_unit_test(degenerate_triangles_are_refused),
         cmocka_unit_test(setup_accepts_tiny_and_large_triangles),

@@ -226,13 +226,12 @@ static RS_COLD rs_step *record_start(rs_trace *tr, const rs_polygon *p, const rs
     return st;
 }
 
-static RS_COLD void record_parallel(rs_step *st, const rs_ray *ray)
+static RS_COLD void record_parallel(rs_step *st, const rs_ray *ray, double VdotN)
 {
     rs_step_null(st, "P");
     rs_step_bool(st, "inside", false);
     rs_step_bool(st, "hit", false);
-    rs_step_note(st, "plane.parallel",
-                 "V·N = 0: the ray is parallel to the polygon's plane and cannot cross it.");
+    rs_note_parallel(st, VdotN, ray, "polygon");
     rs_note_direction(st, ray);
 }
 
@@ -346,12 +345,12 @@ RS_TWIN bool polygon_intersect(const rs_polygon *p, const rs_ray *ray, rs_polygo
     /* First the ray–plane intersection of the polygon's plane (lesson 05). */
     const double VdotN = rs_dot(ray->V, p->N);
     const double P0dotN = rs_dot(ray->P0, p->N);
-    const bool parallel = VdotN == 0.0;
+    const bool parallel = rs_ray_along_plane(VdotN, ray);
     const double t = parallel ? NAN : -(P0dotN + p->d) / VdotN;
     rs_step *st = NULL;
     if (RS_TRACING(tr)) st = record_start(tr, p, ray, method, id, P0dotN, VdotN, t);
     if (parallel) {
-        if (st != NULL) record_parallel(st, ray);
+        if (st != NULL) record_parallel(st, ray, VdotN);
         return false;
     }
     const rs_vec3 P = rs_ray_at(ray->P0, ray->V, t);

@@ -2,6 +2,7 @@
  * Lesson 08: FindIntersection tries each primitive in turn. */
 #include "shape.h"
 
+#include <float.h>
 #include <math.h>
 
 static const char *const type_names[RS_SHAPE_COUNT] = {
@@ -108,6 +109,18 @@ void rs_note_grazing(rs_step *s, double discriminant, double b)
                      "discriminant = %.6g ≈ 0 next to b² = %.6g: the ray grazes the surface and its two roots "
                      "(nearly) coincide; rounding alone decides between a hit and a miss here, on the outline.",
                      discriminant, b * b);
+}
+
+void rs_note_parallel(rs_step *st, double VdotN, const rs_ray *ray, const char *what)
+{
+    if (VdotN == 0.0)
+        rs_step_note(st, "plane.parallel", "V·N = 0: the ray is parallel to the %s's plane and cannot cross it.", what);
+    else
+        rs_step_note(st, "plane.edge_on",
+                     "V·N = %.3g, within the rounding of the %s's normal (4ε|V| = %.3g): the ray runs along the "
+                     "plane as far as the numbers can tell, and the t where it would cross is rounding. The %s is "
+                     "seen edge-on, with no area: taken as parallel, a miss.",
+                     VdotN, what, (4.0 * DBL_EPSILON) * rs_length(ray->V), what);
 }
 
 void rs_note_cancellation(rs_step *st, double a, double b, double c, double discriminant)

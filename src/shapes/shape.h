@@ -3,6 +3,7 @@
 #ifndef RS_SHAPE_H
 #define RS_SHAPE_H
 
+#include <float.h>
 #include <math.h>
 #include <stdbool.h>
 #include "../vec3.h"
@@ -142,19 +143,34 @@ bool rs_sphere_intersect(const rs_sphere *s, const rs_ray *ray, rs_sphere_method
 bool rs_plane_intersect(const rs_plane *p, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
 bool rs_triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_triangle_method method,
                            long id, rs_isect *out, rs_trace *tr);
+/* Whether a ray runs along a plane of unit normal N, V·N = VdotN: |V·N| ≤ 4ε|V|, the
+ * rounding the computed N carries (about ε in each component). Then the sign of V·N,
+ * and the t where the ray would cross, are rounding: the ray lies in the plane as far
+ * as the numbers can tell (the eye in a triangle's plane sees it edge-on, with no
+ * area), and is taken as parallel. Beyond it V·N is the true one's sign. */
+static inline bool rs_ray_along_plane(double VdotN, const rs_ray *ray)
+{
+    return fabs(VdotN) <= (4.0 * DBL_EPSILON) * rs_length(ray->V);
+}
+
 /* The ray–plane step of the triangle test (lesson 05): t = −(P0·N + d) / (V·N), with
  * V·N and P0·N in *VdotN and *P0dotN; false (t = NaN) when the ray is parallel,
- * V·N = 0. rs_triangle_intersect computes its t here, and so does the accelerators'
- * early rejection (rs_accel_try_prim), so the two are the same number bit for bit. */
+ * V·N = 0, or runs along the plane (rs_ray_along_plane). rs_triangle_intersect
+ * computes its t here, and so does the accelerators' early rejection
+ * (rs_accel_try_prim), so the two are the same number bit for bit. */
 static inline bool rs_triangle_plane_t(rs_vec3 N, double d, const rs_ray *ray, double *VdotN, double *P0dotN,
                                        double *t)
 {
     *VdotN = rs_dot(ray->V, N);
     *P0dotN = rs_dot(ray->P0, N);
-    const bool parallel = *VdotN == 0.0;
+    const bool parallel = rs_ray_along_plane(*VdotN, ray);
     *t = parallel ? NAN : -(*P0dotN + d) / *VdotN;
     return !parallel;
 }
+
+/* The note for a ray rs_ray_along_plane takes as parallel: plane.parallel when
+ * V·N = 0, plane.edge_on when it is only within the normal's rounding. */
+void rs_note_parallel(rs_step *st, double VdotN, const rs_ray *ray, const char *what);
 
 /* The discriminant b² − 4ac of |w + tV|² = r² (a = V·V, b = 2 V·w, c = w·w − r²),
  * computed as 4a (r² − |w − (V·w / a) V|²): the same number, since

@@ -150,8 +150,7 @@ RS_TWIN bool triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_tr
             rs_step_null(st, "P");
             rs_step_bool(st, "inside", false);
             rs_step_bool(st, "hit", false);
-            rs_step_note(st, "plane.parallel",
-                         "V·N = 0: the ray is parallel to the triangle's plane and cannot cross it.");
+            rs_note_parallel(st, VdotN, ray, "triangle");
         }
         return false;
     }
