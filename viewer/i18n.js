@@ -166,6 +166,7 @@
     'note.sphere.t_ca_negative_inside': {pt: 't_ca < 0 com a origem dentro da esfera', en: 't_ca < 0 with the origin inside the sphere'},
     'note.triangle.back_facing': {pt: 'Tri\u00e2ngulo de costas para o raio', en: 'Triangle facing away from the ray'},
     'note.plane.parallel': {pt: 'Raio paralelo ao plano', en: 'Ray parallel to the plane'},
+    'note.plane.edge_on': {pt: 'Raio ao longo do plano (V\u00b7N no arredondamento)', en: 'Ray along the plane (V\u00b7N within rounding)'},
     'note.ray.self_hit': {pt: 'Auto-interse\u00e7\u00e3o (t \u2248 0)', en: 'Self-intersection (t \u2248 0)'},
     'note.ray.not_unit': {pt: 'V n\u00e3o \u00e9 unit\u00e1rio', en: 'V is not a unit vector'},
     /* the other primitives and the accelerators */
