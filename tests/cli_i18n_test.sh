@@ -20,7 +20,7 @@ in_env() {
         > "$TMP/out" 2> "$TMP/err"
     status=$?
 }
-EN_ENVS=("LANG=C" "LANG=en_US.UTF-8" "-" "LC_ALL=C LANG=pt_BR.UTF-8" "LANG=pt_BR.UTF-8 LC_MESSAGES=C")
+EN_ENVS=("LANG=C" "LANG=en_US.UTF-8" "-" "LC_ALL=C LANG=pt_BR.UTF-8" "LANG=pt_BR.UTF-8 LC_MESSAGES=C" "LANGUAGE=en LANG=pt_BR.UTF-8")
 PT_ENVS=("LANG=pt_BR.UTF-8" "LC_MESSAGES=pt" "LC_ALL=pt_BR.UTF-8 LANG=C" "LANG=pt_PT.UTF-8")
 
 # check STATUS 'English line' 'Portuguese line' -- ARGS: under every English environment
