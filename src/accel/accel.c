@@ -40,8 +40,6 @@ rs_accel *rs_accel_build(const rs_scene *scene, rs_accel_kind kind, rs_error *er
     return rs_accel_build_with(scene, kind, NULL, err);
 }
 
-static double scene_scale(const rs_scene *scene);
-
 rs_accel *rs_accel_build_with(const rs_scene *scene, rs_accel_kind kind, const rs_accel_options *opt,
                               rs_error *err)
 {
@@ -60,22 +58,22 @@ rs_accel *rs_accel_build_with(const rs_scene *scene, rs_accel_kind kind, const r
     accel->scene = scene;
     /* A cell structure's walk places the ray's points with a rounding of a few ulps
      * of the origin's coordinates; its cells are padded by 10^-9 of the scene's scale
-     * (rs_accel_scene_pad) against that rounding, which holds while the origin lies
+     * (rs_accel_pad_of) against that rounding, which holds while the origin lies
      * within 2^16 scales (a factor 280 to spare). From farther out (a camera 10^60
      * cells away) the walk cannot tell its cells apart: such a ray is searched as
      * list does, which is the hit to return. */
     const bool cells = kind == RS_ACCEL_GRID || kind == RS_ACCEL_OCTREE || kind == RS_ACCEL_BSP;
-    const double scale = cells ? scene_scale(scene) : 0.0;
+    const double scale = cells ? rs_accel_scene_scale(scene) : 0.0;
     accel->reach = scale > 0.0 ? ldexp(scale, 16) : INFINITY;
     const double start = now_ms();
     bool ok = true;
     if (kind == RS_ACCEL_BOUNDS) ok = (accel->bounds = rs_bounds_build(scene, err)) != NULL;
     if (kind == RS_ACCEL_BVH) ok = (accel->bvh = rs_bvh_build(scene, err)) != NULL;
-    if (kind == RS_ACCEL_GRID) ok = (accel->grid = rs_grid_build(scene, opt->grid_res, err)) != NULL;
-    if (kind == RS_ACCEL_BSP) ok = (accel->bsp = rs_bsp_build(scene, opt->bsp_planes, err)) != NULL;
+    if (kind == RS_ACCEL_GRID) ok = (accel->grid = rs_grid_build(scene, opt->grid_res, scale, err)) != NULL;
+    if (kind == RS_ACCEL_BSP) ok = (accel->bsp = rs_bsp_build(scene, opt->bsp_planes, scale, err)) != NULL;
     if (kind == RS_ACCEL_OCTREE)
         ok = (accel->octree = rs_octree_build(scene, opt->octree_max_depth, opt->octree_leaf_prims,
-                                              opt->octree_fork_min, err)) != NULL;
+                                              opt->octree_fork_min, scale, err)) != NULL;
     accel->build_ms = now_ms() - start;
     if (!ok) {
         rs_accel_destroy(accel);
@@ -146,9 +144,7 @@ int rs_accel_locate(const rs_accel *accel, rs_vec3 P, rs_step *cell, rs_trace *t
     return -2;
 }
 
-/* The largest coordinate or extent of the box of the scene's bounded primitives (0
- * when there are none); ∞ when the extent overflows. */
-static double scene_scale(const rs_scene *scene)
+double rs_accel_scene_scale(const rs_scene *scene)
 {
     rs_vec3 lo = rs_v3(INFINITY, INFINITY, INFINITY), hi = rs_neg(lo);
     for (int k = 0; k < scene->n_prims; k++) {
@@ -164,17 +160,6 @@ static double scene_scale(const rs_scene *scene)
                 fmax(fmax(fabs(lo.z), fabs(hi.z)), fmax(ext.x, fmax(ext.y, ext.z))));
 }
 
-double rs_accel_scene_pad(const rs_scene *scene)
-{
-    const double scale = scene_scale(scene);
-    return scale < INFINITY ? 1e-9 * scale : 0.0;
-}
-
-bool rs_accel_cells_tame(const rs_scene *scene, int limit)
-{
-    const double scale = scene_scale(scene);
-    return scale == 0.0 || (scale >= ldexp(1.0, -limit) && scale <= ldexp(1.0, limit));
-}
 
 bool rs_accel_padded_bounds(const rs_scene *scene, int k, double pad, rs_vec3 *lo, rs_vec3 *hi)
 {

@@ -176,9 +176,13 @@ size_t rs_bvh_memory(const rs_bvh *bvh);
  * cell boundaries never loses it. False for an unbounded primitive (a plane). */
 bool rs_accel_padded_bounds(const rs_scene *scene, int k, double pad, rs_vec3 *lo, rs_vec3 *hi);
 
-/* The absolute margin for rs_accel_padded_bounds: 1e-9 of the largest coordinate
- * or extent of the box of the scene's bounded primitives (0 when there are none). */
-double rs_accel_scene_pad(const rs_scene *scene);
+/* The largest coordinate or extent of the box of the scene's bounded primitives (0
+ * when there are none, ∞ when the extent overflows): one pass over them, made once
+ * per build (rs_accel_build_with) and handed to the cell structures' builders. */
+double rs_accel_scene_scale(const rs_scene *scene);
+/* The absolute margin for rs_accel_padded_bounds: 1e-9 of that scale (0 when there
+ * are no bounded primitives, or the scale is not finite). */
+static inline double rs_accel_pad_of(double scale) { return scale < INFINITY ? 1e-9 * scale : 0.0; }
 
 /* Whether the cell structures (grid, octree, BSP) can cut the scene into cells: the
  * largest coordinate or extent of its bounded primitives' box lies within
@@ -186,14 +190,17 @@ double rs_accel_scene_pad(const rs_scene *scene);
  * coordinates and float splits stay finite and normal; outside (a box from −1e308 to
  * 1e308, whose extent overflows; a sphere of radius 5e-324, whose cells underflow)
  * they list every primitive as unbounded: tested for every ray, as list does. */
-bool rs_accel_cells_tame(const rs_scene *scene, int limit);
+static inline bool rs_accel_cells_tame(double scale, int limit)
+{
+    return scale == 0.0 || (scale >= ldexp(1.0, -limit) && scale <= ldexp(1.0, limit));
+}
 #define RS_CELLS_LIMIT 400        /* grid and octree: doubles */
 #define RS_CELLS_LIMIT_FLOAT 120  /* BSP: its bounds and splits are floats (below 2^128) */
 
 /* grid.c: a uniform grid walked by 3D-DDA. res: cells per axis, or all 0 for the
  * heuristic. NULL with err (status 2) when res asks for too many cells or
  * references, (status 1) when out of memory. */
-rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], rs_error *err);
+rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], double scale, rs_error *err);
 void rs_grid_destroy(rs_grid *g);
 bool rs_grid_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m,
                        rs_hit *hit, rs_stats *stats, rs_trace *tr);
@@ -209,7 +216,7 @@ const rs_cell_ref *rs_grid_cell_prims(const rs_grid *g, int i, int j, int k, int
 
 /* bsp.c: a BSP tree (RayTreeIntersect), split planes from `planes`. NULL with err
  * (status 1) when out of memory. */
-rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err);
+rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, double scale, rs_error *err);
 void rs_bsp_destroy(rs_bsp *t);
 bool rs_bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m,
                       rs_hit *hit, rs_stats *stats, rs_trace *tr);
@@ -219,7 +226,8 @@ size_t rs_bsp_memory(const rs_bsp *t);
 /* octree.c: an octree walked leaf to neighbouring leaf. max_depth 0 and leaf_prims
  * 0 ask for the defaults (10 and 8). NULL with err (status 2) for values out of
  * range, (status 1) when out of memory. */
-rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims, int fork_min, rs_error *err);
+rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims, int fork_min, double scale,
+                            rs_error *err);
 void rs_octree_destroy(rs_octree *o);
 bool rs_octree_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m,
                          rs_hit *hit, rs_stats *stats, rs_trace *tr);

@@ -767,7 +767,7 @@ static void free_builder(builder *b)
     free(b->events);
 }
 
-rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err)
+rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, double scale, rs_error *err)
 {
     rs_bsp *t = calloc(1, sizeof *t);
     builder b;
@@ -787,8 +787,8 @@ rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, rs_error *err)
         b.events == NULL || t->unbounded == NULL)
         goto oom;
     t->planes = planes;
-    b.pad = rs_accel_scene_pad(scene);
-    const bool tame = rs_accel_cells_tame(scene, RS_CELLS_LIMIT_FLOAT);   /* else no cells: every primitive for every ray */
+    b.pad = rs_accel_pad_of(scale);
+    const bool tame = rs_accel_cells_tame(scale, RS_CELLS_LIMIT_FLOAT);   /* else no cells: every primitive for every ray */
     float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     t->lo = rs_v3(INFINITY, INFINITY, INFINITY);
     t->hi = rs_neg(t->lo);

@@ -184,7 +184,7 @@ static long list_prim(const rs_grid *g, const rs_scene *scene, int k, rs_vec3 pl
     return n;
 }
 
-rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], rs_error *err)
+rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], double scale, rs_error *err)
 {
     const bool override = res != NULL && (res[0] > 0 || res[1] > 0 || res[2] > 0);
     if (override) {
@@ -210,8 +210,8 @@ rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], rs_error *err)
     g->from_heuristic = !override;
 
     /* Each primitive's padded box (planes apart). */
-    const double pad = rs_accel_scene_pad(scene);
-    const bool tame = rs_accel_cells_tame(scene, RS_CELLS_LIMIT);   /* else no cells: every primitive for every ray */
+    const double pad = rs_accel_pad_of(scale);
+    const bool tame = rs_accel_cells_tame(scale, RS_CELLS_LIMIT);   /* else no cells: every primitive for every ray */
     for (int k = 0; k < scene->n_prims; k++) {
         if (tame && rs_accel_padded_bounds(scene, k, pad, &plo[g->n_bounded], &phi[g->n_bounded])) {
             index[g->n_bounded++] = k;

@@ -472,7 +472,8 @@ static void build_octants_on_two_threads(builder *b, int first, long lists, int 
     free(j);
 }
 
-rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims, int fork_min, rs_error *err)
+rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims, int fork_min, double scale,
+                            rs_error *err)
 {
     if (max_depth == 0) max_depth = OCT_DEFAULT_DEPTH;
     if (leaf_prims == 0) leaf_prims = OCT_DEFAULT_LEAF;
@@ -500,8 +501,8 @@ rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims,
         goto oom;
     o->max_depth = max_depth;
     o->leaf_prims = leaf_prims;
-    const double pad = rs_accel_scene_pad(scene);
-    const bool tame = rs_accel_cells_tame(scene, RS_CELLS_LIMIT);   /* else no cells: every primitive for every ray */
+    const double pad = rs_accel_pad_of(scale);
+    const bool tame = rs_accel_cells_tame(scale, RS_CELLS_LIMIT);   /* else no cells: every primitive for every ray */
     b.pad = pad;
     o->pre = malloc((size_t)(scene->n_tris > 0 ? scene->n_tris : 1) * sizeof *o->pre);
     if (o->pre == NULL) goto oom;
