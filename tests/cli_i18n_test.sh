@@ -137,4 +137,29 @@ MAKE
 [ -s "$TMP/now.pot" ] && msgcmp src/po/pt_BR.po "$TMP/now.pot" > "$TMP/msgcmp.err" 2>&1 && ok \
     || bad "messages of the sources missing from src/po/pt_BR.po (run make po and translate them): $(head -c 600 "$TMP/msgcmp.err") $(tail -3 "$TMP/pot.log")"
 
+# The lecture's Portuguese: no translation uses a word lessons/glossary.json says to
+# avoid (European forms such as "ficheiro", "ecrã", "grelha"; mesoclisis), matched as
+# tests/lessons/glossary.test.js matches the lessons.
+if command -v node > /dev/null; then
+    msgattrib --no-wrap --no-obsolete src/po/pt_BR.po > "$TMP/nowrap.po"
+    node - "$TMP/nowrap.po" lessons/glossary.json > "$TMP/glossary.txt" 2>&1 <<'JS'
+const fs = require('fs');
+const [po, glossaryFile] = process.argv.slice(2);
+const glossary = JSON.parse(fs.readFileSync(glossaryFile, 'utf8'));
+const esc = (w) => w.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+const avoid = [];
+for (const t of glossary.terms) {
+  for (const w of t.avoid || []) avoid.push({ re: new RegExp(`(?<![\\p{L}-])${esc(w)}(?![\\p{L}-])`, 'iu'), term: t.pt, word: w });
+  for (const p of t.avoid_patterns || []) avoid.push({ re: new RegExp(p, 'iu'), term: t.pt, word: p });
+}
+const strs = [...fs.readFileSync(po, 'utf8').matchAll(/^msgstr(?:\[\d\])? "(.*)"$/gm)].map((m) => m[1].replace(/\\n/g, ' ').replace(/\\"/g, '"'));
+const problems = [];
+for (const s of strs) for (const a of avoid) if (a.re.test(s)) problems.push(`"${a.word}" (say ${a.term}) in: ${s}`);
+console.log(problems.length ? problems.join('\n') : `translations checked: ${strs.length}`);
+JS
+    grep -qE "^translations checked: [0-9]{3}" "$TMP/glossary.txt" && ok || bad "src/po/pt_BR.po against lessons/glossary.json: $(head -5 "$TMP/glossary.txt")"
+else
+    bad "node is needed to check src/po/pt_BR.po against lessons/glossary.json"
+fi
+
 finish cli-i18n
