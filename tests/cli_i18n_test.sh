@@ -96,8 +96,8 @@ in_env LANG=pt_BR.UTF-8 -- render --help
 [ "$status" = 0 ] && grep -qxF "uso: raystep render SCENE.json -o OUT.png [opções]" "$TMP/out" && ok || bad "render --help in Portuguese: $(head -3 "$TMP/out")"
 grep -qxF "opções:" "$TMP/out" && grep -qxF "  -h, --help                mostra esta ajuda e sai" "$TMP/out" && ok || bad "render --help: no Portuguese options"
 grep -qE "^  -o, --output OUT.png      a imagem a escrever \(obrigatório\);" "$TMP/out" && ok || bad "render --help: -o's help is not Portuguese"
-widest=$(grep '^ ' "$TMP/out" | LC_ALL=C.UTF-8 wc -L)
-[ "$widest" -le 79 ] && ok || bad "render --help in Portuguese: an option line is $widest columns wide"
+widest=$(LC_ALL=C.UTF-8 wc -L < "$TMP/out")
+[ "$widest" -le 79 ] && ok || bad "render --help in Portuguese: a line is $widest columns wide"
 grep -qiE "(usage|options|the image to write|show this help)" "$TMP/out" && bad "render --help in Portuguese keeps English: $(grep -iE '(usage|options|the image|show this)' "$TMP/out" | head -2)" || ok
 in_env LC_MESSAGES=pt -- --help
 grep -qxF "comandos:" "$TMP/out" && grep -qF "  render         renderiza a cena numa imagem PNG" "$TMP/out" && ok || bad "--help in Portuguese: $(head -12 "$TMP/out")"
