@@ -113,7 +113,7 @@ test('raystep serve answers as the command line does', async (t) => {
     assert.ok(r.body.equals(cli(['trace', LESSON, '--pixel', '120,110']).stdout));
   });
 
-  await t.test('200 traces from 20 clients at once, all correct', async () => {
+  await t.test('200 traces from 20 clients at once, all correct, twice, in flat memory', async () => {
     const pixels = ['0,0', '319,239', '120,110', '160,120', '40,200', '250,60', '10,100', '300,10', '77,133', '200,200'];
     const accels = ['list', 'bvh', 'grid', 'octree', 'bsp'];
     const want = new Map();
@@ -128,9 +128,20 @@ test('raystep serve answers as the command line does', async (t) => {
         done++;
       }
     };
+    const rss = () => Number(/VmRSS:\s+(\d+) kB/.exec(fs.readFileSync('/proc/' + s.proc.pid + '/status', 'utf8'))[1]);
     await Promise.all(Array.from({length: 20}, client));
     assert.equal(done, 200);
     assert.equal(bad, 0);
+    // A second round: every accelerator is built already, so the memory stays flat
+    // (24-204 kB seen here; a leak of each reply, ~20 kB, adds over 2 MB).
+    const before = rss();
+    next = 0;
+    done = 0;
+    await Promise.all(Array.from({length: 20}, client));
+    assert.equal(done, 200);
+    assert.equal(bad, 0);
+    const grown = rss() - before;
+    assert.ok(grown < 1024, 'the server grew by ' + grown + ' kB over the second round');
   });
 
   const end = await stop(s);
