@@ -591,7 +591,7 @@ static int find_scenes(const char *path, server *sv)
     if (sv->scenes == NULL) return 1;
     if (!S_ISDIR(st.st_mode)) {
         const char *base = strrchr(path, '/');
-        if (!rs_served_scene_init(&sv->scenes[0], path, base != NULL ? base + 1 : path)) return 1;
+        if (!rs_served_scene_init(&sv->scenes[0], path, base != NULL ? base + 1 : path, NULL)) return 1;
         sv->n_scenes = 1;
         return 0;
     }
@@ -616,7 +616,7 @@ static int find_scenes(const char *path, server *sv)
         const size_t len = strlen(path);
         snprintf(scene, sizeof scene, "%s%s%s/scene.json", path, len > 0 && path[len - 1] == '/' ? "" : "/",
                  names[k] != NULL ? names[k] : "");
-        if (names[k] != NULL && rs_served_scene_init(&sv->scenes[sv->n_scenes], scene, names[k])) sv->n_scenes++;
+        if (names[k] != NULL && rs_served_scene_init(&sv->scenes[sv->n_scenes], scene, names[k], path)) sv->n_scenes++;
         free(names[k]);
     }
     if (sv->n_scenes == 0) {

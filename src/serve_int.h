@@ -48,6 +48,7 @@ bool rs_serve_query_parse(const rs_serve_param *params, int n, bool allow_all, r
 typedef struct rs_served_scene {
     char *path;                /* as traces name it: the path given on the command line */
     char *name;                /* a lesson's folder name, or the file's */
+    char *allowed;             /* meshes only from under this folder (NULL: the scene's) */
     pthread_rwlock_t lock;     /* readers: requests; writer: a reload or a PUT */
     rs_scene *scene;           /* NULL when the file failed to load: then load_err */
     rs_error load_err;
@@ -63,7 +64,12 @@ typedef struct rs_served_scene {
     } cache[24];
 } rs_served_scene;
 
-bool rs_served_scene_init(rs_served_scene *s, const char *path, const char *name);
+/* Whether every mesh the scene text names lies under folder allowed (NULL: the scene's
+ * own folder) or RAYSTEP_MESHES, symbolic links followed, no absolute path
+ * (serve_guard.c). False with err (status 2, the field's JSON path) otherwise. */
+bool rs_serve_meshes_inside(const char *scene_path, const char *allowed, const char *text, size_t len, rs_error *err);
+
+bool rs_served_scene_init(rs_served_scene *s, const char *path, const char *name, const char *allowed);
 void rs_served_scene_destroy(rs_served_scene *s);
 
 /* Takes s for reading (reloading the file first when it changed on disk) and returns

@@ -10,14 +10,19 @@
 
 #include "fileio.h"
 
-bool rs_served_scene_init(rs_served_scene *s, const char *path, const char *name)
+/* A scene file larger than this is refused (its meshes are separate files). */
+enum { MAX_SCENE_BYTES = 64 << 20 };
+
+bool rs_served_scene_init(rs_served_scene *s, const char *path, const char *name, const char *allowed)
 {
     memset(s, 0, sizeof *s);
     s->path = strdup(path);
     s->name = strdup(name);
-    if (s->path == NULL || s->name == NULL) {
+    s->allowed = allowed != NULL ? strdup(allowed) : NULL;
+    if (s->path == NULL || s->name == NULL || (allowed != NULL && s->allowed == NULL)) {
         free(s->path);
         free(s->name);
+        free(s->allowed);
         return false;
     }
     pthread_rwlock_init(&s->lock, NULL);
@@ -39,6 +44,7 @@ void rs_served_scene_destroy(rs_served_scene *s)
     pthread_mutex_destroy(&s->cache_lock);
     free(s->path);
     free(s->name);
+    free(s->allowed);
 }
 
 /* Whether the file is not the one loaded (or nothing is loaded yet). */
@@ -57,7 +63,13 @@ static void reload(rs_served_scene *s)
     drop_cache(s);
     rs_scene_destroy(s->scene);
     memset(&s->load_err, 0, sizeof s->load_err);
-    s->scene = rs_scene_load(s->path, stderr, &s->load_err);
+    s->scene = NULL;
+    /* Read once, checked, then parsed: the checked text is the loaded one. */
+    long size = 0;
+    char *text = rs_read_text_file(s->path, MAX_SCENE_BYTES, &size, &s->load_err);
+    if (text != NULL && rs_serve_meshes_inside(s->path, s->allowed, text, (size_t)size, &s->load_err))
+        s->scene = rs_scene_parse_bytes(text, (size_t)size, s->path, stderr, &s->load_err);
+    free(text);
     s->loaded = true;
     s->mtime = st.st_mtim;
     s->size = (long long)st.st_size;
@@ -109,6 +121,7 @@ rs_accel *rs_served_scene_accel(rs_served_scene *s, rs_accel_kind kind, const rs
 
 bool rs_served_scene_replace(rs_served_scene *s, const char *text, size_t len, rs_error *err)
 {
+    if (!rs_serve_meshes_inside(s->path, s->allowed, text, len, err)) return false;
     rs_scene *fresh = rs_scene_parse_bytes(text, len, s->path, stderr, err);
     if (fresh == NULL) return false;
     pthread_rwlock_wrlock(&s->lock);

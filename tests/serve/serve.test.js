@@ -192,12 +192,53 @@ test('the scene edited on disk or through PUT --writable is the one served', asy
   assert.deepEqual(await stop(s), {code: 0, signal: null});
 });
 
+test('a served scene reads meshes only from under its folder', async (t) => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'raystep-serve-'));
+  t.after(() => fs.rmSync(dir, {recursive: true, force: true}));
+  const scene = path.join(dir, 'scene.json');
+  const lesson = path.join(ROOT, 'lessons', '13-triangle-mesh');
+  fs.copyFileSync(path.join(lesson, 'torus.obj'), path.join(dir, 'torus.obj'));
+  fs.symlinkSync('/etc/passwd', path.join(dir, 'link.obj'));
+  fs.mkdirSync(path.join(dir, 'sub'));
+  fs.symlinkSync(path.join(dir, 'torus.obj'), path.join(dir, 'sub', 'inside.obj'));
+  const text = fs.readFileSync(path.join(lesson, 'scene.json'), 'utf8');
+  fs.writeFileSync(scene, text);
+  const s = await start([scene, '--writable']);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const k = JSON.parse(text).objects.findIndex((o) => o.type === 'mesh');
+  const naming = (file) => { const j = JSON.parse(text); j.objects[k].file = file; return JSON.stringify(j); };
+  for (const [file, why] of [['/etc/passwd', /an absolute mesh path/], ['../../../../../../etc/passwd', /outside the served folder/],
+    ['link.obj', /outside the served folder/]]) {
+    const r = await request(s, 'PUT', '/api/scene', naming(file));
+    assert.equal(r.code, 400, file);
+    const e = json(r);
+    assert.equal(e.path, 'objects[' + k + '].file', file);
+    assert.match(e.error, why, file);
+    assert.doesNotMatch(r.body.toString(), /root:/, file);
+  }
+  assert.equal(fs.readFileSync(scene, 'utf8'), text, 'refused scenes are not written');
+  // A link that stays inside is followed; so is the plain file.
+  const inside = await request(s, 'PUT', '/api/scene', naming('sub/inside.obj'));
+  assert.equal(inside.code, 200, inside.body.toString());
+  assert.equal((await get(s, '/api/trace?pixel=160,120&accel=bvh')).code, 200);
+  // The same refusal when the file itself is edited on disk to name one outside.
+  fs.writeFileSync(scene, naming('link.obj'));
+  const r = await get(s, '/api/render?size=8x6');
+  assert.equal(r.code, 400);
+  assert.match(json(r).error, /outside the served folder/);
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
+
 test('a lessons folder: each lesson\'s scene by ?lesson=NAME', async (t) => {
   const s = await start(['lessons']);
   t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
   const list = json(await get(s, '/api/lessons')).lessons;
   const want = fs.readdirSync(path.join(ROOT, 'lessons')).filter((d) => fs.existsSync(path.join(ROOT, 'lessons', d, 'scene.json'))).sort();
   assert.deepEqual(list.map((l) => l.name), want);
+  // Lesson 15 reads lesson 13's torus: a mesh under the served folder.
+  const torus = await get(s, '/api/trace?lesson=15-bvh&pixel=20,20&accel=bvh');
+  assert.equal(torus.code, 200, torus.body.toString());
+  assert.ok(torus.body.equals(cli(['trace', 'lessons/15-bvh/scene.json', '--pixel', '20,20', '--accel', 'bvh']).stdout));
   const r = await get(s, '/api/trace?lesson=02-ray-through-pixel&pixel=3,4');
   assert.ok(r.body.equals(cli(['trace', 'lessons/02-ray-through-pixel/scene.json', '--pixel', '3,4']).stdout));
   assert.match(json(await get(s, '/api/trace?lesson=02-ray-through-pixe&pixel=3,4')).error, /did you mean 02-ray-through-pixel/);
