@@ -26,7 +26,11 @@ function cliMessage(args) {
 /* Starts the server; resolves with {url, port, proc, stderr()} once it printed its URL. */
 function start(args) {
   return new Promise((resolve, reject) => {
-    const proc = spawn(BIN, ['serve', ...args, '--port', '0'], {cwd: ROOT});
+    // Under AddressSanitizer freed memory is held back (quarantine), which would hide
+    // whether the server's memory stays flat; without ASan the variable does nothing.
+    const env = Object.assign({}, process.env, {ASAN_OPTIONS: (process.env.ASAN_OPTIONS ? process.env.ASAN_OPTIONS + ':' : '') +
+      'quarantine_size_mb=0:thread_local_quarantine_size_kb=0'});
+    const proc = spawn(BIN, ['serve', ...args, '--port', '0'], {cwd: ROOT, env});
     let out = '', err = '';
     const timer = setTimeout(() => { proc.kill('SIGKILL'); reject(new Error('no URL after 20 s: ' + err)); }, 20000);
     proc.stderr.on('data', (d) => { err += d; });
