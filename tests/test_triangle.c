@@ -274,9 +274,36 @@ static void a_ray_along_the_triangles_plane_misses(void **state)
     RS_ASSERT_NEAR(is.t, 100.0, 1e-9);
 }
 
+/* The fuzzers' finding 7: a needle 6.7e8 long and 1 wide. Each edge's rounding band
+ * is a few ε of the coordinates wide, and near the needle's tip (an angle of 1.5e-9)
+ * the two long edges' bands overlap for about band / angle past the vertex: list hit
+ * points seven units beyond the tip. Rays aimed 1 to 1e4 units past the tip, along
+ * the needle's axis, miss with both methods; a ray 1e3 units short of the tip, inside
+ * the needle, hits. */
+static void a_needles_tip_is_hit_only_where_the_needle_is(void **state)
+{
+    (void)state;
+    const double L = 6.7e8;
+    rs_triangle tri = {{{0, -0.5, 0}, {0, 0.5, 0}, {L, 0, 0}}, {0, 0, 0}, 0, 0};
+    assert_true(rs_triangle_setup(&tri));
+    const rs_vec3 eye = rs_v3(L - 3.0, 0.0, 10.0);
+    rs_isect is;
+    for (int m = 0; m < 2; m++) {
+        const rs_triangle_method method = m == 0 ? RS_TRIANGLE_EDGES : RS_TRIANGLE_BARYCENTRIC;
+        for (double past = 1.0; past <= 1e4; past *= 10.0) {
+            rs_ray ray = {eye, rs_normalize(rs_sub(rs_v3(L + past, 0, 0), eye))};
+            if (rs_triangle_intersect(&tri, &ray, method, 0, &is, NULL))
+                fail_msg("method %d: the ray %g past the tip hits at t = %.17g", m, past, is.t);
+        }
+        rs_ray inside = {eye, rs_normalize(rs_sub(rs_v3(L - 1e3, 0, 0), eye))};
+        assert_true(rs_triangle_intersect(&tri, &inside, method, 0, &is, NULL));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(a_needles_tip_is_hit_only_where_the_needle_is),
         cmocka_unit_test(a_ray_along_the_triangles_plane_misses),
         cmocka_unit_test(setup_gives_unit_normal_plane_and_area),
         cmocka_unit_test(degenerate_triangles_are_refused),

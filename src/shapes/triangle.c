@@ -128,6 +128,30 @@ RS_TWIN bool inside_by_areas(const rs_triangle *tri, const rs_ray *ray, double t
     return inside;
 }
 
+/* Whether P lies within the triangle's bounding box grown by the rounding P may carry.
+ * Each inside test grants every edge a band of rounding; at a vertex where two edges
+ * meet at a tiny angle (a needle, a mesh stretched 1e9 times) the two bands overlap far
+ * beyond the vertex, by the band's width over the angle: the fuzzers found a hit seven
+ * units past the tip of a triangle 6.7e8 long. A point really on the triangle, a
+ * shared edge or vertex included, is within the box up to the rounding of
+ * P = P0 + tV, so this check removes only those phantom hits and keeps neighbours
+ * watertight. The growth bounds that rounding: about ε(|P0| + |t||V|) from the sum and
+ * ε S |V| / |V·N| from t, whose plane step is ill-conditioned when the ray is
+ * oblique (S the size of the coordinates involved); 32ε S (1 + |V| / |V·N|) covers both
+ * with room to spare. */
+static bool within_grown_box(const rs_triangle *tri, const rs_ray *ray, double t, rs_vec3 P, double VdotN)
+{
+    const rs_vec3 *T = tri->T;
+    const double len_V = rs_length(ray->V);
+    const double S = rs_length(ray->P0) + (fabs(t) * len_V) + fmax(rs_length(T[0]), fmax(rs_length(T[1]), rs_length(T[2])));
+    const double grow = (32.0 * DBL_EPSILON) * S * (1.0 + (len_V / fabs(VdotN)));
+    for (int a = 0; a < 3; a++) {
+        const double p = rs_vget(P, a), t0 = rs_vget(T[0], a), t1 = rs_vget(T[1], a), t2 = rs_vget(T[2], a);
+        if (p < fmin(t0, fmin(t1, t2)) - grow || p > fmax(t0, fmax(t1, t2)) + grow) return false;
+    }
+    return true;
+}
+
 RS_TWIN bool triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_triangle_method method,
                                 long id, rs_isect *out, rs_trace *tr)
 {
@@ -167,6 +191,14 @@ RS_TWIN bool triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_tr
         inside = inside_by_edges(tri, ray, t, st);
     } else {
         inside = inside_by_areas(tri, ray, t, P, &w2, &w3, st);
+    }
+    if (inside && !within_grown_box(tri, ray, t, P, VdotN)) {
+        inside = false;
+        if (st != NULL)
+            rs_step_note(st, "triangle.beyond_corner",
+                         "Every edge's test passes only within its band of rounding, and P lies beyond the "
+                         "triangle's bounding box by more than P's own rounding: near a very sharp corner "
+                         "those bands overlap far past the vertex. P is not on the triangle: a miss.");
     }
     if (st != NULL) {
         rs_step_bool(st, "inside", inside);
