@@ -6,6 +6,12 @@
 
 FUZZ_TARGETS ?= scene obj cli accel extreme
 FUZZ_SECONDS ?= 60
+# FUZZ_RUNS=N with FUZZ_SEED=S: each target runs exactly N inputs from the seed S (a fixed
+# sequence, the same on every machine; FUZZ_SECONDS still caps the time, so a slower
+# machine runs a prefix of it). CI uses this, so that its outcome is the one checked
+# before submitting; exploration runs leave FUZZ_RUNS empty (time-bounded, random seed).
+FUZZ_RUNS    ?=
+FUZZ_SEED    ?= 1
 FUZZ_BUILD   ?= build/fuzz
 FUZZ_CC      ?= clang
 FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
@@ -45,7 +51,8 @@ fuzz:
 	    echo "== fuzz_$$t for $(FUZZ_SECONDS) s (log: $$run/log)"; \
 	    opts=; case $$t in scene) opts='$(FUZZ_OPTS_scene)';; obj) opts='$(FUZZ_OPTS_obj)';; \
 	        cli) opts='$(FUZZ_OPTS_cli)';; accel) opts='$(FUZZ_OPTS_accel)';; extreme) opts='$(FUZZ_OPTS_extreme)';; esac; \
-	    if ! $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t $$opts -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=2048 \
+	    if ! $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t $$opts -max_total_time=$(FUZZ_SECONDS) \
+        $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) -seed=$(FUZZ_SEED)) -timeout=20 -rss_limit_mb=2048 \
 	        -close_fd_mask=3 -print_final_stats=1 -artifact_prefix=$$run/ $$run/corpus > $$run/log 2>&1; then \
 	        tail -n 60 $$run/log; echo "fuzz_$$t: a finding, in $$run/ (crash-*, leak-*, timeout-*, oom-*)"; exit 1; fi; \
 	    grep -E '^#[0-9]+ *DONE|stat::number_of_executed_units|stat::peak_rss_mb' $$run/log || true; \
