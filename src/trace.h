@@ -79,7 +79,10 @@
  *
  * Any step may carry "notes": [{"id": "...", "text": "..."}] for the pitfalls of the
  * lecture's pseudo-code (ids: sphere.t_ca_negative_inside, triangle.back_facing,
- * plane.parallel, ray.self_hit, ray.not_unit). The JSON Schema of this format is
+ * plane.parallel, ray.self_hit, ray.not_unit, among others) and for the places where
+ * rounding decides (plane.edge_on: a ray along the plane; triangle.beyond_corner: a
+ * point past a needle's tip; quadric.cancellation, sphere.cancellation: a formula
+ * written out would lose its digits). The JSON Schema of this format is
  * src/trace.schema.json; the tests validate every trace they make against it.
  *
  * Numbers are written in the shortest form that reads back to the same double;
