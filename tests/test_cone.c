@@ -367,9 +367,28 @@ static void ray_up_the_axis_grazes_the_apex(void **state)
     cJSON_Delete(doc);
 }
 
+/* A cone far flatter than wide (r = 8, h = 1e-20: k = 8e20) is its base disc. Its
+ * quadratic's coefficients are all k², and the rounding of a root's height used to
+ * put body "hits" anywhere on the base's plane (the fuzzers' flat-cone finding: 2.4
+ * radii out). Rays down onto the plane outside the disc miss; inside it they hit. */
+static void a_cone_flatter_than_wide_is_hit_only_on_its_disc(void **state)
+{
+    (void)state;
+    const rs_quadric q = cone(rs_v3(0, 0, 0), rs_v3(0, 0, 1), 8.0, 1e-20);
+    rs_isect is;
+    for (int k = 0; k < 200; k++) {
+        const double ang = 0.0314 * k, rho = k % 2 == 0 ? 8.5 + (0.1 * k) : 7.5 * (k % 10) / 10.0;
+        rs_ray ray = {{rho * cos(ang), rho * sin(ang), 1000.0}, {0, 0, -1}};
+        const bool hit = rs_cone_intersect(&q, &ray, 0, &is, NULL);
+        if (hit != (rho < 8.0)) fail_msg("ray %d at %.3g from the axis: hit %d", k, rho, hit);
+        if (hit) RS_ASSERT_NEAR(is.t, 1000.0, 1e-9);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(a_cone_flatter_than_wide_is_hit_only_on_its_disc),
         cmocka_unit_test(ray_hits_the_slanted_body_at_the_near_root),
         cmocka_unit_test(ray_up_the_axis_hits_the_base),
         cmocka_unit_test(ray_down_the_axis_hits_the_apex),

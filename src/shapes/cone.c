@@ -5,14 +5,24 @@
  * rs_quadric_record (cylinder.c documents its fields). */
 #include "quadric_int.h"
 
+#include <float.h>
 #include <math.h>
 
-/* A body root: kept when its height h = P0_local.z + t V_local.z is within the body
+/* A body root: kept when its height h = P0_local.z + t V_local.z is within the body,
+ * and its point no farther from the axis than the base's radius (up to rounding)
  * (0 ≤ h ≤ height: below the apex, where the equation's mirrored cone begins). */
-RS_TWIN void body_root(rs_quadric_values *v, int k, double height, rs_nearest *best)
+RS_TWIN void body_root(rs_quadric_values *v, int k, double height, double radius, rs_nearest *best)
 {
     v->h[k] = v->P0l.z + (v->t[k] * v->Vl.z);
-    v->within[k] = v->h[k] >= 0.0 && v->h[k] <= height;
+    /* The body lies within the radius r of its base: a root farther from the axis is
+     * rounding. On a cone far flatter than wide (k = r/h of 1e20) the quadratic's
+     * coefficients are all k² and h's rounding alone puts a "root" in 0 ≤ h ≤ height
+     * anywhere on the base's plane (the fuzzers found one 2.4 radii out). The bound
+     * allows the rounding of the point, 32ε (|P0| + |t||V|) in local coordinates. */
+    const double x = v->P0l.x + (v->t[k] * v->Vl.x), y = v->P0l.y + (v->t[k] * v->Vl.y);
+    const double slack = (32.0 * DBL_EPSILON) * (rs_length(v->P0l) + (fabs(v->t[k]) * rs_length(v->Vl)));
+    const bool near_axis = (x * x) + (y * y) <= (radius + slack) * (radius + slack);
+    v->within[k] = v->h[k] >= 0.0 && v->h[k] <= height && near_axis;
     if (v->within[k]) rs_nearest_add(best, v->t[k], RS_PART_BODY);
 }
 
@@ -37,8 +47,8 @@ RS_TWIN bool cone_intersect(const rs_quadric *q, const rs_ray *ray, long id, rs_
     v.n_roots = rs_quadratic_roots(v.a, v.b, v.c, v.discriminant, &v.t[0], &v.t[1]);
     rs_nearest best = rs_nearest_none();
     if (v.n_roots > 0) {
-        body_root(&v, 0, q->h, &best);
-        body_root(&v, 1, q->h, &best);
+        body_root(&v, 0, q->h, q->r, &best);
+        body_root(&v, 1, q->h, q->r, &best);
     }
     /* The base: the plane z = 0, then the disc x² + y² ≤ r². */
     v.n_caps = 1;
