@@ -67,13 +67,18 @@ rs_accel *rs_accel_build_with(const rs_scene *scene, rs_accel_kind kind, const r
     accel->reach = scale > 0.0 ? ldexp(scale, 16) : INFINITY;
     const double start = now_ms();
     bool ok = true;
-    if (kind == RS_ACCEL_BOUNDS) ok = (accel->bounds = rs_bounds_build(scene, err)) != NULL;
-    if (kind == RS_ACCEL_BVH) ok = (accel->bvh = rs_bvh_build(scene, err)) != NULL;
-    if (kind == RS_ACCEL_GRID) ok = (accel->grid = rs_grid_build(scene, opt->grid_res, scale, err)) != NULL;
-    if (kind == RS_ACCEL_BSP) ok = (accel->bsp = rs_bsp_build(scene, opt->bsp_planes, scale, err)) != NULL;
-    if (kind == RS_ACCEL_OCTREE)
+    switch (kind) {
+    case RS_ACCEL_LIST: break;
+    case RS_ACCEL_BOUNDS: ok = (accel->bounds = rs_bounds_build(scene, err)) != NULL; break;
+    case RS_ACCEL_BVH: ok = (accel->bvh = rs_bvh_build(scene, err)) != NULL; break;
+    case RS_ACCEL_GRID: ok = (accel->grid = rs_grid_build(scene, opt->grid_res, scale, err)) != NULL; break;
+    case RS_ACCEL_OCTREE:
         ok = (accel->octree = rs_octree_build(scene, opt->octree_max_depth, opt->octree_leaf_prims,
                                               opt->octree_fork_min, scale, err)) != NULL;
+        break;
+    case RS_ACCEL_BSP: ok = (accel->bsp = rs_bsp_build(scene, opt->bsp_planes, scale, err)) != NULL; break;
+    case RS_ACCEL_COUNT: break;
+    }
     accel->build_ms = now_ms() - start;
     if (!ok) {
         rs_accel_destroy(accel);
@@ -85,11 +90,14 @@ rs_accel *rs_accel_build_with(const rs_scene *scene, rs_accel_kind kind, const r
 void rs_accel_destroy(rs_accel *accel)
 {
     if (accel == NULL) return;
-    rs_bounds_destroy(accel->bounds);
-    rs_bvh_destroy(accel->bvh);
-    rs_grid_destroy(accel->grid);
-    rs_bsp_destroy(accel->bsp);
-    rs_octree_destroy(accel->octree);
+    switch (accel->kind) {
+    case RS_ACCEL_BOUNDS: rs_bounds_destroy(accel->bounds); break;
+    case RS_ACCEL_BVH: rs_bvh_destroy(accel->bvh); break;
+    case RS_ACCEL_GRID: rs_grid_destroy(accel->grid); break;
+    case RS_ACCEL_OCTREE: rs_octree_destroy(accel->octree); break;
+    case RS_ACCEL_BSP: rs_bsp_destroy(accel->bsp); break;
+    case RS_ACCEL_LIST: case RS_ACCEL_COUNT: break;
+    }
     free(accel);
 }
 
@@ -97,22 +105,27 @@ double rs_accel_build_ms(const rs_accel *accel) { return accel->build_ms; }
 
 size_t rs_accel_memory(const rs_accel *accel)
 {
-    if (accel->bvh != NULL) return rs_bvh_memory(accel->bvh);
-    if (accel->grid != NULL) return rs_grid_memory(accel->grid);
-    if (accel->bsp != NULL) return rs_bsp_memory(accel->bsp);
-    if (accel->octree != NULL) return rs_octree_memory(accel->octree);
-    return 0;
+    switch (accel->kind) {
+    case RS_ACCEL_BVH: return rs_bvh_memory(accel->bvh);
+    case RS_ACCEL_GRID: return rs_grid_memory(accel->grid);
+    case RS_ACCEL_OCTREE: return rs_octree_memory(accel->octree);
+    case RS_ACCEL_BSP: return rs_bsp_memory(accel->bsp);
+    default: return 0;   /* list and bounds hold nothing worth counting */
+    }
 }
 
 void rs_accel_describe(const rs_accel *accel, rs_step *out)
 {
     /* No build time here: traces must be the same on every run. */
     rs_step_str(out, "kind", rs_accel_kind_name(accel->kind));
-    if (accel->bounds != NULL) rs_bounds_describe(accel->bounds, out);
-    if (accel->bvh != NULL) rs_bvh_describe(accel->bvh, out);
-    if (accel->grid != NULL) rs_grid_describe(accel->grid, out);
-    if (accel->bsp != NULL) rs_bsp_describe(accel->bsp, out);
-    if (accel->octree != NULL) rs_octree_describe(accel->octree, out);
+    switch (accel->kind) {
+    case RS_ACCEL_BOUNDS: rs_bounds_describe(accel->bounds, out); break;
+    case RS_ACCEL_BVH: rs_bvh_describe(accel->bvh, out); break;
+    case RS_ACCEL_GRID: rs_grid_describe(accel->grid, out); break;
+    case RS_ACCEL_OCTREE: rs_octree_describe(accel->octree, out); break;
+    case RS_ACCEL_BSP: rs_bsp_describe(accel->bsp, out); break;
+    case RS_ACCEL_LIST: case RS_ACCEL_COUNT: break;
+    }
 }
 
 /* The structure's own search (the closest-hit loop over what it selects); list's for
@@ -136,12 +149,15 @@ rs_accel_kind rs_accel_get_kind(const rs_accel *accel) { return accel->kind; }
 
 int rs_accel_locate(const rs_accel *accel, rs_vec3 P, rs_step *cell, rs_trace *tr, rs_error *err)
 {
-    if (accel->bsp != NULL) return rs_bsp_locate(accel->bsp, P, cell, tr);
-    if (accel->octree != NULL) return rs_octree_locate(accel->octree, P, cell, tr);
-    if (accel->grid != NULL) return rs_grid_locate(accel->grid, P, cell, tr);
-    rs_error_set(err, 2, NULL, NULL, "locate needs --accel bsp, octree or grid (cells), not %s",
-                 rs_accel_kind_name(accel->kind));
-    return -2;
+    switch (accel->kind) {
+    case RS_ACCEL_GRID: return rs_grid_locate(accel->grid, P, cell, tr);
+    case RS_ACCEL_OCTREE: return rs_octree_locate(accel->octree, P, cell, tr);
+    case RS_ACCEL_BSP: return rs_bsp_locate(accel->bsp, P, cell, tr);
+    default:
+        rs_error_set(err, 2, NULL, NULL, "locate needs --accel bsp, octree or grid (cells), not %s",
+                     rs_accel_kind_name(accel->kind));
+        return -2;
+    }
 }
 
 double rs_accel_scene_scale(const rs_scene *scene)

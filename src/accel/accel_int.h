@@ -15,17 +15,21 @@ typedef struct rs_octree rs_octree;
 typedef struct rs_bsp rs_bsp;
 typedef struct rs_cell_ref rs_cell_ref;   /* cell_search.h */
 
+/* A tagged union: `kind` says which member of the union is live (none for list),
+ * and accel.c switches on it once per operation. */
 struct rs_accel {
     rs_accel_kind kind;
     const rs_scene *scene;
     double build_ms;          /* time spent building */
-    rs_bounds_accel *bounds;  /* kind == RS_ACCEL_BOUNDS */
-    rs_bvh *bvh;              /* kind == RS_ACCEL_BVH */
-    rs_grid *grid;            /* kind == RS_ACCEL_GRID */
-    rs_octree *octree;        /* kind == RS_ACCEL_OCTREE */
-    rs_bsp *bsp;              /* kind == RS_ACCEL_BSP */
     double reach;             /* grid, octree, BSP: a ray whose origin lies farther out (any coordinate) is
                                  searched as list does (see search in accel.c); ∞ for the others */
+    union {
+        rs_bounds_accel *bounds;  /* kind == RS_ACCEL_BOUNDS */
+        rs_bvh *bvh;              /* kind == RS_ACCEL_BVH */
+        rs_grid *grid;            /* kind == RS_ACCEL_GRID */
+        rs_octree *octree;        /* kind == RS_ACCEL_OCTREE */
+        rs_bsp *bsp;              /* kind == RS_ACCEL_BSP */
+    };
 };
 
 /* The interval [t_in, t_out] of the ray inside the box [lo, hi], clipped to
