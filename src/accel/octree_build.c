@@ -36,9 +36,9 @@
  *    runs of about equal counts, and joins them into the very tree (node numbers and
  *    all) that one thread builds: see build_octants_on_two_threads. */
 #include "octree_int.h"
+#include "fork.h"
 #include "tribox.h"
 
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -371,14 +371,13 @@ static void build_octants_on_two_threads(builder *b, int first, long lists, int 
         return;
     }
     j->dup = dup;
-    pthread_t thread;
-    const bool threaded = pthread_create(&thread, NULL, run_job, j) == 0;
+    rs_fork f;
+    rs_fork_start(&f, run_job, j);
     for (int q = 0; q < from && !b->oom; q++) {
         const long cc[3] = {(2 * c[0]) + (q & 1), (2 * c[1]) + ((q >> 1) & 1), (2 * c[2]) + ((q >> 2) & 1)};
         build_node(b, first + q, lists + ((long)q * n), count[q], 1, cc, dup);
     }
-    if (threaded) pthread_join(thread, NULL);
-    else run_job(j);
+    rs_fork_join(&f);
     b->oom = b->oom || j->b.oom;
     b->full = b->full || j->b.full;
     b->over = b->over || j->b.over;
