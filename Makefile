@@ -52,9 +52,10 @@ $(BUILD)/src/i18n.o: CFLAGS_ALL += -DRS_LOCALEDIR='"$(PREFIX)/share/locale"'
 # (then translate the new and "fuzzy" entries; make test checks none is left).
 # The setters that translate their own format (i18n.h) are keywords beside _ and N_.
 XGETTEXT_KEYWORDS := -k_ -kN_ -kngettext:1,2 -krs_error_set:5 -krs_error_set_at:6 \
-	-krs_cli_usage_error:2 -kfail:2 -kfail_at:3 --flag=rs_error_set:5:c-format \
+	-krs_cli_usage_error:2 -kfail:2 -kfail_at:3 -krs_json_fail:2 -krs_json_fail_at:3 --flag=rs_error_set:5:c-format \
 	--flag=rs_error_set_at:6:c-format --flag=rs_cli_usage_error:2:c-format \
-	--flag=fail:2:c-format --flag=fail_at:3:c-format
+	--flag=fail:2:c-format --flag=fail_at:3:c-format \
+	--flag=rs_json_fail:2:c-format --flag=rs_json_fail_at:3:c-format
 .PHONY: po
 po:
 	xgettext --from-code=UTF-8 --language=C $(XGETTEXT_KEYWORDS) --package-name=raystep \

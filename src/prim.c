@@ -1,6 +1,7 @@
 /* prim.c: what every primitive offers whatever its kind: normal, bounds, material.
  * Lesson 08: the closest-hit loop sees the scene as one list of primitives. */
 #include "scene.h"
+#include "mesh.h"
 
 #include <assert.h>
 
@@ -9,15 +10,8 @@ rs_vec3 rs_prim_normal(const rs_scene *scene, int k, rs_vec3 P, const rs_isect *
     const rs_prim p = scene->prims[k];
     if (rs_prim_kind(p) != RS_SHAPE_TRIANGLE) return rs_shape_normal(&scene->shapes[rs_prim_index(p)], P, is);
     const uint32_t t = rs_prim_index(p);
-    if (scene->tri_normals != NULL && scene->tri_normals[t][0] >= 0) {
-        /* Smooth shading: N = (1 − α − β) N1 + α N2 + β N3, normalised. */
-        const int32_t *n = scene->tri_normals[t];
-        const double gamma = 1.0 - is->alpha - is->beta;
-        rs_vec3 N = rs_add(rs_scale(scene->normals[n[0]], gamma),
-                           rs_add(rs_scale(scene->normals[n[1]], is->alpha), rs_scale(scene->normals[n[2]], is->beta)));
-        if (rs_length(N) > 0.0) return rs_normalize(N);
-    }
-    return scene->tris[t].N;
+    rs_vec3 N;
+    return rs_mesh_smooth_normal(scene, t, is, &N) ? N : scene->tris[t].N;
 }
 
 void rs_prim_bounds(const rs_scene *scene, int k, rs_vec3 *min, rs_vec3 *max)

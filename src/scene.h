@@ -7,23 +7,12 @@
 #include <stdint.h>
 #include "error.h"
 #include "vec3.h"
+#include "camera.h"
 #include "shapes/shape.h"
 
 #define RS_NAME_MAX 64
 #define RS_MAX_IMAGE_SIDE 16384           /* pixels per side */
 #define RS_MAX_IMAGE_PIXELS (1L << 26)   /* 64 Mpixels: a typo cannot allocate 100 GB */
-
-/* The lecture's camera; towards is unit, right and up_ are derived (DESIGN.md). */
-typedef struct rs_camera {
-    rs_vec3 eye;          /* P0 */
-    rs_vec3 towards;      /* unit viewing direction */
-    rs_vec3 up;           /* as given (normalised) */
-    rs_vec3 right;        /* normalize(towards × up) */
-    rs_vec3 up_;          /* up' = right × towards */
-    double half_angle;    /* Θ in degrees, horizontal, in (0, 90) */
-    double distance;      /* d, > 0 */
-    double tan_theta;     /* tan Θ, by rs_camera_setup: once per image, not per ray */
-} rs_camera;
 
 typedef enum rs_light_type { RS_LIGHT_POINT, RS_LIGHT_DIRECTIONAL } rs_light_type;
 

@@ -1,63 +1,13 @@
 /* trace_scene.c: the scene's camera, lights, materials and objects, as a trace records them.
  * Lesson: all; each object as the code resolved it (normalised normals, derived planes). */
 #include "trace_scene.h"
+#include "shapes/kind.h"
 
+/* Primitive k's resolved fields, as its kind describes them (shapes/kind.h). */
 static void describe_prim(rs_step *o, const rs_scene *scene, int k)
 {
-    const rs_shape *s = rs_scene_shape(scene, k);
-    if (s == NULL) {
-        rs_triangle tri;
-        rs_scene_tri(scene, rs_prim_index(scene->prims[k]), &tri);
-        for (int v = 0; v < 3; v++) rs_step_push_vec(o, "vertices", tri.T[v]);
-        rs_step_vec(o, "N", tri.N);
-        rs_step_num(o, "d", tri.d);
-        rs_step_num(o, "area", tri.area);
-        return;
-    }
-    switch (s->type) {
-    case RS_SHAPE_SPHERE:
-        rs_step_vec(o, "center", s->u.sphere.O);
-        rs_step_num(o, "radius", s->u.sphere.r);
-        break;
-    case RS_SHAPE_PLANE:
-        rs_step_vec(o, "normal", s->u.plane.N);
-        rs_step_num(o, "d", s->u.plane.d);
-        break;
-    case RS_SHAPE_BOX:
-        rs_step_vec(o, "min", s->u.box.min);
-        rs_step_vec(o, "max", s->u.box.max);
-        break;
-    case RS_SHAPE_CYLINDER:
-    case RS_SHAPE_CONE: {
-        const rs_quadric *q = s->type == RS_SHAPE_CYLINDER ? &s->u.cylinder : &s->u.cone;
-        rs_step_vec(o, "base", q->B);
-        rs_step_vec(o, "axis", q->A);
-        rs_step_num(o, "radius", q->r);
-        rs_step_num(o, "height", q->h);
-        /* The top disc's centre, or the cone's apex: B + h·A. */
-        rs_step_vec(o, s->type == RS_SHAPE_CYLINDER ? "top" : "apex", rs_ray_at(q->B, q->A, q->h));
-        rs_step_vec(o, "U", q->U);
-        rs_step_vec(o, "W", rs_cross(q->A, q->U));
-        break;
-    }
-    case RS_SHAPE_ELLIPSOID:
-        rs_step_vec(o, "center", s->u.ellipsoid.C);
-        rs_step_vec(o, "radii", s->u.ellipsoid.R);
-        break;
-    case RS_SHAPE_POLYGON: {
-        const rs_polygon *p = &s->u.polygon;
-        for (int v = 0; v < p->n; v++) rs_step_push_vec(o, "vertices", p->T[v]);
-        rs_step_vec(o, "N", p->N);
-        rs_step_num(o, "d", p->d);
-        rs_step_num(o, "area", p->area);
-        rs_step_bool(o, "convex", p->convex);
-        rs_step_str(o, "method", p->convex ? "edges" : "crossings");
-        break;
-    }
-    case RS_SHAPE_TRIANGLE:
-    case RS_SHAPE_COUNT:
-        break;
-    }
+    const rs_shape_kind *kind = rs_shape_kinds[rs_prim_kind(scene->prims[k])];
+    if (kind->describe != NULL) kind->describe(o, scene, k);
 }
 
 void rs_trace_describe_scene(rs_trace *tr, const rs_scene *scene)

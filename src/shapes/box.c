@@ -10,6 +10,7 @@
  * that axis has no front face), box.origin_inside (no face faces an origin inside
  * the box: the far faces give the exit). */
 #include "shape.h"
+#include "kind.h"
 
 #include <math.h>
 
@@ -155,3 +156,55 @@ const char *rs_box_part_name(int part)
 {
     return (part >= 0 && part < 6) ? part_names[part] : "unknown";
 }
+
+/* ---- the kind: {"type": "box", "min": [..], "max": [..]} ---- */
+
+static bool load(rs_loader *ld, const rs_json *o, rs_scene *scene, int object)
+{
+    char num[32];
+    rs_shape s = {.type = RS_SHAPE_BOX};
+    rs_box *b = &s.u.box;
+    if (!rs_json_vec3_field(ld, o, "min", true, rs_v3(0, 0, 0), &b->min)) return false;
+    if (!rs_json_vec3_field(ld, o, "max", true, rs_v3(0, 0, 0), &b->max)) return false;
+    for (int k = 0; k < 3; k++) {
+        const double lo = rs_vget(b->min, k), hi = rs_vget(b->max, k);
+        if (hi > lo) continue;
+        char num2[32];
+        size_t old = rs_json_path_key(ld, "max");
+        rs_json_path_index(ld, k);
+        rs_json_fail(ld, "must be greater than min[%d] = %s, got %s", k, rs_json_fmt_num(num, lo),
+                     rs_json_fmt_num(num2, hi));
+        rs_json_path_pop(ld, old);
+        return false;
+    }
+    return rs_scene_add_shape(ld, scene, &s, object);
+}
+
+static bool intersect(const rs_shape *s, const rs_ray *ray, const rs_methods *m, long id, rs_isect *out,
+                      rs_trace *tr)
+{
+    (void)m;
+    return rs_box_intersect(&s->u.box, ray, id, out, tr);
+}
+
+static rs_vec3 normal(const rs_shape *s, rs_vec3 P, const rs_isect *is)
+{
+    (void)P;
+    return rs_box_normal(&s->u.box, is->part);
+}
+
+static void bounds(const rs_shape *s, rs_vec3 *min, rs_vec3 *max)
+{
+    *min = s->u.box.min;
+    *max = s->u.box.max;
+}
+
+static void describe(rs_step *o, const rs_scene *scene, int k)
+{
+    const rs_box *b = &rs_scene_shape(scene, k)->u.box;
+    rs_step_vec(o, "min", b->min);
+    rs_step_vec(o, "max", b->max);
+}
+
+static const char *const keys[] = {"type", "name", "material", "min", "max"};
+const rs_shape_kind rs_kind_box = {"box", RS_SHAPE_BOX, keys, RS_COUNT(keys), load, intersect, normal, bounds, describe};

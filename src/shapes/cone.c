@@ -2,8 +2,9 @@
  * cone's own frame, substituted into x² + y² = (k (h − z))² with k = r/h, then the
  * base as plane + disc. The apex is at B + h·A, where the radius reaches 0.
  * Lesson 11: cylinder, cone and ellipsoid. The step "cone" is recorded by
- * rs_quadric_record (cylinder.c documents its fields). */
+ * rs_quadric_record (quadric.c documents its fields). */
 #include "quadric_int.h"
+#include "kind.h"
 
 #include <float.h>
 #include <math.h>
@@ -94,3 +95,34 @@ void rs_cone_bounds(const rs_quadric *q, rs_vec3 *min, rs_vec3 *max)
     *min = rs_vmin(rs_sub(q->B, e), apex);
     *max = rs_vmax(rs_add(q->B, e), apex);
 }
+
+/* ---- the kind: {"type": "cone", "base": B, "axis": A, "radius": r, "height": h} ---- */
+
+static bool load(rs_loader *ld, const rs_json *o, rs_scene *scene, int object)
+{
+    return rs_quadric_load(ld, o, RS_SHAPE_CONE, scene, object);
+}
+
+static bool intersect(const rs_shape *s, const rs_ray *ray, const rs_methods *m, long id, rs_isect *out,
+                      rs_trace *tr)
+{
+    (void)m;
+    return rs_cone_intersect(&s->u.cone, ray, id, out, tr);
+}
+
+static rs_vec3 normal(const rs_shape *s, rs_vec3 P, const rs_isect *is)
+{
+    return rs_cone_normal(&s->u.cone, P, is->part);
+}
+
+static void bounds(const rs_shape *s, rs_vec3 *min, rs_vec3 *max)
+{
+    rs_cone_bounds(&s->u.cone, min, max);
+}
+
+static void describe(rs_step *o, const rs_scene *scene, int k)
+{
+    rs_quadric_describe(o, &rs_scene_shape(scene, k)->u.cone, true);
+}
+
+const rs_shape_kind rs_kind_cone = {"cone", RS_SHAPE_CONE, rs_quadric_keys, 7, load, intersect, normal, bounds, describe};

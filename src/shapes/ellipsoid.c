@@ -8,6 +8,7 @@
  * c = P0_local·P0_local − 1. t means the same in both frames. part is "body".
  * Notes: quadric.grazing. */
 #include "quadric_int.h"
+#include "kind.h"
 
 #include <math.h>
 
@@ -86,3 +87,49 @@ rs_vec3 rs_ellipsoid_normal(const rs_ellipsoid *e, rs_vec3 P)
     const rs_vec3 Q = rs_sub(P, e->C);
     return rs_normalize(rs_v3((Q.x / e->R.x) / e->R.x, (Q.y / e->R.y) / e->R.y, (Q.z / e->R.z) / e->R.z));
 }
+
+/* ---- the kind: {"type": "ellipsoid", "center": C, "radii": R} ---- */
+
+static bool load(rs_loader *ld, const rs_json *o, rs_scene *scene, int object)
+{
+    rs_shape s = {.type = RS_SHAPE_ELLIPSOID};
+    rs_ellipsoid *e = &s.u.ellipsoid;
+    if (!rs_json_vec3_field(ld, o, "center", true, rs_v3(0, 0, 0), &e->C)) return false;
+    if (!rs_json_vec3_field(ld, o, "radii", true, rs_v3(0, 0, 0), &e->R)) return false;
+    for (int k = 0; k < 3; k++) {
+        size_t old = rs_json_path_key(ld, "radii");
+        rs_json_path_index(ld, k);
+        if (!rs_json_check_size(ld, rs_vget(e->R, k))) return false;
+        rs_json_path_pop(ld, old);
+    }
+    return rs_scene_add_shape(ld, scene, &s, object);
+}
+
+static bool intersect(const rs_shape *s, const rs_ray *ray, const rs_methods *m, long id, rs_isect *out,
+                      rs_trace *tr)
+{
+    (void)m;
+    return rs_ellipsoid_intersect(&s->u.ellipsoid, ray, id, out, tr);
+}
+
+static rs_vec3 normal(const rs_shape *s, rs_vec3 P, const rs_isect *is)
+{
+    (void)is;
+    return rs_ellipsoid_normal(&s->u.ellipsoid, P);
+}
+
+static void bounds(const rs_shape *s, rs_vec3 *min, rs_vec3 *max)
+{
+    *min = rs_sub(s->u.ellipsoid.C, s->u.ellipsoid.R);
+    *max = rs_add(s->u.ellipsoid.C, s->u.ellipsoid.R);
+}
+
+static void describe(rs_step *o, const rs_scene *scene, int k)
+{
+    const rs_ellipsoid *e = &rs_scene_shape(scene, k)->u.ellipsoid;
+    rs_step_vec(o, "center", e->C);
+    rs_step_vec(o, "radii", e->R);
+}
+
+static const char *const keys[] = {"type", "name", "material", "center", "radii"};
+const rs_shape_kind rs_kind_ellipsoid = {"ellipsoid", RS_SHAPE_ELLIPSOID, keys, RS_COUNT(keys), load, intersect, normal, bounds, describe};

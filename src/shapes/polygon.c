@@ -10,6 +10,7 @@
  * so far, odd = true); then inside hit. Notes: plane.parallel, polygon.back_facing,
  * polygon.vertex_on_half_line, polygon.edges_would_fail. */
 #include "polygon_int.h"
+#include "kind.h"
 
 #include <math.h>
 
@@ -393,3 +394,85 @@ void rs_polygon_bounds(const rs_polygon *p, rs_vec3 *min, rs_vec3 *max)
         *max = rs_vmax(*max, p->T[k]);
     }
 }
+
+/* ---- the kind: {"type": "polygon", "vertices": [T1, T2, ...]} ---- */
+
+/* A polygon's vertices go to scene->poly_vertices, checked by rs_polygon_setup: at
+ * least 3, no vertex repeating the previous one, not all on one line, planar within
+ * 1e-9 × its size, and no two edges meeting except neighbours at their vertex. */
+static bool load(rs_loader *ld, const rs_json *o, rs_scene *scene, int object)
+{
+    rs_shape shape = {.type = RS_SHAPE_POLYGON};
+    rs_shape *s = &shape;
+    const rs_json *vs = rs_json_member(o, "vertices");
+    if (vs == NULL) return rs_json_fail_at(ld, "vertices", "missing required field");
+    size_t old = rs_json_path_key(ld, "vertices");
+    if (!rs_json_is_array(vs)) return rs_json_fail(ld, "expected an array of at least 3 vertices, got %s", rs_json_type_name(vs));
+    const int n = rs_json_array_size(vs);
+    if (n < 3) return rs_json_fail(ld, "expected an array of at least 3 vertices, got %d element%s", n, n == 1 ? "" : "s");
+    if (n > RS_POLYGON_MAX_VERTICES)
+        return rs_json_fail(ld, "a polygon has at most %d vertices, got %d", RS_POLYGON_MAX_VERTICES, n);
+    if (scene->n_poly_vertices > (1 << 30) - n) return rs_json_fail(ld, "too many polygon vertices");
+    if (!rs_json_grow(ld, (void **)&scene->poly_vertices, sizeof *scene->poly_vertices, (size_t)scene->n_poly_vertices,
+              (size_t)n, &ld->cap_poly_vertices))
+        return false;
+    const int first = scene->n_poly_vertices;
+    rs_vec3 *T = scene->poly_vertices + first;
+    if (!rs_json_vec3_items(ld, vs, T)) return false;
+    rs_polygon *p = &s->u.polygon;
+    const rs_polygon_check ck = rs_polygon_setup(p, T, n);
+    switch (ck.problem) {
+    case RS_POLYGON_OK: break;
+    case RS_POLYGON_TOO_FEW:
+    case RS_POLYGON_TOO_MANY: return rs_json_fail(ld, "expected 3 to %d vertices, got %d", RS_POLYGON_MAX_VERTICES, n);
+    case RS_POLYGON_TOO_LARGE: return rs_json_fail(ld, "polygon too large: its area or normal overflows");
+    case RS_POLYGON_REPEATED:
+        rs_json_path_index(ld, ck.i);
+        return rs_json_fail(ld, "repeats vertices[%d] (a zero-length edge)", ck.j);
+    case RS_POLYGON_DEGENERATE: return rs_json_fail(ld, "degenerate polygon (its vertices are collinear: zero area)");
+    case RS_POLYGON_NOT_PLANAR:
+        rs_json_path_index(ld, ck.i);
+        return rs_json_fail(ld, "not planar: this vertex is %.3g off the polygon's plane (at most %.3g, 1e-9 × its size)",
+                    ck.distance, ck.tolerance);
+    case RS_POLYGON_SELF_INTERSECTING:
+        return rs_json_fail(ld, "self-intersecting polygon: edge vertices[%d]-vertices[%d] meets edge vertices[%d]-vertices[%d]",
+                    ck.i, (ck.i + 1) % n, ck.j, (ck.j + 1) % n);
+    }
+    p->first = first;
+    scene->n_poly_vertices += n;
+    rs_json_path_pop(ld, old);
+    return rs_scene_add_shape(ld, scene, s, object);
+}
+
+static bool intersect(const rs_shape *s, const rs_ray *ray, const rs_methods *m, long id, rs_isect *out,
+                      rs_trace *tr)
+{
+    (void)m;
+    return rs_polygon_intersect(&s->u.polygon, ray, id, out, tr);
+}
+
+static rs_vec3 normal(const rs_shape *s, rs_vec3 P, const rs_isect *is)
+{
+    (void)P;
+    (void)is;
+    return s->u.polygon.N;
+}
+
+static void bounds(const rs_shape *s, rs_vec3 *min, rs_vec3 *max)
+{
+    rs_polygon_bounds(&s->u.polygon, min, max);
+}
+
+static void describe(rs_step *o, const rs_scene *scene, int k)
+{
+    const rs_polygon *p = &rs_scene_shape(scene, k)->u.polygon;
+    for (int v = 0; v < p->n; v++) rs_step_push_vec(o, "vertices", p->T[v]);
+    rs_step_vec(o, "N", p->N);
+    rs_step_num(o, "d", p->d);
+    rs_step_num(o, "area", p->area);
+    rs_step_bool(o, "convex", p->convex);
+    rs_step_str(o, "method", p->convex ? "edges" : "crossings");
+}
+
+static const char *const keys[] = {"type", "name", "material", "vertices"};
+const rs_shape_kind rs_kind_polygon = {"polygon", RS_SHAPE_POLYGON, keys, RS_COUNT(keys), load, intersect, normal, bounds, describe};

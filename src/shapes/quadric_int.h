@@ -5,6 +5,7 @@
 #define RS_QUADRIC_INT_H
 
 #include "shape.h"
+#include "kind.h"
 
 #include <math.h>
 
@@ -129,12 +130,18 @@ typedef struct rs_quadric_values {
     int part;            /* and its part */
 } rs_quadric_values;
 
-/* Records a "cylinder" or (cone true) "cone" step (cylinder.c). */
+/* Records a "cylinder" or (cone true) "cone" step (quadric.c). */
 RS_COLD void rs_quadric_record(rs_trace *tr, bool cone, const rs_quadric *q, const rs_ray *ray, long id,
                                const rs_quadric_values *v);
 
 /* Half the extent along each world axis of a disc of radius r with unit normal A:
- * r √(1 − A_i²) (cylinder.c). */
+ * r √(1 − A_i²) (quadric.c). */
 rs_vec3 rs_disc_extent(rs_vec3 A, double r);
+
+/* The scene's cylinder or cone (type): base, axis, radius, height, read, checked and
+ * added to the scene; its keys; and its resolved fields for the trace's header. */
+extern const char *const rs_quadric_keys[7];
+bool rs_quadric_load(rs_loader *ld, const rs_json *o, rs_shape_type type, rs_scene *scene, int object);
+void rs_quadric_describe(rs_step *o, const rs_quadric *q, bool cone);
 
 #endif

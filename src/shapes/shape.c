@@ -1,84 +1,56 @@
-/* shape.c: dispatch on the shape's tag; pitfall notes shared by every primitive.
+/* shape.c: the table of kinds and the dispatch on a shape's tag through it; pitfall
+ * notes shared by every primitive.
  * Lesson 08: FindIntersection tries each primitive in turn. */
 #include "shape.h"
+#include "kind.h"
 
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
-static const char *const type_names[RS_SHAPE_COUNT] = {
-    [RS_SHAPE_SPHERE] = "sphere",
-    [RS_SHAPE_PLANE] = "plane",
-    [RS_SHAPE_TRIANGLE] = "triangle",
-    [RS_SHAPE_BOX] = "box",
-    [RS_SHAPE_CYLINDER] = "cylinder",
-    [RS_SHAPE_CONE] = "cone",
-    [RS_SHAPE_ELLIPSOID] = "ellipsoid",
-    [RS_SHAPE_POLYGON] = "polygon",
+const rs_shape_kind *const rs_shape_kinds[RS_SHAPE_COUNT] = {
+    [RS_SHAPE_SPHERE] = &rs_kind_sphere,
+    [RS_SHAPE_PLANE] = &rs_kind_plane,
+    [RS_SHAPE_TRIANGLE] = &rs_kind_triangle,
+    [RS_SHAPE_BOX] = &rs_kind_box,
+    [RS_SHAPE_CYLINDER] = &rs_kind_cylinder,
+    [RS_SHAPE_CONE] = &rs_kind_cone,
+    [RS_SHAPE_ELLIPSOID] = &rs_kind_ellipsoid,
+    [RS_SHAPE_POLYGON] = &rs_kind_polygon,
 };
+
+const rs_shape_kind *rs_shape_kind_named(const char *name)
+{
+    for (int k = 0; k < RS_SHAPE_COUNT; k++)
+        if (strcmp(name, rs_shape_kinds[k]->name) == 0) return rs_shape_kinds[k];
+    return NULL;
+}
 
 const char *rs_shape_type_name(rs_shape_type type)
 {
-    return (type >= 0 && type < RS_SHAPE_COUNT) ? type_names[type] : "unknown";
+    return (type >= 0 && type < RS_SHAPE_COUNT) ? rs_shape_kinds[type]->name : "unknown";
 }
 
 bool rs_shape_intersect(const rs_shape *s, const rs_ray *ray, const rs_methods *m, long id,
                         rs_isect *out, rs_trace *tr)
 {
-    switch (s->type) {
-    case RS_SHAPE_SPHERE: return rs_sphere_intersect(&s->u.sphere, ray, m->sphere, id, out, tr);
-    case RS_SHAPE_PLANE: return rs_plane_intersect(&s->u.plane, ray, id, out, tr);
-    case RS_SHAPE_BOX: return rs_box_intersect(&s->u.box, ray, id, out, tr);
-    case RS_SHAPE_CYLINDER: return rs_cylinder_intersect(&s->u.cylinder, ray, id, out, tr);
-    case RS_SHAPE_CONE: return rs_cone_intersect(&s->u.cone, ray, id, out, tr);
-    case RS_SHAPE_ELLIPSOID: return rs_ellipsoid_intersect(&s->u.ellipsoid, ray, id, out, tr);
-    case RS_SHAPE_POLYGON: return rs_polygon_intersect(&s->u.polygon, ray, id, out, tr);
-    case RS_SHAPE_TRIANGLE:   /* triangles go through rs_prim_intersect */
-    case RS_SHAPE_COUNT: break;
-    }
-    return false;
+    /* Triangles have no intersect here: they go through rs_prim_intersect. */
+    const rs_shape_kind *kind = rs_shape_kinds[s->type];
+    return kind->intersect != NULL && kind->intersect(s, ray, m, id, out, tr);
 }
 
 rs_vec3 rs_shape_normal(const rs_shape *s, rs_vec3 P, const rs_isect *is)
 {
-    switch (s->type) {
-    /* N = (P − O) / |P − O| */
-    case RS_SHAPE_SPHERE: return rs_normalize(rs_sub(P, s->u.sphere.O));
-    case RS_SHAPE_PLANE: return s->u.plane.N;
-    case RS_SHAPE_BOX: return rs_box_normal(&s->u.box, is->part);
-    case RS_SHAPE_CYLINDER: return rs_cylinder_normal(&s->u.cylinder, P, is->part);
-    case RS_SHAPE_CONE: return rs_cone_normal(&s->u.cone, P, is->part);
-    case RS_SHAPE_ELLIPSOID: return rs_ellipsoid_normal(&s->u.ellipsoid, P);
-    case RS_SHAPE_POLYGON: return s->u.polygon.N;
-    case RS_SHAPE_TRIANGLE:
-    case RS_SHAPE_COUNT: break;
-    }
-    return rs_v3(0, 0, 0);
+    const rs_shape_kind *kind = rs_shape_kinds[s->type];
+    return kind->normal != NULL ? kind->normal(s, P, is) : rs_v3(0, 0, 0);
 }
 
 void rs_shape_bounds(const rs_shape *s, rs_vec3 *min, rs_vec3 *max)
 {
-    switch (s->type) {
-    case RS_SHAPE_SPHERE: {
-        const rs_vec3 r = rs_v3(s->u.sphere.r, s->u.sphere.r, s->u.sphere.r);
-        *min = rs_sub(s->u.sphere.O, r);
-        *max = rs_add(s->u.sphere.O, r);
+    const rs_shape_kind *kind = rs_shape_kinds[s->type];
+    if (kind->bounds != NULL) {
+        kind->bounds(s, min, max);
         return;
-    }
-    case RS_SHAPE_BOX:
-        *min = s->u.box.min;
-        *max = s->u.box.max;
-        return;
-    case RS_SHAPE_CYLINDER: rs_cylinder_bounds(&s->u.cylinder, min, max); return;
-    case RS_SHAPE_CONE: rs_cone_bounds(&s->u.cone, min, max); return;
-    case RS_SHAPE_ELLIPSOID:
-        *min = rs_sub(s->u.ellipsoid.C, s->u.ellipsoid.R);
-        *max = rs_add(s->u.ellipsoid.C, s->u.ellipsoid.R);
-        return;
-    case RS_SHAPE_POLYGON: rs_polygon_bounds(&s->u.polygon, min, max); return;
-    case RS_SHAPE_TRIANGLE:
-    case RS_SHAPE_PLANE:
-    case RS_SHAPE_COUNT:
-        break;
     }
     *min = rs_v3(-INFINITY, -INFINITY, -INFINITY);
     *max = rs_v3(INFINITY, INFINITY, INFINITY);

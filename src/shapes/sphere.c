@@ -1,6 +1,7 @@
 /* sphere.c: ray–sphere intersection, both of the lecture's methods.
  * Lessons 03 (algebraic) and 04 (geometric). */
 #include "shape.h"
+#include "kind.h"
 
 #include <math.h>
 
@@ -176,3 +177,44 @@ bool rs_sphere_intersect(const rs_sphere *s, const rs_ray *ray, rs_sphere_method
     if (method == RS_SPHERE_GEOMETRIC) return geometric(s, ray, id, out, NULL);
     return algebraic(s, ray, id, out, NULL);
 }
+
+/* ---- the kind: {"type": "sphere", "center": O, "radius": r} ---- */
+
+static bool load(rs_loader *ld, const rs_json *o, rs_scene *scene, int object)
+{
+    rs_shape s = {.type = RS_SHAPE_SPHERE};
+    rs_sphere *sp = &s.u.sphere;
+    if (!rs_json_vec3_field(ld, o, "center", true, rs_v3(0, 0, 0), &sp->O)) return false;
+    if (!rs_json_positive_field(ld, o, "radius", &sp->r)) return false;
+    return rs_scene_add_shape(ld, scene, &s, object);
+}
+
+static bool intersect(const rs_shape *s, const rs_ray *ray, const rs_methods *m, long id, rs_isect *out,
+                      rs_trace *tr)
+{
+    return rs_sphere_intersect(&s->u.sphere, ray, m->sphere, id, out, tr);
+}
+
+static rs_vec3 normal(const rs_shape *s, rs_vec3 P, const rs_isect *is)
+{
+    (void)is;
+    /* N = (P − O) / |P − O| */
+    return rs_normalize(rs_sub(P, s->u.sphere.O));
+}
+
+static void bounds(const rs_shape *s, rs_vec3 *min, rs_vec3 *max)
+{
+    const rs_vec3 r = rs_v3(s->u.sphere.r, s->u.sphere.r, s->u.sphere.r);
+    *min = rs_sub(s->u.sphere.O, r);
+    *max = rs_add(s->u.sphere.O, r);
+}
+
+static void describe(rs_step *o, const rs_scene *scene, int k)
+{
+    const rs_sphere *sp = &rs_scene_shape(scene, k)->u.sphere;
+    rs_step_vec(o, "center", sp->O);
+    rs_step_num(o, "radius", sp->r);
+}
+
+static const char *const keys[] = {"type", "name", "material", "center", "radius"};
+const rs_shape_kind rs_kind_sphere = {"sphere", RS_SHAPE_SPHERE, keys, RS_COUNT(keys), load, intersect, normal, bounds, describe};

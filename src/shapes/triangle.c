@@ -1,6 +1,7 @@
 /* triangle.c: ray–triangle intersection: the plane, then an inside test.
  * Lessons 06 (edge normals) and 07 (barycentric areas). */
 #include "shape.h"
+#include "kind.h"
 
 #include <float.h>
 #include <math.h>
@@ -245,3 +246,36 @@ bool rs_triangle_intersect(const rs_triangle *tri, const rs_ray *ray, rs_triangl
     if (RS_TRACING(tr)) return traced(tri, ray, method, id, out, tr);
     return triangle_intersect(tri, ray, method, id, out, NULL);
 }
+
+/* ---- the kind: {"type": "triangle", "vertices": [T1, T2, T3]} ---- */
+
+/* A triangle goes to the scene's triangle store, like a mesh's faces. */
+static bool load(rs_loader *ld, const rs_json *o, rs_scene *scene, int object)
+{
+    rs_vec3 T[3];
+    const rs_json *vs = rs_json_member(o, "vertices");
+    if (vs == NULL) return rs_json_fail_at(ld, "vertices", "missing required field");
+    size_t old = rs_json_path_key(ld, "vertices");
+    if (!rs_json_is_array(vs))
+        return rs_json_fail(ld, "expected an array of 3 vertices, got %s", rs_json_type_name(vs));
+    int n = rs_json_array_size(vs);
+    if (n != 3) return rs_json_fail(ld, "expected an array of 3 vertices, got %d element%s", n, n == 1 ? "" : "s");
+    if (!rs_json_vec3_items(ld, vs, T)) return false;
+    if (!rs_scene_add_triangle(ld, scene, T, object)) return false;
+    rs_json_path_pop(ld, old);
+    return true;
+}
+
+static void describe(rs_step *o, const rs_scene *scene, int k)
+{
+    rs_triangle tri;
+    rs_scene_tri(scene, rs_prim_index(scene->prims[k]), &tri);
+    for (int v = 0; v < 3; v++) rs_step_push_vec(o, "vertices", tri.T[v]);
+    rs_step_vec(o, "N", tri.N);
+    rs_step_num(o, "d", tri.d);
+    rs_step_num(o, "area", tri.area);
+}
+
+/* Intersect, normal and bounds go through the triangle store (scene.h, prim.c). */
+static const char *const keys[] = {"type", "name", "material", "vertices"};
+const rs_shape_kind rs_kind_triangle = {"triangle", RS_SHAPE_TRIANGLE, keys, RS_COUNT(keys), load, NULL, NULL, NULL, describe};
