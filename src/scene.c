@@ -266,7 +266,7 @@ static bool load_object(rs_loader *ld, const rs_json *o, const name_index *names
     if (kind == NULL)
         return rs_json_fail_at(ld, "type",
                                "unknown object type \"%s\" (expected sphere, plane, triangle, box, cylinder, cone, "
-                               "ellipsoid, polygon or mesh)", rs_json_quoted(q, type));
+                               "ellipsoid, polygon, disc or mesh)", rs_json_quoted(q, type));
     obj->type = kind->type;
     obj->is_mesh = is_mesh;
     rs_json_warn_unknown_keys(ld, o, kind->keys, kind->n_keys);

@@ -25,6 +25,10 @@
  *   sphere.geometric    object O r P0 V L t_ca L2 d2 r2 inside t_hc t0 t1 t exit hit
  *                       (exit: null, "t_ca<0" or "d2>r2", the early-out that fired)
  *   plane               object N d P0 V P0dotN VdotN t hit
+ *   disc.test           object center N radius d P0 V P0dotN VdotN t P facing d2 r2 inside
+ *                       hit reason (hit|outside|behind|parallel): the plane through the
+ *                       centre (d = −N·C), then d2 = |P − C|² against r2 = r²; t, P and
+ *                       d2 are null when parallel (src/shapes/disc.c)
  *   triangle.edges      object T P0 V plane{N d P0dotN VdotN t} P facing
  *                       edges[{V1 V2 N1 dot inside}] inside hit
  *   triangle.barycentric object T P0 V plane{...} P facing area area_alpha area_beta
@@ -81,8 +85,9 @@
  * lecture's pseudo-code (ids: sphere.t_ca_negative_inside, triangle.back_facing,
  * plane.parallel, ray.self_hit, ray.not_unit, among others) and for the places where
  * rounding decides (plane.edge_on: a ray along the plane; triangle.beyond_corner: a
- * point past a needle's tip; quadric.cancellation, sphere.cancellation: a formula
- * written out would lose its digits). The JSON Schema of this format is
+ * point past a needle's tip; disc.on_rim: |P − C|² = r² up to rounding;
+ * quadric.cancellation, sphere.cancellation: a formula written out would lose its
+ * digits). The JSON Schema of this format is
  * src/trace.schema.json; the tests validate every trace they make against it.
  *
  * Numbers are written in the shortest form that reads back to the same double;

@@ -109,10 +109,10 @@ static const bad_scene bad_scenes[] = {
      "bad.json: objects[0].vertices[2]: expected an array of 3 numbers, got 2 elements"},
     {SCENE("{\"type\": \"torus\"}"),
      "bad.json: objects[0].type: unknown object type \"torus\" (expected sphere, plane, triangle, box, cylinder, "
-     "cone, ellipsoid, polygon or mesh)"},
+     "cone, ellipsoid, polygon, disc or mesh)"},
     {SCENE("{\"type\": \"tor\\nus\xff\"}"),
      "bad.json: objects[0].type: unknown object type \"tor?us?\" (expected sphere, plane, triangle, box, cylinder, "
-     "cone, ellipsoid, polygon or mesh)"},
+     "cone, ellipsoid, polygon, disc or mesh)"},
     /* Meshes: the file must be readable (relative to the scene file), the transform sane. */
     {SCENE("{\"type\": \"mesh\", \"file\": \"bunny.obj\"}"),
      "bad.json: objects[0].file: cannot read mesh \"bunny.obj\": No such file or directory"},

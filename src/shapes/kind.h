@@ -34,7 +34,7 @@ extern const rs_shape_kind *const rs_shape_kinds[RS_SHAPE_COUNT];
 const rs_shape_kind *rs_shape_kind_named(const char *name);
 
 extern const rs_shape_kind rs_kind_sphere, rs_kind_plane, rs_kind_triangle, rs_kind_box, rs_kind_cylinder,
-    rs_kind_cone, rs_kind_ellipsoid, rs_kind_polygon;
+    rs_kind_cone, rs_kind_ellipsoid, rs_kind_polygon, rs_kind_disc;
 /* A mesh: triangles from an OBJ file (mesh.c); only name, type, keys and load. */
 extern const rs_shape_kind rs_mesh_kind;
 

@@ -17,6 +17,7 @@ const rs_shape_kind *const rs_shape_kinds[RS_SHAPE_COUNT] = {
     [RS_SHAPE_CONE] = &rs_kind_cone,
     [RS_SHAPE_ELLIPSOID] = &rs_kind_ellipsoid,
     [RS_SHAPE_POLYGON] = &rs_kind_polygon,
+    [RS_SHAPE_DISC] = &rs_kind_disc,
 };
 
 const rs_shape_kind *rs_shape_kind_named(const char *name)

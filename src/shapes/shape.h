@@ -28,6 +28,7 @@ typedef enum rs_shape_type {
     RS_SHAPE_CONE,
     RS_SHAPE_ELLIPSOID,
     RS_SHAPE_POLYGON,
+    RS_SHAPE_DISC,
     RS_SHAPE_COUNT
 } rs_shape_type;
 
@@ -93,6 +94,14 @@ typedef struct rs_polygon {
     bool convex;       /* every turn has the same sense: the edge test applies */
 } rs_polygon;
 
+/* A disc: the points of the plane through C, normal N, within r of C. */
+typedef struct rs_disc {
+    rs_vec3 C;     /* centre */
+    rs_vec3 N;     /* unit normal */
+    double d;      /* its plane: P·N + d = 0, d = −N·C */
+    double r;      /* radius, > 0 */
+} rs_disc;
+
 /* A primitive other than a triangle (triangles live in the scene's triangle store,
  * see scene.h, so that meshes stay compact). */
 typedef struct rs_shape {
@@ -105,6 +114,7 @@ typedef struct rs_shape {
         rs_quadric cone;
         rs_ellipsoid ellipsoid;
         rs_polygon polygon;
+        rs_disc disc;
     } u;
 } rs_shape;
 
@@ -137,7 +147,7 @@ void rs_shape_bounds(const rs_shape *s, rs_vec3 *min, rs_vec3 *max);
 const char *rs_shape_type_name(rs_shape_type type);
 
 /* One file per primitive (sphere.c, plane.c, triangle.c, box.c, cylinder.c, cone.c,
- * ellipsoid.c, polygon.c). Each returns what rs_shape_intersect says. */
+ * ellipsoid.c, polygon.c, disc.c). Each returns what rs_shape_intersect says. */
 bool rs_sphere_intersect(const rs_sphere *s, const rs_ray *ray, rs_sphere_method method, long id,
                          rs_isect *out, rs_trace *tr);
 bool rs_plane_intersect(const rs_plane *p, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
@@ -224,6 +234,7 @@ bool rs_cylinder_intersect(const rs_quadric *c, const rs_ray *ray, long id, rs_i
 bool rs_cone_intersect(const rs_quadric *c, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
 bool rs_ellipsoid_intersect(const rs_ellipsoid *e, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
 bool rs_polygon_intersect(const rs_polygon *p, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
+bool rs_disc_intersect(const rs_disc *c, const rs_ray *ray, long id, rs_isect *out, rs_trace *tr);
 
 /* Completes a cylinder or cone from B, A (unit) r and h: picks the frame's U. */
 void rs_quadric_setup(rs_quadric *q);
@@ -236,6 +247,7 @@ rs_vec3 rs_ellipsoid_normal(const rs_ellipsoid *e, rs_vec3 P);
 void rs_cylinder_bounds(const rs_quadric *c, rs_vec3 *min, rs_vec3 *max);
 void rs_cone_bounds(const rs_quadric *c, rs_vec3 *min, rs_vec3 *max);
 void rs_polygon_bounds(const rs_polygon *p, rs_vec3 *min, rs_vec3 *max);
+void rs_disc_bounds(const rs_disc *c, rs_vec3 *min, rs_vec3 *max);
 
 /* Names of parts in traces: a box's "xmin" ... "zmax"; "body", "base", "top". */
 const char *rs_box_part_name(int part);
