@@ -164,10 +164,16 @@ void rs_step_push_int(rs_step *s, const char *key, long v);
 void rs_step_note(rs_step *s, const char *id, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 bool rs_step_has_note(const rs_step *s, const char *id);
 
-/* The whole trace as JSON text (malloc'ed, caller frees), or NULL when out of memory. */
+/* The whole trace as JSON text (malloc'ed, caller frees), or NULL when out of memory;
+ * the trace stays as it was. */
 char *rs_trace_print(const rs_trace *tr);
+/* The same text, and the trace destroyed: the document is finished inside the buffer
+ * its steps were written to, so a long trace is never held twice. NULL when out of
+ * memory (the trace is destroyed all the same). */
+char *rs_trace_finish(rs_trace *tr);
 
-/* Formats v the way traces do (shortest round-trip form). buf needs 32 bytes. */
+/* Formats v the way traces do: the shortest of %.15g, %.16g, %.17g that reads back
+ * to v (trace_number.c). buf needs 32 bytes. */
 void rs_format_double(double v, char *buf);
 
 #endif

@@ -18,8 +18,7 @@ static bool pixel_inside(const rs_render_options *opt, int i, int j, rs_error *e
 /* Prints and destroys tr. */
 static char *finish(rs_trace *tr, rs_error *err)
 {
-    char *text = rs_trace_print(tr);
-    rs_trace_destroy(tr);
+    char *text = rs_trace_finish(tr);
     if (text == NULL) rs_error_set(err, 1, NULL, NULL, "out of memory printing the trace");
     return text;
 }
