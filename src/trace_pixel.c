@@ -123,3 +123,26 @@ char *rs_trace_pixel_all(const rs_scene *scene, rs_accel *const accels[RS_ACCEL_
     rs_step_bool(rs_trace_footer(tr), "agree", *agree);
     return finish(tr, err);
 }
+
+char *rs_trace_locate(const rs_scene *scene, const rs_accel *accel, const char *scene_name, rs_vec3 point,
+                      long max_steps, rs_error *err)
+{
+    rs_trace *tr = rs_trace_create(max_steps);
+    if (tr == NULL) {
+        rs_error_set(err, 1, NULL, NULL, "out of memory");
+        return NULL;
+    }
+    rs_step *h = rs_trace_header(tr);
+    rs_trace_describe_format(tr);
+    rs_step_str(h, "scene", scene_name);
+    rs_step_str(h, "mode", "locate");
+    rs_step_vec(h, "point", point);
+    rs_step_str(h, "accel", rs_accel_kind_name(rs_accel_get_kind(accel)));
+    rs_trace_describe_scene(tr, scene);
+    rs_accel_describe(accel, rs_step_obj(h, "accel_info"));
+    if (rs_accel_locate(accel, point, rs_step_obj(rs_trace_footer(tr), "cell"), tr, err) == -2) {
+        rs_trace_destroy(tr);
+        return NULL;
+    }
+    return finish(tr, err);
+}

@@ -1,6 +1,6 @@
 /* trace_pixel.h: the whole trace document of one pixel, as printed JSON text: what
  * `raystep trace` writes and what `raystep serve`'s /api/trace answers, from one
- * function, so that the two give the same bytes.
+ * function, so that the two give the same bytes; and that of `raystep locate`.
  * Lesson 01 onwards: every trace in traces/ is one of these documents. */
 #ifndef RS_TRACE_PIXEL_H
 #define RS_TRACE_PIXEL_H
@@ -27,5 +27,11 @@ char *rs_trace_pixel(const rs_scene *scene, const rs_accel *accel, const rs_rend
 char *rs_trace_pixel_all(const rs_scene *scene, rs_accel *const accels[RS_ACCEL_COUNT],
                          const rs_render_options *opt, const char *scene_name, int i, int j, long max_steps,
                          bool *agree, FILE *warnings, rs_error *err);
+
+/* Point location (raystep locate): the descent through accel to the cell holding
+ * point, as a trace document ("mode": "locate"). Returns the printed document (free
+ * it), or NULL with err (status 1 out of memory, or rs_accel_locate's error). */
+char *rs_trace_locate(const rs_scene *scene, const rs_accel *accel, const char *scene_name, rs_vec3 point,
+                      long max_steps, rs_error *err);
 
 #endif

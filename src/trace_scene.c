@@ -116,6 +116,13 @@ void rs_trace_describe_scene(rs_trace *tr, const rs_scene *scene)
     if (scene->n_objects == 0) rs_step_nums(h, "objects", NULL, 0);
 }
 
+void rs_trace_describe_format(rs_trace *tr)
+{
+    rs_step *h = rs_trace_header(tr);
+    rs_step_str(h, "format", "raystep-trace");
+    rs_step_int(h, "version", 1);
+}
+
 void rs_trace_describe_run(rs_trace *tr, const char *scene_path, const rs_scene *scene,
                            const rs_render_options *opt, rs_accel_kind accel, int i, int j)
 {
@@ -126,8 +133,7 @@ void rs_trace_describe_run_named(rs_trace *tr, const char *scene_path, const rs_
                                  const rs_render_options *opt, const char *accel, int i, int j)
 {
     rs_step *h = rs_trace_header(tr);
-    rs_step_str(h, "format", "raystep-trace");
-    rs_step_int(h, "version", 1);
+    rs_trace_describe_format(tr);
     rs_step_str(h, "scene", scene_path);
     const long image[2] = {opt->width, opt->height}, pixel[2] = {i, j};
     rs_step_ints(h, "image", image, 2);

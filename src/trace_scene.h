@@ -6,6 +6,10 @@
 #include "render.h"
 #include "trace.h"
 
+/* Adds the document's first two fields, "format": "raystep-trace" and "version": 1:
+ * the one place they are written. */
+void rs_trace_describe_format(rs_trace *tr);
+
 /* Adds the document header: format, version, scene (the path as given), image,
  * pixel, accel, methods, spp, epsilon, then everything rs_trace_describe_scene adds. */
 void rs_trace_describe_run(rs_trace *tr, const char *scene_path, const rs_scene *scene,

@@ -19,11 +19,12 @@
 typedef struct traced {
     rs_scene *scene;
     cJSON *doc;          /* the printed trace, parsed back */
-    rs_vec3 color;       /* rs_render_pixel's result */
+    rs_vec3 color;       /* the pixel rendered untraced */
     rs_sample first;
 } traced;
 
-/* Traces pixel (i, j) of the scene at W×H through brute force. */
+/* Traces pixel (i, j) of the scene at W×H through brute force, as `raystep trace`
+ * does (rs_trace_pixel); color and first are the same pixel rendered untraced. */
 static traced trace_pixel(const char *json, int W, int H, int i, int j, rs_methods m)
 {
     traced r;
@@ -32,16 +33,8 @@ static traced trace_pixel(const char *json, int W, int H, int i, int j, rs_metho
     rs_accel *accel = rs_accel_build(r.scene, RS_ACCEL_LIST, &err);
     assert_non_null(accel);
     rs_render_options opt = {W, H, 1, 1, m, false, NULL};
-    rs_trace *tr = rs_trace_create(1000);
-    rs_trace_describe_run(tr, "test.json", r.scene, &opt, RS_ACCEL_LIST, i, j);
-    r.color = rs_render_pixel(r.scene, accel, &opt, i, j, &r.first, NULL, tr);
-    rs_trace_describe_hit(tr, &r.first, r.color);
-    char *text = rs_trace_print(tr);
-    rs_t_dump(text);
-    r.doc = cJSON_Parse(text);
-    assert_non_null(r.doc);
-    free(text);
-    rs_trace_destroy(tr);
+    r.doc = rs_t_trace_pixel(r.scene, accel, &opt, i, j);
+    r.color = rs_render_pixel(r.scene, accel, &opt, i, j, &r.first, NULL, NULL);
     rs_accel_destroy(accel);
     return r;
 }

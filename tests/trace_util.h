@@ -12,6 +12,7 @@
 #include "../src/scene.h"
 #include "../src/fileio.h"
 #include "../src/trace.h"
+#include "../src/trace_pixel.h"
 #include "../src/trace_scene.h"
 
 /* Each test file names its dumped traces: #define TRACE_DUMP_NAME "test_box" before
@@ -88,6 +89,22 @@ static inline void rs_t_dump(const char *text)
     if (!rs_write_text_file(path, text, &err)) fail_msg("cannot dump %s: %s", path, err.msg);
 }
 
+/* Pixel (i, j) of the image opt describes, through accel: the document rs_trace_pixel
+ * writes (the one `raystep trace` writes), dumped by rs_t_dump and parsed back
+ * (cJSON_Delete it). */
+static inline cJSON *rs_t_trace_pixel(const rs_scene *scene, const rs_accel *accel, const rs_render_options *opt,
+                                      int i, int j)
+{
+    rs_error err = {0};
+    char *text = rs_trace_pixel(scene, accel, opt, "test.json", i, j, 1000, &err);
+    if (text == NULL) fail_msg("rs_trace_pixel: %s", err.msg);
+    rs_t_dump(text);
+    cJSON *doc = cJSON_Parse(text);
+    assert_non_null(doc);
+    free(text);
+    return doc;
+}
+
 /* Traces the one pixel of a 1×1 image whose camera sits at P0 looking along V: that
  * pixel's ray is P0 + tV, through the whole pipeline (closest hit, shading), with
  * `objects` the JSON of the scene's objects. Returns the parsed trace (cJSON_Delete it). */
@@ -106,17 +123,7 @@ static inline cJSON *rs_t_trace_camera_ray(const char *objects, rs_vec3 P0, rs_v
     assert_non_null(accel);
     rs_render_options opt = {.width = 1, .height = 1, .spp = 1, .threads = 1,
                              .methods = {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES}};
-    rs_trace *tr = rs_trace_create(1000);
-    rs_trace_describe_run(tr, "test.json", scene, &opt, RS_ACCEL_LIST, 0, 0);
-    rs_sample first;
-    rs_vec3 color = rs_render_pixel(scene, accel, &opt, 0, 0, &first, NULL, tr);
-    rs_trace_describe_hit(tr, &first, color);
-    char *text = rs_trace_print(tr);
-    rs_t_dump(text);
-    cJSON *doc = cJSON_Parse(text);
-    assert_non_null(doc);
-    free(text);
-    rs_trace_destroy(tr);
+    cJSON *doc = rs_t_trace_pixel(scene, accel, &opt, 0, 0);
     rs_accel_destroy(accel);
     rs_scene_destroy(scene);
     return doc;
