@@ -129,30 +129,20 @@ static int emit_text(const rs_cli *c, char *text)
     if (c->html != NULL && !rs_html_write(c->html, text, &err)) status = fail(&err);
     const bool to_stdout = (c->output == NULL || strcmp(c->output, "-") == 0) && !(c->html != NULL && c->output == NULL);
     if (status == 0 && (to_stdout || c->output != NULL)) {
+        /* The newline goes onto the text's own buffer (grown in place, as a large
+         * block can be): a copy would hold a long trace in memory twice. */
         size_t len = strlen(text);
-        char *with_newline = malloc(len + 2);
+        char *with_newline = realloc(text, len + 2);
         if (with_newline == NULL) {
             status = 1;
         } else {
-            memcpy(with_newline, text, len);
-            memcpy(with_newline + len, "\n", 2);
-            if (!rs_write_text_file(to_stdout ? "-" : c->output, with_newline, &err)) status = fail(&err);
-            free(with_newline);
+            text = with_newline;
+            memcpy(text + len, "\n", 2);
+            if (!rs_write_text_file(to_stdout ? "-" : c->output, text, &err)) status = fail(&err);
         }
     }
     free(text);
     return status;
-}
-
-static int emit_trace(const rs_cli *c, rs_trace *tr)
-{
-    char *text = rs_trace_print(tr);
-    rs_trace_destroy(tr);
-    if (text == NULL) {
-        fputs(_("raystep: out of memory printing the trace\n"), stderr);
-        return 1;
-    }
-    return emit_text(c, text);
 }
 
 /* The trace document itself comes from rs_trace_pixel (trace_pixel.c), shared with serve. */
@@ -198,30 +188,13 @@ static int run_trace_all(const rs_cli *c, const rs_scene *scene)
     return status != 0 ? status : agree ? 0 : 1;
 }
 
-/* Point location: the descent to the cell holding --point, as a trace. */
+/* Point location: the descent to the cell holding --point, as a trace (rs_trace_locate). */
 static int run_locate(const rs_cli *c, const rs_scene *scene, const rs_accel *accel)
 {
     if (!c->have_point) return rs_cli_usage_error(c->command_name, "locate needs --point X,Y,Z");
-    rs_trace *tr = rs_trace_create(c->max_steps);
-    if (tr == NULL) {
-        fputs(_("raystep: out of memory\n"), stderr);
-        return 1;
-    }
-    rs_step *h = rs_trace_header(tr);
-    rs_step_str(h, "format", "raystep-trace");
-    rs_step_int(h, "version", 1);
-    rs_step_str(h, "scene", rs_cli_scene_name(c));
-    rs_step_str(h, "mode", "locate");
-    rs_step_vec(h, "point", c->point);
-    rs_step_str(h, "accel", rs_accel_kind_name(rs_accel_get_kind(accel)));
-    rs_trace_describe_scene(tr, scene);
-    rs_accel_describe(accel, rs_step_obj(h, "accel_info"));
     rs_error err = {0};
-    if (rs_accel_locate(accel, c->point, rs_step_obj(rs_trace_footer(tr), "cell"), tr, &err) == -2) {
-        rs_trace_destroy(tr);
-        return fail(&err);
-    }
-    return emit_trace(c, tr);
+    char *text = rs_trace_locate(scene, accel, rs_cli_scene_name(c), c->point, c->max_steps, &err);
+    return text != NULL ? emit_text(c, text) : fail(&err);
 }
 
 int main(int argc, char **argv)
