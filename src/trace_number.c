@@ -91,9 +91,12 @@ static bool format_exact(double v, char *buf)
     const int s = -e;
     if (s >= 127) return false;
     const u128 frac_mask = ((u128)1 << s) - 1, half = (u128)1 << (s - 1);
-    /* X: the decimal exponent of |v|'s first digit, 10^X ≤ |v| < 10^(X+1). log10
-     * gives it to within one; the exact comparison below settles it. */
-    int X = (int)floor(log10(fabs(v)));
+    /* X: the decimal exponent of |v|'s first digit, 10^X ≤ |v| < 10^(X+1). From the
+     * binary exponent, 2^b ≤ |v| < 2^(b+1): X is floor(b·log10 2) or one more
+     * (78913 / 2^18 is log10 2 to six digits, exact enough for |b| < 1100); the
+     * exact comparison below settles which. */
+    const int b = biased - 1023;
+    int X = b >= 0 ? (b * 78913) >> 18 : -((-b * 78913 + (1 << 18) - 1) >> 18);
     for (int P = 15; P <= 17; P++) {
         int k = P - 1 - X;
         if (k < 0 || k > 22) return false;
