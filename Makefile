@@ -19,9 +19,11 @@ WARN   := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototype
 CFLAGS_ALL := -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(OPT) -g $(PKG_CFLAGS) $(EXTRA_CFLAGS)
 LDLIBS_ALL := $(PKG_LIBS) -lm -lpthread
 
+# float-cast-overflow (a double out of an integer's range, or NaN, converted to it) is
+# not part of gcc's "undefined" group, so it is named on its own.
 ifeq ($(SANITIZE),1)
-CFLAGS_ALL += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
-LDFLAGS_ALL += -fsanitize=address,undefined
+CFLAGS_ALL += -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer -fno-sanitize-recover=all
+LDFLAGS_ALL += -fsanitize=address,undefined,float-cast-overflow
 endif
 
 LIB_SRC  := $(filter-out src/main.c,$(wildcard src/*.c src/shapes/*.c src/accel/*.c))

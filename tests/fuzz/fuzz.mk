@@ -14,7 +14,7 @@ FUZZ_RUNS    ?=
 FUZZ_SEED    ?= 1
 FUZZ_BUILD   ?= build/fuzz
 FUZZ_CC      ?= clang
-FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+FUZZ_SAN     := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
 # Per target: libFuzzer's options (the dictionary, the longest input).
 FUZZ_OPTS_scene   := -dict=tests/fuzz/json.dict -max_len=8192
 FUZZ_OPTS_obj     := -dict=tests/fuzz/obj.dict -max_len=4096
