@@ -5,7 +5,10 @@
  *   (a) in a test step with hit false, no cut section of the tested object meets the
  *       drawn ray; with hit true, the drawn ray meets it at the drawn hit point;
  *   (b) no two labels' boxes overlap;
- *   (c) no inset covers the hit point or the tested object's centre.
+ *   (c) no inset covers the hit point or the tested object's centre;
+ *   (d) in any view (the ray plane and the top view), an outline marked
+ *       data-section="projected" (a shape the drawing plane does not cut) is drawn
+ *       dashed, never solid like a cut section.
  * The drawing says what it draws through data-object, data-section ("cut" or
  * "projected"), data-role="ray" (with data-seg, the stretch drawn) and
  * data-role="label". Each check's violations are counted and printed (the count
@@ -99,7 +102,7 @@ function generatedTraces() {
 function checkSteps(kinds) {
   const p = window.RS.app.player;
   const svg = document.querySelector('svg.rs-diagram');
-  const out = {a: [], b: [], c: [], steps: 0, tests: 0};
+  const out = {a: [], b: [], c: [], d: [], steps: 0, tests: 0};
   const inInset = (e) => !!e.closest('.rs-inset');
   const seg = (e) => (e.getAttribute('data-seg') || '').split(' ').map(Number);
   const dist2 = (p, a, b) => {
@@ -173,6 +176,13 @@ function checkSteps(kinds) {
         if (ox > 1.5 && oy > 1.5) out.b.push(i + ': "' + labels[u].e.textContent + '" / "' + labels[v].e.textContent + '"');
       }
     }
+    /* (d) projected outlines, the context's and the step's, are dashed. */
+    document.querySelectorAll('svg.rs-diagram [data-section="projected"], svg.rs-diagram-context [data-section="projected"]').forEach((e) => {
+      if (e.closest('.rs-under-focus, .rs-collapsed')) return;
+      const cs = getComputedStyle(e);
+      if (cs.display === 'none' || cs.visibility === 'hidden' || cs.stroke === 'none' || parseFloat(cs.strokeWidth) === 0) return;
+      if (cs.strokeDasharray === 'none' || cs.strokeDasharray === '') out.d.push(i + ': object ' + e.getAttribute('data-object') + ' projected but drawn solid (' + e.tagName + ')');
+    });
     if (kinds.indexOf(step.kind) < 0 || typeof step.object !== 'number') continue;
     out.tests++;
     /* (c) insets over the hit point or the object's centre. */
@@ -208,26 +218,27 @@ function checkSteps(kinds) {
   return out;
 }
 
-async function walk(traces, tag) {
+async function walk(traces, tag, mode) {
   const site = H.site(traces.map((t) => ({file: t.file.replace(/[^\w.-]/g, '_'), trace: t.trace})), tag);
   const {page, errors, context} = await H.newPage(browser);
   await page.goto(site.url);
   await page.evaluate(() => window.RS.app.player.setLang('en'));
   /* RS_TRUTH_MODE=camera measures the lecture's camera plane for every step (the
    * drawing before the test planes); the default is the viewer's own choice. */
-  if (process.env.RS_TRUTH_MODE) await page.evaluate((m) => window.RS.app.player.setMode(m), process.env.RS_TRUTH_MODE);
-  const total = {a: [], b: [], c: [], steps: 0, tests: 0};
+  const m = mode || process.env.RS_TRUTH_MODE;
+  if (m) await page.evaluate((m) => window.RS.app.player.setMode(m), m);
+  const total = {a: [], b: [], c: [], d: [], steps: 0, tests: 0};
   for (let k = 0; k < traces.length; k++) {
     await page.evaluate((k) => window.RS.app.player.openLesson(k), k);
     const r = await page.evaluate(checkSteps, TEST_KINDS);
-    for (const key of ['a', 'b', 'c']) total[key].push(...r[key].map((m) => traces[k].file + ' #' + m));
+    for (const key of ['a', 'b', 'c', 'd']) total[key].push(...r[key].map((m) => traces[k].file + ' #' + m));
     total.steps += r.steps;
     total.tests += r.tests;
   }
   await context.close();
   assert.deepEqual(errors, []);
-  console.log(`# ${tag}: ${total.steps} steps (${total.tests} tests): (a) ${total.a.length}, (b) ${total.b.length}, (c) ${total.c.length} violations`);
-  for (const key of ['a', 'b', 'c']) total[key].slice(0, 8).forEach((m) => console.log(`#   (${key}) ${m}`));
+  console.log(`# ${tag}: ${total.steps} steps (${total.tests} tests): (a) ${total.a.length}, (b) ${total.b.length}, (c) ${total.c.length}, (d) ${total.d.length} violations`);
+  for (const key of ['a', 'b', 'c', 'd']) total[key].slice(0, 8).forEach((m) => console.log(`#   (${key}) ${m}`));
   return total;
 }
 
@@ -239,6 +250,7 @@ test('generated scenes: every step tells the truth (a), labels apart (b), insets
   assert.deepEqual(t.a, [], '(a) a miss drawn as a hit or a hit off its point');
   assert.deepEqual(t.b, [], '(b) overlapping labels');
   assert.deepEqual(t.c, [], '(c) an inset over the subject');
+  assert.deepEqual(t.d, [], '(d) a projected outline drawn solid');
 });
 
 test('lesson traces: every step tells the truth (a), labels apart (b), insets clear (c)', async () => {
@@ -248,4 +260,12 @@ test('lesson traces: every step tells the truth (a), labels apart (b), insets cl
   assert.deepEqual(t.a, [], '(a) a miss drawn as a hit or a hit off its point');
   assert.deepEqual(t.b, [], '(b) overlapping labels');
   assert.deepEqual(t.c, [], '(c) an inset over the subject');
+  assert.deepEqual(t.d, [], '(d) a projected outline drawn solid');
+});
+
+/* The top view cuts nothing: every outline in it is a projection, and must look like one. */
+test('lesson traces, top view: projected outlines are dashed (d)', async () => {
+  const traces = H.allTraces().filter((t) => t.dir !== H.FIXTURES && t.trace.mode !== 'locate');
+  const t = await walk(traces, 'lessons-top', 'top');
+  assert.deepEqual(t.d, [], '(d) a projected outline drawn solid');
 });

@@ -206,8 +206,22 @@
       var projected = view.mode === 'top' || /rs-projected|rs-mesh-tris|rs-mesh-bounds/.test(cls) || e.closest && e.closest('.rs-projected');
       e.setAttribute('data-object', String(id));
       e.setAttribute('data-section', projected ? 'projected' : 'cut');
+      /* A shape the plane does not cut is never drawn as cut: its outline is dashed. */
+      if (projected && !/(^|\s)rs-projected(\s|$)/.test(cls)) e.setAttribute('class', cls + ' rs-projected');
     }
+    var focus = node.querySelectorAll('.rs-focus');
+    if (/(^|\s)rs-focus(\s|$)/.test(node.getAttribute('class') || '')) labelProjected(node, view);
+    for (var k = 0; k < focus.length; k++) labelProjected(focus[k], view);
     return node;
+  }
+
+  /* The focused object's name says when its outline is only a projection. */
+  function labelProjected(node, view) {
+    if (!node || !node.querySelector || !node.querySelector('[data-section="projected"]')) return;
+    if (node.querySelector('[data-section="cut"]')) return;
+    var label = node.querySelector('.rs-label-obj');
+    var suffix = ' (' + tr(view, 'view.projected') + ')';
+    if (label && label.textContent.slice(-suffix.length) !== suffix) label.textContent += suffix;
   }
 
   /* One object of the scene, drawn by its type's drawer (or the generic one). */
@@ -264,11 +278,14 @@
     var og = S.g('rs-objects');
     /* Past a few hundred objects names would only be noise: the focused one keeps its own. */
     var quiet = objects.length > 300 ? ' rs-unlabelled' : '';
+    /* Objects crowded into one grid cell are named once, per cell. */
+    var groups = !quiet && RS.draw.cellGroups ? RS.draw.cellGroups(view) : null;
     for (var i = 0; i < objects.length && i < 20000; i++) {
-      var n = object(view, objects[i], quiet);
+      var n = object(view, objects[i], quiet || (groups && objects[i] && groups.hide[objects[i].id] ? ' rs-unlabelled' : ''));
       if (n) og.appendChild(n);
     }
     g.appendChild(og);
+    if (groups) g.appendChild(groups.node);
     var lights = (view.trace && view.trace.lights) || [];
     for (var j = 0; j < lights.length; j++) {
       var lg = lightGlyph(view, lights[j], tr(view, 'view.light') + ' ' + (lights[j].id !== undefined ? lights[j].id : j));

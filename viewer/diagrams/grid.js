@@ -176,6 +176,49 @@
     return s.decision === undefined ? '' : String(s.decision);
   }
 
+  /* ---- crowded cells ------------------------------------------------------- */
+
+  /* Lesson 16's coarse grid holds a dozen marbles per cell: their names, one each on a
+   * short leader, hide the walk. Objects sharing a cell (by the centre of their bounds)
+   * with GROUP_MIN − 1 others get one label for the cell, "cell (i,j,k): 12 objects",
+   * the names in its tooltip. Returns {hide: {id: true}, node} or null. */
+  var GROUP_MIN = 4;
+  var GROUP_TEXT = {pt: 'célula ({c}): {n} objetos', en: 'cell ({c}): {n} objects'};
+  function cellGroups(view) {
+    var trace = view.trace || {}, info = trace.accel_info || {};
+    if (trace.accel !== 'grid') return null;
+    var lo = G.vec(info.min), size = G.vec(info.cell_size), res = ints(info.resolution);
+    if (!G.finite(lo) || !G.finite(size) || !res) return null;
+    var cells = {}, keys = [];
+    arr(trace.objects).forEach(function (o) {
+      var b = o && o.bounds, bl = b && G.vec(b.min), bh = b && G.vec(b.max);
+      if (!G.finite(bl) || !G.finite(bh)) return;   /* an unbounded plane lies in no one cell */
+      var C = G.scale(G.add(bl, bh), 0.5);
+      var c = [0, 1, 2].map(function (a) { return Math.max(0, Math.min(res[a] - 1, Math.floor((C[a] - lo[a]) / size[a]))); });
+      var key = c.join(',');
+      if (!cells[key]) { cells[key] = []; keys.push(key); }
+      cells[key].push({obj: o, C: C});
+    });
+    var hide = {}, g = S.g('rs-cell-groups');
+    keys.forEach(function (key) {
+      var list = cells[key];
+      if (list.length < GROUP_MIN) return;
+      var x = 0, y = Infinity;
+      list.forEach(function (e) {
+        hide[e.obj.id] = true;
+        var q = view.pt(e.C);
+        x += q[0] / list.length;
+        y = Math.min(y, q[1]);
+      });
+      var text = (GROUP_TEXT[view.lang] || GROUP_TEXT.en).replace('{c}', key).replace('{n}', String(list.length));
+      var names = list.map(function (e) { return D.objectName(view, e.obj.id); }).join(', ');
+      var cg = S.g('rs-cell-group', [S.text([x, y - 14], text, 'rs-label rs-label-obj rs-label-group', {'text-anchor': 'middle'})], {'data-cell': key});
+      g.appendChild(S.title(cg, names));
+    });
+    return {hide: hide, node: g};
+  }
+
+  D.cellGroups = cellGroups;
   D.walkOf = walkOf;
   D.accelInfo = accelInfo;
   D.barSide = barSide;

@@ -26,8 +26,8 @@
     if (name) {
       var RL = sec && /rs-focus/.test(cls || '') ? Math.max(R, view.len(r)) : R;
       var p = [sc[0] + RL * 0.71 + 4, sc[1] - RL * 0.71 - 4];
-      /* An outline the plane does not cut says so. */
-      g.appendChild(S.text(p, projected && /rs-focus/.test(cls || '') ? name + ' (' + RS.i18n.t('view.projected', view.lang) + ')' : name, 'rs-label rs-label-obj'));
+      /* An outline the plane does not cut says so (D.tagOutlines adds "projected"). */
+      g.appendChild(S.text(p, name, 'rs-label rs-label-obj'));
     }
     return g;
   }
