@@ -105,7 +105,7 @@
     var b = S.g('rs-inset-toggle', null, {role: 'button', tabindex: '0', 'data-inset-key': key,
       'aria-label': RS.i18n.t(collapsed ? 'view.inset.show' : 'view.inset.hide', view.lang)});
     b.appendChild(S.rect(w - 26, 6, 18, 18, 'rs-inset-toggle-box', {rx: 4, ry: 4}));
-    var t = S.text([w - 17, 19.5], collapsed ? '+' : '\u2212', 'rs-inset-toggle-glyph', {'text-anchor': 'middle'});
+    var t = S.text([w - 17, 19.5], collapsed ? '+' : '−', 'rs-inset-toggle-glyph', {'text-anchor': 'middle'});
     b.appendChild(t);
     S.title(b, RS.i18n.t(collapsed ? 'view.inset.show' : 'view.inset.hide', view.lang) + ' (I)');
     var fire = function (ev) { ev.stopPropagation(); ev.preventDefault(); onToggle(key); };
@@ -243,7 +243,7 @@
         if (anchor === 'end' || anchor === 'middle') return;   /* those grow to the left: they do not run over */
         while (text.length > 1 && c.getBoundingClientRect().right > right) {
           text = text.slice(0, -1);
-          c.textContent = text + '\u2026';
+          c.textContent = text + '…';
         }
         S.title(c, full);
       });

@@ -9,12 +9,10 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
 
   var MAX_FAINT = 400;
 
-  function tr(view, key) { return RS.i18n.t(key, view.lang); }
+  var tr = D.tr;
 
   /* The batch a bounds step belongs to: {tests: [step], sort: step|null, visits: [step]},
    * with the visits up to and including this step. */
@@ -116,7 +114,7 @@
       var o = order[k], v = byObj[o];
       var status = '', cls = '';
       if (v && v === current) { status = v.decision === 'break' ? 'break' : tr(view, 'word.search'); cls = 'rs-row-now' + (v.decision === 'break' ? ' rs-row-break' : ''); }
-      else if (v && v.decision === 'search') { status = '\u2713 ' + tr(view, 'word.searched'); }
+      else if (v && v.decision === 'search') { status = '✓ ' + tr(view, 'word.searched'); }
       else if (v && v.decision === 'break') { status = 'break'; cls = 'rs-row-break'; seenBreak = true; }
       else if (broke || seenBreak) { status = tr(view, 'word.skipped'); cls = 'rs-row-off'; }
       else if (current) { status = ''; cls = 'rs-row-later'; }
@@ -128,7 +126,7 @@
     box.g.appendChild(S.text([30, 38], tr(view, 'word.object'), 'rs-caption'));
     box.g.appendChild(S.text([178, 38], 'bv_t', 'rs-caption', {'text-anchor': 'end'}));
     var y = D.table(box.g, 12, 56, 246, [{x: 0}, {x: 18, cls: 'rs-tcell-name'}, {x: 166, anchor: 'end'}, {x: 246, anchor: 'end'}], rows, 17);
-    if (extra) box.g.appendChild(S.text([12, y], '\u2026 ' + order.length + ' ' + tr(view, 'word.volumes'), 'rs-caption'));
+    if (extra) box.g.appendChild(S.text([12, y], '… ' + order.length + ' ' + tr(view, 'word.volumes'), 'rs-caption'));
     return box;
   }
 
@@ -165,7 +163,7 @@
     else if (step.volume === 'box') out.push(f(ctx.t('word.volume.box') + ' {name}:  {min} .. {max}', v));
     else out.push(f(ctx.t('word.volume.unbounded') + ' {name}', v));
     if (step.volume === 'unbounded') out.push({node: f('bv_t = {bv_t}: ' + ctx.t('word.always'), v), tone: 'note'});
-    else if (step.hit) out.push({node: f('bv_t = {bv_t}  \u2192  ' + ctx.t('word.candidate.volume'), v), tone: 'hit'});
+    else if (step.hit) out.push({node: f('bv_t = {bv_t}  →  ' + ctx.t('word.candidate.volume'), v), tone: 'hit'});
     else out.push({node: f(ctx.t('word.volume.miss'), v), tone: 'miss'});
     return out;
   };
@@ -193,7 +191,7 @@
     var f = F.formula, out = [];
     var order = Array.isArray(step.order) ? step.order : [], bv = Array.isArray(step.bv_t) ? step.bv_t : [];
     var parts = order.slice(0, 16).map(function (o, k) { return ctx.objectName(o) + ' (' + F.num(bv[k]) + ')'; });
-    out.push(f(ctx.t('word.sorted') + ':  ' + parts.join('  <  ') + (order.length > 16 ? '  \u2026' : ''), step));
+    out.push(f(ctx.t('word.sorted') + ':  ' + parts.join('  <  ') + (order.length > 16 ? '  …' : ''), step));
     out.push(f(ctx.t('word.sorted.then'), step));
     return out;
   };
@@ -235,11 +233,11 @@
     g.appendChild(card.g);
     /* min_t and bv_t side by side, with the decision. */
     var cmp = D.inset(view, 270, 80, tr(view, 'view.bounds.decision'), card.h + 10);
-    var sym = broke ? '<' : (isFinite(minT) ? '\u2265' : '= \u221e \u2265');
+    var sym = broke ? '<' : (isFinite(minT) ? '≥' : '= ∞ ≥');
     cmp.g.appendChild(S.text([12, 46], 'min_t = ' + F.num(minT), 'rs-cmp rs-cmp-min'));
     cmp.g.appendChild(S.text([135, 46], sym, 'rs-cmp rs-cmp-op', {'text-anchor': 'middle'}));
     cmp.g.appendChild(S.text([258, 46], 'bv_t = ' + F.num(t), 'rs-cmp rs-cmp-bv', {'text-anchor': 'end'}));
-    cmp.g.appendChild(S.text([135, 68], broke ? '\u2192 break' : '\u2192 ' + tr(view, 'word.search') + ' ' + D.objectName(view, step.object), 'rs-cmp-decision' + (broke ? ' rs-miss-text' : ' rs-hit-text'), {'text-anchor': 'middle'}));
+    cmp.g.appendChild(S.text([135, 68], broke ? '→ break' : '→ ' + tr(view, 'word.search') + ' ' + D.objectName(view, step.object), 'rs-cmp-decision' + (broke ? ' rs-miss-text' : ' rs-hit-text'), {'text-anchor': 'middle'}));
     g.appendChild(cmp.g);
     return g;
   };
@@ -248,8 +246,8 @@
     var f = F.formula, out = [];
     var v = Object.assign({}, step, {name: {text: ctx.objectName(step.object)}});
     out.push(f('if (min\\_t < bv\\_t[i]) break;     min\\_t = {min_t},  bv\\_t[i] = {bv_t}  ({name})', v));
-    if (step.decision === 'break') out.push({node: f('{min_t} < {bv_t}  \u2192  break: ' + ctx.t('word.break.why'), v), tone: 'miss'});
-    else out.push({node: f('{min_t} \u2265 {bv_t}  \u2192  ' + ctx.t('word.search.contents') + ' {name}', v), tone: 'hit'});
+    if (step.decision === 'break') out.push({node: f('{min_t} < {bv_t}  →  break: ' + ctx.t('word.break.why'), v), tone: 'miss'});
+    else out.push({node: f('{min_t} ≥ {bv_t}  →  ' + ctx.t('word.search.contents') + ' {name}', v), tone: 'hit'});
     return out;
   };
 })(window.RS = window.RS || {});

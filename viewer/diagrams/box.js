@@ -8,13 +8,10 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
-  RS.shapes = RS.shapes || {};
 
   var AXES = {x: 0, y: 1, z: 2};
 
-  function tr(view, key) { return RS.i18n.t(key, view.lang); }
+  var tr = D.tr;
 
   function drawBox(view, lo, hi, name, cls) {
     var g = S.g('rs-obj rs-obj-box ' + (cls || ''));
@@ -87,7 +84,7 @@
       var cls = k === chosenIdx ? 'rs-root-chosen' : fc.inside ? 'rs-root' : 'rs-root rs-missed';
       if (fc.front === false) cls += ' rs-far';
       if (tk < 0) g.appendChild(D.segment(view, P0, P, 'rs-behind'));
-      g.appendChild(D.point(view, P, faceName(fc) + (fc.inside ? ' \u2713' : ' \u2717'), cls, up ? -16 : 8, up ? -12 : 19, k === chosenIdx ? 5.5 : 4.5));
+      g.appendChild(D.point(view, P, faceName(fc) + (fc.inside ? ' ✓' : ' ✗'), cls, up ? -16 : 8, up ? -12 : 19, k === chosenIdx ? 5.5 : 4.5));
     });
     if (chosenIdx >= 0) {
       var fc = faces[chosenIdx], Pc = G.vec(fc.P) || G.rayAt(P0, V, t);
@@ -105,13 +102,13 @@
         far = true;
         rows.push({cells: [tr(view, 'word.farfaces')], cls: 'rs-row-head'});
       }
-      var mark = k === chosenIdx ? '\u2713 ' + tr(view, 'word.nearest') : fc.inside ? '\u2713' : '\u2717';
+      var mark = k === chosenIdx ? '✓ ' + tr(view, 'word.nearest') : fc.inside ? '✓' : '✗';
       rows.push({cells: [faceName(fc), F.num(fc.VdotN, 3), F.num(fc.t, 4), mark],
                  cls: k === chosenIdx ? 'rs-row-now rs-row-hit' : (fc.inside ? '' : 'rs-row-off')});
     });
     var box = D.inset(view, 250, 44 + rows.length * 17, tr(view, 'view.box.faces'));
     box.g.appendChild(S.text([12, 38], tr(view, 'word.face'), 'rs-caption'));
-    box.g.appendChild(S.text([104, 38], 'V\u00b7N', 'rs-caption', {'text-anchor': 'end'}));
+    box.g.appendChild(S.text([104, 38], 'V·N', 'rs-caption', {'text-anchor': 'end'}));
     box.g.appendChild(S.text([166, 38], 't', 'rs-caption', {'text-anchor': 'end'}));
     box.g.appendChild(S.text([238, 38], tr(view, 'word.insideface'), 'rs-caption', {'text-anchor': 'end'}));
     D.table(box.g, 12, 56, 226, [{x: 0}, {x: 92, anchor: 'end'}, {x: 154, anchor: 'end'}, {x: 226, anchor: 'end'}], rows, 17);
@@ -127,7 +124,7 @@
       var parts = front.map(function (fc) {
         var a = AXES[fc.axis];
         var sign = V && V[a] < 0 ? '< 0' : '> 0';
-        return 'V_' + fc.axis + ' ' + sign + ' \u2192 ' + fc.axis + ' = ' + fc.side;
+        return 'V_' + fc.axis + ' ' + sign + ' → ' + fc.axis + ' = ' + fc.side;
       });
       out.push(f(ctx.t('word.frontfaces') + ':  ' + parts.join(',  '), step));
     }
@@ -140,16 +137,16 @@
       var N = G.vec(fc.plane && fc.plane.N);
       var v = Object.assign({}, fc, {d: fc.plane && fc.plane.d, P0dotN: P0 && N ? G.dot(P0, N) : null});
       if (fc.t === null || fc.t === undefined) {
-        out.push({node: f(fc.axis + ' = ' + fc.side + ':  V\u00b7N = 0, ' + ctx.t('word.parallel.face'), v), tone: 'bad'});
+        out.push({node: f(fc.axis + ' = ' + fc.side + ':  V·N = 0, ' + ctx.t('word.parallel.face'), v), tone: 'bad'});
         return;
       }
-      var line = fc.axis + ' = ' + fc.side + ':  t = \u2212(P_0\u00b7N + d) / (V\u00b7N) = \u2212({P0dotN} + {d}) / {VdotN} = {t},  P = {P}  ' +
-        (fc.inside ? '\u2713 ' + ctx.t('res.inside') : '\u2717 ' + ctx.t('res.outside'));
+      var line = fc.axis + ' = ' + fc.side + ':  t = −(P_0·N + d) / (V·N) = −({P0dotN} + {d}) / {VdotN} = {t},  P = {P}  ' +
+        (fc.inside ? '✓ ' + ctx.t('res.inside') : '✗ ' + ctx.t('res.outside'));
       out.push({node: f(line, v), tone: fc.inside ? 'ok' : 'bad'});
     });
     var v2 = {name: {text: ctx.objectName(step.object)}, t: step.t, part: {text: step.part ? String(step.part) : ''}};
-    if (step.hit) out.push({node: f('\u2192  t = {t}: ' + ctx.t('res.hit') + ' {name}, ' + ctx.t('word.face') + ' {part}', v2), tone: 'hit'});
-    else out.push({node: f('\u2192  ' + ctx.t('res.miss') + ' {name}', v2), tone: 'miss'});
+    if (step.hit) out.push({node: f('→  t = {t}: ' + ctx.t('res.hit') + ' {name}, ' + ctx.t('word.face') + ' {part}', v2), tone: 'hit'});
+    else out.push({node: f('→  ' + ctx.t('res.miss') + ' {name}', v2), tone: 'miss'});
     return out;
   };
 })(window.RS = window.RS || {});

@@ -13,12 +13,10 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
 
   var MAX_PLANES = 300, MAX_BARS = 6;
 
-  function tr(view, key) { return RS.i18n.t(key, view.lang); }
+  var tr = D.tr;
   function arr(v) { return Array.isArray(v) ? v : []; }
 
   /* The root cell: a root-miss step's box, the accelerator's, else the bounded objects'. */
@@ -96,15 +94,7 @@
     return {list: list, from: from, splits: splits, cell: cell, ancestors: ancestors};
   }
 
-  function polyPath(view, poly, cls, attrs) {
-    if (!poly || poly.length < 3) return null;
-    return S.poly(poly.map(function (p) { return view.s2(p); }), true, cls, attrs);
-  }
-  function centroid(poly) {
-    var x = 0, y = 0;
-    poly.forEach(function (p) { x += p[0]; y += p[1]; });
-    return [x / poly.length, y / poly.length];
-  }
+  var polyPath = D.polyPath, centroid = D.centroid;
 
   /* The split plane of an interior step, inside its node's cell (SVG px), or null. */
   function planeSeg(view, tree, s) {
@@ -242,7 +232,7 @@
     for (var i = first; i < anc.length; i++) {
       var a = anc[i], s = a.step;
       rows.push({cells: ['d' + s.depth, String(s.node), '[' + F.num(s.min, 3) + ', ' + F.num(s.max, 3) + ']', String(s.decision || ''),
-        (a.near ? tr(view, 'word.near') : tr(view, 'word.far')) + ' \u2192 ' + (a.near ? s.near_child : s.far_child)], cls: 'rs-row-anc'});
+        (a.near ? tr(view, 'word.near') : tr(view, 'word.far')) + ' → ' + (a.near ? s.near_child : s.far_child)], cls: 'rs-row-anc'});
     }
     var status = step.pruned ? tr(view, 'word.pruned') : step.leaf ? tr(view, 'word.leaf') : String(step.decision || '');
     rows.push({cells: ['d' + step.depth, String(step.node), '[' + F.num(step.min, 3) + ', ' + F.num(step.max, 3) + ']', status, ''],
@@ -255,17 +245,17 @@
     box.g.appendChild(S.text([82, 38], tr(view, 'word.node'), 'rs-caption', {'text-anchor': 'end'}));
     box.g.appendChild(S.text([90, 38], '[min, max]', 'rs-caption'));
     var y = 54;
-    if (first > 0) { box.g.appendChild(S.text([12, y], '\u2026 ' + first + ' ' + tr(view, 'word.earlier'), 'rs-caption')); y += 16; }
+    if (first > 0) { box.g.appendChild(S.text([12, y], '… ' + first + ' ' + tr(view, 'word.earlier'), 'rs-caption')); y += 16; }
     y = D.table(box.g, 12, y, W - 24, [{x: 0, cls: 'rs-tcell-depth'}, {x: 70, anchor: 'end'}, {x: 78}, {x: 184}, {x: 224}], rows, 16);
     if (step.leaf === false) {
-      var dec = D.cardLine(box.g, 12, y + 6, ['dist = ', [F.num(step.dist), 'rs-card-val rs-bsp-dist-val'], '  \u2192  ', [tr(view, 'word.bsp.' + step.decision), 'rs-card-decision rs-decision-' + String(step.decision)]]);
+      var dec = D.cardLine(box.g, 12, y + 6, ['dist = ', [F.num(step.dist), 'rs-card-val rs-bsp-dist-val'], '  →  ', [tr(view, 'word.bsp.' + step.decision), 'rs-card-decision rs-decision-' + String(step.decision)]]);
       dec.setAttribute('data-decision', String(step.decision));
     } else if (step.pruned) {
-      D.cardLine(box.g, 12, y + 6, ['min = ', [F.num(step.min), 'rs-card-val'], ' \u2265 min_t = ', [F.num(step.min_t), 'rs-card-min'], '  \u2192  ', [tr(view, 'word.pruned'), 'rs-card-decision rs-decision-pruned']]);
+      D.cardLine(box.g, 12, y + 6, ['min = ', [F.num(step.min), 'rs-card-val'], ' ≥ min_t = ', [F.num(step.min_t), 'rs-card-min'], '  →  ', [tr(view, 'word.pruned'), 'rs-card-decision rs-decision-pruned']]);
     } else {
       y = D.chips(box.g, 12, y + 6, W - 24, arr(step.prims), 'rs-chip-tested', step.closest, tr(view, 'word.prims'));
-      D.cardLine(box.g, 12, y + 2, ['min_t: ', [F.num(step.min_t_before), 'rs-card-val'], ' \u2192 ', [F.num(step.min_t), 'rs-card-min'],
-        '  ' + tr(view, 'word.closestprim') + ' ', [step.closest === null || step.closest === undefined ? '\u2014' : String(step.closest), 'rs-card-val']]);
+      D.cardLine(box.g, 12, y + 2, ['min_t: ', [F.num(step.min_t_before), 'rs-card-val'], ' → ', [F.num(step.min_t), 'rs-card-min'],
+        '  ' + tr(view, 'word.closestprim') + ' ', [step.closest === null || step.closest === undefined ? '—' : String(step.closest), 'rs-card-val']]);
     }
     return box.g;
   }
@@ -275,27 +265,27 @@
     if (step.hit === false) { out.push({node: f(ctx.t('word.bsp.rootmiss'), step), tone: 'miss'}); return out; }
     if (step.pruned) {
       out.push(f(ctx.t('word.node') + ' {node}, ' + ctx.t('word.depth') + ' {depth}:  [min, max] = [{min}, {max}]', step));
-      out.push({node: f('min = {min} \u2265 min\\_t = {min_t}  \u2192  ' + ctx.t('word.bsp.prune.why'), step), tone: 'miss'});
+      out.push({node: f('min = {min} ≥ min\\_t = {min_t}  →  ' + ctx.t('word.bsp.prune.why'), step), tone: 'miss'});
       return out;
     }
     if (step.leaf === true) {
       out.push(f(ctx.t('word.leaf') + ' {node}, ' + ctx.t('word.depth') + ' {depth}:  [min, max] = [{min}, {max}]', step));
       out.push({node: f(ctx.t('word.leaf.test') + ' ' + D.list(step.prims), step), tone: 'cur'});
-      out.push(f('min\\_t: {min_t_before} \u2192 {min_t}  (' + ctx.t('word.closestprim') + ' ' + D.lit(step.closest) + ')', step));
+      out.push(f('min\\_t: {min_t_before} → {min_t}  (' + ctx.t('word.closestprim') + ' ' + D.lit(step.closest) + ')', step));
       if (step.hit_in_cell) out.push({node: f(ctx.t('word.bsp.hitincell'), step), tone: 'hit'});
       return out;
     }
-    out.push(f(ctx.t('word.node') + ' {node}, ' + ctx.t('word.depth') + ' {depth}:  ' + ctx.t('word.plane') + ' P\u00b7N + d = 0,  N = {N},  d = {d};  [min, max] = [{min}, {max}]', step));
-    out.push({node: f('dist = \u2212(P_0\u00b7N + d) / (V\u00b7N) = \u2212{P0dotN_plus_d} / {VdotN} = {dist}', step), tone: 'cur'});
-    out.push(f('P_0\u00b7N + d = {P0dotN_plus_d}:  P_0 ' + ctx.t('word.bsp.onside') + ' ' + ctx.t('word.side.' + (step.near_side === 'positive' ? 'positive' : 'negative')) + '  \u2192  near\\_child = {near_child},  far\\_child = {far_child}', step));
+    out.push(f(ctx.t('word.node') + ' {node}, ' + ctx.t('word.depth') + ' {depth}:  ' + ctx.t('word.plane') + ' P·N + d = 0,  N = {N},  d = {d};  [min, max] = [{min}, {max}]', step));
+    out.push({node: f('dist = −(P_0·N + d) / (V·N) = −{P0dotN_plus_d} / {VdotN} = {dist}', step), tone: 'cur'});
+    out.push(f('P_0·N + d = {P0dotN_plus_d}:  P_0 ' + ctx.t('word.bsp.onside') + ' ' + ctx.t('word.side.' + (step.near_side === 'positive' ? 'positive' : 'negative')) + '  →  near\\_child = {near_child},  far\\_child = {far_child}', step));
     var dist = G.num(step.dist);
     if (step.decision === 'near') {
-      if (!(dist > 0)) out.push({node: f('dist = {dist} \u2264 0  \u2192  ' + ctx.t('word.bsp.near.behind'), step), tone: 'ok'});
-      else out.push({node: f('dist = {dist} > max = {max}  \u2192  ' + ctx.t('word.bsp.near.beyond'), step), tone: 'ok'});
+      if (!(dist > 0)) out.push({node: f('dist = {dist} ≤ 0  →  ' + ctx.t('word.bsp.near.behind'), step), tone: 'ok'});
+      else out.push({node: f('dist = {dist} > max = {max}  →  ' + ctx.t('word.bsp.near.beyond'), step), tone: 'ok'});
     } else if (step.decision === 'far') {
-      out.push({node: f('dist = {dist} < min = {min}  \u2192  ' + ctx.t('word.bsp.far.why'), step), tone: 'ok'});
+      out.push({node: f('dist = {dist} < min = {min}  →  ' + ctx.t('word.bsp.far.why'), step), tone: 'ok'});
     } else if (step.decision === 'both') {
-      out.push({node: f('min = {min} \u2264 dist = {dist} \u2264 max = {max}  \u2192  ' + ctx.t('word.bsp.both.why'), step), tone: 'ok'});
+      out.push({node: f('min = {min} ≤ dist = {dist} ≤ max = {max}  →  ' + ctx.t('word.bsp.both.why'), step), tone: 'ok'});
     }
     return out;
   };
@@ -303,6 +293,4 @@
   D.bspCut = cut;
   D.bspRootBox = rootBox;
   D.bspRootPoly = rootPoly;
-  D.polyPath = polyPath;
-  D.centroid = centroid;
 })(window.RS = window.RS || {});

@@ -7,12 +7,10 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
 
-  var MAX_BOXES = 600, DEPTH_COLOURS = 8;
+  var MAX_BOXES = 600;
 
-  function tr(view, key) { return RS.i18n.t(key, view.lang); }
+  var tr = D.tr;
 
   /* The bvh.node steps of this ray up to this one, in visit order. */
   function visited(step, ix) {
@@ -33,28 +31,7 @@
     list.forEach(function (s) { if (typeof s.depth === 'number' && s.depth > m) m = s.depth; });
     return m;
   }
-  function depthClass(depth, max) {
-    var k = max > 0 ? Math.round(Math.max(0, depth) / max * (DEPTH_COLOURS - 1)) : 0;
-    return 'rs-depth-' + Math.min(DEPTH_COLOURS - 1, k);
-  }
-
-  /* Bars beside the ray from t_entry to t_exit: the current node's interval (offset 0)
-   * and its children's (offset 1, 2, ...). */
-  function intervalBar(view, P0, V, t0, t1, offset, cls, label) {
-    var g = S.g('rs-interval ' + (cls || ''));
-    if (!isFinite(t0) || !isFinite(t1)) return g;
-    var a = view.pt(G.rayAt(P0, V, Math.max(0, t0))), b = view.pt(G.rayAt(P0, V, t1));
-    var d = view.dir2(V), l = Math.hypot(d[0], d[1]) || 1;
-    var nx = -d[1] / l, ny = d[0] / l;
-    if (ny < 0) { nx = -nx; ny = -ny; }   /* below the ray on screen */
-    var o = offset * 11;
-    var A = [a[0] + nx * o, a[1] + ny * o], B = [b[0] + nx * o, b[1] + ny * o];
-    g.appendChild(S.line(A, B, 'rs-interval-bar'));
-    g.appendChild(S.line([A[0] - nx * 4, A[1] - ny * 4], [A[0] + nx * 4, A[1] + ny * 4], 'rs-interval-end'));
-    g.appendChild(S.line([B[0] - nx * 4, B[1] - ny * 4], [B[0] + nx * 4, B[1] + ny * 4], 'rs-interval-end'));
-    if (label) g.appendChild(S.text([B[0] + 6, B[1] + 4], label, 'rs-label rs-label-small'));
-    return g;
-  }
+  var depthClass = D.depthClass, intervalBar = D.intervalBar, depthLegend = D.depthLegend;
 
   RS.diagrams['bvh.node'] = function (step, view) {
     var g = S.g('rs-step rs-step-bvh');
@@ -94,7 +71,7 @@
       cg.appendChild(S.poly(cb.pts, true, 'rs-bvh-outline'));
       var tl2 = D.topLeft(cb.pts), cx = cb.pts.map(function (p) { return p[0]; });
       if (Math.max.apply(null, cx) - Math.min.apply(null, cx) > 90) {
-        cg.appendChild(S.text([tl2[0] + 4, tl2[1] - 6], tr(view, 'word.node') + ' ' + step.node + (step.pruned ? ' \u00b7 ' + tr(view, 'word.pruned') : ''), 'rs-label rs-bvh-name'));
+        cg.appendChild(S.text([tl2[0] + 4, tl2[1] - 6], tr(view, 'word.node') + ' ' + step.node + (step.pruned ? ' · ' + tr(view, 'word.pruned') : ''), 'rs-label rs-bvh-name'));
       }
       g.appendChild(cg);
     }
@@ -124,7 +101,7 @@
     if (isFinite(minT)) g.appendChild(D.flag(view, r.P0, r.V, minT, ['min_t = ' + F.num(minT)], 'rs-flag-now'));
     else if (step.min_t !== undefined) {
       var end = view.rayRange(r.P0, r.V, 0, Infinity, 0);
-      if (end) g.appendChild(D.flag(view, r.P0, r.V, end[0] + (end[1] - end[0]) * 0.86, ['min_t = \u221e'], 'rs-flag-now rs-flag-inf'));
+      if (end) g.appendChild(D.flag(view, r.P0, r.V, end[0] + (end[1] - end[0]) * 0.86, ['min_t = ∞'], 'rs-flag-now rs-flag-inf'));
     }
     g.appendChild(visitCard(view, step, list, md));
     g.appendChild(depthLegend(view, md));
@@ -200,13 +177,13 @@
     for (var i = first; i < list.length; i++) {
       var s = list[i];
       var status = s.hit === false ? tr(view, 'res.miss') : s.pruned ? tr(view, 'word.pruned') : s.leaf ? tr(view, 'word.leaf') + (Array.isArray(s.prims) ? ' (' + s.prims.length + ')' : '') : tr(view, 'word.inner');
-      var iv = s.hit === false ? '\u2014' : '[' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']';
+      var iv = s.hit === false ? '—' : '[' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']';
       rows.push({cells: [String(i + 1), String(s.node), 'd' + (s.depth === undefined ? '?' : s.depth), iv, status],
                  cls: (s === step ? 'rs-row-now ' : '') + (s.pruned ? 'rs-row-off' : '') + ' ' + (s.pruned ? '' : depthClass(s.depth, md)), depth: s.depth});
     }
     var kids = Array.isArray(step.children) ? step.children : [];
     var kidRows = kids.map(function (c, k) {
-      return {cells: [(k + 1) + '.', String(c.node), '', c.hit ? '[' + F.num(c.t_entry, 3) + ', ' + F.num(c.t_exit, 3) + ']' : '\u2014', c.hit ? (k === 0 ? tr(view, 'word.nearer') : '') : '\u2717 ' + tr(view, 'res.miss')],
+      return {cells: [(k + 1) + '.', String(c.node), '', c.hit ? '[' + F.num(c.t_entry, 3) + ', ' + F.num(c.t_exit, 3) + ']' : '—', c.hit ? (k === 0 ? tr(view, 'word.nearer') : '') : '✗ ' + tr(view, 'res.miss')],
               cls: c.hit ? '' : 'rs-row-off'};
     });
     var h = 48 + (rows.length + (first > 0 ? 1 : 0)) * 16 + (kidRows.length ? 22 + kidRows.length * 16 : 0);
@@ -215,7 +192,7 @@
     box.g.appendChild(S.text([68, 38], tr(view, 'word.node'), 'rs-caption', {'text-anchor': 'end'}));
     box.g.appendChild(S.text([108, 38], '[t_entry, t_exit]', 'rs-caption'));
     var y = 54;
-    if (first > 0) { box.g.appendChild(S.text([12, y], '\u2026 ' + first + ' ' + tr(view, 'word.earlier'), 'rs-caption')); y += 16; }
+    if (first > 0) { box.g.appendChild(S.text([12, y], '… ' + first + ' ' + tr(view, 'word.earlier'), 'rs-caption')); y += 16; }
     var cols = [{x: 0}, {x: 56, anchor: 'end', cls: 'rs-tcell-node'}, {x: 62, cls: 'rs-tcell-depth'}, {x: 96}, {x: 258, anchor: 'end'}];
     y = D.table(box.g, 12, y, 258, cols, rows, 16);
     if (kidRows.length) {
@@ -225,44 +202,23 @@
     return box.g;
   }
 
-  /* The depth legend, bottom left: the colour ramp from the root to the deepest level. */
-  function depthLegend(view, md) {
-    var lg = S.g('rs-depth-legend');
-    var label = tr(view, 'word.depth'), pruned = tr(view, 'word.pruned');
-    var lx = 14, ly = view.height - 52, sw = 12;
-    var x = lx + label.length * 6.6 + 8;   /* past the label (11.5 px text) */
-    lg.appendChild(S.text([lx, ly], label, 'rs-caption'));
-    for (var k = 0; k < DEPTH_COLOURS; k++) lg.appendChild(S.rect(x + k * sw, ly - 8, sw, 9, 'rs-depth-swatch rs-depth-' + k));
-    x += DEPTH_COLOURS * sw + 6;
-    lg.appendChild(S.text([x, ly], '0 \u2192 ' + md, 'rs-caption'));
-    x += String(md).length * 6.6 + 34;
-    lg.appendChild(S.rect(x, ly - 8, 14, 9, 'rs-depth-swatch rs-depth-pruned'));
-    lg.appendChild(S.text([x + 18, ly], pruned, 'rs-caption'));
-    return lg;
-  }
-
-  /* Shared with the grid, octree and BSP diagrams (diagrams/grid.js and after). */
-  D.intervalBar = intervalBar;
-  D.depthClass = depthClass;
-  D.depthLegend = depthLegend;
-
   RS.formulas['bvh.node'] = function (step, ctx) {
     var f = F.formula, out = [];
     if (step.hit === false) { out.push({node: f(ctx.t('word.bvh.rootmiss'), step), tone: 'miss'}); return out; }
     out.push(f(ctx.t('word.node') + ' {node}, ' + ctx.t('word.depth') + ' {depth}:  ' + ctx.t('word.box') + ' {min} .. {max}', step));
     out.push(f('[t_{entry}, t_{exit}] = [{t_entry}, {t_exit}]', step));
     if (step.pruned) {
-      out.push({node: f('t_{entry} = {t_entry} > min\\_t = {min_t}  \u2192  ' + ctx.t('word.prune.why'), step), tone: 'miss'});
+      out.push({node: f('t_{entry} = {t_entry} > min\\_t = {min_t}  →  ' + ctx.t('word.prune.why'), step), tone: 'miss'});
       return out;
     }
-    out.push({node: f('t_{entry} = {t_entry} \u2264 min\\_t = {min_t}  \u2192  ' + ctx.t('word.visit'), step), tone: 'ok'});
+    out.push({node: f('t_{entry} = {t_entry} ≤ min\\_t = {min_t}  →  ' + ctx.t('word.visit'), step), tone: 'ok'});
     if (step.leaf) {
       var prims = Array.isArray(step.prims) ? step.prims : [];
       out.push({node: f(ctx.t('word.leaf.test') + ' ' + prims.join(', '), step), tone: 'hit'});
     } else {
       var kids = Array.isArray(step.children) ? step.children : [];
       var parts = kids.map(function (c) {
-        return ctx.t('word.node') + ' ' + c.node + (c.hit ? ' [' + F.num(c.t_entry) + ', ' + F.num(c.t_exit) + ']' : ' \u2717');
+        return ctx.t('word.node') + ' ' + c.node + (c.hit ? ' [' + F.num(c.t_entry) + ', ' + F.num(c.t_exit) + ']' : ' ✗');
       });
       out.push(f(ctx.t('word.children.order') + ':  ' + parts.join(',  '), step));
     }

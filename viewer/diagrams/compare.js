@@ -11,10 +11,8 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw, h = RS.h;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
 
-  function tr(lang, key) { return RS.i18n.t(key, lang); }
+  var tr = D.tr;
   function arr(v) { return Array.isArray(v) ? v : []; }
 
   /* The runs: [{accel, object, prim, t, rays, primitive_tests, node_visits, agrees, step}]. */
@@ -54,9 +52,9 @@
     return out;
   }
   function hitText(trace, r) {
-    if (r.prim === null || r.t === null) return '\u2014';
-    var name = r.object !== undefined && r.object !== null ? D.objectName({trace: trace}, r.object) + ' \u00b7 ' : '';
-    return name + 'prim ' + r.prim + ' \u00b7 t ' + F.num(r.t);
+    if (r.prim === null || r.t === null) return '—';
+    var name = r.object !== undefined && r.object !== null ? D.objectName({trace: trace}, r.object) + ' · ' : '';
+    return name + 'prim ' + r.prim + ' · t ' + F.num(r.t);
   }
   function logW(v, max, w) {
     var x = G.num(v);
@@ -80,7 +78,7 @@
     var W = Math.min(view.width - 28, 680), rowH = 24, x0 = 14;
     var nameW = 64, hitW = Math.max(150, W * 0.34), barW = Math.max(60, (W - nameW - hitW - 70) / 2);
     var hh = 58 + runs.length * rowH + (bad.length ? 12 + bad.length * 18 : 0);
-    var box = D.inset(view, W, hh, tr(view.lang, 'view.compare.title'), 22);
+    var box = D.inset(view, W, hh, tr(view, 'view.compare.title'), 22);
     box.g.setAttribute('class', 'rs-inset rs-compare-card');
     var maxP = 0, maxN = 0;
     runs.forEach(function (r) { maxP = Math.max(maxP, G.num(r.primitive_tests) || 0); maxN = Math.max(maxN, G.num(r.node_visits) || 0); });
@@ -88,9 +86,9 @@
     /* The header as a table row: layout.js cuts a heading that would run into the next. */
     var headRow = S.g('rs-trow rs-compare-head');
     headRow.appendChild(S.text([cx[0], 40], 'accel', 'rs-caption rs-tcell-head'));
-    headRow.appendChild(S.text([cx[1], 40], tr(view.lang, 'word.hit'), 'rs-caption rs-tcell-head'));
-    headRow.appendChild(S.text([cx[2], 40], tr(view.lang, 'word.primtests'), 'rs-caption rs-tcell-head'));
-    headRow.appendChild(S.text([cx[3], 40], tr(view.lang, 'word.nodevisits'), 'rs-caption rs-tcell-head'));
+    headRow.appendChild(S.text([cx[1], 40], tr(view, 'word.hit'), 'rs-caption rs-tcell-head'));
+    headRow.appendChild(S.text([cx[2], 40], tr(view, 'word.primtests'), 'rs-caption rs-tcell-head'));
+    headRow.appendChild(S.text([cx[3], 40], tr(view, 'word.nodevisits'), 'rs-caption rs-tcell-head'));
     headRow.appendChild(S.text([cx[4], 40], '=list', 'rs-caption rs-tcell-head', {'text-anchor': 'middle'}));
     box.g.appendChild(headRow);
     var y = 50;
@@ -107,7 +105,7 @@
       row.appendChild(S.text([cx[2] + wp + 5, base], String(r.primitive_tests), 'rs-tcell rs-compare-tests'));
       row.appendChild(S.rect(cx[3], y + 6, wn, rowH - 14, 'rs-compare-bar rs-compare-bar-visits'));
       row.appendChild(S.text([cx[3] + wn + 5, base], String(r.node_visits), 'rs-tcell rs-compare-visits'));
-      row.appendChild(S.text([cx[4], base], r.agrees === false ? '\u2717' : r.agrees === true ? '\u2713' : '?',
+      row.appendChild(S.text([cx[4], base], r.agrees === false ? '✗' : r.agrees === true ? '✓' : '?',
         'rs-tcell ' + (r.agrees === false ? 'rs-compare-no' : 'rs-compare-yes'), {'text-anchor': 'middle'}));
       box.g.appendChild(row);
       y += rowH;
@@ -117,18 +115,18 @@
       var eg = S.g('rs-compare-error', null, {role: 'alert'});
       bad.forEach(function (e) {
         y += 18;
-        eg.appendChild(S.text([x0, y - 4], '\u26a0 ' + e.accel + ': ' + (e.message || tr(view.lang, 'word.disagrees')), 'rs-compare-error-text'));
+        eg.appendChild(S.text([x0, y - 4], '⚠ ' + e.accel + ': ' + (e.message || tr(view, 'word.disagrees')), 'rs-compare-error-text'));
       });
       box.g.appendChild(eg);
     }
     g.appendChild(box.g);
-    g.appendChild(D.caption(view, tr(view.lang, 'view.compare.scale'), 2));
+    g.appendChild(D.caption(view, tr(view, 'view.compare.scale'), 2));
     return g;
   };
 
   RS.formulas['accel.run'] = function (step, ctx) {
     var f = F.formula, out = [];
-    var v = Object.assign({}, step, {name: {text: step.object === null || step.object === undefined ? '\u2014' : ctx.objectName(step.object)}});
+    var v = Object.assign({}, step, {name: {text: step.object === null || step.object === undefined ? '—' : ctx.objectName(step.object)}});
     if (step.prim === null || step.prim === undefined) out.push(f(D.lit(step.accel) + ':  ' + ctx.t('word.nothing'), v));
     else out.push(f(D.lit(step.accel) + ':  ' + ctx.t('word.hit') + ' {name}, prim {prim},  t = {t}', v));
     out.push(f(ctx.t('word.rays') + ' {rays},  ' + ctx.t('word.primtests') + ' {primitive_tests},  ' + ctx.t('word.nodevisits') + ' {node_visits}', step));
@@ -147,17 +145,17 @@
     var body = h('tbody', null, runs.map(function (r) {
       return h('tr', {'class': 'rs-run-row' + (r.step === currentId ? ' rs-run-now' : '') + (r.agrees === false ? ' rs-run-bad' : ''), 'data-accel': String(r.accel)}, [
         h('td', {'class': 'rs-run-accel', text: String(r.accel)}),
-        h('td', {'class': 'rs-run-hit', title: hitText(trace, r), text: r.prim === null || r.t === null ? '\u2014' : 'prim ' + r.prim + ', t ' + F.num(r.t)}),
+        h('td', {'class': 'rs-run-hit', title: hitText(trace, r), text: r.prim === null || r.t === null ? '—' : 'prim ' + r.prim + ', t ' + F.num(r.t)}),
         h('td', {'class': 'rs-run-tests', text: String(r.primitive_tests)}),
         h('td', {'class': 'rs-run-visits', text: String(r.node_visits)}),
-        h('td', {'class': 'rs-run-agrees', text: r.agrees === false ? '\u2717' : r.agrees === true ? '\u2713' : '?'})
+        h('td', {'class': 'rs-run-agrees', text: r.agrees === false ? '✗' : r.agrees === true ? '✓' : '?'})
       ]);
     }));
-    var head = h('thead', null, [h('tr', null, ['accel', tr(lang, 'word.hit'), tr(lang, 'word.tests.short'), tr(lang, 'word.visits.short'), '=list'].map(function (x) { return h('th', {text: x}); }))]);
-    var wrap = h('div', {'class': 'rs-runs'}, [h('div', {'class': 'rs-runs-title', text: tr(lang, 'view.compare.title')}), h('table', {'class': 'rs-runs-table'}, [head, body])]);
+    var head = h('thead', null, [h('tr', null, ['accel', tr({lang: lang}, 'word.hit'), tr({lang: lang}, 'word.tests.short'), tr({lang: lang}, 'word.visits.short'), '=list'].map(function (x) { return h('th', {text: x}); }))]);
+    var wrap = h('div', {'class': 'rs-runs'}, [h('div', {'class': 'rs-runs-title', text: tr({lang: lang}, 'view.compare.title')}), h('table', {'class': 'rs-runs-table'}, [head, body])]);
     if (bad.length) {
       wrap.appendChild(h('div', {'class': 'rs-runs-error', role: 'alert'}, bad.map(function (e) {
-        return h('div', {text: '\u26a0 ' + e.accel + ': ' + (e.message || tr(lang, 'word.disagrees'))});
+        return h('div', {text: '⚠ ' + e.accel + ': ' + (e.message || tr({lang: lang}, 'word.disagrees'))});
       })));
     }
     return wrap;

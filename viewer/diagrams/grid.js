@@ -13,12 +13,10 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
 
-  var MAX_CELLS = 400, MAX_LINES = 900, MAX_CHIPS = 18, AXES = ['x', 'y', 'z'];
+  var MAX_CELLS = 400, MAX_LINES = 900, AXES = ['x', 'y', 'z'];
 
-  function tr(view, key) { return RS.i18n.t(key, view.lang); }
+  var tr = D.tr;
   function arr(v) { return Array.isArray(v) ? v : []; }
   function ints(v) { return Array.isArray(v) && v.length === 3 ? v.map(G.num) : null; }
 
@@ -50,123 +48,8 @@
     return info && typeof info === 'object' ? info : {};
   }
 
-  /* Which side of the ray a label or bar goes: +1 is where D.intervalBar draws. */
-  function barSide(view, V) {
-    var d = view.dir2(V), l = Math.hypot(d[0], d[1]) || 1;
-    return d[0] / l >= 0 ? 1 : -1;
-  }
-
-  /* A close-up inset of the world region b2 (plane coordinates a0..a1, b0..b1) at the
-   * bottom right: {g, v2, body}; body clips what is drawn in it to the card. */
-  function closeUp(view, b2, W, Hh, title, pad, slot) {
-    /* Bottom right, clear of the top-right cards; when the picture is too short for
-     * both, shorter, or else beside the cards at the top. */
-    var top = view.topCards ? view.topCards.bottom + 10 : 0;
-    var avail = view.height - 70 - (slot || 0) - top;
-    var box;
-    if (avail >= 150 || !view.topCards) {
-      Hh = Math.min(Hh, Math.max(150, avail));
-      box = D.inset(view, W, Hh, title, slot || 0, 'br');
-    } else {
-      Hh = Math.min(Hh, view.height - 120);
-      box = D.inset(view, W, Hh, title, Math.max(0, view.topCards.left - W - 24), 'tl');
-    }
-    var v2 = new G.View(view.frame, {width: W - 2, height: Hh - 28, bounds: b2, pad: pad === undefined ? 0.3 : pad, margin: [6, 6, 6, 6]});
-    v2.trace = view.trace; v2.lang = view.lang; v2.ix = view.ix;
-    var body = S.el('svg', {x: 1, y: 27, width: W - 2, height: Hh - 28, viewBox: '0 0 ' + (W - 2) + ' ' + (Hh - 28), 'class': 'rs-closeup-body'});
-    box.g.appendChild(body);
-    box.g.setAttribute('class', 'rs-inset rs-closeup');
-    return {g: box.g, v2: v2, body: body, box: box};
-  }
-  /* The plane-coordinate bounds of a box lo..hi as drawn (its section, else its corners). */
-  function box2(view, lo, hi) {
-    var pts = view.mode !== 'top' && G.boxSection(view.frame, lo, hi);
-    if (!pts) pts = G.boxCorners(lo, hi).map(function (C) { return view.to2(C); });
-    var b = {a0: Infinity, a1: -Infinity, b0: Infinity, b1: -Infinity};
-    pts.forEach(function (p) { b.a0 = Math.min(b.a0, p[0]); b.a1 = Math.max(b.a1, p[0]); b.b0 = Math.min(b.b0, p[1]); b.b1 = Math.max(b.b1, p[1]); });
-    return b;
-  }
-  function grow2(b, da, db) { return {a0: b.a0 - da, a1: b.a1 + da, b0: b.b0 - db, b1: b.b1 + db}; }
-
-  /* The line p + s·dir (SVG px) clipped to the convex polygon poly (SVG px), or null. */
-  function clipLine(p, dir, poly) {
-    var n = poly.length;
-    if (n < 3) return null;
-    var area = 0;
-    for (var i = 0; i < n; i++) { var a = poly[i], b = poly[(i + 1) % n]; area += a[0] * b[1] - b[0] * a[1]; }
-    var sg = area > 0 ? 1 : -1, s0 = -Infinity, s1 = Infinity;
-    for (var k = 0; k < n; k++) {
-      var A = poly[k], B = poly[(k + 1) % n], ex = B[0] - A[0], ey = B[1] - A[1];
-      var c0 = sg * (ex * (p[1] - A[1]) - ey * (p[0] - A[0])), c1 = sg * (ex * dir[1] - ey * dir[0]);
-      if (Math.abs(c1) < 1e-12) { if (c0 < 0) return null; continue; }
-      var r = -c0 / c1;
-      if (c1 > 0) s0 = Math.max(s0, r); else s1 = Math.min(s1, r);
-    }
-    if (!(s0 < s1)) return null;
-    return [[p[0] + dir[0] * s0, p[1] + dir[1] * s0], [p[0] + dir[0] * s1, p[1] + dir[1] * s1]];
-  }
-  /* The section line of the plane X·N + d = 0 in the view (SVG px): {p, dir} or null. */
-  function planeLine(view, N, d) {
-    var sec = G.planeSection(view.frame, N, d);
-    if (!sec) return null;
-    return {p: view.s2(sec.p), dir: [sec.dir[0] * view.k, sec.dir[1] * view.k]};
-  }
-
-  /* Primitive ids as chips: tested ones solid, skipped ones struck through; `hot` bold. */
-  function chips(g, x, y, w, list, cls, hot, label) {
-    var cx = x;
-    if (label) {
-      g.appendChild(S.text([x, y], label, 'rs-caption'));
-      cx = x + Math.max(52, label.length * 6.9 + 8);
-    }
-    var shown = 0;
-    for (var i = 0; i < list.length; i++) {
-      if (shown >= MAX_CHIPS) { g.appendChild(S.text([cx, y], '+' + (list.length - shown), 'rs-caption')); break; }
-      var t = String(list[i]), cw = t.length * 6.9 + 8;
-      if (cx + cw > x + w) { g.appendChild(S.text([cx, y], '+' + (list.length - shown), 'rs-caption')); break; }
-      var c = S.g('rs-chip-prim ' + (cls || '') + (hot !== undefined && hot !== null && list[i] === hot ? ' rs-chip-hot' : ''), null, {'data-prim': t});
-      c.appendChild(S.rect(cx, y - 11, cw, 15, 'rs-chip-bg', {rx: 4, ry: 4}));
-      c.appendChild(S.text([cx + cw / 2, y], t, 'rs-chip-text', {'text-anchor': 'middle'}));
-      g.appendChild(c);
-      cx += cw + 4;
-      shown++;
-    }
-    if (!list.length) g.appendChild(S.text([cx, y], '\u2014', 'rs-caption'));
-    return y + 19;
-  }
-
-  /* The depth ramp legend (bottom left), as bvh.js draws it, without "pruned". */
-  function depthRamp(view, md, extra) {
-    var lg = S.g('rs-depth-legend');
-    var label = tr(view, 'word.depth'), lx = 14, ly = view.height - 52, sw = 12;
-    var x = lx + label.length * 6.6 + 8;
-    lg.appendChild(S.text([lx, ly], label, 'rs-caption'));
-    for (var k = 0; k < 8; k++) lg.appendChild(S.rect(x + k * sw, ly - 8, sw, 9, 'rs-depth-swatch rs-depth-' + k));
-    x += 8 * sw + 6;
-    lg.appendChild(S.text([x, ly], '0 \u2192 ' + md, 'rs-caption'));
-    if (extra) lg.appendChild(S.text([x + String(md).length * 6.6 + 34, ly], extra, 'rs-caption'));
-    return lg;
-  }
-
-  /* A text line in a card: parts are strings or [text, cls]. */
-  function line(g, x, y, parts) {
-    var t = S.el('text', {x: S.f(x), y: S.f(y), 'class': 'rs-card-line'});
-    parts.forEach(function (p) {
-      if (p === null || p === undefined) return;
-      var span = S.el('tspan', Array.isArray(p) && p[1] ? {'class': p[1]} : null);
-      span.textContent = String(Array.isArray(p) ? p[0] : p);
-      t.appendChild(span);
-    });
-    g.appendChild(t);
-    return t;
-  }
-
-  /* Text from the trace placed literally inside a formula template. */
-  function lit(v) { return String(v === null || v === undefined ? '\u2014' : v).replace(/[\\{}_^]/g, '\\$&'); }
-  function list(v) { return Array.isArray(v) && v.length ? lit(v.join(', ')) : '\u2014'; }
-
-  function vec3s(v) { return Array.isArray(v) ? '(' + v.map(function (x) { return F.num(x, 4); }).join(', ') + ')' : '\u2014'; }
-  function ijk(v) { return Array.isArray(v) ? '(' + v.join(', ') + ')' : '\u2014'; }
+  var closeUp = D.closeUp, box2 = D.box2, grow2 = D.grow2, clipLine = D.clipLine, planeLine = D.planeLine, chips = D.chips;
+  var depthRamp = D.depthRamp, line = D.cardLine, lit = D.lit, list = D.list, vec3s = D.vec3s, ijk = D.ijk, barSide = D.barSide;
 
   /* The decision word of a walk step (grid.cell, octree.cell). */
   function decisionText(view, s) {
@@ -221,19 +104,6 @@
   D.cellGroups = cellGroups;
   D.walkOf = walkOf;
   D.accelInfo = accelInfo;
-  D.barSide = barSide;
-  D.closeUp = closeUp;
-  D.box2 = box2;
-  D.grow2 = grow2;
-  D.clipLine = clipLine;
-  D.planeLine = planeLine;
-  D.chips = chips;
-  D.depthRamp = depthRamp;
-  D.cardLine = line;
-  D.vec3s = vec3s;
-  D.lit = lit;
-  D.list = list;
-  D.ijk = ijk;
   D.decisionText = decisionText;
 
   /* ---- the grid ------------------------------------------------------------ */
@@ -373,8 +243,8 @@
     var rows = [];
     for (var i = first; i < cells.length; i++) {
       var s = cells[i];
-      rows.push({cells: [String(i + 1), Array.isArray(s.cell) ? '(' + s.cell.join(',') + ')' : '\u2014', '[' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']',
-        String(arr(s.prims).length), s.next_axis ? '\u2192 ' + s.next_axis : (s.decision || '')],
+      rows.push({cells: [String(i + 1), Array.isArray(s.cell) ? '(' + s.cell.join(',') + ')' : '—', '[' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']',
+        String(arr(s.prims).length), s.next_axis ? '→ ' + s.next_axis : (s.decision || '')],
         cls: (s === step ? 'rs-row-now ' : '') + (arr(s.prims).length ? 'rs-row-full' : '')});
     }
     var tm = arr(step.tMax);
@@ -387,7 +257,7 @@
     box.g.appendChild(S.rich([124, 38], ['[t', {sub: 'entry'}, ', t', {sub: 'exit'}, ']'], 'rs-caption'));
     box.g.appendChild(S.text([266, 38], 'prims', 'rs-caption', {'text-anchor': 'end'}));
     var y = 54;
-    if (first > 0) { box.g.appendChild(S.text([12, y], '\u2026 ' + first + ' ' + tr(view, 'word.earlier'), 'rs-caption')); y += 16; }
+    if (first > 0) { box.g.appendChild(S.text([12, y], '… ' + first + ' ' + tr(view, 'word.earlier'), 'rs-caption')); y += 16; }
     y = D.table(box.g, 12, y, W - 24, [{x: 0}, {x: 22}, {x: 112}, {x: 254, anchor: 'end'}, {x: 262}], rows, 16);
     /* tMax: the smallest picks the axis. */
     if (tm.length === 3) {
@@ -406,7 +276,7 @@
       y = chips(box.g, 12, y, W - 24, arr(step.skipped), 'rs-chip-skipped', null, tr(view, 'word.skipped.mailbox'));
       y += 2;
     }
-    var dec = line(box.g, 12, y + 6, ['min_t = ', [F.num(step.min_t), 'rs-card-min'], '  \u00b7  ', [decisionText(view, step), 'rs-card-decision rs-decision-' + String(step.decision)]]);
+    var dec = line(box.g, 12, y + 6, ['min_t = ', [F.num(step.min_t), 'rs-card-min'], '  ·  ', [decisionText(view, step), 'rs-card-decision rs-decision-' + String(step.decision)]]);
     dec.setAttribute('data-decision', String(step.decision));
     return box.g;
   }
@@ -508,7 +378,7 @@
     var box = D.inset(view, 280, step.hit === false ? 84 : 154, tr(view, 'view.grid.setup'));
     box.g.setAttribute('class', 'rs-inset rs-grid-card');
     var y = 40;
-    line(box.g, 12, y, [tr(view, 'word.resolution') + ': ', [res.join(' \u00d7 '), 'rs-card-val rs-grid-res']]); y += 18;
+    line(box.g, 12, y, [tr(view, 'word.resolution') + ': ', [res.join(' × '), 'rs-card-val rs-grid-res']]); y += 18;
     line(box.g, 12, y, [tr(view, 'word.cellsize') + ': ', [vec3s(step.cell_size), 'rs-card-val']]); y += 18;
     if (step.hit !== false) {
       line(box.g, 12, y, ['t_entry = ', [F.num(step.t_entry), 'rs-card-val'], '   t_exit = ', [F.num(step.t_exit), 'rs-card-val']]); y += 18;
@@ -536,10 +406,10 @@
   RS.formulas['grid.setup'] = function (step, ctx) {
     var f = F.formula, out = [];
     var res = arr(step.resolution);
-    out.push(f(ctx.t('word.grid') + ' {min} .. {max}:  ' + ctx.t('word.resolution') + ' ' + res.join(' \u00d7 ') + ',  ' + ctx.t('word.cellsize') + ' {cell_size}', step));
+    out.push(f(ctx.t('word.grid') + ' {min} .. {max}:  ' + ctx.t('word.resolution') + ' ' + res.join(' × ') + ',  ' + ctx.t('word.cellsize') + ' {cell_size}', step));
     if (step.hit === false) { out.push({node: f(ctx.t('word.grid.miss'), step), tone: 'miss'}); return out; }
     out.push(f('[t_{entry}, t_{exit}] = [{t_entry}, {t_exit}],   P = P_0 + t_{entry} V = {P}', step));
-    out.push(f(ctx.t('word.entrycell') + ' = floor((P \u2212 min) / ' + ctx.t('word.cellsize') + ') = {cell},   step = {step}', step));
+    out.push(f(ctx.t('word.entrycell') + ' = floor((P − min) / ' + ctx.t('word.cellsize') + ') = {cell},   step = {step}', step));
     out.push(f('tMax = {tMax},   tDelta = {tDelta}', step));
     return out;
   };
@@ -555,9 +425,9 @@
       out.push(f(ctx.t('word.prims') + ' ' + list(step.prims) + ':  ' + ctx.t('word.tested') + ' ' + list(step.tested) + ',  ' + ctx.t('word.skipped.mailbox') + ' ' + list(step.skipped), step));
     }
     out.push(f('min\\_t = {min_t}  (' + ctx.t('word.closestprim') + ' ' + lit(step.closest) + ')', step));
-    if (step.decision === 'stop') out.push({node: f('t_{exit} = {t_exit} \u2265 min\\_t = {min_t}  \u2192  ' + ctx.t('word.walk.stop.why'), step), tone: 'hit'});
+    if (step.decision === 'stop') out.push({node: f('t_{exit} = {t_exit} ≥ min\\_t = {min_t}  →  ' + ctx.t('word.walk.stop.why'), step), tone: 'hit'});
     else if (step.decision === 'leave') out.push({node: f(ctx.t('word.walk.leave.why'), step), tone: 'miss'});
-    else if (step.decision === 'next') out.push({node: f('t_{exit} = {t_exit} < min\\_t = {min_t}  \u2192  ' + ctx.t('word.walk.next.why') + ' ' + (step.next_axis || ''), step), tone: 'ok'});
+    else if (step.decision === 'next') out.push({node: f('t_{exit} = {t_exit} < min\\_t = {min_t}  →  ' + ctx.t('word.walk.next.why') + ' ' + (step.next_axis || ''), step), tone: 'ok'});
     return out;
   };
 })(window.RS = window.RS || {});

@@ -10,10 +10,8 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
 
-  function tr(view, key) { return RS.i18n.t(key, view.lang); }
+  var tr = D.tr;
   function arr(v) { return Array.isArray(v) ? v : []; }
 
   /* The locate steps of this descent up to this one (they are roots, in order). */
@@ -33,7 +31,7 @@
     box.g.appendChild(S.text([12, 38], 'd', 'rs-caption'));
     box.g.appendChild(S.text([84, 38], tr(view, 'word.node'), 'rs-caption', {'text-anchor': 'end'}));
     var y = 54;
-    if (first > 0) { box.g.appendChild(S.text([12, y], '\u2026 ' + first + ' ' + tr(view, 'word.earlier'), 'rs-caption')); y += 16; }
+    if (first > 0) { box.g.appendChild(S.text([12, y], '… ' + first + ' ' + tr(view, 'word.earlier'), 'rs-caption')); y += 16; }
     y = D.table(box.g, 12, y, W - 24, [{x: 0, cls: 'rs-tcell-depth'}, {x: 72, anchor: 'end'}, {x: 82}], shown, 16);
     if (finalText) {
       var t = D.cardLine(box.g, 12, y + 8, [tr(view, 'word.finalcell') + ': ', [finalText, 'rs-card-min rs-locate-final-text']]);
@@ -41,7 +39,7 @@
     }
     return box.g;
   }
-  function primsText(list) { var a = arr(list); return a.length ? a.length + ' prims (' + a.slice(0, 8).join(', ') + (a.length > 8 ? ', \u2026' : '') + ')' : '0 prims'; }
+  function primsText(list) { var a = arr(list); return a.length ? a.length + ' prims (' + a.slice(0, 8).join(', ') + (a.length > 8 ? ', …' : '') + ')' : '0 prims'; }
 
   /* ---- bsp.locate ---- */
 
@@ -66,10 +64,10 @@
     var cur = drawBspLocate(step, view, g, true);
     var list = descent(step, view);
     var rows = list.map(function (s) {
-      return {cells: ['d' + s.depth, String(s.node), s.leaf ? tr(view, 'word.leaf') + ': ' + primsText(s.prims) : tr(view, 'word.side.' + (s.side || 'negative')) + ' (' + F.num(s.PdotN_plus_d, 3) + ') \u2192 ' + s.child],
+      return {cells: ['d' + s.depth, String(s.node), s.leaf ? tr(view, 'word.leaf') + ': ' + primsText(s.prims) : tr(view, 'word.side.' + (s.side || 'negative')) + ' (' + F.num(s.PdotN_plus_d, 3) + ') → ' + s.child],
         cls: s === step ? 'rs-row-now' : ''};
     });
-    g.appendChild(card(view, step, rows, step.leaf === true ? tr(view, 'word.leaf') + ' ' + step.node + ' \u00b7 ' + primsText(step.prims) : ''));
+    g.appendChild(card(view, step, rows, step.leaf === true ? tr(view, 'word.leaf') + ' ' + step.node + ' · ' + primsText(step.prims) : ''));
     if (cur && cur.length >= 3) {
       var cu = closeUpIfSmall(view, bounds2(cur), function (v2, body) { drawBspLocate(step, v2, body, false); });
       if (cu) g.appendChild(cu);
@@ -121,7 +119,7 @@
       return out;
     }
     out.push(f(ctx.t('word.node') + ' {node}, ' + ctx.t('word.depth') + ' {depth}:  ' + ctx.t('word.plane') + ' N = {N},  d = {d}', step));
-    out.push({node: f('P\u00b7N + d = {P}\u00b7{N} + {d} = {PdotN_plus_d}  \u2192  ' + ctx.t('word.side.' + (step.side || 'negative')) + '  \u2192  ' + ctx.t('word.child') + ' {child}', step), tone: 'cur'});
+    out.push({node: f('P·N + d = {P}·{N} + {d} = {PdotN_plus_d}  →  ' + ctx.t('word.side.' + (step.side || 'negative')) + '  →  ' + ctx.t('word.child') + ' {child}', step), tone: 'cur'});
     if (step.side === 'on_plane') out.push({node: f(ctx.t('word.locate.onplane'), step), tone: 'note'});
     return out;
   };
@@ -136,10 +134,10 @@
     list.forEach(function (s) { if (typeof s.depth === 'number' && s.depth > md) md = s.depth; });
     drawOctLocate(step, view, g, list, md);
     var rows = list.map(function (s) {
-      return {cells: ['d' + s.depth, String(s.node), s.leaf ? tr(view, 'word.leaf') + ': ' + primsText(s.prims) : D.ijk(s.cell) + ' \u2192 ' + tr(view, 'word.octant') + ' ' + s.octant],
+      return {cells: ['d' + s.depth, String(s.node), s.leaf ? tr(view, 'word.leaf') + ': ' + primsText(s.prims) : D.ijk(s.cell) + ' → ' + tr(view, 'word.octant') + ' ' + s.octant],
         cls: (s === step ? 'rs-row-now ' : '') + D.depthClass(s.depth, md)};
     });
-    g.appendChild(card(view, step, rows, step.leaf === true ? tr(view, 'word.leaf') + ' ' + step.node + ' \u00b7 ' + primsText(step.prims) : ''));
+    g.appendChild(card(view, step, rows, step.leaf === true ? tr(view, 'word.leaf') + ' ' + step.node + ' · ' + primsText(step.prims) : ''));
     g.appendChild(D.depthRamp(view, md));
     var lo = G.vec(step.min), hi = G.vec(step.max);
     if (G.finite(lo) && G.finite(hi)) {
@@ -185,7 +183,7 @@
     var g = S.g('rs-step rs-step-locate rs-step-grid-locate');
     drawGridLocate(step, view, g, 3);
     var rows = [{cells: ['', String(step.index), D.ijk(step.cell)], cls: 'rs-row-now'}];
-    g.appendChild(card(view, step, rows, tr(view, 'word.cell') + ' ' + D.ijk(step.cell) + ' \u00b7 ' + primsText(step.prims)));
+    g.appendChild(card(view, step, rows, tr(view, 'word.cell') + ' ' + D.ijk(step.cell) + ' · ' + primsText(step.prims)));
     var lo = G.vec(step.min), hi = G.vec(step.max);
     if (G.finite(lo) && G.finite(hi)) {
       var cu = closeUpIfSmall(view, D.box2(view, lo, hi), function (v2, body) { drawGridLocate(step, v2, body, 6); });
@@ -223,7 +221,7 @@
 
   RS.formulas['grid.locate'] = function (step, ctx) {
     var f = F.formula, out = [];
-    out.push({node: f(ctx.t('word.cell') + ' = floor((P \u2212 min) / ' + ctx.t('word.cellsize') + ') = floor(({P} \u2212 {grid_min}) / {cell_size}) = {cell}', step), tone: 'cur'});
+    out.push({node: f(ctx.t('word.cell') + ' = floor((P − min) / ' + ctx.t('word.cellsize') + ') = floor(({P} − {grid_min}) / {cell_size}) = {cell}', step), tone: 'cur'});
     out.push(f('index = {index}:  ' + ctx.t('word.box') + ' {min} .. {max}', step));
     out.push({node: f(ctx.t('word.locate.final') + ' ' + D.list(step.prims), step), tone: 'hit'});
     return out;

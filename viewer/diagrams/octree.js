@@ -9,12 +9,10 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
 
   var MAX_BOXES = 400, AXES = ['x', 'y', 'z'];
 
-  function tr(view, key) { return RS.i18n.t(key, view.lang); }
+  var tr = D.tr;
   function arr(v) { return Array.isArray(v) ? v : []; }
 
   function maxDepth(view, step, list) {
@@ -165,7 +163,7 @@
     box.g.appendChild(S.rich([118, 38], ['[t', {sub: 'entry'}, ', t', {sub: 'exit'}, ']'], 'rs-caption'));
     box.g.appendChild(S.text([288, 38], tr(view, 'word.exit'), 'rs-caption', {'text-anchor': 'end'}));
     var y = 54;
-    if (first > 0) { box.g.appendChild(S.text([12, y], '\u2026 ' + first + ' ' + tr(view, 'word.earlier'), 'rs-caption')); y += 16; }
+    if (first > 0) { box.g.appendChild(S.text([12, y], '… ' + first + ' ' + tr(view, 'word.earlier'), 'rs-caption')); y += 16; }
     y = D.table(box.g, 12, y, W - 24, [{x: 0}, {x: 66, anchor: 'end', cls: 'rs-tcell-node'}, {x: 72, cls: 'rs-tcell-depth'}, {x: 106}, {x: 276, anchor: 'end'}], rows, 16);
     if (f) {
       var how = f.from === 'neighbour' ? tr(view, 'word.found.neighbour') + ' ' + (f.via_face || '') : tr(view, 'word.found.entry');
@@ -177,7 +175,7 @@
     }
     y = D.chips(box.g, 12, y + 4, W - 24, arr(step.tested), 'rs-chip-tested', step.closest, tr(view, 'word.tested'));
     y = D.chips(box.g, 12, y, W - 24, arr(step.skipped), 'rs-chip-skipped', null, tr(view, 'word.skipped.mailbox'));
-    var dec = D.cardLine(box.g, 12, y + 8, ['min_t = ', [F.num(step.min_t), 'rs-card-min'], '  \u00b7  ', [D.decisionText(view, step), 'rs-card-decision rs-decision-' + String(step.decision)]]);
+    var dec = D.cardLine(box.g, 12, y + 8, ['min_t = ', [F.num(step.min_t), 'rs-card-min'], '  ·  ', [D.decisionText(view, step), 'rs-card-decision rs-decision-' + String(step.decision)]]);
     dec.setAttribute('data-decision', String(step.decision));
     return box.g;
   }
@@ -195,9 +193,9 @@
     }
     out.push(f(ctx.t('word.prims') + ' ' + D.list(step.prims) + ':  ' + ctx.t('word.tested') + ' ' + D.list(step.tested) + ',  ' + ctx.t('word.skipped.mailbox') + ' ' + D.list(step.skipped), step));
     out.push(f('min\\_t = {min_t}  (' + ctx.t('word.closestprim') + ' ' + D.lit(step.closest) + ')', step));
-    if (step.decision === 'stop') out.push({node: f('t_{exit} = {t_exit} \u2265 min\\_t = {min_t}  \u2192  ' + ctx.t('word.walk.stop.why'), step), tone: 'hit'});
+    if (step.decision === 'stop') out.push({node: f('t_{exit} = {t_exit} ≥ min\\_t = {min_t}  →  ' + ctx.t('word.walk.stop.why'), step), tone: 'hit'});
     else if (step.decision === 'leave') out.push({node: f(ctx.t('word.octree.leave.why'), step), tone: 'miss'});
-    else if (step.decision === 'next') out.push({node: f('t_{exit} = {t_exit} < min\\_t = {min_t}  \u2192  ' + ctx.t('word.octree.next.why') + ' ' + (step.exit_face || ''), step), tone: 'ok'});
+    else if (step.decision === 'next') out.push({node: f('t_{exit} = {t_exit} < min\\_t = {min_t}  →  ' + ctx.t('word.octree.next.why') + ' ' + (step.exit_face || ''), step), tone: 'ok'});
     return out;
   };
 })(window.RS = window.RS || {});

@@ -4,8 +4,6 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
 
   function sourceKey(step) {
     return step.source === 'background' ? 'pixel.background' : step.source === 'mixed' ? 'pixel.mixed' : 'pixel.shade';
@@ -40,13 +38,13 @@
     var v = Object.assign({}, step);
     if (step.source === 'background') {
       out.push(f('image[' + step.i + '][' + step.j + '] = background = {color}', v));
-      out.push({node: f('\u2192  ' + ctx.t('pixel.background'), v), tone: 'miss'});
+      out.push({node: f('→  ' + ctx.t('pixel.background'), v), tone: 'miss'});
     } else if (step.source === 'mixed') {
       out.push(f('image[' + step.i + '][' + step.j + '] = ' + ctx.t('word.mean') + ' = {color}', v));
-      out.push({node: f('\u2192  ' + ctx.t('pixel.mixed') + ' (' + step.hits + ' / ' + step.samples + ')', v), tone: 'note'});
+      out.push({node: f('→  ' + ctx.t('pixel.mixed') + ' (' + step.hits + ' / ' + step.samples + ')', v), tone: 'note'});
     } else {
       out.push(f('image[' + step.i + '][' + step.j + '] = GetColor(hit) = {color}', v));
-      out.push({node: f('\u2192  ' + ctx.t('pixel.shade'), v), tone: 'hit'});
+      out.push({node: f('→  ' + ctx.t('pixel.shade'), v), tone: 'hit'});
     }
     return out;
   };

@@ -6,8 +6,6 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.shapes = RS.shapes || {};
 
   /* The outline of the projected box min..max (the hull of its 8 corners). */
   function boxOutline(view, lo, hi, cls) {

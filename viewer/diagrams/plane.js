@@ -4,9 +4,6 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
-  RS.shapes = RS.shapes || {};
 
   /* The visible segment of the plane's section line, in SVG pixels, or null. */
   function sectionSegment(view, N, d) {
@@ -67,19 +64,19 @@
   RS.formulas.plane = function (step, ctx) {
     var f = F.formula, out = [];
     var v = Object.assign({}, step, {name: {text: ctx.objectName(step.object)}});
-    out.push(f('P_0\u00b7N = {P0}\u00b7{N} = {P0dotN}', v));
-    out.push(f('V\u00b7N = {V}\u00b7{N} = {VdotN}', v));
+    out.push(f('P_0·N = {P0}·{N} = {P0dotN}', v));
+    out.push(f('V·N = {V}·{N} = {VdotN}', v));
     if (step.t === null || step.t === undefined) {
       out.push({node: f(ctx.t('word.parallel'), v), tone: 'miss'});
       return out;
     }
-    out.push(f('t = \u2212(P_0\u00b7N + d) / (V\u00b7N) = \u2212({P0dotN} + {d}) / {VdotN} = {t}', v));
+    out.push(f('t = −(P_0·N + d) / (V·N) = −({P0dotN} + {d}) / {VdotN} = {t}', v));
     var P0 = G.vec(step.P0), V = G.vec(step.V), t = G.num(step.t);
     if (P0 && V && isFinite(t)) {
       v.P = G.rayAt(P0, V, t);
       out.push(f('P = P_0 + tV = {P}', v));
     }
-    out.push({node: f('\u2192  ' + (step.hit ? ctx.t('res.hit') : ctx.t('res.miss')) + ' {name}' + (step.hit ? '' : typeof step.t === 'number' && step.t < 0 ? '  (' + ctx.t('word.behindEye') + ')' : '  (t \u2264 \u03b5)'), v), tone: step.hit ? 'hit' : 'miss'});
+    out.push({node: f('→  ' + (step.hit ? ctx.t('res.hit') : ctx.t('res.miss')) + ' {name}' + (step.hit ? '' : typeof step.t === 'number' && step.t < 0 ? '  (' + ctx.t('word.behindEye') + ')' : '  (t ≤ ε)'), v), tone: step.hit ? 'hit' : 'miss'});
     return out;
   };
 })(window.RS = window.RS || {});

@@ -11,27 +11,17 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
-  RS.shapes = RS.shapes || {};
   RS.substeps = RS.substeps || {};
 
   var AXES = ['x', 'y', 'z'];
 
-  function tr(view, key) { return RS.i18n.t(key, view.lang); }
+  var tr = D.tr;
 
   function drawPolygon(view, P, name, cls) {
     var g = S.g('rs-obj rs-obj-polygon ' + (cls || ''));
     if (!P || P.length < 3 || !P.every(G.finite)) return g;
     var pts = P.map(function (Q) { return view.pt(Q); });
-    if (view.mode === 'top') {
-      g.appendChild(S.poly(pts, true, 'rs-shape'));
-    } else {
-      g.appendChild(S.poly(pts, true, 'rs-shape rs-projected rs-tri-projection'));
-      G.polygonSection(view.frame, P).forEach(function (s2) {
-        g.appendChild(S.line(view.s2(s2[0]), view.s2(s2[1]), 'rs-shape rs-tri-section'));
-      });
-    }
+    D.flatShape(g, view, pts, function () { return G.polygonSection(view.frame, P); });
     if (name) {
       var top = pts.reduce(function (a, p) { return p[1] < a[1] ? p : a; }, pts[0]);
       g.appendChild(S.text([top[0] + 6, top[1] - 8], name, 'rs-label rs-label-obj'));
@@ -129,11 +119,11 @@
       });
       g.appendChild(S.point(p, 'P', step.inside ? 'rs-root-chosen' : 'rs-root rs-missed', -14, -8, 4));
     }
-    g.appendChild(S.text([W - 12, 190], u + ' \u2192   ' + v + ' \u2191', 'rs-caption', {'text-anchor': 'end'}));
+    g.appendChild(S.text([W - 12, 190], u + ' →   ' + v + ' ↑', 'rs-caption', {'text-anchor': 'end'}));
     strip(g, 12, 198, W - 24, n, cur, [tr(view, 'word.crossed'), tr(view, 'word.parity')], function (k) {
       var e = edges[k];
       return {
-        marks: [e.crossed ? '\u00d7' : '\u00b7', e.parity ? '1' : '0'],
+        marks: [e.crossed ? '×' : '·', e.parity ? '1' : '0'],
         cls: e.crossed ? 'rs-strip-cross' : '',
         data: {'data-edge': String(k), 'data-crossed': String(!!e.crossed), 'data-parity': e.parity ? 'odd' : 'even'},
         title: tr(view, 'word.edge') + ' ' + (k + 1) + ': ' + (e.crossed ? tr(view, 'word.crossed') : tr(view, 'word.notcrossed')) + ', ' + tr(view, 'word.parity') + ' ' + (e.parity ? tr(view, 'word.odd') : tr(view, 'word.even'))
@@ -142,7 +132,7 @@
     var last = cur >= 0 ? edges[cur] : edges[n - 1];
     var txt = cur >= 0
       ? tr(view, 'word.edge') + ' ' + (cur + 1) + '/' + n + ': ' + tr(view, 'word.parity') + ' ' + tr(view, last.parity ? 'word.odd' : 'word.even')
-      : tr(view, 'word.parity') + ' ' + tr(view, last && last.parity ? 'word.odd' : 'word.even') + ' \u2192 ' + tr(view, step.inside ? 'res.inside' : 'res.outside');
+      : tr(view, 'word.parity') + ' ' + tr(view, last && last.parity ? 'word.odd' : 'word.even') + ' → ' + tr(view, step.inside ? 'res.inside' : 'res.outside');
     g.appendChild(S.text([12, Hh - 9], txt, 'rs-caption'));
     return g;
   }
@@ -192,19 +182,19 @@
       var ox = m[0] - cen[0], oy = m[1] - cen[1], ol = Math.hypot(ox, oy) || 1;
       g.appendChild(S.text([m[0] + ox / ol * 14 - 4, m[1] + oy / ol * 14 + 4], String(k + 1), 'rs-label rs-label-small' + (k === cur ? ' rs-edge2-label' : '')));
     }
-    if (p2) g.appendChild(S.point(X(p2), clamped ? 'P \u2192' : 'P', step.inside ? 'rs-root-chosen' : 'rs-root rs-missed', 7, -7, 4));
-    strip(g, 12, 192, W - 24, nE, cur, ['(P\u2212P\u2080)\u00b7N\u2081'], function (k) {
+    if (p2) g.appendChild(S.point(X(p2), clamped ? 'P →' : 'P', step.inside ? 'rs-root-chosen' : 'rs-root rs-missed', 7, -7, 4));
+    strip(g, 12, 192, W - 24, nE, cur, ['(P−P₀)·N₁'], function (k) {
       var e = edges[k];
       return {
-        marks: [e ? (e.inside ? '\u2713' : '\u2717') : '\u2013'],
+        marks: [e ? (e.inside ? '✓' : '✗') : '–'],
         cls: !e ? 'rs-strip-untested' : e.inside ? 'rs-strip-in' : 'rs-strip-out',
         data: {'data-edge': String(k), 'data-inside': e ? String(!!e.inside) : 'untested'},
-        title: tr(view, 'word.edge') + ' ' + (k + 1) + ': ' + (e ? F.num(e.dot) + (e.inside ? ' \u2713' : ' \u2717') : tr(view, 'word.untested'))
+        title: tr(view, 'word.edge') + ' ' + (k + 1) + ': ' + (e ? F.num(e.dot) + (e.inside ? ' ✓' : ' ✗') : tr(view, 'word.untested'))
       };
     }, 74);
     var txt = cur >= 0
-      ? tr(view, 'word.edge') + ' ' + (cur + 1) + '/' + nE + ': (P \u2212 P\u2080)\u00b7N\u2081 = ' + F.num(edges[cur].dot, 3) + (edges[cur].inside ? ' \u2713' : ' \u2717')
-      : (step.inside ? '\u2713 ' + tr(view, 'res.inside') : '\u2717 ' + tr(view, 'res.outside')) + (edges.length < nE ? ' \u00b7 ' + tr(view, 'word.earlyreturn') : '');
+      ? tr(view, 'word.edge') + ' ' + (cur + 1) + '/' + nE + ': (P − P₀)·N₁ = ' + F.num(edges[cur].dot, 3) + (edges[cur].inside ? ' ✓' : ' ✗')
+      : (step.inside ? '✓ ' + tr(view, 'res.inside') : '✗ ' + tr(view, 'res.outside')) + (edges.length < nE ? ' · ' + tr(view, 'word.earlyreturn') : '');
     g.appendChild(S.text([12, Hh - 12], txt, 'rs-caption'));
     return g;
   }
@@ -237,14 +227,14 @@
       out.push({node: f(ctx.t('word.parallel'), v), tone: 'miss'});
       return out;
     }
-    out.push(f('t = \u2212(P_0\u00b7N + d) / (V\u00b7N) = \u2212({P0dotN} + {d}) / {VdotN} = {t}', v));
+    out.push(f('t = −(P_0·N + d) / (V·N) = −({P0dotN} + {d}) / {VdotN} = {t}', v));
     out.push(f('P = P_0 + tV = {P}', v));
     var edges = edgesOf(step), cur = typeof ctx.sub === 'number' ? ctx.sub : -1;
     var n = Array.isArray(step.vertices) ? step.vertices.length : edges.length;
     if (step.method === 'crossings') {
-      out.push({node: f(ctx.t('word.method.crossings') + ' ' + step.drop_axis + ':  P \u2192 {P2d}', step), tone: 'note'});
+      out.push({node: f(ctx.t('word.method.crossings') + ' ' + step.drop_axis + ':  P → {P2d}', step), tone: 'note'});
       edges.forEach(function (e, k) {
-        var line = f(ctx.t('word.edge') + ' ' + (k + 1) + ':  {A} \u2192 {B}   ' + (e.crossed ? '\u00d7 ' + ctx.t('word.crossed') : '\u00b7 ' + ctx.t('word.notcrossed')) +
+        var line = f(ctx.t('word.edge') + ' ' + (k + 1) + ':  {A} → {B}   ' + (e.crossed ? '× ' + ctx.t('word.crossed') : '· ' + ctx.t('word.notcrossed')) +
           ',  ' + ctx.t('word.parity') + ' ' + ctx.t(e.parity ? 'word.odd' : 'word.even'), e);
         out.push({node: line, tone: k === cur ? 'cur' : (e.crossed ? 'ok' : '')});
       });
@@ -252,13 +242,13 @@
       out.push({node: f(ctx.t('word.method.edges'), step), tone: 'note'});
       edges.forEach(function (e, k) {
         var a = String(k + 1), b = String((k + 1) % n + 1);
-        var line = f(ctx.t('word.edge') + ' ' + a + ':  N_1 = (T_' + b + ' \u2212 P_0) \u00d7 (T_' + a + ' \u2212 P_0) / |\u2026| = {N1};  (P \u2212 P_0)\u00b7N_1 = {dot}  ' + (e.inside ? '\u2713' : '\u2717'), e);
+        var line = f(ctx.t('word.edge') + ' ' + a + ':  N_1 = (T_' + b + ' − P_0) × (T_' + a + ' − P_0) / |…| = {N1};  (P − P_0)·N_1 = {dot}  ' + (e.inside ? '✓' : '✗'), e);
         out.push({node: line, tone: k === cur ? 'cur' : (e.inside ? 'ok' : 'bad')});
       });
-      if (edges.length < n) out.push({node: f('\u21b3 ' + ctx.t('word.earlyreturn.long'), step), tone: 'note'});
+      if (edges.length < n) out.push({node: f('↳ ' + ctx.t('word.earlyreturn.long'), step), tone: 'note'});
     }
     var name = {text: ctx.objectName(step.object)};
-    out.push({node: f('\u2192  ' + (step.inside ? ctx.t('res.inside') : ctx.t('res.outside')) + (step.hit ? ', ' + ctx.t('res.hit') + ' {name}' : ''), {name: name}), tone: step.hit ? 'hit' : 'miss'});
+    out.push({node: f('→  ' + (step.inside ? ctx.t('res.inside') : ctx.t('res.outside')) + (step.hit ? ', ' + ctx.t('res.hit') + ' {name}' : ''), {name: name}), tone: step.hit ? 'hit' : 'miss'});
     return out;
   };
 })(window.RS = window.RS || {});

@@ -10,11 +10,8 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
-  RS.shapes = RS.shapes || {};
 
-  function tr(view, key) { return RS.i18n.t(key, view.lang); }
+  var tr = D.tr;
 
   /* The solid from an object or a step: {kind, solid(X), body(X) or null, lo, hi}.
    * solid < 0 inside the closed solid; body < 0 inside the infinite surface. */
@@ -184,16 +181,16 @@
 
   function candidateTable(view, step, list, slot) {
     var rows = list.map(function (c) {
-      var mark = c.ok ? '\u2713' : '\u2717';
+      var mark = c.ok ? '✓' : '✗';
       var test;
-      if (c.root && isFinite(c.h)) test = 'h = ' + F.num(c.h, 3) + (c.ok ? ' \u2264 ' : ' > ') + F.num(step.height, 3);
+      if (c.root && isFinite(c.h)) test = 'h = ' + F.num(c.h, 3) + (c.ok ? ' ≤ ' : ' > ') + F.num(step.height, 3);
       else if (c.root) test = tr(view, 'word.body');
-      else if (isFinite(c.d2)) test = 'd\u00b2 = ' + F.num(c.d2, 3) + (c.ok ? ' \u2264 ' : ' > ') + 'r\u00b2';
+      else if (isFinite(c.d2)) test = 'd² = ' + F.num(c.d2, 3) + (c.ok ? ' ≤ ' : ' > ') + 'r²';
       else test = tr(view, 'word.parallel.short');
       var cls = c.chosen ? 'rs-row-now rs-row-hit' : (c.ok ? '' : 'rs-row-off');
-      return {cells: [c.root ? c.name : partName(view, c.part), isFinite(c.t) ? F.num(c.t, 4) : '\u2014', test, mark], cls: cls};
+      return {cells: [c.root ? c.name : partName(view, c.part), isFinite(c.t) ? F.num(c.t, 4) : '—', test, mark], cls: cls};
     });
-    if (!rows.length) rows.push({cells: ['\u0394 < 0', '', tr(view, 'word.noroots'), '\u2717'], cls: 'rs-row-off'});
+    if (!rows.length) rows.push({cells: ['Δ < 0', '', tr(view, 'word.noroots'), '✗'], cls: 'rs-row-off'});
     var h = 44 + rows.length * 17;
     var box = D.inset(view, 270, h, tr(view, 'view.candidates'), slot, 'br');
     box.g.appendChild(S.text([82, 38], 't', 'rs-caption', {'text-anchor': 'end'}));
@@ -232,8 +229,8 @@
     shown.forEach(function (c, i) {
       var P = G.rayAt(P0, V, c.t), up = i % 2 === 0;
       var cls = c.chosen ? 'rs-root-chosen' : c.ok ? 'rs-root' : (c.root ? 'rs-root rs-beyond' : 'rs-cap-miss');
-      var label = c.root ? c.name.concat(c.ok ? (c.chosen ? [' ' + partName(view, 'body') + ' \u2713'] : []) : [' \u2717'])
-        : [partName(view, c.part) + (c.ok ? ' \u2713' : ' \u2717')];
+      var label = c.root ? c.name.concat(c.ok ? (c.chosen ? [' ' + partName(view, 'body') + ' ✓'] : []) : [' ✗'])
+        : [partName(view, c.part) + (c.ok ? ' ✓' : ' ✗')];
       if (c.t < 0) g.appendChild(D.segment(view, P0, P, 'rs-behind'));
       g.appendChild(D.point(view, P, label, cls, up ? -10 : 8, up ? -12 : 19, c.chosen ? 5.5 : 4.5));
     });
@@ -257,19 +254,19 @@
 
   function resultLine(step, ctx, f, out) {
     var v = {name: {text: ctx.objectName(step.object)}, t: step.t, part: {text: step.part ? ctx.t('part.' + step.part) : ''}};
-    if (step.hit) out.push({node: f('\u2192  t = {t}: ' + ctx.t('res.hit') + ' {name}, ' + ctx.t('word.part') + ' {part}', v), tone: 'hit'});
-    else out.push({node: f('\u2192  ' + ctx.t('res.miss') + ' {name}', v), tone: 'miss'});
+    if (step.hit) out.push({node: f('→  t = {t}: ' + ctx.t('res.hit') + ' {name}, ' + ctx.t('word.part') + ' {part}', v), tone: 'hit'});
+    else out.push({node: f('→  ' + ctx.t('res.miss') + ' {name}', v), tone: 'miss'});
   }
 
   function rootsLines(step, ctx, f, out) {
     var disc = G.num(step.discriminant);
     if (!(disc >= 0) && G.num(step.a) !== 0) { out.push({node: f(ctx.t('word.noroot.quadric'), step), tone: 'miss'}); return; }
     var v = Object.assign({}, step, {mb: -G.num(step.b), sq: Math.sqrt(Math.max(0, disc)), a2: 2 * G.num(step.a)});
-    if (G.num(step.a) !== 0) out.push(f('t_{0,1} = (\u2212b \u2213 \u221a\u0394) / 2a = ({mb} \u2213 {sq}) / {a2} = {t0}, {t1}', v));
+    if (G.num(step.a) !== 0) out.push(f('t_{0,1} = (−b ∓ √Δ) / 2a = ({mb} ∓ {sq}) / {a2} = {t0}, {t1}', v));
     (Array.isArray(step.roots) ? step.roots : []).forEach(function (r, k) {
       var rv = Object.assign({}, r, {zl: G.vec(step.P0_local) ? G.vec(step.P0_local)[2] : null, vz: G.vec(step.V_local) ? G.vec(step.V_local)[2] : null, height: step.height});
       var ok = r.within !== false;
-      out.push({node: f('t_' + k + ' = {t}:  h = P\u2032_{0z} + t V\u2032_z = {zl} + {t} \u00b7 {vz} = {h}  ' + (ok ? '\u2208' : '\u2209') + ' [0, {height}]  ' + (ok ? '\u2713' : '\u2717 ' + ctx.t('word.beyond')), rv), tone: ok ? 'ok' : 'bad'});
+      out.push({node: f('t_' + k + ' = {t}:  h = P′_{0z} + t V′_z = {zl} + {t} · {vz} = {h}  ' + (ok ? '∈' : '∉') + ' [0, {height}]  ' + (ok ? '✓' : '✗ ' + ctx.t('word.beyond')), rv), tone: ok ? 'ok' : 'bad'});
     });
   }
 
@@ -277,17 +274,17 @@
     (Array.isArray(step.caps) ? step.caps : []).forEach(function (c) {
       var v = Object.assign({}, c, {part: {text: ctx.t('part.' + c.part)}});
       if (c.t === null || c.t === undefined) { out.push({node: f('{part}: ' + ctx.t('word.parallel.cap'), v), tone: 'bad'}); return; }
-      out.push({node: f('{part}: t = {t},  d^2 = |P \u2212 C|^2 = {d2} ' + (c.inside ? '\u2264' : '>') + ' r^2 = {r2}  ' + (c.inside ? '\u2713' : '\u2717'), v), tone: c.inside ? 'ok' : 'bad'});
+      out.push({node: f('{part}: t = {t},  d^2 = |P − C|^2 = {d2} ' + (c.inside ? '≤' : '>') + ' r^2 = {r2}  ' + (c.inside ? '✓' : '✗'), v), tone: c.inside ? 'ok' : 'bad'});
     });
   }
 
   RS.formulas.cylinder = function (step, ctx) {
     var f = F.formula, out = [];
-    out.push(f('P\u2032_0 = ((P_0 \u2212 B)\u00b7U, (P_0 \u2212 B)\u00b7W, (P_0 \u2212 B)\u00b7A) = {P0_local},   V\u2032 = {V_local}', step));
-    out.push(f('a = V\u2032_x^2 + V\u2032_y^2 = {a}', step));
-    out.push(f('b = 2 (P\u2032_{0x} V\u2032_x + P\u2032_{0y} V\u2032_y) = {b}', step));
-    out.push(f('c = P\u2032_{0x}^2 + P\u2032_{0y}^2 \u2212 r^2 = {c}', step));
-    out.push(f('\u0394 = b^2 \u2212 4ac = ({b})^2 \u2212 4 \u00b7 {a} \u00b7 {c} = {discriminant}', step));
+    out.push(f('P′_0 = ((P_0 − B)·U, (P_0 − B)·W, (P_0 − B)·A) = {P0_local},   V′ = {V_local}', step));
+    out.push(f('a = V′_x^2 + V′_y^2 = {a}', step));
+    out.push(f('b = 2 (P′_{0x} V′_x + P′_{0y} V′_y) = {b}', step));
+    out.push(f('c = P′_{0x}^2 + P′_{0y}^2 − r^2 = {c}', step));
+    out.push(f('Δ = b^2 − 4ac = ({b})^2 − 4 · {a} · {c} = {discriminant}', step));
     rootsLines(step, ctx, f, out);
     capLines(step, ctx, f, out);
     resultLine(step, ctx, f, out);
@@ -297,11 +294,11 @@
   RS.formulas.cone = function (step, ctx) {
     var f = F.formula, out = [];
     var v = Object.assign({}, step, {k2: G.num(step.k) * G.num(step.k)});
-    out.push(f('P\u2032_0 = {P0_local},   V\u2032 = {V_local},   k = r / h = {k}', v));
-    out.push(f('x^2 + y^2 = k^2 (h \u2212 z)^2:   a = V\u2032_x^2 + V\u2032_y^2 \u2212 k^2 V\u2032_z^2 = {a}', v));
-    out.push(f('b = 2 (P\u2032_{0x} V\u2032_x + P\u2032_{0y} V\u2032_y + k^2 (h \u2212 P\u2032_{0z}) V\u2032_z) = {b}', v));
-    out.push(f('c = P\u2032_{0x}^2 + P\u2032_{0y}^2 \u2212 k^2 (h \u2212 P\u2032_{0z})^2 = {c}', v));
-    out.push(f('\u0394 = b^2 \u2212 4ac = {discriminant}', v));
+    out.push(f('P′_0 = {P0_local},   V′ = {V_local},   k = r / h = {k}', v));
+    out.push(f('x^2 + y^2 = k^2 (h − z)^2:   a = V′_x^2 + V′_y^2 − k^2 V′_z^2 = {a}', v));
+    out.push(f('b = 2 (P′_{0x} V′_x + P′_{0y} V′_y + k^2 (h − P′_{0z}) V′_z) = {b}', v));
+    out.push(f('c = P′_{0x}^2 + P′_{0y}^2 − k^2 (h − P′_{0z})^2 = {c}', v));
+    out.push(f('Δ = b^2 − 4ac = {discriminant}', v));
     rootsLines(step, ctx, f, out);
     capLines(step, ctx, f, out);
     resultLine(step, ctx, f, out);
@@ -310,9 +307,9 @@
 
   RS.formulas.ellipsoid = function (step, ctx) {
     var f = F.formula, out = [];
-    out.push(f('P\u2032_0 = (P_0 \u2212 C) / radii = {P0_local},   V\u2032 = V / radii = {V_local}', step));
-    out.push(f('a = V\u2032\u00b7V\u2032 = {a},   b = 2 P\u2032_0\u00b7V\u2032 = {b},   c = P\u2032_0\u00b7P\u2032_0 \u2212 1 = {c}', step));
-    out.push(f('\u0394 = b^2 \u2212 4ac = ({b})^2 \u2212 4 \u00b7 {a} \u00b7 {c} = {discriminant}', step));
+    out.push(f('P′_0 = (P_0 − C) / radii = {P0_local},   V′ = V / radii = {V_local}', step));
+    out.push(f('a = V′·V′ = {a},   b = 2 P′_0·V′ = {b},   c = P′_0·P′_0 − 1 = {c}', step));
+    out.push(f('Δ = b^2 − 4ac = ({b})^2 − 4 · {a} · {c} = {discriminant}', step));
     rootsLines(step, ctx, f, out);
     resultLine(step, ctx, f, out);
     return out;

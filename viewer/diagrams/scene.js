@@ -6,8 +6,6 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
 
   var MAX_LABELLED = 12;
 
@@ -107,14 +105,14 @@
     var f = F.formula, out = [];
     var shadow = step.purpose === 'shadow';
     out.push(f('P(t) = P_0 + tV = {P0} + t {V},   t_{min} = {t_min} < t < t_{max} = {t_max}', step));
-    out.push(f('min\\_t = t_{max};  ' + (ctx.lang === 'pt' ? 'para cada objeto: se t_{min} < t < min\\_t ent\u00e3o min\\_t = t' : 'for each object: if t_{min} < t < min\\_t then min\\_t = t'), step));
+    out.push(f('min\\_t = t_{max};  ' + (ctx.lang === 'pt' ? 'para cada objeto: se t_{min} < t < min\\_t então min\\_t = t' : 'for each object: if t_{min} < t < min\\_t then min\\_t = t'), step));
     var n = ctx.ix ? ctx.ix.closestOf(step.id).length : 0;
     if (n) out.push(f(n + ' ' + ctx.t('word.candidates'), step));
     if (step.t === null || step.t === undefined) {
-      out.push({node: f('\u2192  ' + ctx.t('word.nothing') + (shadow ? ': ' + ctx.t('word.lit') : ''), step), tone: shadow ? 'hit' : 'miss'});
+      out.push({node: f('→  ' + ctx.t('word.nothing') + (shadow ? ': ' + ctx.t('word.lit') : ''), step), tone: shadow ? 'hit' : 'miss'});
     } else {
       var v = Object.assign({}, step, {name: {text: ctx.objectName(step.object)}});
-      out.push({node: f('\u2192  {name},  t = {t}' + (shadow ? ': ' + ctx.t('word.shadowed') : ''), v), tone: shadow ? 'miss' : 'hit'});
+      out.push({node: f('→  {name},  t = {t}' + (shadow ? ': ' + ctx.t('word.shadowed') : ''), v), tone: shadow ? 'miss' : 'hit'});
     }
     return out;
   };
@@ -171,7 +169,7 @@
     if (isFinite(minT)) g.appendChild(flag(view, r.P0, r.V, minT, ['min_t = ' + F.num(minT)], 'rs-flag-now'));
     else {
       var end = view.rayRange(r.P0, r.V, 0, Infinity, 0);
-      if (end) g.appendChild(flag(view, r.P0, r.V, end[1] * 0.97, ['min_t = \u221e'], 'rs-flag-now rs-flag-inf'));
+      if (end) g.appendChild(flag(view, r.P0, r.V, end[1] * 0.97, ['min_t = ∞'], 'rs-flag-now rs-flag-inf'));
     }
     return g;
   };

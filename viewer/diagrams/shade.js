@@ -4,8 +4,6 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
 
   function lightOf(view, id) {
     var ls = (view.trace && view.trace.lights) || [];
@@ -92,11 +90,11 @@
     }
 
     /* Inset: the colour and its terms. */
-    var rows = [['ambient', 'I_A\u00b7kd', step.ambient]];
+    var rows = [['ambient', 'I_A·kd', step.ambient]];
     lights.forEach(function (e) {
       var k = e.light;
-      if (e.diffuse) rows.push(['d' + k, RS.i18n.t('view.light', view.lang) + ' ' + k + ' kd(N\u00b7L)', e.diffuse]);
-      if (e.specular) rows.push(['s' + k, RS.i18n.t('view.light', view.lang) + ' ' + k + ' ks(R\u00b7E)\u207f', e.specular]);
+      if (e.diffuse) rows.push(['d' + k, RS.i18n.t('view.light', view.lang) + ' ' + k + ' kd(N·L)', e.diffuse]);
+      if (e.specular) rows.push(['s' + k, RS.i18n.t('view.light', view.lang) + ' ' + k + ' ks(R·E)ⁿ', e.specular]);
       if (e.shadowed) rows.push(['x' + k, RS.i18n.t('view.light', view.lang) + ' ' + k + ': ' + RS.i18n.t('word.shadowed', view.lang), null]);
     });
     var h = 74 + rows.length * 20;
@@ -107,7 +105,7 @@
     rows.forEach(function (r, i) {
       var y = 76 + i * 20;
       if (r[2]) box.g.appendChild(S.rect(12, y - 11, 22, 14, 'rs-swatch', {rx: 3, fill: F.srgb(r[2])}));
-      else box.g.appendChild(S.text([14, y], '\u2717', 'rs-label rs-label-small rs-miss-text'));
+      else box.g.appendChild(S.text([14, y], '✗', 'rs-label rs-label-small rs-miss-text'));
       box.g.appendChild(S.text([42, y], r[1], 'rs-label rs-label-small'));
     });
     g.appendChild(box.g);
@@ -118,22 +116,22 @@
     var f = F.formula, out = [];
     var v = Object.assign({}, step, {name: {text: ctx.objectName(step.object)}, mat: {text: String(step.material === undefined ? '' : step.material)}});
     out.push(f('P = {P}  ({name}, material {mat})', v));
-    out.push(f('N = {N}' + (step.flipped ? '  \u2014 ' + ctx.t('word.flipped') : ''), v));
-    out.push(f('E = \u2212V = {E}', v));
-    out.push(f('I = I_A\u00b7kd + \u03a3_L I_L\u00b7(kd (N\u00b7L) + ks (R\u00b7E)^n),   kd = {kd},  ks = {ks},  n = {n}', v));
-    out.push(f('I_A\u00b7kd = {ambient}', v));
+    out.push(f('N = {N}' + (step.flipped ? '  — ' + ctx.t('word.flipped') : ''), v));
+    out.push(f('E = −V = {E}', v));
+    out.push(f('I = I_A·kd + Σ_L I_L·(kd (N·L) + ks (R·E)^n),   kd = {kd},  ks = {ks},  n = {n}', v));
+    out.push(f('I_A·kd = {ambient}', v));
     (Array.isArray(step.lights) ? step.lights : []).forEach(function (e) {
       var w = Object.assign({}, e, {n: step.n, k: e.light});
-      out.push(f(ctx.t('view.light') + ' {k}:  L = {L},  N\u00b7L = {NdotL}', w));
-      if (e.facing === false) { out.push({node: f('\u21b3 N\u00b7L \u2264 0: ' + ctx.t('word.behind'), w), tone: 'note'}); return; }
+      out.push(f(ctx.t('view.light') + ' {k}:  L = {L},  N·L = {NdotL}', w));
+      if (e.facing === false) { out.push({node: f('↳ N·L ≤ 0: ' + ctx.t('word.behind'), w), tone: 'note'}); return; }
       if (e.shadowed) {
         w.blk = {text: e.blocker !== undefined ? ctx.objectName(e.blocker) : '?'};
-        out.push({node: f('\u21b3 ' + ctx.t('word.shadowed') + ': ' + ctx.t('word.blocker') + ' {blk}', w), tone: 'miss'});
+        out.push({node: f('↳ ' + ctx.t('word.shadowed') + ': ' + ctx.t('word.blocker') + ' {blk}', w), tone: 'miss'});
         return;
       }
-      out.push(f('\u21b3 I_L\u00b7kd\u00b7(N\u00b7L) = {diffuse}', w));
-      out.push(f('\u21b3 R = 2(N\u00b7L)N \u2212 L = {R},  R\u00b7E = {RdotE}', w));
-      out.push(f('\u21b3 I_L\u00b7ks\u00b7(R\u00b7E)^n = {specular}', w));
+      out.push(f('↳ I_L·kd·(N·L) = {diffuse}', w));
+      out.push(f('↳ R = 2(N·L)N − L = {R},  R·E = {RdotE}', w));
+      out.push(f('↳ I_L·ks·(R·E)^n = {specular}', w));
     });
     out.push({node: f('I = {color}', v), tone: 'hit', swatch: step.color});
     return out;

@@ -5,9 +5,6 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
-  RS.shapes = RS.shapes || {};
 
   function drawSphere(view, O, r, name, cls) {
     var g = S.g('rs-obj rs-obj-sphere ' + (cls || ''));
@@ -26,7 +23,7 @@
     if (name) {
       var RL = sec && /rs-focus/.test(cls || '') ? Math.max(R, view.len(r)) : R;
       var p = [sc[0] + RL * 0.71 + 4, sc[1] - RL * 0.71 - 4];
-      /* An outline the plane does not cut says so (D.tagOutlines adds "projected"). */
+      /* An outline the plane does not cut says so (D.object adds "projected"). */
       g.appendChild(S.text(p, name, 'rs-label rs-label-obj'));
     }
     return g;
@@ -61,7 +58,7 @@
     var gapPx = view.len(Math.abs(d - r));
     if (gapPx < 8 && view.mode !== 'top' && Math.abs(d - r) > 0) {
       var w = 210, h = 130, half = Math.max(Math.abs(d - r) * 4, 1e-12);
-      var box = D.inset(view, w, h, RS.i18n.t('view.closeup', view.lang) + ' \u00d7' + F.num(view.len(1) ? (w / (4 * half)) / view.len(1) : 1, 3), 0, 'br');
+      var box = D.inset(view, w, h, RS.i18n.t('view.closeup', view.lang) + ' ×' + F.num(view.len(1) ? (w / (4 * half)) / view.len(1) : 1, 3), 0, 'br');
       var c2 = view.to2(F0), o2 = view.to2(O);
       var v2 = new G.View(view.frame, {width: w, height: h, bounds: {a0: c2[0] - half * 2, a1: c2[0] + half * 2, b0: c2[1] - half, b1: c2[1] + half}, pad: 0, margin: [30, 8, 8, 8]});
       var cg = S.g('rs-detail');
@@ -81,7 +78,7 @@
       var gq = v2.pt(F0), oq = v2.s2(o2);
       var dir = [oq[0] - gq[0], oq[1] - gq[1]], dl = Math.hypot(dir[0], dir[1]) || 1;
       cg.appendChild(S.line(gq, [gq[0] + dir[0] / dl * v2.len(Math.abs(d - r)), gq[1] + dir[1] / dl * v2.len(Math.abs(d - r))], 'rs-measure rs-closest-approach'));
-      cg.appendChild(S.text([10, h - 10], 'd \u2212 r = ' + F.num(d - r, 3), 'rs-caption'));
+      cg.appendChild(S.text([10, h - 10], 'd − r = ' + F.num(d - r, 3), 'rs-caption'));
       box.g.appendChild(cg);
       g.appendChild(box.g);
     }
@@ -137,7 +134,7 @@
         box.g.appendChild(lbl);
       });
     } else {
-      box.g.appendChild(S.text([px0 + 4, py0 + 14], '\u0394 = ' + F.num(step.discriminant) + ' < 0: ' + RS.i18n.t('res.miss', view.lang), 'rs-label rs-label-small rs-miss-text'));
+      box.g.appendChild(S.text([px0 + 4, py0 + 14], 'Δ = ' + F.num(step.discriminant) + ' < 0: ' + RS.i18n.t('res.miss', view.lang), 'rs-label rs-label-small rs-miss-text'));
     }
     box.g.appendChild(S.text([px0, 168], 'a = ' + F.num(a, 3) + '   b = ' + F.num(b, 3) + '   c = ' + F.num(c, 3), 'rs-caption'));
     return box.g;
@@ -170,15 +167,15 @@
     var P0 = G.vec(step.P0), O = G.vec(step.O);
     var P0mO = P0 && O ? G.sub(P0, O) : null;
     var v = Object.assign({}, step, {P0mO: P0mO, name: {text: ctx.objectName(step.object)}});
-    out.push(f('a = V\u00b7V = {V}\u00b7{V} = {a}', v));
-    out.push(f('b = 2 V\u00b7(P_0 \u2212 O) = 2 \u00b7 {V}\u00b7{P0mO} = {b}', v));
-    out.push(f('c = |P_0 \u2212 O|^2 \u2212 r^2 = |{P0mO}|^2 \u2212 {r}^2 = {c}', v));
-    out.push(f('\u0394 = b^2 \u2212 4ac = ({b})^2 \u2212 4 \u00b7 {a} \u00b7 {c} = {discriminant}', v));
+    out.push(f('a = V·V = {V}·{V} = {a}', v));
+    out.push(f('b = 2 V·(P_0 − O) = 2 · {V}·{P0mO} = {b}', v));
+    out.push(f('c = |P_0 − O|^2 − r^2 = |{P0mO}|^2 − {r}^2 = {c}', v));
+    out.push(f('Δ = b^2 − 4ac = ({b})^2 − 4 · {a} · {c} = {discriminant}', v));
     var disc = G.num(step.discriminant);
     if (disc >= 0) {
       v.mb = -G.num(step.b); v.sq = Math.sqrt(disc); v.a2 = 2 * G.num(step.a);
-      out.push(f('t_{0,1} = (\u2212b \u2213 \u221a\u0394) / 2a = ({mb} \u2213 {sq}) / {a2} = {t0}, {t1}', v));
-      out.push({node: f('t = {t}  \u2192  ' + (step.hit ? ctx.t('res.hit') : ctx.t('res.miss')) + ' {name}', v), tone: step.hit ? 'hit' : 'miss'});
+      out.push(f('t_{0,1} = (−b ∓ √Δ) / 2a = ({mb} ∓ {sq}) / {a2} = {t0}, {t1}', v));
+      out.push({node: f('t = {t}  →  ' + (step.hit ? ctx.t('res.hit') : ctx.t('res.miss')) + ' {name}', v), tone: step.hit ? 'hit' : 'miss'});
     } else {
       out.push({node: f(ctx.t('word.noroot'), v), tone: 'miss'});
     }
@@ -272,20 +269,20 @@
   RS.formulas['sphere.geometric'] = function (step, ctx) {
     var f = F.formula, out = [];
     var v = Object.assign({}, step, {name: {text: ctx.objectName(step.object)}});
-    out.push(f('L = O \u2212 P_0 = {O} \u2212 {P0} = {L}', v));
-    out.push(f('t_{ca} = L\u00b7V = {L}\u00b7{V} = {t_ca}', v));
+    out.push(f('L = O − P_0 = {O} − {P0} = {L}', v));
+    out.push(f('t_{ca} = L·V = {L}·{V} = {t_ca}', v));
     if (step.exit === 't_ca<0') {
       out.push({node: f(ctx.t('word.exit.tca'), v), tone: 'miss'});
       return out;
     }
-    out.push(f('d^2 = L\u00b7L \u2212 t_{ca}^2 = {L2} \u2212 ({t_ca})^2 = {d2}     r^2 = {r2}', v));
+    out.push(f('d^2 = L·L − t_{ca}^2 = {L2} − ({t_ca})^2 = {d2}     r^2 = {r2}', v));
     if (step.exit === 'd2>r2') {
       out.push({node: f(ctx.t('word.exit.d2'), v), tone: 'miss'});
       return out;
     }
-    out.push(f('t_{hc} = \u221a(r^2 \u2212 d^2) = \u221a({r2} \u2212 {d2}) = {t_hc}', v));
-    out.push(f('t_{0,1} = t_{ca} \u2213 t_{hc} = {t_ca} \u2213 {t_hc} = {t0}, {t1}', v));
-    out.push({node: f('t = {t}  \u2192  ' + (step.hit ? ctx.t('res.hit') : ctx.t('res.miss')) + ' {name}', v), tone: step.hit ? 'hit' : 'miss'});
+    out.push(f('t_{hc} = √(r^2 − d^2) = √({r2} − {d2}) = {t_hc}', v));
+    out.push(f('t_{0,1} = t_{ca} ∓ t_{hc} = {t_ca} ∓ {t_hc} = {t0}, {t1}', v));
+    out.push({node: f('t = {t}  →  ' + (step.hit ? ctx.t('res.hit') : ctx.t('res.miss')) + ' {name}', v), tone: step.hit ? 'hit' : 'miss'});
     return out;
   };
 })(window.RS = window.RS || {});

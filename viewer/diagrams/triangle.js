@@ -6,21 +6,12 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
-  RS.diagrams = RS.diagrams || {};
-  RS.formulas = RS.formulas || {};
-  RS.shapes = RS.shapes || {};
 
   function drawTriangle(view, T, name, cls) {
     var g = S.g('rs-obj rs-obj-triangle ' + (cls || ''));
     if (!T || T.length < 3 || !T.every(G.finite)) return g;
     var pts = T.map(function (P) { return view.pt(P); });
-    if (view.mode === 'top') {
-      g.appendChild(S.poly(pts, true, 'rs-shape'));
-    } else {
-      g.appendChild(S.poly(pts, true, 'rs-shape rs-projected rs-tri-projection'));
-      var sec = G.triangleSection(view.frame, T);
-      if (sec) g.appendChild(S.line(view.s2(sec[0]), view.s2(sec[1]), 'rs-shape rs-tri-section'));
-    }
+    D.flatShape(g, view, pts, function () { var sec = G.triangleSection(view.frame, T); return sec ? [sec] : []; });
     if (name) {
       var c = [(pts[0][0] + pts[1][0] + pts[2][0]) / 3, (pts[0][1] + pts[1][1] + pts[2][1]) / 3];
       var top = Math.min(pts[0][1], pts[1][1], pts[2][1]);
@@ -81,7 +72,7 @@
     if (sec) g.appendChild(S.path(sec, 'rs-shape rs-mesh-section'));
     if (bp && bp.pts.length >= 2) {
       var tl = D.topLeft(bp.pts);
-      var label = D.objectName(view, obj.id) + (typeof obj.n_prims === 'number' ? ' \u00b7 ' + obj.n_prims + ' \u25b3' : '');
+      var label = D.objectName(view, obj.id) + (typeof obj.n_prims === 'number' ? ' · ' + obj.n_prims + ' △' : '');
       g.appendChild(S.text([tl[0] + 6, tl[1] - 7], label, 'rs-label rs-label-obj'));
     }
     return g;
@@ -173,13 +164,13 @@
         if (l > 1e-12) bg.appendChild(S.arrow(m, [m[0] + d2[0] / l * 16, m[1] + d2[1] / l * 16], 'rs-n1 ' + (ok ? 'rs-edge-in' : 'rs-edge-out'), 6));
       }
       var ox = m[0] - c[0], oy = m[1] - c[1], ol = Math.hypot(ox, oy) || 1;
-      var lbl = String(k + 1) + (ok === null ? '' : ok ? ' \u2713' : ' \u2717');
+      var lbl = String(k + 1) + (ok === null ? '' : ok ? ' ✓' : ' ✗');
       var tx = S.text([m[0] + ox / ol * 16 - 8, m[1] + oy / ol * 16 + 4], lbl, 'rs-label rs-label-small ' + (ok ? 'rs-hit-text' : 'rs-miss-text'));
       bg.appendChild(tx);
     }
     vertexLabels(bg, ins.t2);
-    if (ins.P) bg.appendChild(S.point(ins.P, ins.clamped ? 'P \u2192' : 'P', step.inside ? 'rs-root-chosen' : 'rs-root rs-missed', 7, -7, 4));
-    bg.appendChild(S.text([12, 203], (step.inside ? '\u2713 ' + RS.i18n.t('res.inside', view.lang) : '\u2717 ' + RS.i18n.t('res.outside', view.lang)) + ' \u00b7 ' + RS.i18n.t(step.facing === false ? 'word.back' : 'word.front', view.lang), 'rs-caption'));
+    if (ins.P) bg.appendChild(S.point(ins.P, ins.clamped ? 'P →' : 'P', step.inside ? 'rs-root-chosen' : 'rs-root rs-missed', 7, -7, 4));
+    bg.appendChild(S.text([12, 203], (step.inside ? '✓ ' + RS.i18n.t('res.inside', view.lang) : '✗ ' + RS.i18n.t('res.outside', view.lang)) + ' · ' + RS.i18n.t(step.facing === false ? 'word.back' : 'word.front', view.lang), 'rs-caption'));
     g.appendChild(bg);
     return g;
   };
@@ -198,12 +189,12 @@
       bg.appendChild(S.poly([t[0], ins.P, t[2]], true, 'rs-sub rs-sub-beta' + (aB < 0 ? ' rs-negative' : '')));
       var ca = [(t[0][0] + t[1][0] + ins.P[0]) / 3, (t[0][1] + t[1][1] + ins.P[1]) / 3];
       var cb = [(t[0][0] + ins.P[0] + t[2][0]) / 3, (t[0][1] + ins.P[1] + t[2][1]) / 3];
-      bg.appendChild(S.text([ca[0] - 8, ca[1] + 4], '\u03b1', 'rs-label rs-label-alpha'));
-      bg.appendChild(S.text([cb[0] - 8, cb[1] + 4], '\u03b2', 'rs-label rs-label-beta'));
+      bg.appendChild(S.text([ca[0] - 8, ca[1] + 4], 'α', 'rs-label rs-label-alpha'));
+      bg.appendChild(S.text([cb[0] - 8, cb[1] + 4], 'β', 'rs-label rs-label-beta'));
     }
     vertexLabels(bg, t);
-    if (ins.P) bg.appendChild(S.point(ins.P, ins.clamped ? 'P \u2192' : 'P', step.inside ? 'rs-root-chosen' : 'rs-root rs-missed', 7, -7, 4));
-    bg.appendChild(S.text([12, 203], '\u03b1 = ' + F.num(step.alpha, 3) + '  \u03b2 = ' + F.num(step.beta, 3) + '  \u03b3 = ' + F.num(step.gamma, 3), 'rs-caption'));
+    if (ins.P) bg.appendChild(S.point(ins.P, ins.clamped ? 'P →' : 'P', step.inside ? 'rs-root-chosen' : 'rs-root rs-missed', 7, -7, 4));
+    bg.appendChild(S.text([12, 203], 'α = ' + F.num(step.alpha, 3) + '  β = ' + F.num(step.beta, 3) + '  γ = ' + F.num(step.gamma, 3), 'rs-caption'));
     g.appendChild(bg);
     return g;
   };
@@ -216,7 +207,7 @@
       out.push({node: f(ctx.t('word.parallel'), v), tone: 'miss'});
       return false;
     }
-    out.push(f('t = \u2212(P_0\u00b7N + d) / (V\u00b7N) = \u2212({P0dotN} + {d}) / {VdotN} = {t}', v));
+    out.push(f('t = −(P_0·N + d) / (V·N) = −({P0dotN} + {d}) / {VdotN} = {t}', v));
     out.push(f('P = P_0 + tV = {P}', v));
     return true;
   }
@@ -229,26 +220,26 @@
     edges.forEach(function (e, k) {
       var a = String(k + 1), b = String((k + 1) % 3 + 1);
       var v = Object.assign({}, e);
-      var line = f('' + ctx.t('word.edge') + ' ' + a + ': V_1 = T_' + a + ' \u2212 P_0,  V_2 = T_' + b + ' \u2212 P_0,  N_1 = V_2 \u00d7 V_1 / |V_2 \u00d7 V_1| = {N1};  (P \u2212 P_0)\u00b7N_1 = {dot}  ' + (e.inside ? '\u2713' : '\u2717'), v);
+      var line = f('' + ctx.t('word.edge') + ' ' + a + ': V_1 = T_' + a + ' − P_0,  V_2 = T_' + b + ' − P_0,  N_1 = V_2 × V_1 / |V_2 × V_1| = {N1};  (P − P_0)·N_1 = {dot}  ' + (e.inside ? '✓' : '✗'), v);
       out.push({node: line, tone: e.inside ? 'ok' : 'bad'});
       if (!e.inside && firstFail < 0) {
         firstFail = k;
-        if (step.facing !== false) out.push({node: f('\u21b3 ' + ctx.t('word.firstfail'), v), tone: 'note'});
+        if (step.facing !== false) out.push({node: f('↳ ' + ctx.t('word.firstfail'), v), tone: 'note'});
       }
     });
     var name = {text: ctx.objectName(step.object)};
-    out.push({node: f('\u2192  ' + (step.inside ? ctx.t('res.inside') : ctx.t('res.outside')) + (step.hit ? ', ' + ctx.t('res.hit') + ' {name}' : ''), {name: name}), tone: step.hit ? 'hit' : 'miss'});
+    out.push({node: f('→  ' + (step.inside ? ctx.t('res.inside') : ctx.t('res.outside')) + (step.hit ? ', ' + ctx.t('res.hit') + ' {name}' : ''), {name: name}), tone: step.hit ? 'hit' : 'miss'});
     return out;
   };
 
   RS.formulas['triangle.barycentric'] = function (step, ctx) {
     var f = F.formula, out = [];
     if (!planeLines(step, ctx, out)) return out;
-    out.push(f('\u03b1 = Area(T_1 T_2 P) / Area(T_1 T_2 T_3) = {area_alpha} / {area} = {alpha}', step));
-    out.push(f('\u03b2 = Area(T_1 P T_3) / Area(T_1 T_2 T_3) = {area_beta} / {area} = {beta}', step));
-    out.push(f('\u03b3 = 1 \u2212 \u03b1 \u2212 \u03b2 = {gamma};   P = T_1 + \u03b2(T_2 \u2212 T_1) + \u03b1(T_3 \u2212 T_1)', step));
+    out.push(f('α = Area(T_1 T_2 P) / Area(T_1 T_2 T_3) = {area_alpha} / {area} = {alpha}', step));
+    out.push(f('β = Area(T_1 P T_3) / Area(T_1 T_2 T_3) = {area_beta} / {area} = {beta}', step));
+    out.push(f('γ = 1 − α − β = {gamma};   P = T_1 + β(T_2 − T_1) + α(T_3 − T_1)', step));
     var name = {text: ctx.objectName(step.object)};
-    out.push({node: f('\u03b1 \u2265 0, \u03b2 \u2265 0, \u03b1 + \u03b2 \u2264 1  \u2192  ' + (step.inside ? ctx.t('res.inside') : ctx.t('res.outside')) + (step.hit ? ', ' + ctx.t('res.hit') + ' {name}' : ''), {name: name}), tone: step.hit ? 'hit' : 'miss'});
+    out.push({node: f('α ≥ 0, β ≥ 0, α + β ≤ 1  →  ' + (step.inside ? ctx.t('res.inside') : ctx.t('res.outside')) + (step.hit ? ', ' + ctx.t('res.hit') + ' {name}' : ''), {name: name}), tone: step.hit ? 'hit' : 'miss'});
     return out;
   };
 })(window.RS = window.RS || {});
