@@ -1,0 +1,53 @@
+/* player-traceindex.js: the index of a trace's steps (parents, children, depths, the
+ * candidates of each scene.intersect loop), which the tree, the timeline and the
+ * diagrams read. Lesson: all (the steps nest as the lecture's calls do). */
+(function (RS) {
+  'use strict';
+  function buildIndex(trace) {
+    var steps = Array.isArray(trace.steps) ? trace.steps : [];
+    var n = steps.length;
+    var sequential = true;
+    for (var i = 0; i < n; i++) { if (!steps[i] || steps[i].id !== i) { sequential = false; break; } }
+    var posOf = null;
+    if (!sequential) {
+      posOf = new Map();
+      for (var j = 0; j < n; j++) if (steps[j] && steps[j].id !== undefined) posOf.set(steps[j].id, j);
+    }
+    function pos(id) {
+      if (sequential) return (typeof id === 'number' && id >= 0 && id < n) ? id : -1;
+      var p = posOf.get(id);
+      return p === undefined ? -1 : p;
+    }
+    var parent = new Int32Array(n), depth = new Uint16Array(n), loop = new Int32Array(n);
+    var children = new Array(n), roots = [];
+    var closest = new Map();
+    for (var k = 0; k < n; k++) {
+      var s = steps[k] || {};
+      var p = s.parent === null || s.parent === undefined ? -1 : pos(s.parent);
+      if (p >= k) p = -1;   /* a parent must come first; anything else is a root */
+      parent[k] = p;
+      if (p < 0) { roots.push(k); depth[k] = 0; }
+      else {
+        depth[k] = Math.min(65535, depth[p] + 1);
+        (children[p] || (children[p] = [])).push(k);
+      }
+      /* The loop a step belongs to: its nearest scene.intersect ancestor (an
+       * accelerator nests the candidates inside its own steps: bounds.visit, bvh.node). */
+      loop[k] = p < 0 ? -1 : (steps[p] && steps[p].kind === 'scene.intersect' ? p : loop[p]);
+      if (s.kind === 'scene.closest' && loop[k] >= 0) {
+        var key = steps[loop[k]].id;
+        var list = closest.get(key);
+        if (!list) closest.set(key, list = []);
+        list.push(k);
+      }
+    }
+    return {
+      steps: steps, n: n, parent: parent, depth: depth, children: children, roots: roots, loop: loop,
+      pos: function (id) { return pos(id); },
+      byId: function (id) { var q = pos(id); return q < 0 ? null : steps[q]; },
+      closestOf: function (id) { return closest.get(id) || []; }
+    };
+  }
+
+  RS.player.buildIndex = buildIndex;
+})(window.RS = window.RS || {});
