@@ -27,7 +27,7 @@
     /* header */
     this.el = {};
     var E = this.el;
-    E.lessonSelect = h('select', {'class': 'rs-select', 'aria-label': 'lesson', on: {change: function () { self._pickLesson(E.lessonSelect.value); }}});
+    E.lessonSelect = h('select', {'class': 'rs-select', 'aria-label': 'lesson', on: {change: function () { self._pickLesson(E.lessonSelect.value); self._focusDiagram(); }}});
     E.lessonWrap = h('label', {'class': 'rs-field rs-lesson-field'}, [E.lessonLabel = h('span', {'class': 'rs-field-label'}), E.lessonSelect]);
     E.fileInput = h('input', {type: 'file', accept: '.json,application/json', 'class': 'rs-file-input', on: {change: function () {
       var f = E.fileInput.files && E.fileInput.files[0];
@@ -57,7 +57,9 @@
     E.pngBtn = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-export-png', on: {click: function () { self.downloadPng(); }}});
     E.toolbar = h('div', {'class': 'rs-toolbar'}, [h('div', {'class': 'rs-segmented'}, E.modeBtns), h('div', {'class': 'rs-spacer'}), E.resetBtn, E.svgBtn, E.pngBtn]);
     E.banner = h('div', {'class': 'rs-banner', hidden: true});
-    E.svgWrap = h('div', {'class': 'rs-svg-wrap'});
+    /* Focusable from the script only (tabindex -1): a choice in a drop-down hands the
+     * focus back here (player-keys.js). */
+    E.svgWrap = h('div', {'class': 'rs-svg-wrap', tabindex: '-1'});
     E.empty = h('div', {'class': 'rs-empty'});
     E.stage = h('section', {'class': 'rs-stage'}, [E.toolbar, E.banner, E.svgWrap, E.empty]);
 
@@ -104,7 +106,11 @@
     E.play = tbtn('rs-play', 'play', function () { self.togglePlay(); });
     E.next = tbtn('rs-next', 'next', function () { self.go(self.index + 1); });
     E.last = tbtn('rs-last', 'last', function () { self.go(self.ix ? self.ix.n - 1 : 0); });
-    E.speed = h('select', {'class': 'rs-select rs-speed', on: {change: function () { self.speed = parseFloat(E.speed.value); if (self.playing) self._schedule(); }}},
+    E.speed = h('select', {'class': 'rs-select rs-speed', on: {change: function () {
+      self.speed = parseFloat(E.speed.value);
+      if (self.playing) self._schedule();
+      self._focusDiagram();
+    }}},
       SPEEDS.map(function (s) { return h('option', {value: String(s), text: s + '\u00d7'}); }));
     E.speed.value = String(this.speed);
     E.speedWrap = h('label', {'class': 'rs-field rs-speed-field'}, [E.speedLabel = h('span', {'class': 'rs-field-label'}), E.speed]);
