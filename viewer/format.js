@@ -4,9 +4,9 @@
  * table shows the trace's own digits. */
 (function (RS) {
   'use strict';
-  var MINUS = '\u2212';
-  var SUP = {'0': '\u2070', '1': '\u00b9', '2': '\u00b2', '3': '\u00b3', '4': '\u2074', '5': '\u2075',
-             '6': '\u2076', '7': '\u2077', '8': '\u2078', '9': '\u2079', '-': '\u207b'};
+  var MINUS = '−';
+  var SUP = {'0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵',
+             '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹', '-': '⁻'};
 
   function supDigits(s) { return String(s).split('').map(function (c) { return SUP[c] || c; }).join(''); }
 
@@ -15,12 +15,12 @@
 
   /* v with `digits` significant digits, for reading. */
   function num(v, digits) {
-    if (v === null || v === undefined) return '\u2014';
+    if (v === null || v === undefined) return '—';
     if (typeof v === 'boolean') return String(v);
     var x = toNum(v);
     if (typeof v === 'string' && isNaN(x) && v !== 'nan') return v;
-    if (x === Infinity) return '\u221e';
-    if (x === -Infinity) return MINUS + '\u221e';
+    if (x === Infinity) return '∞';
+    if (x === -Infinity) return MINUS + '∞';
     if (isNaN(x)) return 'NaN';
     if (x === 0) return '0';
     /* Whole numbers (ids, counts, cells) keep every digit: node 148101 is not 148100. */
@@ -31,7 +31,7 @@
     if (ax < 1e-4 || ax >= 1e6) {
       var e = x.toExponential(p - 1).split('e');
       var m = e[0].indexOf('.') >= 0 ? e[0].replace(/0+$/, '').replace(/\.$/, '') : e[0];
-      s = m + '\u00d710' + supDigits(String(parseInt(e[1], 10)));
+      s = m + '×10' + supDigits(String(parseInt(e[1], 10)));
     } else {
       s = x.toPrecision(p);
       if (s.indexOf('e') >= 0) s = String(Number(s));
@@ -52,8 +52,8 @@
       if (v.length && Array.isArray(v[0])) return '[' + v.map(function (x) { return vec(x, digits); }).join(', ') + ']';
       return vec(v, digits);
     }
-    if (v === null || v === undefined) return '\u2014';
-    if (typeof v === 'object') return '{\u2026}';
+    if (v === null || v === undefined) return '—';
+    if (typeof v === 'object') return '{…}';
     return num(v, digits);
   }
 

@@ -35,7 +35,7 @@
     clone.setAttribute('xmlns', S.NS);
     clone.setAttribute('font-family', window.getComputedStyle(src).getPropertyValue('font-family'));
     var title = S.el('title');
-    title.textContent = 'raystep \u00b7 ' + this._figureName();
+    title.textContent = 'raystep · ' + this._figureName();
     clone.insertBefore(title, clone.firstChild);
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + new XMLSerializer().serializeToString(clone);
   };

@@ -18,7 +18,7 @@
     var num = /^(\d+)-/.exec(String(l.lesson || ''));
     var px = l.trace && Array.isArray(l.trace.pixel) ? this.t('app.pixel') + ' ' + l.trace.pixel.join(',') :
       l.trace && l.trace.mode === 'locate' && Array.isArray(l.trace.point) ? this.t('app.locate') + ' ' + l.trace.point.join(',') : '';
-    return (num ? num[1] + ' \u00b7 ' : '') + title + ' \u2014 ' + (l.name ? String(l.name) + (px ? ' (' + px + ')' : '') : px);
+    return (num ? num[1] + ' · ' : '') + title + ' — ' + (l.name ? String(l.name) + (px ? ' (' + px + ')' : '') : px);
   };
 
 
@@ -55,7 +55,7 @@
     E.caption.hidden = !caption;
     while (E.caption.firstChild) E.caption.removeChild(E.caption.firstChild);
     if (caption) {
-      E.caption.appendChild(h('span', {'class': 'rs-caption-label', text: this.t('panel.thistrace') + (m.traceName ? ' \u00b7 ' + m.traceName : '')}));
+      E.caption.appendChild(h('span', {'class': 'rs-caption-label', text: this.t('panel.thistrace') + (m.traceName ? ' · ' + m.traceName : '')}));
       E.caption.appendChild(h('span', {text: String(caption)}));
     }
   };

@@ -70,9 +70,9 @@
     E.stepTitle = h('h2', {'class': 'rs-step-title'});
     E.explain = h('p', {'class': 'rs-explain'});
     E.subBar = h('div', {'class': 'rs-subbar', hidden: true}, [
-      E.subPrev = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-sub-prev', text: '\u2039', on: {click: function () { self.subStep(-1); }}}),
+      E.subPrev = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-sub-prev', text: '‹', on: {click: function () { self.subStep(-1); }}}),
       E.subText = h('span', {'class': 'rs-sub-text'}),
-      E.subNext = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-sub-next', text: '\u203a', on: {click: function () { self.subStep(1); }}}),
+      E.subNext = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-sub-next', text: '›', on: {click: function () { self.subStep(1); }}}),
       E.subAll = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-sub-all', on: {click: function () { self.setSub(null); }}})
     ]);
     E.formulaHead = h('h3', {'class': 'rs-h3'});
@@ -111,7 +111,7 @@
       if (self.playing) self._schedule();
       self._focusDiagram();
     }}},
-      SPEEDS.map(function (s) { return h('option', {value: String(s), text: s + '\u00d7'}); }));
+      SPEEDS.map(function (s) { return h('option', {value: String(s), text: s + '×'}); }));
     E.speed.value = String(this.speed);
     E.speedWrap = h('label', {'class': 'rs-field rs-speed-field'}, [E.speedLabel = h('span', {'class': 'rs-field-label'}), E.speed]);
     E.slider = h('input', {type: 'range', min: '0', max: '0', value: '0', step: '1', 'class': 'rs-slider', on: {input: function () { self.go(parseInt(E.slider.value, 10)); }}});
@@ -141,7 +141,7 @@
     E.lessonLabel.textContent = this.t('app.lesson');
     E.openBtn.textContent = this.t('app.open');
     E.langBtns.forEach(function (b) { b.setAttribute('aria-pressed', String(b.getAttribute('data-lang') === self.lang)); });
-    E.themeBtn.textContent = this.theme === 'dark' ? '\u2600' : '\u263e';
+    E.themeBtn.textContent = this.theme === 'dark' ? '☀' : '☾';
     E.themeBtn.title = this.t('app.theme') + ': ' + this.t(this.theme === 'dark' ? 'app.theme.light' : 'app.theme.dark');
     E.modeBtns.forEach(function (b) {
       var m = b.getAttribute('data-mode');
@@ -217,7 +217,7 @@
     /* The accelerator's summary right after the pixel, before the methods. */
     if (info) parts.splice(infoAt, 0, h('span', {'class': 'rs-accel-info', title: this._accelTitle(info), text: this._accelText(info, tr.accel)}));
     parts.forEach(function (node, i) {
-      if (i) E.source.appendChild(h('span', {'class': 'rs-sep', text: '\u00b7'}));
+      if (i) E.source.appendChild(h('span', {'class': 'rs-sep', text: '·'}));
       E.source.appendChild(node);
     });
   };
@@ -228,7 +228,7 @@
     if (typeof info.depth === 'number') parts.push(this.t('accel.depth') + ' ' + info.depth);
     if (info.sah_cost !== undefined) parts.push(this.t('accel.sah') + ' ' + F.num(info.sah_cost));
     if (typeof info.volumes === 'number') parts.push(info.volumes + ' ' + this.t('accel.volumes'));
-    return parts.join(' \u00b7 ');
+    return parts.join(' · ');
   };
   Player.prototype._accelTitle = function (info) {
     var out = [];

@@ -48,7 +48,7 @@
     var pp = this.ix.parent[this.index];
     if (pp >= 0) {
       var ps = this.ix.steps[pp];
-      E.stepHead.appendChild(h('button', {type: 'button', 'class': 'rs-link', text: '\u2191 ' + this.t('panel.parent') + ' #' + pp + ' ' + ps.kind, on: {click: function () { self.go(pp); }}}));
+      E.stepHead.appendChild(h('button', {type: 'button', 'class': 'rs-link', text: '↑ ' + this.t('panel.parent') + ' #' + pp + ' ' + ps.kind, on: {click: function () { self.go(pp); }}}));
     }
     E.stepTitle.textContent = I.kindTitle(step, this.lang);
     var nSub = this.subCount();
@@ -102,7 +102,7 @@
       var valCell = h('td', {'class': 'rs-vcell'}, [h('span', {'class': 'rs-v', 'data-path': r.path, text: F.full(r.value)})]);
       if (objectish[r.key] && typeof r.value === 'number') valCell.appendChild(h('span', {'class': 'rs-hint', text: RS.draw.objectName({trace: self.trace}, r.value)}));
       if (r.key === 'shadow_step' && typeof r.value === 'number') {
-        valCell.appendChild(h('button', {type: 'button', 'class': 'rs-link rs-hint', text: '\u2192 #' + r.value, on: {click: function () { self.go(self.ix.pos(r.value)); }}}));
+        valCell.appendChild(h('button', {type: 'button', 'class': 'rs-link rs-hint', text: '→ #' + r.value, on: {click: function () { self.go(self.ix.pos(r.value)); }}}));
       }
       if ((r.key === 'color' || r.key === 'kd' || r.key === 'diffuse' || r.key === 'ambient') && G.isVec(r.value)) {
         valCell.appendChild(h('span', {'class': 'rs-swatch-inline', style: 'background:' + F.srgb(r.value)}));
@@ -126,9 +126,9 @@
       parts.push(!cell ? this.t('word.nothing') : cell.inside === false ? this.t('word.locate.outside') :
         this.t('word.finalcell') + ' ' + (cell.node !== undefined ? this.t('word.node') + ' ' + cell.node : '') +
         (Array.isArray(cell.cell) ? ' (' + cell.cell.join(', ') + ')' : '') + (cell.depth !== undefined ? ' d' + cell.depth : '') +
-        ' \u00b7 ' + (Array.isArray(cell.prims) ? cell.prims.length : 0) + ' prims');
+        ' · ' + (Array.isArray(cell.prims) ? cell.prims.length : 0) + ' prims');
     }
-    E.summary.appendChild(h('span', {'class': 'rs-summary-text', text: parts.join(' \u00b7 ')}));
+    E.summary.appendChild(h('span', {'class': 'rs-summary-text', text: parts.join(' · ')}));
     var col = (hit && hit.color) || tr.color;
     if (G.isVec(col)) E.summary.appendChild(h('span', {'class': 'rs-swatch-inline', title: F.full(col), style: 'background:' + F.srgb(col)}));
     /* --accel all: the runs side by side, whatever the step. */

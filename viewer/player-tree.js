@@ -86,7 +86,7 @@
     var row = h('div', {'class': 'rs-row' + (p === this.index ? ' rs-current' : ''), role: 'treeitem', 'data-pos': String(p),
       'aria-selected': String(p === this.index), style: 'top:' + (r * ROW_H) + 'px;padding-left:' + (8 + ix.depth[p] * 14) + 'px'});
     if (hasKids) row.setAttribute('aria-expanded', String(!!this.expanded[p]));
-    row.appendChild(h('span', {'class': 'rs-caret', text: hasKids ? (this.expanded[p] ? '\u25be' : '\u25b8') : ''}));
+    row.appendChild(h('span', {'class': 'rs-caret', text: hasKids ? (this.expanded[p] ? '▾' : '▸') : ''}));
     row.appendChild(h('span', {'class': 'rs-dotk rs-k-' + fam}));
     row.appendChild(h('span', {'class': 'rs-row-id', text: String(s.id !== undefined ? s.id : p)}));
     row.appendChild(h('span', {'class': 'rs-row-kind', text: String(s.kind)}));
@@ -98,34 +98,34 @@
     var name = function (id) { return RS.draw.objectName({trace: this.trace}, id); }.bind(this);
     switch (s.kind) {
       case 'camera.ray': return '(' + s.i + ', ' + s.j + ')';
-      case 'scene.intersect': return (s.purpose ? this.t('word.' + s.purpose) + ' ' : '') + '\u2192 ' + (s.t === null || s.t === undefined ? this.t('word.nothing') : name(s.object) + ' t=' + F.num(s.t, 3));
-      case 'scene.closest': return name(s.object) + ' \u00b7 ' + (s.reason || '');
+      case 'scene.intersect': return (s.purpose ? this.t('word.' + s.purpose) + ' ' : '') + '→ ' + (s.t === null || s.t === undefined ? this.t('word.nothing') : name(s.object) + ' t=' + F.num(s.t, 3));
+      case 'scene.closest': return name(s.object) + ' · ' + (s.reason || '');
       case 'shade': return name(s.object);
-      case 'pixel': return '(' + s.i + ', ' + s.j + ') \u00b7 ' + (s.source === 'background' ? this.t('word.background') : s.source === 'mixed' ? this.t('word.mean') : 'GetColor');
-      case 'bounds.test': return name(s.object) + (s.hit ? ' \u2713 bv_t=' + F.num(s.bv_t, 3) : ' \u2717');
+      case 'pixel': return '(' + s.i + ', ' + s.j + ') · ' + (s.source === 'background' ? this.t('word.background') : s.source === 'mixed' ? this.t('word.mean') : 'GetColor');
+      case 'bounds.test': return name(s.object) + (s.hit ? ' ✓ bv_t=' + F.num(s.bv_t, 3) : ' ✗');
       case 'bounds.sort': return (Array.isArray(s.order) ? s.order : []).map(name).join(' < ');
-      case 'bounds.visit': return name(s.object) + ' \u00b7 ' + (s.decision === 'break' ? 'break' : this.t('word.search'));
-      case 'grid.setup': return s.hit === false ? this.t('res.miss') : (Array.isArray(s.resolution) ? s.resolution.join('\u00d7') : '') + ' \u2192 (' + (Array.isArray(s.cell) ? s.cell.join(',') : '') + ')';
-      case 'grid.cell': return '(' + (Array.isArray(s.cell) ? s.cell.join(',') : '') + ') [' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']' + (s.next_axis ? ' \u2192 ' + s.next_axis : ' \u00b7 ' + (s.decision || ''));
+      case 'bounds.visit': return name(s.object) + ' · ' + (s.decision === 'break' ? 'break' : this.t('word.search'));
+      case 'grid.setup': return s.hit === false ? this.t('res.miss') : (Array.isArray(s.resolution) ? s.resolution.join('×') : '') + ' → (' + (Array.isArray(s.cell) ? s.cell.join(',') : '') + ')';
+      case 'grid.cell': return '(' + (Array.isArray(s.cell) ? s.cell.join(',') : '') + ') [' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']' + (s.next_axis ? ' → ' + s.next_axis : ' · ' + (s.decision || ''));
       case 'octree.cell':
         if (s.hit === false) return this.t('res.miss');
-        return '#' + s.node + ' d' + s.depth + ' [' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']' + (s.exit_face ? ' \u2192 ' + s.exit_face : ' \u00b7 ' + (s.decision || ''));
+        return '#' + s.node + ' d' + s.depth + ' [' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']' + (s.exit_face ? ' → ' + s.exit_face : ' · ' + (s.decision || ''));
       case 'bsp.node':
         if (s.hit === false) return this.t('res.miss');
-        return '#' + s.node + ' d' + s.depth + (s.pruned ? ' \u00b7 ' + this.t('word.pruned') : s.leaf ? ' \u00b7 ' + this.t('word.leaf') : ' \u00b7 ' + (s.decision || '')) +
+        return '#' + s.node + ' d' + s.depth + (s.pruned ? ' · ' + this.t('word.pruned') : s.leaf ? ' · ' + this.t('word.leaf') : ' · ' + (s.decision || '')) +
           ' [' + F.num(s.min, 3) + ', ' + F.num(s.max, 3) + ']';
       case 'bsp.locate': case 'octree.locate':
-        return '#' + s.node + ' d' + s.depth + (s.leaf ? ' \u00b7 ' + this.t('word.leaf') : s.side ? ' \u00b7 ' + s.side + ' \u2192 ' + s.child : s.octant !== undefined ? ' \u00b7 ' + this.t('word.octant') + ' ' + s.octant : '');
+        return '#' + s.node + ' d' + s.depth + (s.leaf ? ' · ' + this.t('word.leaf') : s.side ? ' · ' + s.side + ' → ' + s.child : s.octant !== undefined ? ' · ' + this.t('word.octant') + ' ' + s.octant : '');
       case 'grid.locate': return '(' + (Array.isArray(s.cell) ? s.cell.join(',') : '') + ')';
-      case 'accel.run': return String(s.accel) + (s.agrees === false ? ' \u2717' : s.agrees === true ? ' \u2713' : '') + ' \u00b7 ' + s.primitive_tests + ' tests';
+      case 'accel.run': return String(s.accel) + (s.agrees === false ? ' ✗' : s.agrees === true ? ' ✓' : '') + ' · ' + s.primitive_tests + ' tests';
       case 'bvh.node':
         if (s.hit === false) return this.t('res.miss');
-        return '#' + s.node + ' d' + s.depth + (s.pruned ? ' \u00b7 ' + this.t('word.pruned') : s.leaf ? ' \u00b7 ' + this.t('word.leaf') : '') +
+        return '#' + s.node + ' d' + s.depth + (s.pruned ? ' · ' + this.t('word.pruned') : s.leaf ? ' · ' + this.t('word.leaf') : '') +
           ' [' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']';
       default:
         if (s.object !== undefined) {
           var t = s.t !== undefined ? s.t : (s.plane && s.plane.t);
-          return name(s.object) + (s.hit === true ? ' \u2713' + (t !== undefined && t !== null ? ' t=' + F.num(t, 3) : '') : s.hit === false ? ' \u2717' : '');
+          return name(s.object) + (s.hit === true ? ' ✓' + (t !== undefined && t !== null ? ' t=' + F.num(t, 3) : '') : s.hit === false ? ' ✗' : '');
         }
         return '';
     }

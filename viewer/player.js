@@ -135,7 +135,7 @@
       E.banner.className = 'rs-banner rs-banner-error rs-accel-error';
       E.banner.setAttribute('role', 'alert');
       E.banner.textContent = this.t('app.disagree') + ' ' + bad.map(function (e) { return e.accel + (e.message ? ': ' + e.message : ''); }).join('; ') +
-        (trace.truncated === true ? ' \u00b7 ' + this.t('app.truncated') : '');
+        (trace.truncated === true ? ' · ' + this.t('app.truncated') : '');
     } else if (trace.truncated === true) {
       E.banner.hidden = false;
       E.banner.className = 'rs-banner';
