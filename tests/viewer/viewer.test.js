@@ -9,6 +9,13 @@ const fs = require('fs');
 const path = require('path');
 const H = require('./helpers.js');
 
+/* The step kinds the trace format defines: the kinds of the schema's step, one
+ * `if: {properties: {kind: {const: K}}}` per kind (src/trace.schema.json). Every one
+ * of them has its own diagram, never the placeholder. */
+const SCHEMA_KINDS = require('../../src/trace.schema.json').$defs.step.allOf
+  .map((c) => c.if && c.if.properties && c.if.properties.kind && c.if.properties.kind.const)
+  .filter((k) => typeof k === 'string');
+
 let browser;
 let traces;
 let lessonSite;
@@ -62,27 +69,26 @@ function parseShown(text) {
 
 test('every trace loads and draws every step with no console error', async () => {
   assert.ok(traces.length >= 5, 'fixtures present');
+  /* The schema's layout is what the list is read from: an empty list would check nothing. */
+  assert.ok(SCHEMA_KINDS.length >= 27 && SCHEMA_KINDS.indexOf('camera.ray') >= 0, 'kinds from the schema: ' + SCHEMA_KINDS.join(' '));
   const {page, errors, context} = await openLesson(null);
   for (let k = 0; k < traces.length; k++) {
     await page.selectOption('.rs-lesson-field select', String(k));
     const n = traces[k].trace.steps.length;
-    const res = await page.evaluate((n) => {
+    const res = await page.evaluate(({n, kinds}) => {
       const p = window.RS.app.player;
       const bad = [];
       for (let i = 0; i < n; i++) {
         p.go(i);
         const svg = document.querySelector('svg.rs-diagram');
-        const known = ['camera.ray', 'scene.intersect', 'scene.closest', 'sphere.algebraic', 'sphere.geometric', 'plane',
-          'triangle.edges', 'triangle.barycentric', 'shade', 'box', 'cylinder', 'cone', 'ellipsoid', 'polygon',
-          'bounds.test', 'bounds.sort', 'bounds.visit', 'bvh.node', 'grid.setup', 'grid.cell', 'octree.cell', 'bsp.node',
-          'bsp.locate', 'octree.locate', 'grid.locate', 'accel.run', 'pixel'].indexOf(p.step().kind) >= 0;
+        const known = kinds.indexOf(p.step().kind) >= 0;
         if (svg.getAttribute('data-step') !== String(i)) bad.push(i + ': data-step');
         if (known && svg.classList.contains('rs-is-placeholder')) bad.push(i + ': placeholder for ' + p.step().kind);
         if (svg.querySelectorAll('.rs-step *').length === 0) bad.push(i + ': empty diagram');
         if (p.lastError) { bad.push(i + ': ' + p.lastError.message); p.lastError = null; }
       }
       return {bad, n: p.ix.n};
-    }, n);
+    }, {n, kinds: SCHEMA_KINDS});
     assert.equal(res.n, n, traces[k].file);
     assert.deepEqual(res.bad, [], traces[k].file);
     /* The top view draws too. */
