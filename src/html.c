@@ -69,6 +69,57 @@ static void put_trace(FILE *out, const char *json)
           out);
 }
 
+char *rs_html_studio(size_t *size, rs_error *err)
+{
+    const rs_asset *studio = rs_asset_find("studio.html"), *index = rs_asset_find("index.html");
+    if (studio == NULL || index == NULL) {
+        rs_error_set(err, 1, NULL, NULL, "this raystep was built without the viewer");
+        return NULL;
+    }
+    char *buf = NULL;
+    FILE *out = open_memstream(&buf, size);
+    if (out == NULL) {
+        rs_error_set(err, 1, NULL, NULL, "out of memory");
+        return NULL;
+    }
+    bool marked = false;
+    const char *text = (const char *)studio->data;
+    while (*text != '\0') {
+        const char *end = strchr(text, '\n');
+        const size_t len = end != NULL ? (size_t)(end - text) : strlen(text);
+        char name[256];
+        if (len == strlen(RS_HTML_SCRIPTS_MARK) && strncmp(text, RS_HTML_SCRIPTS_MARK, len) == 0) {
+            marked = true;
+            const char *line = (const char *)index->data;
+            while (*line != '\0') {
+                const char *e = strchr(line, '\n');
+                const size_t n = e != NULL ? (size_t)(e - line) : strlen(line);
+                if (match_reference(line, n, "<script src=\"", "\"></script>", name, sizeof name) &&
+                    strcmp(name, "../traces/index.js") != 0) {
+                    fwrite(line, 1, n, out);
+                    fputc('\n', out);
+                }
+                line += n + (e != NULL ? 1 : 0);
+            }
+        } else {
+            fwrite(text, 1, len, out);
+            fputc('\n', out);
+        }
+        text += len + (end != NULL ? 1 : 0);
+    }
+    if (fclose(out) != 0 || buf == NULL) {
+        free(buf);
+        rs_error_set(err, 1, NULL, NULL, "out of memory");
+        return NULL;
+    }
+    if (!marked) {
+        free(buf);
+        rs_error_set(err, 1, NULL, NULL, "viewer/studio.html has no line %s", RS_HTML_SCRIPTS_MARK);
+        return NULL;
+    }
+    return buf;
+}
+
 bool rs_html_write(const char *path, const char *trace_json, rs_error *err)
 {
     const rs_asset *page = rs_asset_find("index.html");

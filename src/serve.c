@@ -30,6 +30,7 @@
 #include "assets.h"
 #include "fileio.h"
 #include "heatmap.h"
+#include "html.h"
 #include "image.h"
 #include "serve_int.h"
 #include "suggest.h"
@@ -425,6 +426,14 @@ static void serve_asset(const char *url, reply *r)
     const rs_asset *a = rs_asset_find(name);
     if (a == NULL) {
         error_replyf(r, 404, "not found: %s", url);
+        return;
+    }
+    if (strcmp(name, "studio.html") == 0) {   /* with index.html's list of scripts */
+        rs_error err = {0};
+        size_t n = 0;
+        char *page = rs_html_studio(&n, &err);
+        if (page == NULL) error_reply(r, 500, &err);
+        else set_reply(r, 200, page, n, asset_type(name));
         return;
     }
     char *copy = malloc((size_t)a->size + 1);
