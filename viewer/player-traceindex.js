@@ -1,9 +1,17 @@
 /* player-traceindex.js: the index of a trace's steps (parents, children, depths, the
  * candidates of each scene.intersect loop), which the tree, the timeline and the
- * diagrams read. Lesson: all (the steps nest as the lecture's calls do). */
+ * diagrams read. A trace's steps come parents first, so the index is built in order
+ * and can stop anywhere: a big trace (100,000 steps) is indexed a slice at a time
+ * (ix.more, ix.ensure), and its first step is shown before the rest is indexed.
+ * Lesson: all (the steps nest as the lecture's calls do). */
 (function (RS) {
   'use strict';
-  function buildIndex(trace) {
+
+  /* Indexes the first `first` steps now (all of them when first is undefined); the
+   * rest on demand: ix.more(count) indexes count more, ix.ensure(k) through step k.
+   * ix.done steps are indexed; ix.complete once all are. Until then the lists are
+   * those of the steps indexed so far (the tree, the loops' candidates). */
+  function buildIndex(trace, first) {
     var steps = Array.isArray(trace.steps) ? trace.steps : [];
     var n = steps.length;
     var sequential = true;
@@ -21,32 +29,43 @@
     var parent = new Int32Array(n), depth = new Uint16Array(n), loop = new Int32Array(n);
     var children = new Array(n), roots = [];
     var closest = new Map();
-    for (var k = 0; k < n; k++) {
-      var s = steps[k] || {};
-      var p = s.parent === null || s.parent === undefined ? -1 : pos(s.parent);
-      if (p >= k) p = -1;   /* a parent must come first; anything else is a root */
-      parent[k] = p;
-      if (p < 0) { roots.push(k); depth[k] = 0; }
-      else {
-        depth[k] = Math.min(65535, depth[p] + 1);
-        (children[p] || (children[p] = [])).push(k);
-      }
-      /* The loop a step belongs to: its nearest scene.intersect ancestor (an
-       * accelerator nests the candidates inside its own steps: bounds.visit, bvh.node). */
-      loop[k] = p < 0 ? -1 : (steps[p] && steps[p].kind === 'scene.intersect' ? p : loop[p]);
-      if (s.kind === 'scene.closest' && loop[k] >= 0) {
-        var key = steps[loop[k]].id;
-        var list = closest.get(key);
-        if (!list) closest.set(key, list = []);
-        list.push(k);
-      }
-    }
-    return {
+    var ix = {
       steps: steps, n: n, parent: parent, depth: depth, children: children, roots: roots, loop: loop,
+      done: 0, complete: n === 0,
       pos: function (id) { return pos(id); },
       byId: function (id) { var q = pos(id); return q < 0 ? null : steps[q]; },
-      closestOf: function (id) { return closest.get(id) || []; }
+      closestOf: function (id) { return closest.get(id) || []; },
+      more: function (count) { advance(ix.done + Math.max(1, count | 0)); return ix.complete; },
+      ensure: function (k) { advance(k + 1); return ix.complete; }
     };
+    /* Indexes the steps from ix.done up to (not including) position `upTo`. */
+    function advance(upTo) {
+      var end = Math.min(n, upTo);
+      for (var k = ix.done; k < end; k++) {
+        var s = steps[k] || {};
+        var p = s.parent === null || s.parent === undefined ? -1 : pos(s.parent);
+        if (p >= k) p = -1;   /* a parent must come first; anything else is a root */
+        parent[k] = p;
+        if (p < 0) { roots.push(k); depth[k] = 0; }
+        else {
+          depth[k] = Math.min(65535, depth[p] + 1);
+          (children[p] || (children[p] = [])).push(k);
+        }
+        /* The loop a step belongs to: its nearest scene.intersect ancestor (an
+         * accelerator nests the candidates inside its own steps: bounds.visit, bvh.node). */
+        loop[k] = p < 0 ? -1 : (steps[p] && steps[p].kind === 'scene.intersect' ? p : loop[p]);
+        if (s.kind === 'scene.closest' && loop[k] >= 0) {
+          var key = steps[loop[k]].id;
+          var list = closest.get(key);
+          if (!list) closest.set(key, list = []);
+          list.push(k);
+        }
+      }
+      if (end > ix.done) ix.done = end;
+      ix.complete = ix.done >= n;
+    }
+    advance(first === undefined ? n : Math.max(0, first | 0));
+    return ix;
   }
 
   RS.player.buildIndex = buildIndex;

@@ -8,6 +8,7 @@
   Player.prototype.go = function (n, opt) {
     if (!this.ix || this.ix.n === 0) { this._render(); return; }
     var k = Math.max(0, Math.min(this.ix.n - 1, Math.floor(Number(n) || 0)));
+    this.ix.ensure(k);   /* a big trace's step not yet indexed (player.js _indexRest) */
     var changed = k !== this.index;
     this.index = k;
     if (changed) this.sub = null;
@@ -63,7 +64,7 @@
   Player.prototype._buildTimeline = function () {
     var E = this.el;
     while (E.ticks.firstChild) E.ticks.removeChild(E.ticks.firstChild);
-    if (!this.ix) return;
+    if (!this.ix || !this.ix.complete) return;   /* drawn once the whole trace is indexed */
     var w = Math.max(100, Math.round(E.timeline.clientWidth || 600)), ht = 14, n = this.ix.n;
     E.ticks.setAttribute('viewBox', '0 0 ' + w + ' ' + ht);
     var thumb = 8;  /* the slider's track is inset by half a thumb at each end */

@@ -14,6 +14,12 @@
   'use strict';
   var I = RS.i18n;
 
+  /* Steps indexed when a trace opens; the rest follow in slices (_indexRest). The
+   * bunny's 100,000 steps took 0.15 to 0.25 s to index on the loaded 2-core machine,
+   * so the first 20,000 cost a few tens of ms, and every lesson trace (1,506 steps at
+   * most) is indexed whole at once. */
+  var INDEX_FIRST = 20000, INDEX_CHUNK = 5000, INDEX_SLICE_MS = 12;
+
   /* Family of a kind, for colours: camera, intersect, closest, sphere, plane, triangle,
    * box, quadric, polygon, shade, accel, other. */
   function family(kind) {
@@ -102,7 +108,8 @@
     this.stop();
     this.trace = trace;
     this.meta = meta || {};
-    this.ix = RS.player.buildIndex(trace);
+    /* A big trace: its first steps indexed now, the rest between frames (_indexRest). */
+    this.ix = RS.player.buildIndex(trace, INDEX_FIRST);
     this.zoom = 1; this.pan = [0, 0];
     this.ctxCache = null;
     this.expanded = null;
@@ -120,6 +127,30 @@
     var want = this._hashStep();
     this.index = -1;
     this.go(want === null ? 0 : want, {replace: true});
+    this._indexRest();
+  };
+
+  /* The rest of a big trace's index, a slice of about INDEX_SLICE_MS at a time with
+   * the page free in between, so the first step shows at once (issue 13: 100,000
+   * steps). Going to a step not yet indexed indexes up to it first (go). Once all is
+   * indexed, what reads the whole index is drawn again: the banner (the runs), the
+   * timeline's ticks, the tree, and the step (a loop's candidates). */
+  Player.prototype._indexRest = function () {
+    var self = this, ix = this.ix;
+    if (this._indexTimer) clearTimeout(this._indexTimer);
+    this._indexTimer = null;
+    if (!ix || ix.complete) return;
+    this._indexTimer = setTimeout(function () {
+      self._indexTimer = null;
+      if (self.ix !== ix) return;   /* another trace was opened meanwhile */
+      var t0 = Date.now();
+      while (!ix.complete && Date.now() - t0 < INDEX_SLICE_MS) ix.more(INDEX_CHUNK);
+      if (!ix.complete) { self._indexRest(); return; }
+      self._renderBanner();
+      self._buildTimeline();
+      self._flatten();
+      self._render();
+    }, 0);
   };
 
   /* The banner above the diagram: a truncated trace, and (--accel all) a run that

@@ -2,6 +2,11 @@
 /* bench.js: how fast the viewer loads a 100,000-step trace and redraws a step.
  * Not a test (nothing is asserted): run `node tests/viewer/bench.js [STEPS]` and read
  * the numbers. The goals (issue 4): load under 1 s, a step change under 16 ms.
+ * `node tests/viewer/bench.js --html PAGE.html` times a standalone page instead (see
+ * standalonePage below), e.g. the Stanford bunny's pixel with --accel list:
+ *     node tests/bench/mesh_scene.js ../shared/data/meshes/stanford-bunny.obj /tmp/bunny.json 640x480
+ *     build/raystep trace /tmp/bunny.json --pixel 320,240 --accel list --html /tmp/bunny.html
+ *     node tests/viewer/bench.js --html /tmp/bunny.html
  *
  * The synthetic trace has the shape of a real one at max_steps: one camera.ray, one
  * primary scene.intersect holding a sphere.algebraic or triangle.edges test plus a
@@ -67,7 +72,87 @@ function synthetic(nSteps) {
   return Object.assign({}, fix, {objects, steps, max_steps: nSteps, truncated: false});
 }
 
+/* A standalone page (`raystep trace SCENE --pixel I,J --html FILE`) opened as a student
+ * opens it: the time from the start of the navigation to the first step drawn
+ * (svg.rs-diagram at data-step 0, polled each frame, so up to one frame late), to
+ * the whole trace indexed (the player's ix.complete), then step changes to the end
+ * of layout. The goals (issue 13): first step under 1.5 s, a step under 50 ms. */
+async function standalonePage(file) {
+  const url = require('url').pathToFileURL(path.resolve(file)).href;
+  const browser = await H.launch();
+  const {page, errors} = await H.newPage(browser);
+  const firstStep = [];
+  for (let run = 0; run < 3; run++) {
+    const t0 = Date.now();
+    await page.goto(url, {waitUntil: 'commit', timeout: 120000});
+    const handle = await page.waitForFunction(() => {
+      const svg = document.querySelector('svg.rs-diagram');
+      return svg && svg.getAttribute('data-step') === '0' ? performance.now() : false;
+    }, null, {polling: 'raf', timeout: 120000});
+    const inPage = await handle.jsonValue();
+    const wall = Date.now() - t0;
+    const done = await page.waitForFunction(() => {
+      const p = window.RS && window.RS.app && window.RS.app.player;
+      return p && p.ix && p.ix.complete !== false ? performance.now() : false;
+    }, null, {polling: 100, timeout: 120000});
+    firstStep.push({inPage, wall, indexed: await done.jsonValue()});
+  }
+  const steps = await page.evaluate(() => {
+    const p = window.RS.app.player, n = p.ix.n;
+    const out = {n, kinds: {}};
+    function measure(label, targets) {
+      const t = [];
+      for (const k of targets) {
+        const t0 = performance.now();
+        p.go(k);
+        void document.body.offsetHeight;
+        t.push(performance.now() - t0);
+      }
+      t.sort((a, b) => a - b);
+      out[label] = {count: t.length, median: t[t.length >> 1], p95: t[Math.floor(t.length * 0.95)], max: t[t.length - 1]};
+    }
+    const next = [];
+    for (let i = 1; i <= 200; i++) next.push(i);
+    measure('next step (\u2192) from the start', next);
+    let seed = 3;
+    const far = [];
+    for (let i = 0; i < 200; i++) { seed = (seed * 69069 + 1) % 4294967296; far.push(seed % n); }
+    measure('random jump', far);
+    const late = [];
+    for (let i = 0; i < 100; i++) late.push(n - 1 - i);
+    measure('the last 100 steps', late);
+    return out;
+  });
+  const key = await page.evaluate(() => new Promise((resolve) => {
+    const p = window.RS.app.player;
+    p.go(50000);
+    const out = [];
+    for (let i = 0; i < 100; i++) {
+      const t0 = performance.now();
+      document.dispatchEvent(new KeyboardEvent('keydown', {key: 'ArrowRight', bubbles: true}));
+      void document.body.offsetHeight;
+      out.push(performance.now() - t0);
+    }
+    out.sort((a, b) => a - b);
+    resolve({index: p.index, median: out[50], p95: out[95]});
+  }));
+  await browser.close();
+  const f = (x) => x.toFixed(1) + ' ms';
+  console.log('raystep standalone page: ' + file + ' (' + (require('fs').statSync(file).size / 1e6).toFixed(1) + ' MB), ' + steps.n + ' steps');
+  firstStep.forEach((r, i) => console.log('  load #' + (i + 1) + ': first step drawn at ' + f(r.inPage) + ' after navigation start (' + r.wall +
+    ' ms from goto), whole trace indexed at ' + f(r.indexed)));
+  for (const k of Object.keys(steps)) {
+    if (typeof steps[k] !== 'object' || steps[k].count === undefined) continue;
+    const r = steps[k];
+    console.log('  step change, ' + k + ' (' + r.count + '): median ' + f(r.median) + ', p95 ' + f(r.p95) + ', max ' + f(r.max));
+  }
+  console.log('  key \u2192 (100 presses from step 50000, handler + layout): median ' + f(key.median) + ', p95 ' + f(key.p95) + ' (now at step ' + key.index + ')');
+  if (errors.length) console.log('  console errors: ' + errors.join('\n'));
+}
+
 async function main() {
+  const html = process.argv.indexOf('--html');
+  if (html >= 0) return standalonePage(process.argv[html + 1]);
   const nSteps = parseInt(process.argv[2] || '100000', 10);
   const trace = synthetic(nSteps);
   const text = JSON.stringify(trace);
