@@ -504,6 +504,13 @@
     return e ? e[lang === 'pt' ? 0 : 1] : '';
   }
   function has(key) { return Object.prototype.hasOwnProperty.call(L, key); }
+  /* Texts a diagram file keeps beside its drawing ({key: {pt, en}}); a key is defined once. */
+  function add(table) {
+    Object.keys(table).forEach(function (key) {
+      if (has(key)) throw new Error('i18n: ' + key + ' is defined twice');
+      L[key] = table[key];
+    });
+  }
   /* A lesson's {pt, en} text in the chosen language. */
   function pick(obj, lang) {
     if (obj === null || obj === undefined) return '';
@@ -522,5 +529,5 @@
     return has('explain.' + k) ? t('explain.' + k, lang) : t('explain.unknown', lang);
   }
 
-  RS.i18n = {t: t, field: field, has: has, pick: pick, kindTitle: kindTitle, kindExplain: kindExplain, langs: ['pt', 'en']};
+  RS.i18n = {t: t, field: field, has: has, add: add, pick: pick, kindTitle: kindTitle, kindExplain: kindExplain, langs: ['pt', 'en']};
 })(window.RS = window.RS || {});

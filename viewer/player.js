@@ -27,6 +27,8 @@
     if (kind === 'scene.intersect') return 'intersect';
     if (kind === 'scene.closest') return 'closest';
     var head = kind.split('.')[0];
+    /* A kind's own diagram file may name its family (diagrams/disc.js: a plane's). */
+    if (RS.kindFamilies && Object.prototype.hasOwnProperty.call(RS.kindFamilies, head)) return RS.kindFamilies[head];
     if (head === 'pixel') return 'shade';   /* the pixel's colour ends the shading */
     if (head === 'camera' || head === 'sphere' || head === 'plane' || head === 'triangle' || head === 'shade' ||
         head === 'box' || head === 'polygon') return head;
