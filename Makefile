@@ -47,14 +47,16 @@ $(BUILD)/raystep: $(LIB_OBJ) $(BUILD)/src/main.o | $(MO_FILES)
 
 # An installed raystep finds its catalogues here (or in ../share/locale beside its bin/).
 $(BUILD)/src/i18n.o: CFLAGS_ALL += -DRS_LOCALEDIR='"$(PREFIX)/share/locale"'
+# ... and `raystep serve` alone the lessons in PREFIX/share/raystep (or ../share/raystep).
+$(BUILD)/src/serve.o: CFLAGS_ALL += -DRS_DATADIR='"$(PREFIX)/share/raystep"'
 
 # After changing messages: src/po/raystep.pot from the sources, merged into each .po
 # (then translate the new and "fuzzy" entries; make test checks none is left).
 # The setters that translate their own format (i18n.h) are keywords beside _ and N_.
 XGETTEXT_KEYWORDS := -k_ -kN_ -kngettext:1,2 -krs_error_set:5 -krs_error_set_at:6 \
-	-krs_cli_usage_error:2 -kfail:2 -kfail_at:3 --flag=rs_error_set:5:c-format \
+	-krs_cli_usage_error:2 -kfail:2 -kfail_at:3 -kerror_replyf:3 -kbad_value:2 --flag=rs_error_set:5:c-format \
 	--flag=rs_error_set_at:6:c-format --flag=rs_cli_usage_error:2:c-format \
-	--flag=fail:2:c-format --flag=fail_at:3:c-format
+	--flag=fail:2:c-format --flag=fail_at:3:c-format --flag=error_replyf:3:c-format --flag=bad_value:2:c-format
 .PHONY: po
 po:
 	xgettext --from-code=UTF-8 --language=C $(XGETTEXT_KEYWORDS) --package-name=raystep \

@@ -84,6 +84,13 @@ bool rs_cli_parse_pair(const char *s, char sep, long lo, long hi, long *a, long 
 bool rs_cli_parse_triple(const char *s, long lo, long hi, long out[3]);
 bool rs_cli_parse_point(const char *s, rs_vec3 *out);
 
+/* Every option's default (cli_values.c): what a command runs with when not told. */
+void rs_cli_set_defaults(rs_cli *c);
+/* Checks option id's value v and takes it into c (c->command decides whether --accel
+ * all is taken). False with err (status 2) holding the option's message, English
+ * translated: "--accel wants list, bounds, bvh, grid, octree or bsp, got 'kd'". */
+bool rs_cli_take_value(rs_cli *c, int id, const char *v, rs_error *err);
+
 #define RS_VERSION "0.1.0"
 
 #endif

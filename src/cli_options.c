@@ -53,17 +53,17 @@ const int rs_cli_n_options = (int)(sizeof rs_cli_options / sizeof rs_cli_options
 #define MAX_STEPS_ENTRY {RS_OPT_MAX_STEPS, "N", N_("stop recording after N steps (default 100000)")}
 #define HTML_ENTRY {RS_OPT_HTML, "OUT.html", N_("also write a self-contained viewer page with the trace inlined")}
 #define HELP_ENTRY {RS_OPT_HELP, NULL, N_("show this help and exit")}
+#define ACCEL_ENTRY {RS_OPT_ACCEL, "KIND", N_("list (brute force, default), bounds, bvh, grid, octree or bsp")}
+/* How each accelerator is built, and the two methods: render, trace and bench share them. */
+#define BUILD_ENTRIES GRID_RES_ENTRY, BSP_PLANES_ENTRY, OCTREE_DEPTH_ENTRY, OCTREE_LEAF_ENTRY
+#define METHOD_ENTRIES SPHERE_ENTRY, TRIANGLE_ENTRY
 
 static const rs_cli_entry render_entries[] = {
     {RS_OPT_OUTPUT, "OUT.png", N_("the image to write (required); - writes it to standard output")},
     SIZE_ENTRY,
-    {RS_OPT_ACCEL, "KIND", N_("list (brute force, default), bounds, bvh, grid, octree or bsp")},
-    GRID_RES_ENTRY,
-    BSP_PLANES_ENTRY,
-    OCTREE_DEPTH_ENTRY,
-    OCTREE_LEAF_ENTRY,
-    SPHERE_ENTRY,
-    TRIANGLE_ENTRY,
+    ACCEL_ENTRY,
+    BUILD_ENTRIES,
+    METHOD_ENTRIES,
     SPP_ENTRY,
     THREADS_ENTRY,
     {RS_OPT_QUIET, NULL, N_("no progress bar")},
@@ -80,25 +80,17 @@ static const rs_cli_entry trace_entries[] = {
     MAX_STEPS_ENTRY,
     SIZE_ENTRY,
     {RS_OPT_ACCEL, "KIND", N_("list (brute force, default), bounds, bvh, grid, octree, bsp, or all: the same pixel through all six, in one file")},
-    GRID_RES_ENTRY,
-    BSP_PLANES_ENTRY,
-    OCTREE_DEPTH_ENTRY,
-    OCTREE_LEAF_ENTRY,
-    SPHERE_ENTRY,
-    TRIANGLE_ENTRY,
+    BUILD_ENTRIES,
+    METHOD_ENTRIES,
     SPP_ENTRY,
     HELP_ENTRY,
 };
 
 static const rs_cli_entry bench_entries[] = {
     SIZE_ENTRY,
-    {RS_OPT_ACCEL, "KIND", N_("list (brute force, default), bounds, bvh, grid, octree or bsp")},
-    GRID_RES_ENTRY,
-    BSP_PLANES_ENTRY,
-    OCTREE_DEPTH_ENTRY,
-    OCTREE_LEAF_ENTRY,
-    SPHERE_ENTRY,
-    TRIANGLE_ENTRY,
+    ACCEL_ENTRY,
+    BUILD_ENTRIES,
+    METHOD_ENTRIES,
     THREADS_ENTRY,
     {RS_OPT_REPS, "R", N_("timed passes, 1 to 1000 (default 5)")},
     {RS_OPT_RAYS, "FILE", N_("rays to cast: little-endian float32 records ox oy oz dx dy dz (default: the camera's ray through every pixel centre)")},
@@ -112,10 +104,7 @@ static const rs_cli_entry locate_entries[] = {
     {RS_OPT_OUTPUT, "TRACE.json", N_("where to write the trace (default, or -: standard output)")},
     HTML_ENTRY,
     MAX_STEPS_ENTRY,
-    GRID_RES_ENTRY,
-    BSP_PLANES_ENTRY,
-    OCTREE_DEPTH_ENTRY,
-    OCTREE_LEAF_ENTRY,
+    BUILD_ENTRIES,
     HELP_ENTRY,
 };
 
@@ -151,12 +140,12 @@ const rs_cli_command_info rs_cli_commands[RS_CMD_COUNT] = {
                        N_("Point location: the descent through a BSP tree, an octree or a grid to\n"
                        "the cell holding the point, recorded as a trace."),
                        ENTRIES(locate_entries)},
-    [RS_CMD_SERVE] = {"serve", N_("SCENE.json|DIR [--port 8426] [--host 127.0.0.1] [--open] [--writable]"),
+    [RS_CMD_SERVE] = {"serve", N_("[SCENE.json|DIR] [--port N] [--host ADDRESS] [options]"),
                       N_("serve the studio: the render, click a pixel, replay its trace"),
                       N_("Serves the viewer and a JSON API over HTTP (GET /api/render, /api/trace,\n"
                       "/api/heatmap, /api/stats, /api/scene; PUT /api/scene): the same images and\n"
-                      "traces as render and trace. DIR: a lessons folder (each DIR/NAME/scene.json).\n"
-                      "Ctrl-C stops it."),
+                      "traces as render and trace. DIR: a lessons folder (each DIR/NAME/scene.json);\n"
+                      "with neither, the lessons installed with raystep. Ctrl-C stops it."),
                       ENTRIES(serve_entries)},
 };
 

@@ -10,7 +10,14 @@
 
 #include "i18n.h"
 #include "suggest.h"
-#include "trace.h"
+
+/* The line after every usage error: where the right usage is told. */
+static int see_help(const char *command)
+{
+    if (command != NULL) fprintf(stderr, _("(see raystep %s --help)\n"), command);
+    else fputs(_("(see raystep --help)\n"), stderr);
+    return 2;
+}
 
 int rs_cli_usage_error(const char *command, const char *fmt, ...)
 {
@@ -20,9 +27,7 @@ int rs_cli_usage_error(const char *command, const char *fmt, ...)
     vfprintf(stderr, _(fmt), ap);
     va_end(ap);
     fputc('\n', stderr);
-    if (command != NULL) fprintf(stderr, _("(see raystep %s --help)\n"), command);
-    else fputs(_("(see raystep --help)\n"), stderr);
-    return 2;
+    return see_help(command);
 }
 
 /* The option word as typed, up to any "=value": "--pixle=3" gives "--pixle". */
@@ -82,122 +87,6 @@ static int bad_option(rs_cli_command cmd, const char *arg, int opt)
     return rs_cli_usage_error(cname, "unknown option '%s'", typed);
 }
 
-static void set_defaults(rs_cli *c)
-{
-    memset(c, 0, sizeof *c);
-    c->accel = RS_ACCEL_LIST;
-    c->methods.sphere = RS_SPHERE_ALGEBRAIC;
-    c->methods.triangle = RS_TRIANGLE_EDGES;
-    c->spp = 1;
-    c->max_steps = RS_TRACE_DEFAULT_MAX_STEPS;
-    c->reps = 5;
-    c->port = 8426;
-    c->host = "127.0.0.1";
-}
-
-/* Takes option id's value v into c; an exit status (2) when v is not valid, else RS_CLI_RUN. */
-static int take_value(rs_cli *c, int id, const char *v)
-{
-    const char *cname = c->command_name;
-    long x, y;
-    switch ((rs_opt_id)id) {
-    case RS_OPT_OUTPUT: c->output = v; break;
-    case RS_OPT_HTML: c->html = v; break;
-    case RS_OPT_STATS: c->stats = v; break;
-    case RS_OPT_HEATMAP: c->heatmap = v; break;
-    case RS_OPT_RAYS: c->rays = v; break;
-    case RS_OPT_DUMP_HITS: c->dump_hits = v; break;
-    case RS_OPT_QUIET: c->quiet = true; break;
-    case RS_OPT_SIZE:
-        if (!rs_cli_parse_pair(v, 'x', 1, RS_MAX_IMAGE_SIDE, &x, &y) || x * y > RS_MAX_IMAGE_PIXELS)
-            return rs_cli_usage_error(cname, "--size wants WxH with each side from 1 to 16384 and at most 64 Mpixels, got '%s'", v);
-        c->width = (int)x;
-        c->height = (int)y;
-        break;
-    case RS_OPT_ACCEL:
-        c->have_accel = true;
-        c->accel_all = strcmp(v, "all") == 0 && c->command == RS_CMD_TRACE;
-        if (!c->accel_all && !rs_accel_kind_parse(v, &c->accel))
-            return rs_cli_usage_error(cname, "--accel wants list, bounds, bvh, grid, octree or bsp, got '%s'", v);
-        break;
-    case RS_OPT_GRID_RES: {
-        long n[3];
-        if (!rs_cli_parse_triple(v, 1, 65536, n))
-            return rs_cli_usage_error(cname, "--grid-res wants NX,NY,NZ (three whole numbers from 1 to 65536), got '%s'", v);
-        for (int q = 0; q < 3; q++) c->accel_opt.grid_res[q] = (int)n[q];
-        break;
-    }
-    case RS_OPT_BSP_PLANES:
-        if (strcmp(v, "axis") == 0) c->accel_opt.bsp_planes = RS_BSP_AXIS;
-        else if (strcmp(v, "auto") == 0) c->accel_opt.bsp_planes = RS_BSP_AUTO;
-        else return rs_cli_usage_error(cname, "--bsp-planes wants axis or auto, got '%s'", v);
-        break;
-    case RS_OPT_POINT:
-        if (!rs_cli_parse_point(v, &c->point)) return rs_cli_usage_error(cname, "--point wants X,Y,Z (three numbers), got '%s'", v);
-        c->have_point = true;
-        break;
-    case RS_OPT_OCTREE_DEPTH:
-        if (!rs_cli_parse_long(v, 1, 16, &x)) return rs_cli_usage_error(cname, "--octree-depth wants a number from 1 to 16, got '%s'", v);
-        c->accel_opt.octree_max_depth = (int)x;
-        break;
-    case RS_OPT_OCTREE_LEAF:
-        if (!rs_cli_parse_long(v, 1, 1000000, &x))
-            return rs_cli_usage_error(cname, "--octree-leaf wants a number from 1 to 1000000, got '%s'", v);
-        c->accel_opt.octree_leaf_prims = (int)x;
-        break;
-    case RS_OPT_SPHERE:
-        if (strcmp(v, "algebraic") == 0) c->methods.sphere = RS_SPHERE_ALGEBRAIC;
-        else if (strcmp(v, "geometric") == 0) c->methods.sphere = RS_SPHERE_GEOMETRIC;
-        else return rs_cli_usage_error(cname, "--sphere wants algebraic or geometric, got '%s'", v);
-        break;
-    case RS_OPT_TRIANGLE:
-        if (strcmp(v, "edges") == 0) c->methods.triangle = RS_TRIANGLE_EDGES;
-        else if (strcmp(v, "barycentric") == 0) c->methods.triangle = RS_TRIANGLE_BARYCENTRIC;
-        else return rs_cli_usage_error(cname, "--triangle wants edges or barycentric, got '%s'", v);
-        break;
-    case RS_OPT_SPP: {
-        if (!rs_cli_parse_long(v, 1, 1024, &x)) return rs_cli_usage_error(cname, "--spp wants a square from 1 to 1024, got '%s'", v);
-        long k2 = 1;
-        while (k2 * k2 < x) k2++;
-        if (k2 * k2 != x) return rs_cli_usage_error(cname, "--spp wants a square (1, 4, 9, 16, ...), got '%s'", v);
-        c->spp = (int)x;
-        break;
-    }
-    case RS_OPT_THREADS:
-        if (!rs_cli_parse_long(v, 1, 256, &x)) return rs_cli_usage_error(cname, "--threads wants a number from 1 to 256, got '%s'", v);
-        c->threads = (int)x;
-        break;
-    case RS_OPT_PIXEL:
-        if (!rs_cli_parse_pair(v, ',', 0, RS_MAX_IMAGE_SIDE, &x, &y))
-            return rs_cli_usage_error(cname, "--pixel wants I,J (two whole numbers), got '%s'", v);
-        c->have_pixel = true;
-        c->pixel_i = (int)x;
-        c->pixel_j = (int)y;
-        break;
-    case RS_OPT_HEATMAP_MAX:
-        if (!rs_cli_parse_long(v, 1, 1000000000, &x)) return rs_cli_usage_error(cname, "--heatmap-max wants a positive number, got '%s'", v);
-        c->heatmap_max = x;
-        break;
-    case RS_OPT_REPS:
-        if (!rs_cli_parse_long(v, 1, 1000, &x)) return rs_cli_usage_error(cname, "--reps wants a number from 1 to 1000, got '%s'", v);
-        c->reps = (int)x;
-        break;
-    case RS_OPT_MAX_STEPS:
-        if (!rs_cli_parse_long(v, 1, 100000000, &x))
-            return rs_cli_usage_error(cname, "--max-steps wants a number from 1 to 100000000, got '%s'", v);
-        c->max_steps = x;
-        break;
-    case RS_OPT_PORT:
-        if (!rs_cli_parse_long(v, 0, 65535, &x)) return rs_cli_usage_error(cname, "--port wants a number from 0 to 65535, got '%s'", v);
-        c->port = (int)x;
-        break;
-    case RS_OPT_HOST: c->host = v; break;
-    case RS_OPT_OPEN: c->open_browser = true; break;
-    case RS_OPT_WRITABLE: c->writable = true; break;
-    case RS_OPT_HELP: break;
-    }
-    return RS_CLI_RUN;
-}
 
 /* A command name that is none: the nearest one as a hint. */
 static int unknown_command(const char *word)
@@ -207,9 +96,10 @@ static int unknown_command(const char *word)
     names[RS_CMD_COUNT] = "help";
     const char *near = rs_suggest_nearest(word, names, RS_CMD_COUNT + 1);
     if (near != NULL)
-        return rs_cli_usage_error(NULL, "unknown command '%s' (expected render, trace, bench or locate; did you mean %s?)",
+        return rs_cli_usage_error(NULL, "unknown command '%s' (expected render, trace, bench, locate, serve or help; "
+                                  "did you mean %s?)",
                                   word, near);
-    return rs_cli_usage_error(NULL, "unknown command '%s' (expected render, trace, bench or locate)", word);
+    return rs_cli_usage_error(NULL, "unknown command '%s' (expected render, trace, bench, locate, serve or help)", word);
 }
 
 /* `raystep`, `raystep --help`, `raystep help [COMMAND]`, `raystep --version`: an exit
@@ -242,7 +132,7 @@ static int top_level(int argc, char **argv)
 
 int rs_cli_parse(int argc, char **argv, rs_cli *c)
 {
-    set_defaults(c);
+    rs_cli_set_defaults(c);
     int status = top_level(argc, argv);
     if (status != RS_CLI_RUN) return status;
     c->command = (rs_cli_command)rs_cli_command_by_name(argv[1]);
@@ -290,8 +180,11 @@ int rs_cli_parse(int argc, char **argv, rs_cli *c)
             rs_cli_print_command_help(c->command, stdout);
             return 0;
         } else {
-            status = take_value(c, opt, optarg);
-            if (status != RS_CLI_RUN) return status;
+            rs_error err = {0};
+            if (!rs_cli_take_value(c, opt, optarg, &err)) {
+                fprintf(stderr, "raystep: %s\n", err.msg); /* translated by rs_error_set */
+                return see_help(c->command_name);
+            }
         }
     }
     /* After `--`: everything is an argument, even "-x". */
@@ -299,7 +192,9 @@ int rs_cli_parse(int argc, char **argv, rs_cli *c)
         if (c->scene_path != NULL) return rs_cli_usage_error(c->command_name, "unexpected argument '%s'", sub_argv[k]);
         c->scene_path = sub_argv[k];
     }
-    if (c->scene_path == NULL) return rs_cli_usage_error(c->command_name, "%s needs a scene file", c->command_name);
+    /* serve alone serves the installed lessons (serve.c finds them). */
+    if (c->scene_path == NULL && c->command != RS_CMD_SERVE)
+        return rs_cli_usage_error(c->command_name, "%s needs a scene file", c->command_name);
     if (c->command == RS_CMD_LOCATE && !c->have_accel) c->accel = RS_ACCEL_BSP;
     return RS_CLI_RUN;
 }

@@ -16,6 +16,7 @@
 #include <arpa/inet.h>
 #include <dirent.h>
 #include <errno.h>
+#include <limits.h>
 #include <microhttpd.h>
 #include <netinet/in.h>
 #include <signal.h>
@@ -30,6 +31,7 @@
 #include "assets.h"
 #include "fileio.h"
 #include "heatmap.h"
+#include "i18n.h"
 #include "image.h"
 #include "serve_int.h"
 #include "suggest.h"
@@ -127,6 +129,7 @@ static void error_reply(reply *r, unsigned code, const rs_error *err)
     set_reply(r, code, buf, n, "application/json");
 }
 
+/* An error reply from a message of this file (translated here, like rs_error_set's). */
 static void error_replyf(reply *r, unsigned code, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 static void error_replyf(reply *r, unsigned code, const char *fmt, ...)
 {
@@ -135,7 +138,7 @@ static void error_replyf(reply *r, unsigned code, const char *fmt, ...)
     err.status = code >= 500 ? 1 : 2;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err.msg, sizeof err.msg, fmt, ap);
+    vsnprintf(err.msg, sizeof err.msg, _(fmt), ap); /* English in the source, as rs_error_set */
     va_end(ap);
     error_reply(r, code, &err);
 }
@@ -174,46 +177,54 @@ static rs_served_scene *pick_scene(server *sv, const rs_serve_query *q, reply *r
     return NULL;
 }
 
+/* The scene a request names, held for reading (*s, to release with
+ * rs_served_scene_release), or NULL after an error reply. */
+static const rs_scene *take_scene(server *sv, const rs_serve_query *q, reply *r, rs_served_scene **s)
+{
+    *s = pick_scene(sv, q, r);
+    if (*s == NULL) return NULL;
+    rs_error err = {0};
+    const rs_scene *scene = rs_served_scene_acquire(*s, &err);
+    if (scene == NULL) fail_reply(r, &err);
+    return scene;
+}
+
 static void fill_options(const server *sv, const rs_serve_query *q, const rs_scene *scene, rs_render_options *opt)
 {
     memset(opt, 0, sizeof *opt);
-    opt->width = q->width > 0 ? q->width : scene->width;
-    opt->height = q->height > 0 ? q->height : scene->height;
-    opt->spp = q->spp;
-    opt->methods = q->methods;
+    opt->width = q->opt.width > 0 ? q->opt.width : scene->width;
+    opt->height = q->opt.height > 0 ? q->opt.height : scene->height;
+    opt->spp = q->opt.spp;
+    opt->methods = q->opt.methods;
     opt->threads = sv->threads;
 }
 
 static void api_trace(server *sv, const rs_serve_query *q, reply *r)
 {
-    if (!q->have_pixel) {
+    if (!q->opt.have_pixel) {
         error_replyf(r, 400, "trace needs --pixel I,J");
         return;
     }
-    rs_served_scene *s = pick_scene(sv, q, r);
-    if (s == NULL) return;
+    rs_served_scene *s = NULL;
+    const rs_scene *scene = take_scene(sv, q, r, &s);
+    if (scene == NULL) return;
     rs_error err = {0};
-    const rs_scene *scene = rs_served_scene_acquire(s, &err);
-    if (scene == NULL) {
-        fail_reply(r, &err);
-        return;
-    }
     rs_render_options opt;
     fill_options(sv, q, scene, &opt);
     char *text = NULL;
     bool owned[RS_ACCEL_COUNT] = {false};
     rs_accel *accels[RS_ACCEL_COUNT] = {NULL};
-    const int first = q->accel_all ? 0 : (int)q->accel, last = q->accel_all ? RS_ACCEL_COUNT - 1 : (int)q->accel;
+    const int first = q->opt.accel_all ? 0 : (int)q->opt.accel, last = q->opt.accel_all ? RS_ACCEL_COUNT - 1 : (int)q->opt.accel;
     bool built = true;
     for (int k = first; k <= last && built; k++) {
-        accels[k] = rs_served_scene_accel(s, (rs_accel_kind)k, &q->accel_opt, &owned[k], &err);
+        accels[k] = rs_served_scene_accel(s, (rs_accel_kind)k, &q->opt.accel_opt, &owned[k], &err);
         built = accels[k] != NULL;
     }
     bool agree = true;
-    if (built && q->accel_all)
-        text = rs_trace_pixel_all(scene, accels, &opt, s->path, q->pixel_i, q->pixel_j, q->max_steps, &agree, stderr, &err);
+    if (built && q->opt.accel_all)
+        text = rs_trace_pixel_all(scene, accels, &opt, s->path, q->opt.pixel_i, q->opt.pixel_j, q->opt.max_steps, &agree, stderr, &err);
     else if (built)
-        text = rs_trace_pixel(scene, accels[q->accel], &opt, s->path, q->pixel_i, q->pixel_j, q->max_steps, &err);
+        text = rs_trace_pixel(scene, accels[q->opt.accel], &opt, s->path, q->opt.pixel_i, q->opt.pixel_j, q->opt.max_steps, &err);
     for (int k = 0; k < RS_ACCEL_COUNT; k++)
         if (owned[k]) rs_accel_destroy(accels[k]);
     rs_served_scene_release(s);
@@ -279,16 +290,12 @@ typedef enum { WANT_IMAGE, WANT_HEATMAP, WANT_STATS } render_want;
 
 static void api_render(server *sv, const rs_serve_query *q, render_want want, reply *r)
 {
-    rs_served_scene *s = pick_scene(sv, q, r);
-    if (s == NULL) return;
+    rs_served_scene *s = NULL;
+    const rs_scene *scene = take_scene(sv, q, r, &s);
+    if (scene == NULL) return;
     rs_error err = {0};
-    const rs_scene *scene = rs_served_scene_acquire(s, &err);
-    if (scene == NULL) {
-        fail_reply(r, &err);
-        return;
-    }
     bool owned = false;
-    rs_accel *accel = rs_served_scene_accel(s, q->accel, &q->accel_opt, &owned, &err);
+    rs_accel *accel = rs_served_scene_accel(s, q->opt.accel, &q->opt.accel_opt, &owned, &err);
     if (accel == NULL) {
         rs_served_scene_release(s);
         fail_reply(r, &err);
@@ -313,7 +320,7 @@ static void api_render(server *sv, const rs_serve_query *q, render_want want, re
             png_bytes(&img, r);
         } else if (want == WANT_HEATMAP) {
             rs_image map = {0, 0, NULL};
-            if (rs_heatmap_image(opt.cost, opt.width, opt.height, (uint32_t)q->heatmap_max, &map)) png_bytes(&map, r);
+            if (rs_heatmap_image(opt.cost, opt.width, opt.height, (uint32_t)q->opt.heatmap_max, &map)) png_bytes(&map, r);
             else error_replyf(r, 500, "out of memory for the heatmap");
             if (map.rgb != NULL) rs_image_free(&map);
         } else {
@@ -575,16 +582,57 @@ static void on_completed(void *cls, struct MHD_Connection *conn, void **con_cls,
 
 static int by_name(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
 
+#ifndef RS_DATADIR
+#define RS_DATADIR "/usr/local/share/raystep"
+#endif
+
+static bool is_folder(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+/* `raystep serve` alone: the lessons make install put in PREFIX/share/raystep/lessons,
+ * found beside the command's bin/ first (an install moved, or under a DESTDIR), then in
+ * the PREFIX it was built for. Into dir, as an absolute path without "..": traces name
+ * their scene by it. False when neither folder exists (then dir holds the second). */
+static bool installed_lessons(char *dir, size_t size, char *beside, size_t beside_size)
+{
+    char exe[PATH_MAX];
+    beside[0] = '\0';
+    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n > 0) {
+        exe[n] = '\0';
+        char *slash = strrchr(exe, '/');
+        static const char tail[] = "/../share/raystep/lessons";
+        const size_t len = slash != NULL ? (size_t)(slash - exe) : 0;
+        if (slash != NULL && len + sizeof tail <= beside_size) {
+            memcpy(beside, exe, len);
+            memcpy(beside + len, tail, sizeof tail);
+        }
+    }
+    const char *const candidates[] = {beside, RS_DATADIR "/lessons"};
+    for (int k = 0; k < 2; k++) {
+        char real[PATH_MAX];
+        if (candidates[k][0] != '\0' && is_folder(candidates[k]) && realpath(candidates[k], real) != NULL) {
+            snprintf(dir, size, "%s", real);
+            return true;
+        }
+    }
+    snprintf(dir, size, "%s", RS_DATADIR "/lessons");
+    return false;
+}
+
 /* SCENE.json: one scene; DIR: each DIR/NAME/scene.json, in name order. */
 static int find_scenes(const char *path, server *sv)
 {
     struct stat st;
     if (strcmp(path, "-") == 0) {
-        fprintf(stderr, "raystep: serve needs a scene file or a lessons folder (it watches the file), not -\n");
+        fputs(_("raystep: serve needs a scene file or a lessons folder (it watches the file), not -\n"), stderr);
         return 2;
     }
     if (stat(path, &st) != 0) {
-        fprintf(stderr, "raystep: %s: cannot open: %s\n", path, strerror(errno));
+        fprintf(stderr, _("raystep: %s: cannot open: %s\n"), path, strerror(errno));
         return 2;
     }
     sv->scenes = calloc(MAX_LESSONS, sizeof *sv->scenes);
@@ -597,7 +645,7 @@ static int find_scenes(const char *path, server *sv)
     }
     DIR *dir = opendir(path);
     if (dir == NULL) {
-        fprintf(stderr, "raystep: %s: cannot open: %s\n", path, strerror(errno));
+        fprintf(stderr, _("raystep: %s: cannot open: %s\n"), path, strerror(errno));
         return 2;
     }
     char *names[MAX_LESSONS];
@@ -606,8 +654,9 @@ static int find_scenes(const char *path, server *sv)
     while ((e = readdir(dir)) != NULL && n < MAX_LESSONS) {
         if (e->d_name[0] == '.') continue;
         char scene[4096];
-        snprintf(scene, sizeof scene, "%s/%s/scene.json", path, e->d_name);
-        if (stat(scene, &st) == 0 && S_ISREG(st.st_mode)) names[n++] = strdup(e->d_name);
+        const int len = snprintf(scene, sizeof scene, "%s/%s/scene.json", path, e->d_name);
+        if (len > 0 && (size_t)len < sizeof scene && stat(scene, &st) == 0 && S_ISREG(st.st_mode))
+            names[n++] = strdup(e->d_name);
     }
     closedir(dir);
     qsort(names, (size_t)n, sizeof names[0], by_name);
@@ -620,7 +669,7 @@ static int find_scenes(const char *path, server *sv)
         free(names[k]);
     }
     if (sv->n_scenes == 0) {
-        fprintf(stderr, "raystep: %s: no NAME/scene.json in this folder\n", path);
+        fprintf(stderr, _("raystep: %s: no NAME/scene.json in this folder\n"), path);
         return 2;
     }
     return 0;
@@ -638,7 +687,7 @@ static void open_browser(const char *url)
     char *argv[] = {(char *)"xdg-open", (char *)url, NULL};
     pid_t pid;
     if (posix_spawnp(&pid, "xdg-open", NULL, NULL, argv, environ) != 0)
-        fprintf(stderr, "raystep: --open: cannot run xdg-open; open %s yourself\n", url);
+        fprintf(stderr, _("raystep: --open: cannot run xdg-open; open %s yourself\n"), url);
 }
 
 int rs_serve_run(const rs_cli *c)
@@ -659,8 +708,8 @@ int rs_serve_run(const rs_cli *c)
         return rs_cli_usage_error(c->command_name, "--host wants an IP address such as 127.0.0.1 or ::1, got '%s'", c->host);
     }
     if (!is_loopback(&addr))
-        fprintf(stderr, "raystep: warning: --host %s: the server is reachable from other machines, "
-                        "and anyone who reaches it can render and trace (and, with --writable, save the scene)\n",
+        fprintf(stderr, _("raystep: warning: --host %s: the server is reachable from other machines, "
+                          "and anyone who reaches it can render and trace (and, with --writable, save the scene)\n"),
                 c->host);
 
     server sv;
@@ -670,7 +719,15 @@ int rs_serve_run(const rs_cli *c)
     sv.threads = (int)(cores > 0 ? (cores < 256 ? cores : 256) : 1);
     pthread_mutex_init(&sv.render_lock, NULL);
     pthread_mutex_init(&sv.queue_lock, NULL);
-    int status = find_scenes(c->scene_path, &sv);
+    char installed[PATH_MAX], beside[PATH_MAX];
+    int status = 0;
+    if (c->scene_path == NULL && !installed_lessons(installed, sizeof installed, beside, sizeof beside)) {
+        fprintf(stderr, _("raystep: serve: no lessons installed in %s or %s: name a scene file or a lessons folder\n"),
+                beside[0] != '\0' ? beside : "?", installed);
+        fprintf(stderr, _("(see raystep %s --help)\n"), "serve");
+        status = 2;
+    }
+    if (status == 0) status = find_scenes(c->scene_path != NULL ? c->scene_path : installed, &sv);
     /* The first scene is loaded now: an invalid one stops here, as render would. */
     if (status == 0) {
         rs_error err = {0};
@@ -697,7 +754,8 @@ int rs_serve_run(const rs_cli *c)
                              MHD_OPTION_NOTIFY_COMPLETED, on_completed, NULL, MHD_OPTION_CONNECTION_LIMIT,
                              (unsigned)MAX_CONNECTIONS, MHD_OPTION_CONNECTION_TIMEOUT, 30u, MHD_OPTION_END);
         if (d == NULL) {
-            fprintf(stderr, "raystep: cannot listen on %s port %d (in use? --port 0 picks a free one)\n", c->host, c->port);
+            fprintf(stderr, _("raystep: cannot listen on %s port %d (in use? --port 0 picks a free one)\n"), c->host,
+                    c->port);
             status = 1;
         }
     }
@@ -706,7 +764,9 @@ int rs_serve_run(const rs_cli *c)
         const int port = info != NULL ? (int)info->port : c->port;
         char url[128];
         snprintf(url, sizeof url, ipv6 ? "http://[%s]:%d/" : "http://%s:%d/", c->host, port);
-        printf("raystep serve: %s (%d scene%s; Ctrl-C stops)\n", url, sv.n_scenes, sv.n_scenes == 1 ? "" : "s");
+        printf(ngettext("raystep serve: %s (%d scene; Ctrl-C stops)\n", "raystep serve: %s (%d scenes; Ctrl-C stops)\n",
+                        (unsigned long)sv.n_scenes),
+               url, sv.n_scenes);
         fflush(stdout);
         if (c->open_browser) open_browser(url);
         sigset_t wait_for;
@@ -715,7 +775,7 @@ int rs_serve_run(const rs_cli *c)
         sigaddset(&wait_for, SIGTERM);
         int sig = 0;
         sigwait(&wait_for, &sig);
-        fprintf(stderr, "raystep serve: stopping (%s)\n", sig == SIGINT ? "SIGINT" : "SIGTERM");
+        fprintf(stderr, _("raystep serve: stopping (%s)\n"), sig == SIGINT ? "SIGINT" : "SIGTERM");
         MHD_stop_daemon(d);
     }
     pthread_sigmask(SIG_SETMASK, &old, NULL);

@@ -10,6 +10,7 @@
 #include <time.h>
 
 #include "accel/accel.h"
+#include "cli.h"
 #include "error.h"
 #include "render.h"
 #include "scene.h"
@@ -23,18 +24,10 @@ typedef struct rs_serve_param {
     const char *value;   /* "" when given without a value */
 } rs_serve_param;
 
-/* A request's options: the CLI's, by the CLI's names without the dashes. */
+/* A request's options: the CLI's (the fields `render` and `trace` read: size, pixel,
+ * accel, its build options, the methods, spp, max_steps, heatmap_max), and the lesson. */
 typedef struct rs_serve_query {
-    bool have_pixel;
-    int pixel_i, pixel_j;
-    int width, height;         /* 0: the scene's */
-    rs_accel_kind accel;
-    bool accel_all;            /* accel=all (trace only) */
-    rs_accel_options accel_opt;
-    rs_methods methods;
-    int spp;
-    long max_steps;
-    long heatmap_max;          /* 0: the image's maximum */
+    rs_cli opt;
     const char *lesson;        /* with a lessons folder: which one (NULL: the first) */
 } rs_serve_query;
 

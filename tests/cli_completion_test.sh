@@ -28,12 +28,13 @@ same() {
 }
 lines() { printf '%s\n' "$@" | sort; }
 
-same "raystep <TAB>" "$(lines --help --version bench help locate render trace)" "$(offers raystep "")"
+same "raystep <TAB>" "$(lines --help --version bench help locate render serve trace)" "$(offers raystep "")"
 same "raystep re<TAB>" "render" "$(offers raystep re)"
-same "raystep help <TAB>" "$(lines bench locate render trace)" "$(offers raystep help "")"
+same "raystep help <TAB>" "$(lines bench locate render serve trace)" "$(offers raystep help "")"
+same "raystep se<TAB>" "serve" "$(offers raystep se)"
 
 # Each command's options are those its --help lists, long and short.
-for cmd in render trace bench locate; do
+for cmd in render trace bench locate serve; do
     want=$("$RAYSTEP" "$cmd" --help | sed -nE 's/^  (-[a-z]), (--[a-z-]+).*/\1\n\2/p; s/^      (--[a-z-]+).*/\1/p' | sort -u)
     [ -n "$want" ] && ok || bad "$cmd --help lists no options"
     same "raystep $cmd -<TAB>" "$want" "$(offers raystep "$cmd" "$SCENE" -)"
@@ -65,6 +66,8 @@ same "--bsp-planes <TAB>" "$(lines auto axis)" "$(offers raystep render --bsp-pl
 same "--sphere <TAB>" "$(lines algebraic geometric)" "$(offers raystep trace --sphere "")"
 same "--triangle b<TAB>" "barycentric" "$(offers raystep bench --triangle b)"
 same "--size <TAB>" "" "$(offers raystep render -s "")"
+same "serve --port <TAB>" "" "$(offers raystep serve --port "")"
+same "serve --host <TAB>" "" "$(offers raystep serve --host "")"
 
 # File names: scenes, and each output's kind, with folders to descend into.
 mkdir -p "$TMP/files/sub" && touch "$TMP/files/a.json" "$TMP/files/b.png" "$TMP/files/c.txt" "$TMP/files/d.html"
@@ -75,6 +78,7 @@ same "render --heatmap <TAB>" "$(lines b.png sub)" "$(offers raystep render --he
 same "trace -o <TAB>" "$(lines a.json sub)" "$(offers raystep trace -o "")"
 same "trace --html <TAB>" "$(lines d.html sub)" "$(offers raystep trace --html "")"
 same "bench --rays <TAB>" "$(lines a.json b.png c.txt d.html sub)" "$(offers raystep bench --rays "")"
+same "serve <TAB> (a scene or a lessons folder)" "$(lines a.json sub)" "$(offers raystep serve "")"
 cd - > /dev/null || exit 1
 
 finish cli-completion

@@ -86,9 +86,15 @@ check 2 "raystep: --threads wants a number from 1 to 256, got '0'" \
 check 2 "raystep: trace needs --pixel I,J" "raystep: trace precisa de --pixel I,J" -- trace "$SCENE"
 check 2 "raystep: --pixel 900,5 is outside the 320x240 image" \
         "raystep: --pixel 900,5 está fora da imagem de 320x240" -- trace "$SCENE" --pixel 900,5
-# 14. An unknown command.
-check 2 "raystep: unknown command 'rendr' (expected render, trace, bench or locate; did you mean render?)" \
-        "raystep: comando desconhecido 'rendr' (esperado render, trace, bench ou locate; você quis dizer render?)" -- rendr x.json
+# 14. An unknown command, answered with all five and help.
+check 2 "raystep: unknown command 'rendr' (expected render, trace, bench, locate, serve or help; did you mean render?)" \
+        "raystep: comando desconhecido 'rendr' (esperado render, trace, bench, locate, serve ou help; você quis dizer render?)" -- rendr x.json
+# 15. serve's own refusals (its HTTP errors: tests/serve/serve.test.js).
+check 2 "raystep: serve needs a scene file or a lessons folder (it watches the file), not -" \
+        "raystep: serve precisa de um arquivo de cena ou de uma pasta de lições (ele observa o arquivo), não de -" -- serve -
+mkdir -p empty
+check 2 "raystep: empty: no NAME/scene.json in this folder" \
+        "raystep: empty: nenhum NAME/scene.json nesta pasta" -- serve empty
 
 # --help in Portuguese: render's, and the overview; wrapped at 79 columns counted in
 # characters (UTF-8 "ç" and "ã" are one column each, not two bytes).

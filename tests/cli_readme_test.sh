@@ -8,7 +8,7 @@ README=${README:-$PWD/README.md}
 sed -n '/^## Command line$/,/^## /p' "$README" > "$TMP/section"
 [ -s "$TMP/section" ] && ok || bad "README.md has no '## Command line' section"
 
-# The table: | `-o`, `--output FILE` | render | trace | bench | locate |; a cell with ✓
+# The table: | `-o`, `--output FILE` | render | trace | bench | locate | serve |; a cell with ✓
 # means the command takes the option. Prints "COMMAND OPTION" per ✓ ("-o --output").
 awk -F'|' '
     /^\| option \|/ { for (k = 3; k < NF; k++) { name[k] = $k; gsub(/ /, "", name[k]) } next }
@@ -22,7 +22,7 @@ awk -F'|' '
 [ "$(wc -l < "$TMP/readme-table")" -gt 40 ] && ok || bad "the README's option table has $(wc -l < "$TMP/readme-table") entries"
 
 : > "$TMP/help-table"
-for cmd in render trace bench locate; do
+for cmd in render trace bench locate serve; do
     "$RAYSTEP" "$cmd" --help | sed -nE "s/^  (-[a-z]), (--[a-z-]+).*/$cmd \\1 \\2/p; s/^      (--[a-z-]+).*/$cmd \\1/p" >> "$TMP/help-table"
 done
 sort "$TMP/help-table" -o "$TMP/help-table"
@@ -45,5 +45,8 @@ done
 for cmd in render trace bench locate; do
     grep -qE "^    raystep $cmd +SCENE.json" "$TMP/section" && ok || bad "the README has no usage line for $cmd"
 done
+# serve's scene is optional (without it, the installed lessons), as its --help says.
+grep -qF "$("$RAYSTEP" serve --help | sed -n 's/^usage: raystep serve /raystep serve  /p')" "$TMP/section" && ok \
+    || bad "the README's usage line for serve is not its --help's: $("$RAYSTEP" serve --help | head -1)"
 
 finish cli-readme

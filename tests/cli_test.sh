@@ -2,21 +2,7 @@
 # cli_test.sh: the raystep command line end to end: exit statuses, error texts,
 # whole-or-nothing output, determinism across thread counts.
 set -u
-RAYSTEP=${RAYSTEP:-build/raystep}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-pass=0 fail=0
-ok()   { pass=$((pass + 1)); }
-bad()  { fail=$((fail + 1)); echo "FAIL: $*"; }
-
-# expect STATUS STDERR-SUBSTRING -- command...
-expect() {
-    local want=$1 text=$2; shift 3
-    "$@" >"$TMP/out" 2>"$TMP/err"; local got=$?
-    if [ "$got" != "$want" ]; then bad "$* -> status $got, want $want ($(head -c 300 "$TMP/err"))"; return; fi
-    if [ -n "$text" ] && ! grep -qF -- "$text" "$TMP/err"; then bad "$* -> stderr lacks '$text': $(head -c 300 "$TMP/err")"; return; fi
-    ok
-}
+source "$(dirname "$0")/cli_util.sh"
 
 SCENE=lessons/01-first-image/scene.json
 expect 0 "" -- "$RAYSTEP" --version
@@ -131,5 +117,4 @@ grep -q '<script src=' "$TMP/page.html" && bad "the page still loads scripts fro
 printf '{"camera": {"eye": [0,0,5], "towards": [0,0,-1], "up": [0,1,0]}, "objects": [{"type": "mesh", "file": "gone.obj"}]}' > "$TMP/mesh.json"
 expect 2 "raystep: $TMP/mesh.json: objects[0].file: cannot read mesh \"gone.obj\"" -- "$RAYSTEP" render "$TMP/mesh.json" -o "$TMP/m.png"
 
-echo "cli: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli
