@@ -4,7 +4,7 @@
 # share/raystep, byte for byte, and the messages' catalogue (Portuguese); the installed
 # command renders the installed lessons (meshes found through their relative paths)
 # and the installed viewer's index.html loads scripts that are all there and a lesson
-# list naming every installed lesson.
+# list naming every installed lesson; `raystep serve` alone serves those lessons.
 set -u
 source "$(dirname "$0")/cli_util.sh"
 BUILD=${BUILD:-build}
@@ -70,6 +70,49 @@ JS
     grep -q "^lessons listed: 19$" "$TMP/viewer.txt" && ok || bad "installed viewer: $(cat "$TMP/viewer.txt")"
 else
     bad "node is needed to read the installed viewer's lesson list"
+fi
+
+# `raystep serve` alone serves the installed lessons (found beside its bin/, here under
+# the DESTDIR): /api/lessons names every installed lesson, and a lesson's trace (15's
+# mesh lies in a sibling lesson's folder) is the installed `raystep trace` of the
+# installed scene, byte for byte. Run from another folder, on a port the system picks.
+(cd "$TMP" && exec "$ROOT/usr/bin/raystep" serve --port 0 > "$TMP/serve.out" 2> "$TMP/serve.err") &
+serve_pid=$!
+url=""
+for _ in $(seq 1 100); do
+    url=$(grep -oE 'http://127\.0\.0\.1:[0-9]+/' "$TMP/serve.out" 2>/dev/null | head -1)
+    [ -n "$url" ] && break
+    kill -0 "$serve_pid" 2>/dev/null || break
+    sleep 0.1
+done
+if [ -n "$url" ]; then
+    ok
+    grep -qE "\(19 scenes; Ctrl-C stops\)" "$TMP/serve.out" && ok || bad "serve alone: $(cat "$TMP/serve.out")"
+    curl -sf "${url}api/lessons" > "$TMP/lessons.json" && ok || bad "GET /api/lessons from the installed serve"
+    served=$(grep -oE '"name": "[^"]+"' "$TMP/lessons.json" | cut -d'"' -f4 | sort | tr '\n' ' ')
+    installed=$(cd "$SHARE/lessons" && for d in */; do [ -f "$d/scene.json" ] && printf '%s ' "${d%/}"; done)
+    [ "$served" = "$installed" ] && ok || bad "serve alone serves [$served], installed are [$installed]"
+    scene=$(sed -nE 's/.*"name": "15-bvh", "scene": "([^"]+)".*/\1/p' "$TMP/lessons.json")
+    [ "$scene" = "$(cd "$SHARE/lessons/15-bvh" && pwd -P)/scene.json" ] && ok || bad "15-bvh is served from '$scene'"
+    curl -sf "${url}api/trace?lesson=15-bvh&pixel=100,80&accel=bvh&size=160x120" > "$TMP/served-trace.json" && ok \
+        || bad "GET /api/trace of the installed 15-bvh"
+    "$ROOT/usr/bin/raystep" trace "$scene" -p 100,80 --accel bvh -s 160x120 -o "$TMP/cli-trace.json" 2> "$TMP/err" \
+        && cmp -s "$TMP/served-trace.json" "$TMP/cli-trace.json" && ok || bad "the served trace of 15-bvh is not raystep trace's"
+    curl -sf "${url}" | grep -q 'id="rs-studio-lesson"' && ok || bad "the installed serve's first page is not the studio"
+else
+    bad "serve alone printed no URL: $(cat "$TMP/serve.err")"
+fi
+kill -TERM "$serve_pid" 2>/dev/null
+wait "$serve_pid"; st=$?
+[ "$st" -eq 0 ] && ok || bad "serve alone stopped with status $st: $(cat "$TMP/serve.err")"
+
+# A command with no lessons beside it (nor in the PREFIX it was built for) says where it
+# looked and exits 2.
+mkdir -p "$TMP/lone/bin" && cp "$ROOT/usr/bin/raystep" "$TMP/lone/bin/raystep"
+if [ ! -d /usr/local/share/raystep/lessons ]; then
+    expect 2 "raystep: serve: no lessons installed in $TMP/lone/bin/../share/raystep/lessons or /usr/local/share/raystep/lessons" \
+        -- "$TMP/lone/bin/raystep" serve --port 0
+    grep -qxF "(see raystep serve --help)" "$TMP/err" && ok || bad "serve without lessons: $(cat "$TMP/err")"
 fi
 
 finish cli-install
