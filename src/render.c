@@ -63,6 +63,7 @@ typedef struct render_job {
     const rs_accel *accel;
     const rs_render_options *opt;
     rs_image *img;
+    const atomic_bool *cancel; /* NULL, or set by another thread: stop */
     atomic_int next_row;     /* rows are handed out one at a time */
     atomic_int rows_done;
 } render_job;
@@ -85,6 +86,7 @@ static void *render_rows(void *arg)
     for (;;) {
         const int j = atomic_fetch_add(&job->next_row, 1);
         if (j >= H) break;
+        if (job->cancel != NULL && atomic_load_explicit(job->cancel, memory_order_relaxed)) break;
         uint8_t *row = job->img->rgb + ((size_t)j * (size_t)W * 3);
         for (int i = 0; i < W; i++) {
             const uint64_t before = stats.prim_tests + stats.node_visits;
@@ -114,7 +116,7 @@ static void watch_progress(render_job *job)
     bool shown = false;
     for (;;) {
         const int done = atomic_load(&job->rows_done);
-        if (done >= H) break;
+        if (done >= H || (job->cancel != NULL && atomic_load(job->cancel))) break;
         const double elapsed = now_seconds() - start;
         if (elapsed > 1.0) {
             const int width = 40, filled = (int)((double)width * done / H);
@@ -131,6 +133,12 @@ static void watch_progress(render_job *job)
 bool rs_render(const rs_scene *scene, const rs_accel *accel, const rs_render_options *opt,
                rs_image *img, rs_stats *stats, rs_error *err)
 {
+    return rs_render_cancellable(scene, accel, opt, NULL, img, stats, err);
+}
+
+bool rs_render_cancellable(const rs_scene *scene, const rs_accel *accel, const rs_render_options *opt,
+                           const atomic_bool *cancel, rs_image *img, rs_stats *stats, rs_error *err)
+{
     if (!rs_image_init(img, opt->width, opt->height)) {
         rs_error_set(err, 1, NULL, NULL, "out of memory for a %dx%d image", opt->width, opt->height);
         return false;
@@ -142,7 +150,7 @@ bool rs_render(const rs_scene *scene, const rs_accel *accel, const rs_render_opt
         rs_error_set(err, 1, NULL, NULL, "out of memory for %d threads", n);
         return false;
     }
-    render_job job = {scene, accel, opt, img, 0, 0};
+    render_job job = {scene, accel, opt, img, cancel, 0, 0};
     /* Workers 1..n-1 get threads; worker 0 is this thread, unless it draws the
      * progress bar, in which case worker 0 gets a thread too. */
     int n_started = 0;
@@ -164,5 +172,10 @@ bool rs_render(const rs_scene *scene, const rs_accel *accel, const rs_render_opt
         }
     }
     free(workers);
+    if (cancel != NULL && atomic_load(cancel)) {
+        rs_image_free(img);
+        rs_error_set(err, 1, NULL, NULL, "the render was cancelled");
+        return false;
+    }
     return true;
 }

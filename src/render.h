@@ -3,6 +3,7 @@
 #ifndef RS_RENDER_H
 #define RS_RENDER_H
 
+#include <stdatomic.h>
 #include <stdbool.h>
 #include "accel/accel.h"
 #include "image.h"
@@ -34,5 +35,11 @@ rs_vec3 rs_render_pixel(const rs_scene *scene, const rs_accel *accel, const rs_r
  * The result does not depend on the thread count. False with err on failure. */
 bool rs_render(const rs_scene *scene, const rs_accel *accel, const rs_render_options *opt,
                rs_image *img, rs_stats *stats, rs_error *err);
+
+/* rs_render that another thread may stop: once *cancel turns true the workers stop at
+ * their next row and it fails (status 1, "cancelled", img freed). raystep serve sets
+ * it when the client goes away. cancel NULL: rs_render itself. */
+bool rs_render_cancellable(const rs_scene *scene, const rs_accel *accel, const rs_render_options *opt,
+                           const atomic_bool *cancel, rs_image *img, rs_stats *stats, rs_error *err);
 
 #endif

@@ -49,9 +49,10 @@ typedef struct server {
     int n_scenes;
     bool writable;
     int threads;
-    pthread_mutex_t render_lock;
-    pthread_mutex_t queue_lock;
-    int queued;
+    pthread_mutex_t queue_lock; /* guards rendering and queued */
+    pthread_cond_t turn;        /* signalled when a render ends */
+    bool rendering;
+    int queued;                 /* the render running and those waiting */
 } server;
 
 /* A reply being built: status, bytes, type. */
@@ -263,32 +264,50 @@ static bool png_bytes(const rs_image *img, reply *r)
     return true;
 }
 
-/* Waits for the render slot; false (503) when too many wait already. */
-static bool enter_render(server *sv, reply *r)
+/* Waits for the render slot: false (503) when too many wait already, or (no reply:
+ * nobody reads it) once *gone says the client left while waiting. */
+static bool enter_render(server *sv, const atomic_bool *gone, reply *r)
 {
     pthread_mutex_lock(&sv->queue_lock);
-    const bool room = sv->queued < MAX_QUEUED_RENDERS + 1;
-    if (room) sv->queued++;
-    pthread_mutex_unlock(&sv->queue_lock);
-    if (!room) {
+    if (sv->queued >= MAX_QUEUED_RENDERS + 1) {
+        pthread_mutex_unlock(&sv->queue_lock);
         error_replyf(r, 503, "busy: %d renders are waiting already, try again", MAX_QUEUED_RENDERS);
         return false;
     }
-    pthread_mutex_lock(&sv->render_lock);
-    return true;
+    sv->queued++;
+    bool left = false;
+    while (sv->rendering && !left) {
+        /* A short wait, then a look at the client: one who left gives up the place. */
+        struct timespec until;
+        clock_gettime(CLOCK_REALTIME, &until);
+        until.tv_nsec += 50 * 1000 * 1000;
+        if (until.tv_nsec >= 1000 * 1000 * 1000) {
+            until.tv_sec++;
+            until.tv_nsec -= 1000 * 1000 * 1000;
+        }
+        pthread_cond_timedwait(&sv->turn, &sv->queue_lock, &until);
+        left = gone != NULL && atomic_load(gone);
+    }
+    if (left) sv->queued--;
+    else sv->rendering = true;
+    pthread_mutex_unlock(&sv->queue_lock);
+    if (left) error_replyf(r, 500, "the render was cancelled");
+    return !left;
 }
 
 static void leave_render(server *sv)
 {
-    pthread_mutex_unlock(&sv->render_lock);
     pthread_mutex_lock(&sv->queue_lock);
+    sv->rendering = false;
     sv->queued--;
+    pthread_cond_signal(&sv->turn);
     pthread_mutex_unlock(&sv->queue_lock);
 }
 
 typedef enum { WANT_IMAGE, WANT_HEATMAP, WANT_STATS } render_want;
 
-static void api_render(server *sv, const rs_serve_query *q, render_want want, reply *r)
+/* fd: the client's socket, watched while the render waits and runs (-1: not watched). */
+static void api_render(server *sv, const rs_serve_query *q, render_want want, int fd, reply *r)
 {
     rs_served_scene *s = NULL;
     const rs_scene *scene = take_scene(sv, q, r, &s);
@@ -307,13 +326,19 @@ static void api_render(server *sv, const rs_serve_query *q, render_want want, re
     if (want != WANT_IMAGE) opt.cost = calloc(pixels, sizeof *opt.cost);
     rs_image img = {0, 0, NULL};
     rs_stats stats = {0};
+    /* Watched from before its turn: a client that leaves the queue costs no render. */
+    rs_serve_watch watch;
+    rs_serve_watch_start(&watch, fd);
+    const atomic_bool *cancel = watch.started ? &watch.gone : NULL;
     if (want != WANT_IMAGE && opt.cost == NULL) {
         error_replyf(r, 500, "out of memory for the heatmap");
-    } else if (enter_render(sv, r)) {
+    } else if (enter_render(sv, cancel, r)) {
         const double start = now_ms();
-        const bool ok = rs_render(scene, accel, &opt, &img, &stats, &err);
+        const bool ok = rs_render_cancellable(scene, accel, &opt, cancel, &img, &stats, &err);
         const double cast_ms = now_ms() - start;
         leave_render(sv);
+        if (!ok && cancel != NULL && atomic_load(cancel))
+            fprintf(stderr, _("raystep serve: a %dx%d render cancelled: its client left\n"), opt.width, opt.height);
         if (!ok) {
             fail_reply(r, &err);
         } else if (want == WANT_IMAGE) {
@@ -338,6 +363,7 @@ static void api_render(server *sv, const rs_serve_query *q, render_want want, re
         }
         if (ok) rs_image_free(&img);
     }
+    rs_serve_watch_stop(&watch);
     free(opt.cost);
     if (owned) rs_accel_destroy(accel);
     rs_served_scene_release(s);
@@ -474,6 +500,8 @@ static void route(server *sv, struct MHD_Connection *conn, const char *url, cons
         error_replyf(r, 400, "more than %d parameters", RS_SERVE_MAX_PARAMS);
         return;
     }
+    const union MHD_ConnectionInfo *info = MHD_get_connection_info(conn, MHD_CONNECTION_INFO_CONNECTION_FD);
+    const int fd = info != NULL ? (int)info->connect_fd : -1;
     rs_serve_query q;
     rs_error err = {0};
     if (!rs_serve_query_parse(p.list, p.n, e == 1, &q, &err)) {
@@ -481,10 +509,10 @@ static void route(server *sv, struct MHD_Connection *conn, const char *url, cons
         return;
     }
     switch (e) {
-    case 0: api_render(sv, &q, WANT_IMAGE, r); break;
+    case 0: api_render(sv, &q, WANT_IMAGE, fd, r); break;
     case 1: api_trace(sv, &q, r); break;
-    case 2: api_render(sv, &q, WANT_HEATMAP, r); break;
-    case 3: api_render(sv, &q, WANT_STATS, r); break;
+    case 2: api_render(sv, &q, WANT_HEATMAP, fd, r); break;
+    case 3: api_render(sv, &q, WANT_STATS, fd, r); break;
     case 4:
         if (put) api_put_scene(sv, &q, rq, r);
         else api_get_scene(sv, &q, r);
@@ -717,8 +745,8 @@ int rs_serve_run(const rs_cli *c)
     sv.writable = c->writable;
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     sv.threads = (int)(cores > 0 ? (cores < 256 ? cores : 256) : 1);
-    pthread_mutex_init(&sv.render_lock, NULL);
     pthread_mutex_init(&sv.queue_lock, NULL);
+    pthread_cond_init(&sv.turn, NULL);
     char installed[PATH_MAX], beside[PATH_MAX];
     int status = 0;
     if (c->scene_path == NULL && !installed_lessons(installed, sizeof installed, beside, sizeof beside)) {
@@ -781,7 +809,7 @@ int rs_serve_run(const rs_cli *c)
     pthread_sigmask(SIG_SETMASK, &old, NULL);
     for (int k = 0; k < sv.n_scenes; k++) rs_served_scene_destroy(&sv.scenes[k]);
     free(sv.scenes);
-    pthread_mutex_destroy(&sv.render_lock);
+    pthread_cond_destroy(&sv.turn);
     pthread_mutex_destroy(&sv.queue_lock);
     return status;
 }

@@ -5,6 +5,7 @@
 #define RS_SERVE_INT_H
 
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stddef.h>
 #include <time.h>
@@ -79,5 +80,18 @@ rs_accel *rs_served_scene_accel(rs_served_scene *s, rs_accel_kind kind, const rs
 /* Replaces the scene with text (validated first; written to the file atomically).
  * False with err: the scene's error (status 2) or the write's (status 1). */
 bool rs_served_scene_replace(rs_served_scene *s, const char *text, size_t len, rs_error *err);
+
+/* A watch over one connection (serve_watch.c): gone turns true once the client closed
+ * it. Start it before a render waits for its turn, stop it after (joins the thread). */
+typedef struct rs_serve_watch {
+    pthread_t thread;
+    int fd;
+    bool started;
+    atomic_bool done;          /* set by stop */
+    atomic_bool gone;          /* set by the watch: the render's cancel flag */
+} rs_serve_watch;
+
+void rs_serve_watch_start(rs_serve_watch *w, int fd);
+void rs_serve_watch_stop(rs_serve_watch *w);
 
 #endif

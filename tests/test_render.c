@@ -130,6 +130,36 @@ static void the_lectures_methods_render_the_same_picture(void **state)
     rs_scene_destroy(scene);
 }
 
+/* A render that may be cancelled: with the flag down, the bytes of rs_render; with it
+ * up (raystep serve's client gone), no row is rendered, it fails with status 1 and no
+ * image is left to free. */
+static void a_cancelled_render_stops_and_says_so(void **state)
+{
+    (void)state;
+    rs_scene *scene = lesson_scene();
+    rs_error err = {0};
+    rs_accel *accel = rs_accel_build(scene, RS_ACCEL_LIST, &err);
+    rs_render_options opt = {64, 48, 1, 2, {RS_SPHERE_ALGEBRAIC, RS_TRIANGLE_EDGES}, false, NULL};
+    rs_image plain, watched, cancelled = {0, 0, NULL};
+    rs_stats st_plain = {0}, st_cancelled = {0};
+    atomic_bool cancel;
+    atomic_init(&cancel, false);
+    assert_true(rs_render(scene, accel, &opt, &plain, &st_plain, &err));
+    assert_true(rs_render_cancellable(scene, accel, &opt, &cancel, &watched, NULL, &err));
+    assert_memory_equal(plain.rgb, watched.rgb, 64 * 48 * 3);
+    atomic_store(&cancel, true);
+    assert_false(rs_render_cancellable(scene, accel, &opt, &cancel, &cancelled, &st_cancelled, &err));
+    assert_int_equal(err.status, 1);
+    assert_string_equal(err.msg, "the render was cancelled");
+    assert_null(cancelled.rgb);
+    assert_true(st_plain.rays >= 64u * 48u); /* a camera ray a pixel, and the shadow rays */
+    assert_true(st_cancelled.rays == 0);
+    rs_image_free(&plain);
+    rs_image_free(&watched);
+    rs_accel_destroy(accel);
+    rs_scene_destroy(scene);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -139,6 +169,7 @@ int main(void)
         cmocka_unit_test(writing_into_a_missing_folder_fails_and_leaves_nothing),
         cmocka_unit_test(one_and_two_and_three_threads_give_identical_images),
         cmocka_unit_test(the_lectures_methods_render_the_same_picture),
+        cmocka_unit_test(a_cancelled_render_stops_and_says_so),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

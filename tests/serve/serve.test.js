@@ -10,6 +10,7 @@ const assert = require('node:assert/strict');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
+const http = require('http');
 
 const {ROOT, LESSON, cli, cliMessage, start, stop, request, get, json, raw} = require('./util.js');
 
@@ -253,4 +254,50 @@ test('bad usage of serve: exit 2 with a message', () => {
     assert.equal(r.status, 2, args.join(' '));
     assert.match(r.stderr, re);
   }
+});
+
+test('a client that leaves cancels its render; past the queue\'s limit, 503 at once', async (t) => {
+  const s = await start([LESSON]);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+  // Far longer than this test waits: 4096×4096 at 16 samples a pixel, through the list.
+  const slow = '/api/render?size=4096x4096&spp=16&accel=list';
+  const open = (url) => {
+    const req = http.request({host: '127.0.0.1', port: s.port, method: 'GET', path: url, agent: false});
+    const done = new Promise((resolve) => {
+      req.on('response', (res) => { res.resume(); res.on('end', () => resolve(res.statusCode)); });
+      req.on('error', () => resolve(null));
+    });
+    req.end();
+    return {req, done};
+  };
+  // One render running and eight waiting fill the queue: the tenth is refused, at once.
+  const running = open(slow);
+  await sleep(300);
+  const waiting = [];
+  for (let k = 0; k < 8; k++) waiting.push(open(slow));
+  await sleep(700);
+  let t0 = Date.now();
+  const refused = await get(s, slow);
+  assert.equal(refused.code, 503, refused.body.toString());
+  assert.equal(json(refused).error, 'busy: 8 renders are waiting already, try again');
+  assert.ok(Date.now() - t0 < 2000, 'the 503 came after ' + (Date.now() - t0) + ' ms');
+  assert.equal(s.stderr().includes('cancelled'), false, 'nothing cancelled yet');
+
+  // All nine clients leave: the running render stops at its next row and the waiting
+  // ones give up their places (each within a poll of its socket, 50 ms), so a small
+  // request is soon answered: at once, or after a 503 or two while the places free.
+  for (const c of [running, ...waiting]) c.req.destroy();
+  t0 = Date.now();
+  let small = await get(s, '/api/stats?size=8x8');
+  while (small.code === 503 && Date.now() - t0 < 3000) {
+    await sleep(100);
+    small = await get(s, '/api/stats?size=8x8');
+  }
+  const waited = Date.now() - t0;
+  assert.equal(small.code, 200, small.body.toString());
+  assert.ok(waited < 3000, 'a small request waited ' + waited + ' ms behind renders whose clients left');
+  for (let k = 0; k < 50 && !/4096x4096 render cancelled: its client left/.test(s.stderr()); k++) await sleep(100);
+  assert.match(s.stderr(), /raystep serve: a 4096x4096 render cancelled: its client left/);
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
 });
