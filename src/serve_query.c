@@ -21,6 +21,7 @@ static bool take(rs_serve_query *q, const char *k, const char *v, rs_error *err)
         q->lesson = v;
         return true;
     }
+    if (strcmp(k, "_") == 0) return true; /* the page's cache-buster: a new address after an edit */
     for (int n = 0; n < N_KNOWN; n++)
         if (strcmp(k, known[n]) == 0) return rs_cli_take_value(&q->opt, (int)rs_cli_option_by_name(k)->id, v, err);
     const char *near = rs_suggest_nearest(k, known, N_KNOWN);

@@ -2,12 +2,15 @@
  * (GET /api/render, or the cost map, GET /api/heatmap), and a pixel clicked, tapped or
  * chosen with the arrow keys and Enter traced at once (GET /api/trace) and opened in
  * the viewer below (app.js's player). Switching accelerator or method re-traces the
- * same pixel. Errors come back as JSON {"error": the command line's message}. */
+ * same pixel. Errors come back as JSON {"error": the command line's message}. The
+ * scene's text is edited in the page (PUT /api/scene, an error shown at its line) or on
+ * disk (the page looks once a second): either way the picture and the pixel follow. */
 (function (RS) {
   'use strict';
 
   var $ = function (id) { return document.getElementById(id); };
-  var state = {width: 0, height: 0, sizeOf: undefined, pixel: null, cursor: null, lesson: null, seq: 0};
+  var state = {width: 0, height: 0, sizeOf: undefined, pixel: null, cursor: null, lesson: null, seq: 0,
+               version: 0, sceneText: null, dirty: false};
 
   /* The chosen accelerator and methods as query parameters (loadImage sets its own accel). */
   function options() {
@@ -16,6 +19,13 @@
     p.set('sphere', $('rs-studio-sphere').value);
     p.set('triangle', $('rs-studio-triangle').value);
     if (state.lesson) p.set('lesson', state.lesson);
+    return p;
+  }
+
+  /* A new address for the picture once the scene changed (the server ignores "_"). */
+  function pictureOptions() {
+    var p = options();
+    if (state.version) p.set('_', String(state.version));
     return p;
   }
 
@@ -30,7 +40,7 @@
   /* The picture: the render, or the cost map (the render's rows, then a legend below
    * them). The pixel grid is the render's: its size is learnt from the render. */
   function loadImage() {
-    var p = options();
+    var p = pictureOptions();
     var heat = $('rs-studio-heatmap').checked;
     /* Every accelerator gives the same image, byte for byte, so the render is the BVH's
      * (list over a 70,000-triangle mesh takes a minute); the cost map is the chosen one's. */
@@ -145,8 +155,16 @@
     $('rs-studio-lesson').addEventListener('change', function () {
       state.lesson = this.value;
       state.pixel = state.cursor = null;
+      state.sceneText = null;
+      state.dirty = false;
       loadImage();
+      pollScene();
     });
+    $('rs-studio-scene').addEventListener('input', function () { state.dirty = true; $('rs-studio-scene-status').textContent = ''; });
+    $('rs-studio-scene-save').addEventListener('click', saveScene);
+    /* The file edited in the user's own editor: the server reloads it; the page looks
+     * once a second (not while hidden). */
+    setInterval(function () { if (!document.hidden) pollScene(); }, 1000);
     ['rs-studio-accel', 'rs-studio-sphere', 'rs-studio-triangle'].forEach(function (id) {
       $(id).addEventListener('change', function () {
         if ($('rs-studio-heatmap').checked) loadImage(); /* the cost depends on them */
@@ -154,10 +172,126 @@
       });
     });
     $('rs-studio-heatmap').addEventListener('change', loadImage);
-    loadLessons().catch(function () { /* one scene */ }).then(loadImage);
+    loadLessons().catch(function () { /* one scene */ }).then(function () { loadImage(); pollScene(); });
   }
 
-  RS.studio = {trace: trace};
+  /* ---- the scene editor ---- */
+
+  /* The line (1-based) of the value at a JSON path such as objects[2].radius or
+   * materials.red.diffuse in text, or 0: the text is walked as JSON, keeping where each
+   * value starts. Used for the errors that name a path rather than a line. */
+  function lineOfPath(text, path) {
+    var want = [];
+    path.replace(/([^.[\]]+)|\[(\d+)\]/g, function (m, key, index) { want.push(index !== undefined ? Number(index) : key); });
+    var at = 0, found = 0;
+    var lineAt = function (pos) { return text.slice(0, pos).split('\n').length; };
+    var space = function () { while (at < text.length && /\s/.test(text[at])) at++; };
+    var string = function () { var start = ++at; while (at < text.length && text[at] !== '"') at += text[at] === '\\' ? 2 : 1; at++; return JSON.parse('"' + text.slice(start, at - 1) + '"'); };
+    /* depth: how many steps of want the walk has matched so far. */
+    var value = function (depth) {
+      space();
+      if (depth === want.length && !found) found = lineAt(at);
+      var c = text[at];
+      if (c === '{') {
+        at++; space();
+        while (at < text.length && text[at] !== '}') {
+          space(); var key = string(); space(); at++; /* : */
+          value(depth === want.length || want[depth] !== key ? Infinity : depth + 1);
+          space(); if (text[at] === ',') at++; space();
+        }
+        at++;
+      } else if (c === '[') {
+        at++; space();
+        for (var k = 0; at < text.length && text[at] !== ']'; k++) {
+          value(depth === want.length || want[depth] !== k ? Infinity : depth + 1);
+          space(); if (text[at] === ',') at++; space();
+        }
+        at++;
+      } else if (c === '"') {
+        string();
+      } else {
+        while (at < text.length && !/[\s,\]}]/.test(text[at])) at++;
+      }
+    };
+    try { value(0); } catch (e) { return 0; }
+    return found;
+  }
+
+  /* Shows an error of the scene: the message (with its FILE:LINE:COL or JSON path) and
+   * the line it points at, highlighted, with the lines around it. */
+  function showSceneError(e) {
+    var text = $('rs-studio-scene').value;
+    var line = e.line || (e.path ? lineOfPath(text, e.path) : 0);
+    $('rs-studio-scene-error').textContent = e.error || '';
+    var ex = $('rs-studio-scene-excerpt');
+    ex.textContent = '';
+    ex.hidden = !line;
+    if (!line) return;
+    var lines = text.split('\n');
+    for (var n = Math.max(1, line - 2); n <= Math.min(lines.length, line + 2); n++) {
+      var row = document.createElement(n === line ? 'mark' : 'span');
+      row.textContent = (n + '').padStart(4) + '  ' + lines[n - 1] + '\n';
+      if (n === line) row.setAttribute('data-line', String(line));
+      ex.appendChild(row);
+    }
+    /* And in the text area itself: the line selected. */
+    var start = lines.slice(0, line - 1).join('\n').length + (line > 1 ? 1 : 0);
+    $('rs-studio-scene').setSelectionRange(start, start + lines[line - 1].length);
+  }
+
+  function clearSceneError() {
+    $('rs-studio-scene-error').textContent = '';
+    $('rs-studio-scene-excerpt').textContent = '';
+    $('rs-studio-scene-excerpt').hidden = true;
+  }
+
+  /* The scene changed (saved here, or on disk): a new picture, the pixel traced again. */
+  function sceneChanged(text) {
+    state.sceneText = text;
+    state.version++;
+    document.body.setAttribute('data-scene-version', String(state.version));
+    loadImage();
+    if (state.pixel) trace(state.pixel);
+  }
+
+  function saveScene() {
+    var text = $('rs-studio-scene').value;
+    var p = new URLSearchParams();
+    if (state.lesson) p.set('lesson', state.lesson);
+    $('rs-studio-scene-status').textContent = '…';
+    return fetch('api/scene?' + p, {method: 'PUT', body: text}).then(function (res) {
+      return res.text().then(function (body) {
+        if (!res.ok) {
+          var e;
+          try { e = JSON.parse(body); } catch (x) { e = {error: 'HTTP ' + res.status}; }
+          showSceneError(e);
+          $('rs-studio-scene-status').textContent = '';
+          return;
+        }
+        clearSceneError();
+        state.dirty = false;
+        $('rs-studio-scene-status').textContent = 'salvo / saved';
+        sceneChanged(text);
+      });
+    }).catch(function (e) { showSceneError({error: String(e)}); });
+  }
+
+  /* The scene's text from the server: into the editor unless it holds unsaved edits;
+   * when it differs from what the page knew (edited on disk), the scene changed. */
+  function pollScene() {
+    var p = new URLSearchParams();
+    if (state.lesson) p.set('lesson', state.lesson);
+    var lesson = state.lesson;
+    return fetch('api/scene?' + p).then(function (res) { return res.ok ? res.text() : null; }).then(function (text) {
+      if (text === null || lesson !== state.lesson || text === state.sceneText) return;
+      var first = state.sceneText === null;
+      if (!state.dirty) { $('rs-studio-scene').value = text; clearSceneError(); }
+      if (first) state.sceneText = text;
+      else sceneChanged(text);
+    }).catch(function () { /* the server stopped: try again later */ });
+  }
+
+  RS.studio = {trace: trace, lineOfPath: lineOfPath};
   if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', start);
   else start();
 })(window.RS = window.RS || {});

@@ -80,3 +80,77 @@ test('the studio: click a pixel, see its trace', async (t) => {
   await page.screenshot({path: require('path').join(H.tmpDir('studio'), 'studio.png'), fullPage: false});
   assert.deepEqual(await stop(s), {code: 0, signal: null});
 });
+
+test('the studio\'s scene editor: an error shown at its line; a save and an edit on disk re-render', async (t) => {
+  const fs = require('fs');
+  const path = require('path');
+  const dir = H.tmpDir('studio-edit');
+  const scene = path.join(dir, 'scene.json');
+  const good = fs.readFileSync(path.join(__dirname, '..', '..', LESSON), 'utf8');
+  fs.writeFileSync(scene, good);
+  const s = await start([scene, '--writable']);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const browser = await H.launch();
+  t.after(() => browser.close());
+  const {page, errors} = await H.newPage(browser);
+  await page.goto(s.url);
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth === 320 &&
+    document.getElementById('rs-studio-scene').value.length > 0);
+  assert.equal(await page.inputValue('#rs-studio-scene'), good, 'the editor holds the file');
+  await page.click('#rs-studio-editor summary');
+  const lines = good.split('\n');
+  const lineOf = (needle) => lines.findIndex((l) => l.includes(needle)) + 1;
+  const saveAndWaitForError = async (text) => {
+    await page.fill('#rs-studio-scene', text);
+    await page.evaluate(() => { document.getElementById('rs-studio-scene-error').textContent = ''; });
+    await page.click('#rs-studio-scene-save');
+    await page.waitForFunction(() => document.getElementById('rs-studio-scene-error').textContent !== '');
+    return page.evaluate(() => {
+      const mark = document.querySelector('#rs-studio-scene-excerpt mark');
+      return {error: document.getElementById('rs-studio-scene-error').textContent,
+        line: mark ? Number(mark.getAttribute('data-line')) : 0, marked: mark ? mark.textContent : ''};
+    });
+  };
+
+  // A JSON syntax error: the message at FILE:LINE:COL, that line highlighted.
+  const broken = good.replace('"towards": [0, -0.15, -1],', '"towards": [0, -0.15, -1]');
+  assert.notEqual(broken, good);
+  let got = await saveAndWaitForError(broken);
+  const m = /^(.*scene\.json):(\d+):(\d+): JSON syntax error/.exec(got.error);
+  assert.ok(m, got.error);
+  assert.equal(m[1], scene);
+  assert.equal(got.line, Number(m[2]));
+  assert.equal(got.line, lineOf('"up": [0, 1, 0]'), 'the line after the missing comma');
+  assert.ok(got.marked.includes('"up": [0, 1, 0]'), got.marked);
+
+  // A bad value: the message names its JSON path, and the page finds that path's line.
+  const negative = good.replace('"radius": 0.7', '"radius": -0.7');
+  got = await saveAndWaitForError(negative);
+  assert.equal(got.error, scene + ': objects[1].radius: must be positive, got -0.7');
+  assert.equal(got.line, lineOf('"blue ball"'));
+  assert.ok(got.marked.includes('"radius": -0.7'), got.marked);
+  assert.equal(fs.readFileSync(scene, 'utf8'), good, 'a refused scene is not written');
+  assert.deepEqual(errors.filter((e) => !/status of 400/.test(e)), []);
+
+  // A good edit saved from the page: written, and the picture follows (160x120 now).
+  const small = good.replace('"image": {"width": 320, "height": 240}', '"image": {"width": 160, "height": 120}');
+  await page.fill('#rs-studio-scene', small);
+  await page.click('#rs-studio-scene-save');
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth === 160);
+  assert.equal(fs.readFileSync(scene, 'utf8'), small);
+  assert.equal(await page.textContent('#rs-studio-scene-error'), '');
+
+  // The file edited on disk, as in the user's own editor: the page re-renders it.
+  const version = Number(await page.getAttribute('body', 'data-scene-version'));
+  const wide = good.replace('"image": {"width": 320, "height": 240}', '"image": {"width": 200, "height": 150}');
+  fs.writeFileSync(scene, wide);
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth === 200, null, {timeout: 10000});
+  assert.equal(await page.inputValue('#rs-studio-scene'), wide, 'the editor shows the new text');
+  assert.ok(Number(await page.getAttribute('body', 'data-scene-version')) > version);
+  // The pixel traced now is traced in the new scene: its camera ray has the new size.
+  await page.evaluate(() => window.RS.studio.trace([199, 149]));
+  await page.waitForFunction(() => document.body.getAttribute('data-traced') === '199,149');
+  assert.equal(await page.evaluate(() => JSON.stringify(window.RS.app.player.trace)),
+    JSON.stringify(JSON.parse(cli(['trace', scene, '--pixel', '199,149']).stdout)));
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
