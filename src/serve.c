@@ -8,6 +8,9 @@
  *   GET /api/trace?pixel=I,J&accel=&sphere=&triangle=...      the JSON of trace (byte for byte)
  *   GET /api/scene, PUT /api/scene                            the scene's text; a new one (--writable)
  *   GET /api/lessons                                          the scenes served
+ *   GET /api/lesson?lesson=NAME                               its lesson.json (title, text, traced pixels)
+ *   GET /api/hit?pixel=I,J&...                                what the pixel's ray hits (the studio's hover)
+ *   GET /api/costliest?...                                    the costliest pixels of the cost map
  * Errors: {"error": the CLI's message, "status": its exit status, ...} with 4xx/5xx.
  * Lesson: none. */
 #define _DEFAULT_SOURCE /* DT_DIR, strdup */
@@ -34,6 +37,7 @@
 #include "i18n.h"
 #include "image.h"
 #include "serve_int.h"
+#include "shapes/shape.h"
 #include "suggest.h"
 #include "trace_pixel.h"
 
@@ -304,7 +308,35 @@ static void leave_render(server *sv)
     pthread_mutex_unlock(&sv->queue_lock);
 }
 
-typedef enum { WANT_IMAGE, WANT_HEATMAP, WANT_STATS } render_want;
+typedef enum { WANT_IMAGE, WANT_HEATMAP, WANT_STATS, WANT_COSTLIEST } render_want;
+
+/* The studio's "costliest pixels": this many, each one click from its trace. */
+enum { N_COSTLIEST = 8 };
+
+/* The N_COSTLIEST pixels of highest cost (ties: the first in reading order), as JSON. */
+static void costliest_reply(const rs_render_options *opt, const rs_accel *accel, reply *r)
+{
+    long best[N_COSTLIEST];
+    int n = 0;
+    const long pixels = (long)opt->width * opt->height;
+    for (long p = 0; p < pixels; p++) {
+        /* Insertion into the short sorted list: cost down, then reading order. */
+        int at = n;
+        while (at > 0 && opt->cost[p] > opt->cost[best[at - 1]]) at--;
+        if (at >= N_COSTLIEST) continue;
+        if (n < N_COSTLIEST) n++;
+        memmove(&best[at + 1], &best[at], (size_t)(n - 1 - at) * sizeof best[0]);
+        best[at] = p;
+    }
+    char text[2048];
+    size_t len = (size_t)snprintf(text, sizeof text, "{\"accel\": \"%s\", \"pixels\": [",
+                                  rs_accel_kind_name(rs_accel_get_kind(accel)));
+    for (int k = 0; k < n; k++)
+        len += (size_t)snprintf(text + len, sizeof text - len, "%s{\"pixel\": [%ld, %ld], \"cost\": %u}", k > 0 ? ", " : "",
+                                best[k] % opt->width, best[k] / opt->width, (unsigned)opt->cost[best[k]]);
+    snprintf(text + len, sizeof text - len, "]}\n");
+    text_reply(r, 200, text, "application/json");
+}
 
 /* fd: the client's socket, watched while the render waits and runs (-1: not watched). */
 static void api_render(server *sv, const rs_serve_query *q, render_want want, int fd, reply *r)
@@ -323,7 +355,7 @@ static void api_render(server *sv, const rs_serve_query *q, render_want want, in
     rs_render_options opt;
     fill_options(sv, q, scene, &opt);
     const size_t pixels = (size_t)opt.width * (size_t)opt.height;
-    if (want != WANT_IMAGE) opt.cost = calloc(pixels, sizeof *opt.cost);
+    if (want != WANT_IMAGE) opt.cost = calloc(pixels, sizeof *opt.cost); /* the cost map, stats, the costliest */
     rs_image img = {0, 0, NULL};
     rs_stats stats = {0};
     /* Watched from before its turn: a client that leaves the queue costs no render. */
@@ -343,6 +375,8 @@ static void api_render(server *sv, const rs_serve_query *q, render_want want, in
             fail_reply(r, &err);
         } else if (want == WANT_IMAGE) {
             png_bytes(&img, r);
+        } else if (want == WANT_COSTLIEST) {
+            costliest_reply(&opt, accel, r);
         } else if (want == WANT_HEATMAP) {
             rs_image map = {0, 0, NULL};
             if (rs_heatmap_image(opt.cost, opt.width, opt.height, (uint32_t)q->opt.heatmap_max, &map)) png_bytes(&map, r);
@@ -367,6 +401,73 @@ static void api_render(server *sv, const rs_serve_query *q, render_want want, in
     free(opt.cost);
     if (owned) rs_accel_destroy(accel);
     rs_served_scene_release(s);
+}
+
+/* What pixel I,J hits, for the studio's hover: the closest hit of its first sample (the
+ * pixel centre at spp 1), one ray, no trace recorded. */
+static void api_hit(server *sv, const rs_serve_query *q, reply *r)
+{
+    if (!q->opt.have_pixel) {
+        error_replyf(r, 400, "hit needs pixel=I,J");
+        return;
+    }
+    rs_served_scene *s = NULL;
+    const rs_scene *scene = take_scene(sv, q, r, &s);
+    if (scene == NULL) return;
+    rs_error err = {0};
+    rs_render_options opt;
+    fill_options(sv, q, scene, &opt);
+    const int i = q->opt.pixel_i, j = q->opt.pixel_j;
+    bool owned = false;
+    rs_accel *accel = NULL;
+    if (i >= opt.width || j >= opt.height)
+        rs_error_set(&err, 2, NULL, NULL, "--pixel %d,%d is outside the %dx%d image", i, j, opt.width, opt.height);
+    else
+        accel = rs_served_scene_accel(s, q->opt.accel, &q->opt.accel_opt, &owned, &err);
+    if (accel == NULL) {
+        rs_served_scene_release(s);
+        fail_reply(r, &err);
+        return;
+    }
+    rs_sample first;
+    rs_stats stats = {0};
+    rs_render_pixel(scene, accel, &opt, i, j, &first, &stats, NULL);
+    char text[1024];
+    size_t n = (size_t)snprintf(text, sizeof text, "{\"pixel\": [%d, %d], \"object\": %d", i, j, first.hit.object);
+    if (first.hit.object >= 0) {
+        const rs_object *o = &scene->objects[first.hit.object];
+        n += (size_t)snprintf(text + n, sizeof text - n, ", \"type\": \"%s\", \"name\": ", o->is_mesh ? "mesh" : rs_shape_type_name(o->type));
+        put_json_string(text, sizeof text, &n, o->name);
+        n += (size_t)snprintf(text + n, sizeof text - n, ", \"t\": %.17g", first.hit.t);
+    }
+    snprintf(text + n, sizeof text - n, ", \"rays\": %llu, \"primitive_tests\": %llu}\n", (unsigned long long)stats.rays,
+             (unsigned long long)stats.prim_tests);
+    if (owned) rs_accel_destroy(accel);
+    rs_served_scene_release(s);
+    text_reply(r, 200, text, "application/json");
+}
+
+/* The lesson.json beside a served scene, into path; whether there is one. */
+static bool lesson_file(const rs_served_scene *s, char *path, size_t size)
+{
+    const char *slash = strrchr(s->path, '/');
+    const int dir_len = slash != NULL ? (int)(slash - s->path) : 1;
+    snprintf(path, size, "%.*s/lesson.json", dir_len, slash != NULL ? s->path : ".");
+    return access(path, R_OK) == 0;
+}
+
+/* The lesson.json beside the scene (a lesson's title, text and traced pixels). */
+static void api_lesson(server *sv, const rs_serve_query *q, reply *r)
+{
+    rs_served_scene *s = pick_scene(sv, q, r);
+    if (s == NULL) return;
+    char path[4096];
+    rs_error err = {0};
+    long size = 0;
+    char *text = lesson_file(s, path, sizeof path) ? rs_read_text_file(path, RS_SERVE_MAX_BODY, &size, &err) : NULL;
+    if (text != NULL) set_reply(r, 200, text, (size_t)size, "application/json");
+    else if (err.msg[0] != '\0') fail_reply(r, &err);
+    else error_replyf(r, 404, "no lesson.json beside %s", s->path);
 }
 
 static void api_get_scene(server *sv, const rs_serve_query *q, reply *r)
@@ -411,7 +512,9 @@ static void api_lessons(const server *sv, reply *r)
         put_json_string(buf, cap, &n, sv->scenes[k].name);
         n += (size_t)snprintf(buf + n, cap - n, ", \"scene\": ");
         put_json_string(buf, cap, &n, sv->scenes[k].path);
-        n += (size_t)snprintf(buf + n, cap - n, "}");
+        char lesson[4096];
+        n += (size_t)snprintf(buf + n, cap - n, ", \"has_lesson\": %s}",
+                              lesson_file(&sv->scenes[k], lesson, sizeof lesson) ? "true" : "false");
     }
     n += (size_t)snprintf(buf + n, cap - n, "]}\n");
     set_reply(r, 200, buf, n, "application/json");
@@ -480,12 +583,14 @@ static void route(server *sv, struct MHD_Connection *conn, const char *url, cons
         return;
     }
     const char *what = url + 5;
-    static const char *const endpoints[] = {"render", "trace", "heatmap", "stats", "scene", "lessons"};
+    static const char *const endpoints[] = {"render", "trace", "heatmap", "stats", "scene", "lessons",
+                                            "hit", "costliest", "lesson"};
+    enum { N_ENDPOINTS = (int)(sizeof endpoints / sizeof endpoints[0]) };
     int e = -1;
-    for (int k = 0; k < 6; k++)
+    for (int k = 0; k < N_ENDPOINTS; k++)
         if (strcmp(what, endpoints[k]) == 0) e = k;
     if (e < 0) {
-        const char *near = rs_suggest_nearest(what, endpoints, 6);
+        const char *near = rs_suggest_nearest(what, endpoints, N_ENDPOINTS);
         if (near != NULL) error_replyf(r, 404, "no such API: %s (did you mean /api/%s?)", url, near);
         else error_replyf(r, 404, "no such API: %s", url);
         return;
@@ -517,7 +622,10 @@ static void route(server *sv, struct MHD_Connection *conn, const char *url, cons
         if (put) api_put_scene(sv, &q, rq, r);
         else api_get_scene(sv, &q, r);
         break;
-    default: api_lessons(sv, r); break;
+    case 5: api_lessons(sv, r); break;
+    case 6: api_hit(sv, &q, r); break;
+    case 7: api_render(sv, &q, WANT_COSTLIEST, fd, r); break;
+    default: api_lesson(sv, &q, r); break;
     }
 }
 

@@ -139,6 +139,7 @@
         sel.appendChild(o);
       });
       state.lesson = sel.value || null;
+      state.lessons = data.lessons || [];
       sel.parentNode.hidden = (data.lessons || []).length < 2;
     });
   }
@@ -148,7 +149,7 @@
     pic.addEventListener('click', function (ev) { var px = pixelAt(ev); if (px) { pic.focus(); trace(px); } });
     pic.addEventListener('mousemove', function (ev) {
       var px = pixelAt(ev);
-      if (px) $('rs-studio-status').textContent = 'pixel ' + px[0] + ',' + px[1];
+      if (px) hoverAt(px);
     });
     pic.addEventListener('keydown', onKey);
     window.addEventListener('resize', drawCursor);
@@ -159,6 +160,7 @@
       state.dirty = false;
       loadImage();
       pollScene();
+      loadLesson();
     });
     $('rs-studio-scene').addEventListener('input', function () { state.dirty = true; $('rs-studio-scene-status').textContent = ''; });
     $('rs-studio-scene-save').addEventListener('click', saveScene);
@@ -166,13 +168,101 @@
      * once a second (not while hidden). */
     setInterval(function () { if (!document.hidden) pollScene(); }, 1000);
     ['rs-studio-accel', 'rs-studio-sphere', 'rs-studio-triangle'].forEach(function (id) {
-      $(id).addEventListener('change', function () {
-        if ($('rs-studio-heatmap').checked) loadImage(); /* the cost depends on them */
+      $(id).addEventListener('change', function () { /* accel, sphere, triangle */
+        if ($('rs-studio-heatmap').checked) { loadImage(); loadCostliest(); } /* the cost depends on them */
         if (state.pixel) trace(state.pixel);
       });
     });
-    $('rs-studio-heatmap').addEventListener('change', loadImage);
-    loadLessons().catch(function () { /* one scene */ }).then(function () { loadImage(); pollScene(); });
+    $('rs-studio-heatmap').addEventListener('change', function () { loadImage(); loadCostliest(); });
+    loadLessons().catch(function () { /* one scene */ }).then(function () { loadImage(); pollScene(); loadLesson(); });
+  }
+
+  /* ---- what a pixel hits (hover), the costliest pixels, the lesson ---- */
+
+  /* Hovering: I,J and what the pixel's ray hits (GET /api/hit, one ray), asked once the
+   * pointer rests for a moment, the last answer only. */
+  var hover = {timer: 0, seq: 0};
+  function hoverAt(px) {
+    clearTimeout(hover.timer);
+    $('rs-studio-hover').textContent = 'pixel ' + px[0] + ',' + px[1];
+    hover.timer = setTimeout(function () {
+      var p = pictureOptions();
+      p.set('accel', 'bvh'); /* every accelerator finds the same hit */
+      p.set('pixel', px[0] + ',' + px[1]);
+      var seq = ++hover.seq;
+      fetch('api/hit?' + p).then(function (res) { return res.json(); }).then(function (h) {
+        if (seq !== hover.seq || h.error) return;
+        $('rs-studio-hover').textContent = 'pixel ' + px[0] + ',' + px[1] + ': ' + (h.object < 0 ? 'fundo / background'
+          : h.type + (h.name ? ' "' + h.name + '"' : '') + ' (objects[' + h.object + '], t = ' + Number(h.t).toFixed(3) + ')');
+      }).catch(function () { /* the next move asks again */ });
+    }, 80);
+  }
+
+  /* With the cost map shown: its costliest pixels, each a button that traces it. */
+  function loadCostliest() {
+    var list = $('rs-studio-costliest');
+    list.textContent = '';
+    list.hidden = !$('rs-studio-heatmap').checked;
+    if (list.hidden) return;
+    var p = pictureOptions();
+    var chosen = $('rs-studio-accel').value;
+    p.set('accel', chosen === 'all' ? 'bvh' : chosen);
+    fetch('api/costliest?' + p).then(function (res) { return res.json(); }).then(function (c) {
+      if (!c.pixels) return;
+      list.textContent = 'mais caros / costliest (' + c.accel + '): ';
+      c.pixels.forEach(function (e) {
+        var b = document.createElement('button');
+        b.type = 'button';
+        b.textContent = e.pixel[0] + ',' + e.pixel[1] + ' (' + e.cost + ')';
+        b.setAttribute('data-pixel', e.pixel[0] + ',' + e.pixel[1]);
+        b.addEventListener('click', function () { trace(e.pixel); });
+        list.appendChild(b);
+      });
+    }).catch(function () { /* the cost map shows its own error */ });
+  }
+
+  /* A lesson's title, text and traced pixels (GET /api/lesson: its lesson.json); a
+   * pixel's button traces it with the lesson's accelerator. */
+  function loadLesson() {
+    var box = $('rs-studio-lesson-info');
+    box.textContent = '';
+    box.hidden = true;
+    var known = (state.lessons || []).filter(function (l) { return l.name === state.lesson || !state.lesson; })[0];
+    if (!known || !known.has_lesson) return Promise.resolve();
+    var p = new URLSearchParams();
+    if (state.lesson) p.set('lesson', state.lesson);
+    var lesson = state.lesson;
+    return fetch('api/lesson?' + p).then(function (res) { return res.ok ? res.json() : null; }).then(function (l) {
+      if (!l || lesson !== state.lesson) return;
+      var lang = document.documentElement.lang === 'en' ? 'en' : 'pt';
+      var pick = function (v) { return v && typeof v === 'object' && !Array.isArray(v) ? (v[lang] || v.pt || v.en) : v; };
+      var h = document.createElement('h2');
+      h.textContent = pick(l.title) || state.lesson;
+      box.appendChild(h);
+      [].concat(pick(l.text) || []).forEach(function (para) {
+        var el = document.createElement('p');
+        el.textContent = para;
+        box.appendChild(el);
+      });
+      var traced = document.createElement('div');
+      traced.className = 'rs-studio-lesson-pixels';
+      (l.traces || []).forEach(function (tr) {
+        if (!Array.isArray(tr.pixel)) return;
+        var b = document.createElement('button');
+        b.type = 'button';
+        b.textContent = (tr.name || '') + ' ' + tr.pixel[0] + ',' + tr.pixel[1];
+        b.title = pick(tr.caption) || '';
+        b.setAttribute('data-pixel', tr.pixel[0] + ',' + tr.pixel[1]);
+        b.addEventListener('click', function () {
+          var args = tr.args || [], k = args.indexOf('--accel');
+          if (k >= 0 && args[k + 1]) $('rs-studio-accel').value = args[k + 1];
+          trace(tr.pixel);
+        });
+        traced.appendChild(b);
+      });
+      box.appendChild(traced);
+      box.hidden = false;
+    }).catch(function () { /* a scene without a lesson */ });
   }
 
   /* ---- the scene editor ---- */
@@ -251,6 +341,7 @@
     state.version++;
     document.body.setAttribute('data-scene-version', String(state.version));
     loadImage();
+    loadCostliest();
     if (state.pixel) trace(state.pixel);
   }
 

@@ -301,3 +301,63 @@ test('a client that leaves cancels its render; past the queue\'s limit, 503 at o
   assert.match(s.stderr(), /raystep serve: a 4096x4096 render cancelled: its client left/);
   assert.deepEqual(await stop(s), {code: 0, signal: null});
 });
+
+test('the studio\'s helpers: /api/hit, /api/costliest and /api/lesson against the command line and the files', async (t) => {
+  const s = await start(['lessons']);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const traceOf = (lesson, pixel, opts) =>
+    JSON.parse(cli(['trace', 'lessons/' + lesson + '/scene.json', '--pixel', pixel, ...opts]).stdout);
+
+  // What a pixel hits: the object, t and counts of the trace's own hit, for a hit and a miss.
+  for (const [lesson, pixel] of [['01-first-image', '160,120'], ['01-first-image', '5,5'], ['15-bvh', '70,80']]) {
+    const h = json(await get(s, '/api/hit?lesson=' + lesson + '&accel=bvh&pixel=' + pixel));
+    const tr = traceOf(lesson, pixel, ['--accel', 'bvh']);
+    assert.deepEqual(h.pixel, pixel.split(',').map(Number));
+    assert.equal(h.object, tr.hit ? tr.hit.object : -1, lesson + ' ' + pixel);
+    if (h.object >= 0) {
+      assert.equal(h.t, tr.hit.t);
+      assert.equal(h.type, tr.objects[h.object].type);
+      assert.equal(h.name, tr.objects[h.object].name || '');
+    }
+    assert.equal(h.primitive_tests, tr.stats.primitive_tests);
+    assert.equal(h.rays, tr.stats.rays);
+  }
+  const off = await get(s, '/api/hit?lesson=01-first-image&pixel=320,0');
+  assert.equal(off.code, 400);
+  assert.equal(json(off).error, cliMessage(['trace', LESSON, '--pixel', '320,0']).message);
+
+  // The costliest pixels of a 16x12 cost map: the eight of highest primitive tests +
+  // node visits, each pixel's counts as its trace reports them (all 192 traced here).
+  const c = json(await get(s, '/api/costliest?lesson=19-acceleration-compared&accel=grid&size=16x12'));
+  assert.equal(c.accel, 'grid');
+  const all = [];
+  for (let j = 0; j < 12; j++) for (let i = 0; i < 16; i++) {
+    const r = await get(s, '/api/trace?lesson=19-acceleration-compared&accel=grid&size=16x12&pixel=' + i + ',' + j);
+    const st = json(r).stats;
+    all.push({pixel: [i, j], cost: st.primitive_tests + st.node_visits});
+  }
+  const want = all.slice().sort((a, b) => b.cost - a.cost || (a.pixel[1] - b.pixel[1]) || (a.pixel[0] - b.pixel[0])).slice(0, 8);
+  assert.deepEqual(c.pixels, want);
+
+  // A lesson's lesson.json, byte for byte; a scene without one: 404.
+  const l = await get(s, '/api/lesson?lesson=15-bvh');
+  assert.equal(l.code, 200);
+  assert.ok(l.body.equals(fs.readFileSync(path.join(ROOT, 'lessons/15-bvh/lesson.json'))));
+  assert.equal((await get(s, '/api/lesson?lesson=nope')).code, 404);
+  assert.ok(json(await get(s, '/api/lessons')).lessons.every((x) => x.has_lesson === true), 'every lesson has its lesson.json');
+  const one = await start([LESSON.replace('01-first-image/scene.json', '13-triangle-mesh/scene.json')]);
+  t.after(() => { if (one.proc.exitCode === null) one.proc.kill('SIGKILL'); });
+  assert.equal((await get(one, '/api/lesson')).code, 200, 'a lesson\'s scene given alone: its lesson.json too');
+  await stop(one);
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'raystep-nolesson-'));
+  t.after(() => fs.rmSync(dir, {recursive: true, force: true}));
+  fs.copyFileSync(path.join(ROOT, LESSON), path.join(dir, 'scene.json'));
+  const bare = await start([path.join(dir, 'scene.json')]);
+  t.after(() => { if (bare.proc.exitCode === null) bare.proc.kill('SIGKILL'); });
+  const none = await get(bare, '/api/lesson');
+  assert.equal(none.code, 404);
+  assert.equal(json(none).error, 'no lesson.json beside ' + path.join(dir, 'scene.json'));
+  assert.deepEqual(json(await get(bare, '/api/lessons')).lessons.map((x) => x.has_lesson), [false]);
+  await stop(bare);
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});

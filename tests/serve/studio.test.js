@@ -154,3 +154,65 @@ test('the studio\'s scene editor: an error shown at its line; a save and an edit
     JSON.stringify(JSON.parse(cli(['trace', scene, '--pixel', '199,149']).stdout)));
   assert.deepEqual(await stop(s), {code: 0, signal: null});
 });
+
+test('the studio over the lessons: the lesson\'s text and traced pixels, hover, the costliest pixels', async (t) => {
+  const fs = require('fs');
+  const path = require('path');
+  const s = await start(['lessons']);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const browser = await H.launch();
+  t.after(() => browser.close());
+  const {page, errors} = await H.newPage(browser);
+  const lessonOf = (name) => JSON.parse(fs.readFileSync(path.join(__dirname, '..', '..', 'lessons', name, 'lesson.json'), 'utf8'));
+  await page.goto(s.url);
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth > 0 &&
+    !document.getElementById('rs-studio-lesson-info').hidden);
+
+  // The picker's lesson: its title and text, a button per traced pixel.
+  const first = lessonOf('01-first-image');
+  const info = () => page.evaluate(() => ({
+    title: document.querySelector('#rs-studio-lesson-info h2').textContent,
+    paragraphs: document.querySelectorAll('#rs-studio-lesson-info p').length,
+    pixels: Array.from(document.querySelectorAll('#rs-studio-lesson-info button')).map((b) => b.getAttribute('data-pixel'))}));
+  let got = await info();
+  assert.equal(got.title, first.title.pt);
+  assert.equal(got.paragraphs, first.text.pt.length);
+  assert.deepEqual(got.pixels, first.traces.map((tr) => tr.pixel.join(',')));
+  // A traced pixel's button traces it, as the lesson's trace was made.
+  await page.click('#rs-studio-lesson-info button >> nth=0');
+  await page.waitForFunction((want) => document.body.getAttribute('data-traced') === want, first.traces[0].pixel.join(','));
+  assert.equal(await page.evaluate(() => JSON.stringify(window.RS.app.player.trace)), JSON.stringify(JSON.parse(
+    cli(['trace', LESSON, '--pixel', first.traces[0].pixel.join(','), '--accel', 'list', ...first.traces[0].args]).stdout)));
+
+  // Hovering: I,J and what the pixel hits.
+  const box = await page.locator('#rs-studio-image').boundingBox();
+  const scale = box.width / 320;
+  await page.mouse.move(box.x + 160.5 * scale, box.y + 120.5 * scale);
+  await page.waitForFunction(() => /^pixel 160,120: sphere "gold ball" \(objects\[2\], t = 7\.848\)$/.test(
+    document.getElementById('rs-studio-hover').textContent));
+  await page.mouse.move(box.x + 5.5 * scale, box.y + 5.5 * scale);
+  await page.waitForFunction(() => document.getElementById('rs-studio-hover').textContent === 'pixel 5,5: fundo / background');
+
+  // The cost map: its costliest pixels, one click from their traces.
+  await page.check('#rs-studio-heatmap');
+  await page.waitForFunction(() => document.querySelectorAll('#rs-studio-costliest button').length === 8);
+  const costly = await page.getAttribute('#rs-studio-costliest button >> nth=0', 'data-pixel');
+  const api = JSON.parse(await page.evaluate(() => fetch('api/costliest?accel=list').then((r) => r.text())));
+  assert.equal(costly, api.pixels[0].pixel.join(','));
+  await page.click('#rs-studio-costliest button >> nth=0');
+  await page.waitForFunction((want) => document.body.getAttribute('data-traced') === want, costly);
+  const tr = await page.evaluate(() => window.RS.app.player.trace);
+  assert.equal(tr.stats.primitive_tests + tr.stats.node_visits, api.pixels[0].cost, 'the costliest pixel\'s trace counts its cost');
+
+  // Another lesson picked: its text.
+  await page.selectOption('#rs-studio-lesson', '15-bvh');
+  await page.waitForFunction((want) => {
+    const h = document.querySelector('#rs-studio-lesson-info h2');
+    return h && h.textContent === want;
+  }, lessonOf('15-bvh').title.pt);
+  got = await info();
+  assert.deepEqual(got.pixels, lessonOf('15-bvh').traces.map((x) => x.pixel.join(',')));
+  assert.deepEqual(errors, []);
+  await page.screenshot({path: path.join(H.tmpDir('studio-lessons'), 'studio-lessons.png'), fullPage: true});
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
