@@ -204,18 +204,27 @@ static void fill_options(const server *sv, const rs_serve_query *q, const rs_sce
     opt->threads = sv->threads;
 }
 
-static void api_trace(server *sv, const rs_serve_query *q, reply *r)
+/* A request about one pixel (what: "trace", "hit"): its scene held (*s, to release) and
+ * the render options, or NULL after an error reply (no pixel given, or no scene). */
+static const rs_scene *take_pixel_request(server *sv, const rs_serve_query *q, const char *what, reply *r,
+                                          rs_served_scene **s, rs_render_options *opt)
 {
     if (!q->opt.have_pixel) {
-        error_replyf(r, 400, "trace needs --pixel I,J");
-        return;
+        error_replyf(r, 400, "%s needs --pixel I,J", what); /* as the command line says it */
+        return NULL;
     }
+    const rs_scene *scene = take_scene(sv, q, r, s);
+    if (scene != NULL) fill_options(sv, q, scene, opt);
+    return scene;
+}
+
+static void api_trace(server *sv, const rs_serve_query *q, reply *r)
+{
     rs_served_scene *s = NULL;
-    const rs_scene *scene = take_scene(sv, q, r, &s);
+    rs_render_options opt;
+    const rs_scene *scene = take_pixel_request(sv, q, "trace", r, &s, &opt);
     if (scene == NULL) return;
     rs_error err = {0};
-    rs_render_options opt;
-    fill_options(sv, q, scene, &opt);
     char *text = NULL;
     bool owned[RS_ACCEL_COUNT] = {false};
     rs_accel *accels[RS_ACCEL_COUNT] = {NULL};
@@ -407,16 +416,11 @@ static void api_render(server *sv, const rs_serve_query *q, render_want want, in
  * pixel centre at spp 1), one ray, no trace recorded. */
 static void api_hit(server *sv, const rs_serve_query *q, reply *r)
 {
-    if (!q->opt.have_pixel) {
-        error_replyf(r, 400, "hit needs pixel=I,J");
-        return;
-    }
     rs_served_scene *s = NULL;
-    const rs_scene *scene = take_scene(sv, q, r, &s);
+    rs_render_options opt;
+    const rs_scene *scene = take_pixel_request(sv, q, "hit", r, &s, &opt);
     if (scene == NULL) return;
     rs_error err = {0};
-    rs_render_options opt;
-    fill_options(sv, q, scene, &opt);
     const int i = q->opt.pixel_i, j = q->opt.pixel_j;
     bool owned = false;
     rs_accel *accel = NULL;

@@ -322,6 +322,9 @@ test('the studio\'s helpers: /api/hit, /api/costliest and /api/lesson against th
     assert.equal(h.primitive_tests, tr.stats.primitive_tests);
     assert.equal(h.rays, tr.stats.rays);
   }
+  const bare = await get(s, '/api/hit?lesson=01-first-image');
+  assert.equal(bare.code, 400);
+  assert.equal(json(bare).error, 'hit needs --pixel I,J');
   const off = await get(s, '/api/hit?lesson=01-first-image&pixel=320,0');
   assert.equal(off.code, 400);
   assert.equal(json(off).error, cliMessage(['trace', LESSON, '--pixel', '320,0']).message);
@@ -352,12 +355,12 @@ test('the studio\'s helpers: /api/hit, /api/costliest and /api/lesson against th
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'raystep-nolesson-'));
   t.after(() => fs.rmSync(dir, {recursive: true, force: true}));
   fs.copyFileSync(path.join(ROOT, LESSON), path.join(dir, 'scene.json'));
-  const bare = await start([path.join(dir, 'scene.json')]);
-  t.after(() => { if (bare.proc.exitCode === null) bare.proc.kill('SIGKILL'); });
-  const none = await get(bare, '/api/lesson');
+  const alone = await start([path.join(dir, 'scene.json')]);
+  t.after(() => { if (alone.proc.exitCode === null) alone.proc.kill('SIGKILL'); });
+  const none = await get(alone, '/api/lesson');
   assert.equal(none.code, 404);
   assert.equal(json(none).error, 'no lesson.json beside ' + path.join(dir, 'scene.json'));
-  assert.deepEqual(json(await get(bare, '/api/lessons')).lessons.map((x) => x.has_lesson), [false]);
-  await stop(bare);
+  assert.deepEqual(json(await get(alone, '/api/lessons')).lessons.map((x) => x.has_lesson), [false]);
+  await stop(alone);
   assert.deepEqual(await stop(s), {code: 0, signal: null});
 });
