@@ -8,6 +8,9 @@
  *   GET /api/trace?pixel=I,J&accel=&sphere=&triangle=...      the JSON of trace (byte for byte)
  *   GET /api/scene, PUT /api/scene                            the scene's text; a new one (--writable)
  *   GET /api/lessons                                          the scenes served
+ *   GET /api/lesson?lesson=NAME                               its lesson.json (title, text, traced pixels)
+ *   GET /api/hit?pixel=I,J&...                                what the pixel's ray hits (the studio's hover)
+ *   GET /api/costliest?...                                    the costliest pixels of the cost map
  * Errors: {"error": the CLI's message, "status": its exit status, ...} with 4xx/5xx.
  * Lesson: none. */
 #define _DEFAULT_SOURCE /* DT_DIR, strdup */
@@ -16,6 +19,7 @@
 #include <arpa/inet.h>
 #include <dirent.h>
 #include <errno.h>
+#include <limits.h>
 #include <microhttpd.h>
 #include <netinet/in.h>
 #include <signal.h>
@@ -31,8 +35,10 @@
 #include "fileio.h"
 #include "heatmap.h"
 #include "html.h"
+#include "i18n.h"
 #include "image.h"
 #include "serve_int.h"
+#include "shapes/shape.h"
 #include "suggest.h"
 #include "trace_pixel.h"
 
@@ -48,9 +54,10 @@ typedef struct server {
     int n_scenes;
     bool writable;
     int threads;
-    pthread_mutex_t render_lock;
-    pthread_mutex_t queue_lock;
-    int queued;
+    pthread_mutex_t queue_lock; /* guards rendering and queued */
+    pthread_cond_t turn;        /* signalled when a render ends */
+    bool rendering;
+    int queued;                 /* the render running and those waiting */
 } server;
 
 /* A reply being built: status, bytes, type. */
@@ -128,6 +135,7 @@ static void error_reply(reply *r, unsigned code, const rs_error *err)
     set_reply(r, code, buf, n, "application/json");
 }
 
+/* An error reply from a message of this file (translated here, like rs_error_set's). */
 static void error_replyf(reply *r, unsigned code, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 static void error_replyf(reply *r, unsigned code, const char *fmt, ...)
 {
@@ -136,7 +144,7 @@ static void error_replyf(reply *r, unsigned code, const char *fmt, ...)
     err.status = code >= 500 ? 1 : 2;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err.msg, sizeof err.msg, fmt, ap);
+    vsnprintf(err.msg, sizeof err.msg, _(fmt), ap); /* English in the source, as rs_error_set */
     va_end(ap);
     error_reply(r, code, &err);
 }
@@ -175,46 +183,63 @@ static rs_served_scene *pick_scene(server *sv, const rs_serve_query *q, reply *r
     return NULL;
 }
 
+/* The scene a request names, held for reading (*s, to release with
+ * rs_served_scene_release), or NULL after an error reply. */
+static const rs_scene *take_scene(server *sv, const rs_serve_query *q, reply *r, rs_served_scene **s)
+{
+    *s = pick_scene(sv, q, r);
+    if (*s == NULL) return NULL;
+    rs_error err = {0};
+    const rs_scene *scene = rs_served_scene_acquire(*s, &err);
+    if (scene == NULL) fail_reply(r, &err);
+    return scene;
+}
+
 static void fill_options(const server *sv, const rs_serve_query *q, const rs_scene *scene, rs_render_options *opt)
 {
     memset(opt, 0, sizeof *opt);
-    opt->width = q->width > 0 ? q->width : scene->width;
-    opt->height = q->height > 0 ? q->height : scene->height;
-    opt->spp = q->spp;
-    opt->methods = q->methods;
+    opt->width = q->opt.width > 0 ? q->opt.width : scene->width;
+    opt->height = q->opt.height > 0 ? q->opt.height : scene->height;
+    opt->spp = q->opt.spp;
+    opt->methods = q->opt.methods;
     opt->threads = sv->threads;
+}
+
+/* A request about one pixel (what: "trace", "hit"): its scene held (*s, to release) and
+ * the render options, or NULL after an error reply (no pixel given, or no scene). */
+static const rs_scene *take_pixel_request(server *sv, const rs_serve_query *q, const char *what, reply *r,
+                                          rs_served_scene **s, rs_render_options *opt)
+{
+    if (!q->opt.have_pixel) {
+        error_replyf(r, 400, "%s needs --pixel I,J", what); /* as the command line says it */
+        return NULL;
+    }
+    const rs_scene *scene = take_scene(sv, q, r, s);
+    if (scene != NULL) fill_options(sv, q, scene, opt);
+    return scene;
 }
 
 static void api_trace(server *sv, const rs_serve_query *q, reply *r)
 {
-    if (!q->have_pixel) {
-        error_replyf(r, 400, "trace needs --pixel I,J");
-        return;
-    }
-    rs_served_scene *s = pick_scene(sv, q, r);
-    if (s == NULL) return;
-    rs_error err = {0};
-    const rs_scene *scene = rs_served_scene_acquire(s, &err);
-    if (scene == NULL) {
-        fail_reply(r, &err);
-        return;
-    }
+    rs_served_scene *s = NULL;
     rs_render_options opt;
-    fill_options(sv, q, scene, &opt);
+    const rs_scene *scene = take_pixel_request(sv, q, "trace", r, &s, &opt);
+    if (scene == NULL) return;
+    rs_error err = {0};
     char *text = NULL;
     bool owned[RS_ACCEL_COUNT] = {false};
     rs_accel *accels[RS_ACCEL_COUNT] = {NULL};
-    const int first = q->accel_all ? 0 : (int)q->accel, last = q->accel_all ? RS_ACCEL_COUNT - 1 : (int)q->accel;
+    const int first = q->opt.accel_all ? 0 : (int)q->opt.accel, last = q->opt.accel_all ? RS_ACCEL_COUNT - 1 : (int)q->opt.accel;
     bool built = true;
     for (int k = first; k <= last && built; k++) {
-        accels[k] = rs_served_scene_accel(s, (rs_accel_kind)k, &q->accel_opt, &owned[k], &err);
+        accels[k] = rs_served_scene_accel(s, (rs_accel_kind)k, &q->opt.accel_opt, &owned[k], &err);
         built = accels[k] != NULL;
     }
     bool agree = true;
-    if (built && q->accel_all)
-        text = rs_trace_pixel_all(scene, accels, &opt, s->path, q->pixel_i, q->pixel_j, q->max_steps, &agree, stderr, &err);
+    if (built && q->opt.accel_all)
+        text = rs_trace_pixel_all(scene, accels, &opt, s->path, q->opt.pixel_i, q->opt.pixel_j, q->opt.max_steps, &agree, stderr, &err);
     else if (built)
-        text = rs_trace_pixel(scene, accels[q->accel], &opt, s->path, q->pixel_i, q->pixel_j, q->max_steps, &err);
+        text = rs_trace_pixel(scene, accels[q->opt.accel], &opt, s->path, q->opt.pixel_i, q->opt.pixel_j, q->opt.max_steps, &err);
     for (int k = 0; k < RS_ACCEL_COUNT; k++)
         if (owned[k]) rs_accel_destroy(accels[k]);
     rs_served_scene_release(s);
@@ -253,43 +278,85 @@ static bool png_bytes(const rs_image *img, reply *r)
     return true;
 }
 
-/* Waits for the render slot; false (503) when too many wait already. */
-static bool enter_render(server *sv, reply *r)
+/* Waits for the render slot: false (503) when too many wait already, or (no reply:
+ * nobody reads it) once *gone says the client left while waiting. */
+static bool enter_render(server *sv, const atomic_bool *gone, reply *r)
 {
     pthread_mutex_lock(&sv->queue_lock);
-    const bool room = sv->queued < MAX_QUEUED_RENDERS + 1;
-    if (room) sv->queued++;
-    pthread_mutex_unlock(&sv->queue_lock);
-    if (!room) {
+    if (sv->queued >= MAX_QUEUED_RENDERS + 1) {
+        pthread_mutex_unlock(&sv->queue_lock);
         error_replyf(r, 503, "busy: %d renders are waiting already, try again", MAX_QUEUED_RENDERS);
         return false;
     }
-    pthread_mutex_lock(&sv->render_lock);
-    return true;
+    sv->queued++;
+    bool left = false;
+    while (sv->rendering && !left) {
+        /* A short wait, then a look at the client: one who left gives up the place. */
+        struct timespec until;
+        clock_gettime(CLOCK_REALTIME, &until);
+        until.tv_nsec += 50 * 1000 * 1000;
+        if (until.tv_nsec >= 1000 * 1000 * 1000) {
+            until.tv_sec++;
+            until.tv_nsec -= 1000 * 1000 * 1000;
+        }
+        pthread_cond_timedwait(&sv->turn, &sv->queue_lock, &until);
+        left = gone != NULL && atomic_load(gone);
+    }
+    if (left) sv->queued--;
+    else sv->rendering = true;
+    pthread_mutex_unlock(&sv->queue_lock);
+    if (left) error_replyf(r, 500, "the render was cancelled");
+    return !left;
 }
 
 static void leave_render(server *sv)
 {
-    pthread_mutex_unlock(&sv->render_lock);
     pthread_mutex_lock(&sv->queue_lock);
+    sv->rendering = false;
     sv->queued--;
+    pthread_cond_signal(&sv->turn);
     pthread_mutex_unlock(&sv->queue_lock);
 }
 
-typedef enum { WANT_IMAGE, WANT_HEATMAP, WANT_STATS } render_want;
+typedef enum { WANT_IMAGE, WANT_HEATMAP, WANT_STATS, WANT_COSTLIEST } render_want;
 
-static void api_render(server *sv, const rs_serve_query *q, render_want want, reply *r)
+/* The studio's "costliest pixels": this many, each one click from its trace. */
+enum { N_COSTLIEST = 8 };
+
+/* The N_COSTLIEST pixels of highest cost (ties: the first in reading order), as JSON. */
+static void costliest_reply(const rs_render_options *opt, const rs_accel *accel, reply *r)
 {
-    rs_served_scene *s = pick_scene(sv, q, r);
-    if (s == NULL) return;
-    rs_error err = {0};
-    const rs_scene *scene = rs_served_scene_acquire(s, &err);
-    if (scene == NULL) {
-        fail_reply(r, &err);
-        return;
+    long best[N_COSTLIEST];
+    int n = 0;
+    const long pixels = (long)opt->width * opt->height;
+    for (long p = 0; p < pixels; p++) {
+        /* Insertion into the short sorted list: cost down, then reading order. */
+        int at = n;
+        while (at > 0 && opt->cost[p] > opt->cost[best[at - 1]]) at--;
+        if (at >= N_COSTLIEST) continue;
+        if (n < N_COSTLIEST) n++;
+        memmove(&best[at + 1], &best[at], (size_t)(n - 1 - at) * sizeof best[0]);
+        best[at] = p;
     }
+    char text[2048];
+    size_t len = (size_t)snprintf(text, sizeof text, "{\"accel\": \"%s\", \"pixels\": [",
+                                  rs_accel_kind_name(rs_accel_get_kind(accel)));
+    for (int k = 0; k < n; k++)
+        len += (size_t)snprintf(text + len, sizeof text - len, "%s{\"pixel\": [%ld, %ld], \"cost\": %u}", k > 0 ? ", " : "",
+                                best[k] % opt->width, best[k] / opt->width, (unsigned)opt->cost[best[k]]);
+    snprintf(text + len, sizeof text - len, "]}\n");
+    text_reply(r, 200, text, "application/json");
+}
+
+/* fd: the client's socket, watched while the render waits and runs (-1: not watched). */
+static void api_render(server *sv, const rs_serve_query *q, render_want want, int fd, reply *r)
+{
+    rs_served_scene *s = NULL;
+    const rs_scene *scene = take_scene(sv, q, r, &s);
+    if (scene == NULL) return;
+    rs_error err = {0};
     bool owned = false;
-    rs_accel *accel = rs_served_scene_accel(s, q->accel, &q->accel_opt, &owned, &err);
+    rs_accel *accel = rs_served_scene_accel(s, q->opt.accel, &q->opt.accel_opt, &owned, &err);
     if (accel == NULL) {
         rs_served_scene_release(s);
         fail_reply(r, &err);
@@ -298,23 +365,31 @@ static void api_render(server *sv, const rs_serve_query *q, render_want want, re
     rs_render_options opt;
     fill_options(sv, q, scene, &opt);
     const size_t pixels = (size_t)opt.width * (size_t)opt.height;
-    if (want != WANT_IMAGE) opt.cost = calloc(pixels, sizeof *opt.cost);
+    if (want != WANT_IMAGE) opt.cost = calloc(pixels, sizeof *opt.cost); /* the cost map, stats, the costliest */
     rs_image img = {0, 0, NULL};
     rs_stats stats = {0};
+    /* Watched from before its turn: a client that leaves the queue costs no render. */
+    rs_serve_watch watch;
+    rs_serve_watch_start(&watch, fd);
+    const atomic_bool *cancel = watch.started ? &watch.gone : NULL;
     if (want != WANT_IMAGE && opt.cost == NULL) {
         error_replyf(r, 500, "out of memory for the heatmap");
-    } else if (enter_render(sv, r)) {
+    } else if (enter_render(sv, cancel, r)) {
         const double start = now_ms();
-        const bool ok = rs_render(scene, accel, &opt, &img, &stats, &err);
+        const bool ok = rs_render_cancellable(scene, accel, &opt, cancel, &img, &stats, &err);
         const double cast_ms = now_ms() - start;
         leave_render(sv);
+        if (!ok && cancel != NULL && atomic_load(cancel))
+            fprintf(stderr, _("raystep serve: a %dx%d render cancelled: its client left\n"), opt.width, opt.height);
         if (!ok) {
             fail_reply(r, &err);
         } else if (want == WANT_IMAGE) {
             png_bytes(&img, r);
+        } else if (want == WANT_COSTLIEST) {
+            costliest_reply(&opt, accel, r);
         } else if (want == WANT_HEATMAP) {
             rs_image map = {0, 0, NULL};
-            if (rs_heatmap_image(opt.cost, opt.width, opt.height, (uint32_t)q->heatmap_max, &map)) png_bytes(&map, r);
+            if (rs_heatmap_image(opt.cost, opt.width, opt.height, (uint32_t)q->opt.heatmap_max, &map)) png_bytes(&map, r);
             else error_replyf(r, 500, "out of memory for the heatmap");
             if (map.rgb != NULL) rs_image_free(&map);
         } else {
@@ -332,9 +407,72 @@ static void api_render(server *sv, const rs_serve_query *q, render_want want, re
         }
         if (ok) rs_image_free(&img);
     }
+    rs_serve_watch_stop(&watch);
     free(opt.cost);
     if (owned) rs_accel_destroy(accel);
     rs_served_scene_release(s);
+}
+
+/* What pixel I,J hits, for the studio's hover: the closest hit of its first sample (the
+ * pixel centre at spp 1), one ray, no trace recorded. */
+static void api_hit(server *sv, const rs_serve_query *q, reply *r)
+{
+    rs_served_scene *s = NULL;
+    rs_render_options opt;
+    const rs_scene *scene = take_pixel_request(sv, q, "hit", r, &s, &opt);
+    if (scene == NULL) return;
+    rs_error err = {0};
+    const int i = q->opt.pixel_i, j = q->opt.pixel_j;
+    bool owned = false;
+    rs_accel *accel = NULL;
+    if (i >= opt.width || j >= opt.height)
+        rs_error_set(&err, 2, NULL, NULL, "--pixel %d,%d is outside the %dx%d image", i, j, opt.width, opt.height);
+    else
+        accel = rs_served_scene_accel(s, q->opt.accel, &q->opt.accel_opt, &owned, &err);
+    if (accel == NULL) {
+        rs_served_scene_release(s);
+        fail_reply(r, &err);
+        return;
+    }
+    rs_sample first;
+    rs_stats stats = {0};
+    rs_render_pixel(scene, accel, &opt, i, j, &first, &stats, NULL);
+    char text[1024];
+    size_t n = (size_t)snprintf(text, sizeof text, "{\"pixel\": [%d, %d], \"object\": %d", i, j, first.hit.object);
+    if (first.hit.object >= 0) {
+        const rs_object *o = &scene->objects[first.hit.object];
+        n += (size_t)snprintf(text + n, sizeof text - n, ", \"type\": \"%s\", \"name\": ", o->is_mesh ? "mesh" : rs_shape_type_name(o->type));
+        put_json_string(text, sizeof text, &n, o->name);
+        n += (size_t)snprintf(text + n, sizeof text - n, ", \"t\": %.17g", first.hit.t);
+    }
+    snprintf(text + n, sizeof text - n, ", \"rays\": %llu, \"primitive_tests\": %llu}\n", (unsigned long long)stats.rays,
+             (unsigned long long)stats.prim_tests);
+    if (owned) rs_accel_destroy(accel);
+    rs_served_scene_release(s);
+    text_reply(r, 200, text, "application/json");
+}
+
+/* The lesson.json beside a served scene, into path; whether there is one. */
+static bool lesson_file(const rs_served_scene *s, char *path, size_t size)
+{
+    const char *slash = strrchr(s->path, '/');
+    const int dir_len = slash != NULL ? (int)(slash - s->path) : 1;
+    snprintf(path, size, "%.*s/lesson.json", dir_len, slash != NULL ? s->path : ".");
+    return access(path, R_OK) == 0;
+}
+
+/* The lesson.json beside the scene (a lesson's title, text and traced pixels). */
+static void api_lesson(server *sv, const rs_serve_query *q, reply *r)
+{
+    rs_served_scene *s = pick_scene(sv, q, r);
+    if (s == NULL) return;
+    char path[4096];
+    rs_error err = {0};
+    long size = 0;
+    char *text = lesson_file(s, path, sizeof path) ? rs_read_text_file(path, RS_SERVE_MAX_BODY, &size, &err) : NULL;
+    if (text != NULL) set_reply(r, 200, text, (size_t)size, "application/json");
+    else if (err.msg[0] != '\0') fail_reply(r, &err);
+    else error_replyf(r, 404, "no lesson.json beside %s", s->path);
 }
 
 static void api_get_scene(server *sv, const rs_serve_query *q, reply *r)
@@ -379,7 +517,9 @@ static void api_lessons(const server *sv, reply *r)
         put_json_string(buf, cap, &n, sv->scenes[k].name);
         n += (size_t)snprintf(buf + n, cap - n, ", \"scene\": ");
         put_json_string(buf, cap, &n, sv->scenes[k].path);
-        n += (size_t)snprintf(buf + n, cap - n, "}");
+        char lesson[4096];
+        n += (size_t)snprintf(buf + n, cap - n, ", \"has_lesson\": %s}",
+                              lesson_file(&sv->scenes[k], lesson, sizeof lesson) ? "true" : "false");
     }
     n += (size_t)snprintf(buf + n, cap - n, "]}\n");
     set_reply(r, 200, buf, n, "application/json");
@@ -456,12 +596,14 @@ static void route(server *sv, struct MHD_Connection *conn, const char *url, cons
         return;
     }
     const char *what = url + 5;
-    static const char *const endpoints[] = {"render", "trace", "heatmap", "stats", "scene", "lessons"};
+    static const char *const endpoints[] = {"render", "trace", "heatmap", "stats", "scene", "lessons",
+                                            "hit", "costliest", "lesson"};
+    enum { N_ENDPOINTS = (int)(sizeof endpoints / sizeof endpoints[0]) };
     int e = -1;
-    for (int k = 0; k < 6; k++)
+    for (int k = 0; k < N_ENDPOINTS; k++)
         if (strcmp(what, endpoints[k]) == 0) e = k;
     if (e < 0) {
-        const char *near = rs_suggest_nearest(what, endpoints, 6);
+        const char *near = rs_suggest_nearest(what, endpoints, N_ENDPOINTS);
         if (near != NULL) error_replyf(r, 404, "no such API: %s (did you mean /api/%s?)", url, near);
         else error_replyf(r, 404, "no such API: %s", url);
         return;
@@ -476,6 +618,8 @@ static void route(server *sv, struct MHD_Connection *conn, const char *url, cons
         error_replyf(r, 400, "more than %d parameters", RS_SERVE_MAX_PARAMS);
         return;
     }
+    const union MHD_ConnectionInfo *info = MHD_get_connection_info(conn, MHD_CONNECTION_INFO_CONNECTION_FD);
+    const int fd = info != NULL ? (int)info->connect_fd : -1;
     rs_serve_query q;
     rs_error err = {0};
     if (!rs_serve_query_parse(p.list, p.n, e == 1, &q, &err)) {
@@ -483,15 +627,18 @@ static void route(server *sv, struct MHD_Connection *conn, const char *url, cons
         return;
     }
     switch (e) {
-    case 0: api_render(sv, &q, WANT_IMAGE, r); break;
+    case 0: api_render(sv, &q, WANT_IMAGE, fd, r); break;
     case 1: api_trace(sv, &q, r); break;
-    case 2: api_render(sv, &q, WANT_HEATMAP, r); break;
-    case 3: api_render(sv, &q, WANT_STATS, r); break;
+    case 2: api_render(sv, &q, WANT_HEATMAP, fd, r); break;
+    case 3: api_render(sv, &q, WANT_STATS, fd, r); break;
     case 4:
         if (put) api_put_scene(sv, &q, rq, r);
         else api_get_scene(sv, &q, r);
         break;
-    default: api_lessons(sv, r); break;
+    case 5: api_lessons(sv, r); break;
+    case 6: api_hit(sv, &q, r); break;
+    case 7: api_render(sv, &q, WANT_COSTLIEST, fd, r); break;
+    default: api_lesson(sv, &q, r); break;
     }
 }
 
@@ -584,16 +731,57 @@ static void on_completed(void *cls, struct MHD_Connection *conn, void **con_cls,
 
 static int by_name(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
 
+#ifndef RS_DATADIR
+#define RS_DATADIR "/usr/local/share/raystep"
+#endif
+
+static bool is_folder(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+/* `raystep serve` alone: the lessons make install put in PREFIX/share/raystep/lessons,
+ * found beside the command's bin/ first (an install moved, or under a DESTDIR), then in
+ * the PREFIX it was built for. Into dir, as an absolute path without "..": traces name
+ * their scene by it. False when neither folder exists (then dir holds the second). */
+static bool installed_lessons(char *dir, size_t size, char *beside, size_t beside_size)
+{
+    char exe[PATH_MAX];
+    beside[0] = '\0';
+    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n > 0) {
+        exe[n] = '\0';
+        char *slash = strrchr(exe, '/');
+        static const char tail[] = "/../share/raystep/lessons";
+        const size_t len = slash != NULL ? (size_t)(slash - exe) : 0;
+        if (slash != NULL && len + sizeof tail <= beside_size) {
+            memcpy(beside, exe, len);
+            memcpy(beside + len, tail, sizeof tail);
+        }
+    }
+    const char *const candidates[] = {beside, RS_DATADIR "/lessons"};
+    for (int k = 0; k < 2; k++) {
+        char real[PATH_MAX];
+        if (candidates[k][0] != '\0' && is_folder(candidates[k]) && realpath(candidates[k], real) != NULL) {
+            snprintf(dir, size, "%s", real);
+            return true;
+        }
+    }
+    snprintf(dir, size, "%s", RS_DATADIR "/lessons");
+    return false;
+}
+
 /* SCENE.json: one scene; DIR: each DIR/NAME/scene.json, in name order. */
 static int find_scenes(const char *path, server *sv)
 {
     struct stat st;
     if (strcmp(path, "-") == 0) {
-        fprintf(stderr, "raystep: serve needs a scene file or a lessons folder (it watches the file), not -\n");
+        fputs(_("raystep: serve needs a scene file or a lessons folder (it watches the file), not -\n"), stderr);
         return 2;
     }
     if (stat(path, &st) != 0) {
-        fprintf(stderr, "raystep: %s: cannot open: %s\n", path, strerror(errno));
+        fprintf(stderr, _("raystep: %s: cannot open: %s\n"), path, strerror(errno));
         return 2;
     }
     sv->scenes = calloc(MAX_LESSONS, sizeof *sv->scenes);
@@ -606,7 +794,7 @@ static int find_scenes(const char *path, server *sv)
     }
     DIR *dir = opendir(path);
     if (dir == NULL) {
-        fprintf(stderr, "raystep: %s: cannot open: %s\n", path, strerror(errno));
+        fprintf(stderr, _("raystep: %s: cannot open: %s\n"), path, strerror(errno));
         return 2;
     }
     char *names[MAX_LESSONS];
@@ -615,8 +803,9 @@ static int find_scenes(const char *path, server *sv)
     while ((e = readdir(dir)) != NULL && n < MAX_LESSONS) {
         if (e->d_name[0] == '.') continue;
         char scene[4096];
-        snprintf(scene, sizeof scene, "%s/%s/scene.json", path, e->d_name);
-        if (stat(scene, &st) == 0 && S_ISREG(st.st_mode)) names[n++] = strdup(e->d_name);
+        const int len = snprintf(scene, sizeof scene, "%s/%s/scene.json", path, e->d_name);
+        if (len > 0 && (size_t)len < sizeof scene && stat(scene, &st) == 0 && S_ISREG(st.st_mode))
+            names[n++] = strdup(e->d_name);
     }
     closedir(dir);
     qsort(names, (size_t)n, sizeof names[0], by_name);
@@ -629,7 +818,7 @@ static int find_scenes(const char *path, server *sv)
         free(names[k]);
     }
     if (sv->n_scenes == 0) {
-        fprintf(stderr, "raystep: %s: no NAME/scene.json in this folder\n", path);
+        fprintf(stderr, _("raystep: %s: no NAME/scene.json in this folder\n"), path);
         return 2;
     }
     return 0;
@@ -647,7 +836,7 @@ static void open_browser(const char *url)
     char *argv[] = {(char *)"xdg-open", (char *)url, NULL};
     pid_t pid;
     if (posix_spawnp(&pid, "xdg-open", NULL, NULL, argv, environ) != 0)
-        fprintf(stderr, "raystep: --open: cannot run xdg-open; open %s yourself\n", url);
+        fprintf(stderr, _("raystep: --open: cannot run xdg-open; open %s yourself\n"), url);
 }
 
 int rs_serve_run(const rs_cli *c)
@@ -668,8 +857,8 @@ int rs_serve_run(const rs_cli *c)
         return rs_cli_usage_error(c->command_name, "--host wants an IP address such as 127.0.0.1 or ::1, got '%s'", c->host);
     }
     if (!is_loopback(&addr))
-        fprintf(stderr, "raystep: warning: --host %s: the server is reachable from other machines, "
-                        "and anyone who reaches it can render and trace (and, with --writable, save the scene)\n",
+        fprintf(stderr, _("raystep: warning: --host %s: the server is reachable from other machines, "
+                          "and anyone who reaches it can render and trace (and, with --writable, save the scene)\n"),
                 c->host);
 
     server sv;
@@ -677,9 +866,17 @@ int rs_serve_run(const rs_cli *c)
     sv.writable = c->writable;
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     sv.threads = (int)(cores > 0 ? (cores < 256 ? cores : 256) : 1);
-    pthread_mutex_init(&sv.render_lock, NULL);
     pthread_mutex_init(&sv.queue_lock, NULL);
-    int status = find_scenes(c->scene_path, &sv);
+    pthread_cond_init(&sv.turn, NULL);
+    char installed[PATH_MAX], beside[PATH_MAX];
+    int status = 0;
+    if (c->scene_path == NULL && !installed_lessons(installed, sizeof installed, beside, sizeof beside)) {
+        fprintf(stderr, _("raystep: serve: no lessons installed in %s or %s: name a scene file or a lessons folder\n"),
+                beside[0] != '\0' ? beside : "?", installed);
+        fprintf(stderr, _("(see raystep %s --help)\n"), "serve");
+        status = 2;
+    }
+    if (status == 0) status = find_scenes(c->scene_path != NULL ? c->scene_path : installed, &sv);
     /* The first scene is loaded now: an invalid one stops here, as render would. */
     if (status == 0) {
         rs_error err = {0};
@@ -706,7 +903,8 @@ int rs_serve_run(const rs_cli *c)
                              MHD_OPTION_NOTIFY_COMPLETED, on_completed, NULL, MHD_OPTION_CONNECTION_LIMIT,
                              (unsigned)MAX_CONNECTIONS, MHD_OPTION_CONNECTION_TIMEOUT, 30u, MHD_OPTION_END);
         if (d == NULL) {
-            fprintf(stderr, "raystep: cannot listen on %s port %d (in use? --port 0 picks a free one)\n", c->host, c->port);
+            fprintf(stderr, _("raystep: cannot listen on %s port %d (in use? --port 0 picks a free one)\n"), c->host,
+                    c->port);
             status = 1;
         }
     }
@@ -715,7 +913,9 @@ int rs_serve_run(const rs_cli *c)
         const int port = info != NULL ? (int)info->port : c->port;
         char url[128];
         snprintf(url, sizeof url, ipv6 ? "http://[%s]:%d/" : "http://%s:%d/", c->host, port);
-        printf("raystep serve: %s (%d scene%s; Ctrl-C stops)\n", url, sv.n_scenes, sv.n_scenes == 1 ? "" : "s");
+        printf(ngettext("raystep serve: %s (%d scene; Ctrl-C stops)\n", "raystep serve: %s (%d scenes; Ctrl-C stops)\n",
+                        (unsigned long)sv.n_scenes),
+               url, sv.n_scenes);
         fflush(stdout);
         if (c->open_browser) open_browser(url);
         sigset_t wait_for;
@@ -724,13 +924,13 @@ int rs_serve_run(const rs_cli *c)
         sigaddset(&wait_for, SIGTERM);
         int sig = 0;
         sigwait(&wait_for, &sig);
-        fprintf(stderr, "raystep serve: stopping (%s)\n", sig == SIGINT ? "SIGINT" : "SIGTERM");
+        fprintf(stderr, _("raystep serve: stopping (%s)\n"), sig == SIGINT ? "SIGINT" : "SIGTERM");
         MHD_stop_daemon(d);
     }
     pthread_sigmask(SIG_SETMASK, &old, NULL);
     for (int k = 0; k < sv.n_scenes; k++) rs_served_scene_destroy(&sv.scenes[k]);
     free(sv.scenes);
-    pthread_mutex_destroy(&sv.render_lock);
+    pthread_cond_destroy(&sv.turn);
     pthread_mutex_destroy(&sv.queue_lock);
     return status;
 }

@@ -5,11 +5,13 @@
 #define RS_SERVE_INT_H
 
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stddef.h>
 #include <time.h>
 
 #include "accel/accel.h"
+#include "cli.h"
 #include "error.h"
 #include "render.h"
 #include "scene.h"
@@ -23,18 +25,10 @@ typedef struct rs_serve_param {
     const char *value;   /* "" when given without a value */
 } rs_serve_param;
 
-/* A request's options: the CLI's, by the CLI's names without the dashes. */
+/* A request's options: the CLI's (the fields `render` and `trace` read: size, pixel,
+ * accel, its build options, the methods, spp, max_steps, heatmap_max), and the lesson. */
 typedef struct rs_serve_query {
-    bool have_pixel;
-    int pixel_i, pixel_j;
-    int width, height;         /* 0: the scene's */
-    rs_accel_kind accel;
-    bool accel_all;            /* accel=all (trace only) */
-    rs_accel_options accel_opt;
-    rs_methods methods;
-    int spp;
-    long max_steps;
-    long heatmap_max;          /* 0: the image's maximum */
+    rs_cli opt;
     const char *lesson;        /* with a lessons folder: which one (NULL: the first) */
 } rs_serve_query;
 
@@ -86,5 +80,18 @@ rs_accel *rs_served_scene_accel(rs_served_scene *s, rs_accel_kind kind, const rs
 /* Replaces the scene with text (validated first; written to the file atomically).
  * False with err: the scene's error (status 2) or the write's (status 1). */
 bool rs_served_scene_replace(rs_served_scene *s, const char *text, size_t len, rs_error *err);
+
+/* A watch over one connection (serve_watch.c): gone turns true once the client closed
+ * it. Start it before a render waits for its turn, stop it after (joins the thread). */
+typedef struct rs_serve_watch {
+    pthread_t thread;
+    int fd;
+    bool started;
+    atomic_bool done;          /* set by stop */
+    atomic_bool gone;          /* set by the watch: the render's cancel flag */
+} rs_serve_watch;
+
+void rs_serve_watch_start(rs_serve_watch *w, int fd);
+void rs_serve_watch_stop(rs_serve_watch *w);
 
 #endif

@@ -10,6 +10,7 @@ const assert = require('node:assert/strict');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
+const http = require('http');
 
 const {ROOT, LESSON, cli, cliMessage, start, stop, request, get, json, raw} = require('./util.js');
 
@@ -253,4 +254,113 @@ test('bad usage of serve: exit 2 with a message', () => {
     assert.equal(r.status, 2, args.join(' '));
     assert.match(r.stderr, re);
   }
+});
+
+test('a client that leaves cancels its render; past the queue\'s limit, 503 at once', async (t) => {
+  const s = await start([LESSON]);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+  // Far longer than this test waits: 4096×4096 at 16 samples a pixel, through the list.
+  const slow = '/api/render?size=4096x4096&spp=16&accel=list';
+  const open = (url) => {
+    const req = http.request({host: '127.0.0.1', port: s.port, method: 'GET', path: url, agent: false});
+    const done = new Promise((resolve) => {
+      req.on('response', (res) => { res.resume(); res.on('end', () => resolve(res.statusCode)); });
+      req.on('error', () => resolve(null));
+    });
+    req.end();
+    return {req, done};
+  };
+  // One render running and eight waiting fill the queue: the tenth is refused, at once.
+  const running = open(slow);
+  await sleep(300);
+  const waiting = [];
+  for (let k = 0; k < 8; k++) waiting.push(open(slow));
+  await sleep(700);
+  let t0 = Date.now();
+  const refused = await get(s, slow);
+  assert.equal(refused.code, 503, refused.body.toString());
+  assert.equal(json(refused).error, 'busy: 8 renders are waiting already, try again');
+  assert.ok(Date.now() - t0 < 2000, 'the 503 came after ' + (Date.now() - t0) + ' ms');
+  assert.equal(s.stderr().includes('cancelled'), false, 'nothing cancelled yet');
+
+  // All nine clients leave: the running render stops at its next row and the waiting
+  // ones give up their places (each within a poll of its socket, 50 ms), so a small
+  // request is soon answered: at once, or after a 503 or two while the places free.
+  for (const c of [running, ...waiting]) c.req.destroy();
+  t0 = Date.now();
+  let small = await get(s, '/api/stats?size=8x8');
+  while (small.code === 503 && Date.now() - t0 < 3000) {
+    await sleep(100);
+    small = await get(s, '/api/stats?size=8x8');
+  }
+  const waited = Date.now() - t0;
+  assert.equal(small.code, 200, small.body.toString());
+  assert.ok(waited < 3000, 'a small request waited ' + waited + ' ms behind renders whose clients left');
+  for (let k = 0; k < 50 && !/4096x4096 render cancelled: its client left/.test(s.stderr()); k++) await sleep(100);
+  assert.match(s.stderr(), /raystep serve: a 4096x4096 render cancelled: its client left/);
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
+
+test('the studio\'s helpers: /api/hit, /api/costliest and /api/lesson against the command line and the files', async (t) => {
+  const s = await start(['lessons']);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const traceOf = (lesson, pixel, opts) =>
+    JSON.parse(cli(['trace', 'lessons/' + lesson + '/scene.json', '--pixel', pixel, ...opts]).stdout);
+
+  // What a pixel hits: the object, t and counts of the trace's own hit, for a hit and a miss.
+  for (const [lesson, pixel] of [['01-first-image', '160,120'], ['01-first-image', '5,5'], ['15-bvh', '70,80']]) {
+    const h = json(await get(s, '/api/hit?lesson=' + lesson + '&accel=bvh&pixel=' + pixel));
+    const tr = traceOf(lesson, pixel, ['--accel', 'bvh']);
+    assert.deepEqual(h.pixel, pixel.split(',').map(Number));
+    assert.equal(h.object, tr.hit ? tr.hit.object : -1, lesson + ' ' + pixel);
+    if (h.object >= 0) {
+      assert.equal(h.t, tr.hit.t);
+      assert.equal(h.type, tr.objects[h.object].type);
+      assert.equal(h.name, tr.objects[h.object].name || '');
+    }
+    assert.equal(h.primitive_tests, tr.stats.primitive_tests);
+    assert.equal(h.rays, tr.stats.rays);
+  }
+  const bare = await get(s, '/api/hit?lesson=01-first-image');
+  assert.equal(bare.code, 400);
+  assert.equal(json(bare).error, 'hit needs --pixel I,J');
+  const off = await get(s, '/api/hit?lesson=01-first-image&pixel=320,0');
+  assert.equal(off.code, 400);
+  assert.equal(json(off).error, cliMessage(['trace', LESSON, '--pixel', '320,0']).message);
+
+  // The costliest pixels of a 16x12 cost map: the eight of highest primitive tests +
+  // node visits, each pixel's counts as its trace reports them (all 192 traced here).
+  const c = json(await get(s, '/api/costliest?lesson=19-acceleration-compared&accel=grid&size=16x12'));
+  assert.equal(c.accel, 'grid');
+  const all = [];
+  for (let j = 0; j < 12; j++) for (let i = 0; i < 16; i++) {
+    const r = await get(s, '/api/trace?lesson=19-acceleration-compared&accel=grid&size=16x12&pixel=' + i + ',' + j);
+    const st = json(r).stats;
+    all.push({pixel: [i, j], cost: st.primitive_tests + st.node_visits});
+  }
+  const want = all.slice().sort((a, b) => b.cost - a.cost || (a.pixel[1] - b.pixel[1]) || (a.pixel[0] - b.pixel[0])).slice(0, 8);
+  assert.deepEqual(c.pixels, want);
+
+  // A lesson's lesson.json, byte for byte; a scene without one: 404.
+  const l = await get(s, '/api/lesson?lesson=15-bvh');
+  assert.equal(l.code, 200);
+  assert.ok(l.body.equals(fs.readFileSync(path.join(ROOT, 'lessons/15-bvh/lesson.json'))));
+  assert.equal((await get(s, '/api/lesson?lesson=nope')).code, 404);
+  assert.ok(json(await get(s, '/api/lessons')).lessons.every((x) => x.has_lesson === true), 'every lesson has its lesson.json');
+  const one = await start([LESSON.replace('01-first-image/scene.json', '13-triangle-mesh/scene.json')]);
+  t.after(() => { if (one.proc.exitCode === null) one.proc.kill('SIGKILL'); });
+  assert.equal((await get(one, '/api/lesson')).code, 200, 'a lesson\'s scene given alone: its lesson.json too');
+  await stop(one);
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'raystep-nolesson-'));
+  t.after(() => fs.rmSync(dir, {recursive: true, force: true}));
+  fs.copyFileSync(path.join(ROOT, LESSON), path.join(dir, 'scene.json'));
+  const alone = await start([path.join(dir, 'scene.json')]);
+  t.after(() => { if (alone.proc.exitCode === null) alone.proc.kill('SIGKILL'); });
+  const none = await get(alone, '/api/lesson');
+  assert.equal(none.code, 404);
+  assert.equal(json(none).error, 'no lesson.json beside ' + path.join(dir, 'scene.json'));
+  assert.deepEqual(json(await get(alone, '/api/lessons')).lessons.map((x) => x.has_lesson), [false]);
+  await stop(alone);
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
 });

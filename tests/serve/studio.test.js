@@ -80,3 +80,139 @@ test('the studio: click a pixel, see its trace', async (t) => {
   await page.screenshot({path: require('path').join(H.tmpDir('studio'), 'studio.png'), fullPage: false});
   assert.deepEqual(await stop(s), {code: 0, signal: null});
 });
+
+test('the studio\'s scene editor: an error shown at its line; a save and an edit on disk re-render', async (t) => {
+  const fs = require('fs');
+  const path = require('path');
+  const dir = H.tmpDir('studio-edit');
+  const scene = path.join(dir, 'scene.json');
+  const good = fs.readFileSync(path.join(__dirname, '..', '..', LESSON), 'utf8');
+  fs.writeFileSync(scene, good);
+  const s = await start([scene, '--writable']);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const browser = await H.launch();
+  t.after(() => browser.close());
+  const {page, errors} = await H.newPage(browser);
+  await page.goto(s.url);
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth === 320 &&
+    document.getElementById('rs-studio-scene').value.length > 0);
+  assert.equal(await page.inputValue('#rs-studio-scene'), good, 'the editor holds the file');
+  await page.click('#rs-studio-editor summary');
+  const lines = good.split('\n');
+  const lineOf = (needle) => lines.findIndex((l) => l.includes(needle)) + 1;
+  const saveAndWaitForError = async (text) => {
+    await page.fill('#rs-studio-scene', text);
+    await page.evaluate(() => { document.getElementById('rs-studio-scene-error').textContent = ''; });
+    await page.click('#rs-studio-scene-save');
+    await page.waitForFunction(() => document.getElementById('rs-studio-scene-error').textContent !== '');
+    return page.evaluate(() => {
+      const mark = document.querySelector('#rs-studio-scene-excerpt mark');
+      return {error: document.getElementById('rs-studio-scene-error').textContent,
+        line: mark ? Number(mark.getAttribute('data-line')) : 0, marked: mark ? mark.textContent : ''};
+    });
+  };
+
+  // A JSON syntax error: the message at FILE:LINE:COL, that line highlighted.
+  const broken = good.replace('"towards": [0, -0.15, -1],', '"towards": [0, -0.15, -1]');
+  assert.notEqual(broken, good);
+  let got = await saveAndWaitForError(broken);
+  const m = /^(.*scene\.json):(\d+):(\d+): JSON syntax error/.exec(got.error);
+  assert.ok(m, got.error);
+  assert.equal(m[1], scene);
+  assert.equal(got.line, Number(m[2]));
+  assert.equal(got.line, lineOf('"up": [0, 1, 0]'), 'the line after the missing comma');
+  assert.ok(got.marked.includes('"up": [0, 1, 0]'), got.marked);
+
+  // A bad value: the message names its JSON path, and the page finds that path's line.
+  const negative = good.replace('"radius": 0.7', '"radius": -0.7');
+  got = await saveAndWaitForError(negative);
+  assert.equal(got.error, scene + ': objects[1].radius: must be positive, got -0.7');
+  assert.equal(got.line, lineOf('"blue ball"'));
+  assert.ok(got.marked.includes('"radius": -0.7'), got.marked);
+  assert.equal(fs.readFileSync(scene, 'utf8'), good, 'a refused scene is not written');
+  assert.deepEqual(errors.filter((e) => !/status of 400/.test(e)), []);
+
+  // A good edit saved from the page: written, and the picture follows (160x120 now).
+  const small = good.replace('"image": {"width": 320, "height": 240}', '"image": {"width": 160, "height": 120}');
+  await page.fill('#rs-studio-scene', small);
+  await page.click('#rs-studio-scene-save');
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth === 160);
+  assert.equal(fs.readFileSync(scene, 'utf8'), small);
+  assert.equal(await page.textContent('#rs-studio-scene-error'), '');
+
+  // The file edited on disk, as in the user's own editor: the page re-renders it.
+  const version = Number(await page.getAttribute('body', 'data-scene-version'));
+  const wide = good.replace('"image": {"width": 320, "height": 240}', '"image": {"width": 200, "height": 150}');
+  fs.writeFileSync(scene, wide);
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth === 200, null, {timeout: 10000});
+  assert.equal(await page.inputValue('#rs-studio-scene'), wide, 'the editor shows the new text');
+  assert.ok(Number(await page.getAttribute('body', 'data-scene-version')) > version);
+  // The pixel traced now is traced in the new scene: its camera ray has the new size.
+  await page.evaluate(() => window.RS.studio.trace([199, 149]));
+  await page.waitForFunction(() => document.body.getAttribute('data-traced') === '199,149');
+  assert.equal(await page.evaluate(() => JSON.stringify(window.RS.app.player.trace)),
+    JSON.stringify(JSON.parse(cli(['trace', scene, '--pixel', '199,149']).stdout)));
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
+
+test('the studio over the lessons: the lesson\'s text and traced pixels, hover, the costliest pixels', async (t) => {
+  const fs = require('fs');
+  const path = require('path');
+  const s = await start(['lessons']);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const browser = await H.launch();
+  t.after(() => browser.close());
+  const {page, errors} = await H.newPage(browser);
+  const lessonOf = (name) => JSON.parse(fs.readFileSync(path.join(__dirname, '..', '..', 'lessons', name, 'lesson.json'), 'utf8'));
+  await page.goto(s.url);
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth > 0 &&
+    !document.getElementById('rs-studio-lesson-info').hidden);
+
+  // The picker's lesson: its title and text, a button per traced pixel.
+  const first = lessonOf('01-first-image');
+  const info = () => page.evaluate(() => ({
+    title: document.querySelector('#rs-studio-lesson-info h2').textContent,
+    paragraphs: document.querySelectorAll('#rs-studio-lesson-info p').length,
+    pixels: Array.from(document.querySelectorAll('#rs-studio-lesson-info button')).map((b) => b.getAttribute('data-pixel'))}));
+  let got = await info();
+  assert.equal(got.title, first.title.pt);
+  assert.equal(got.paragraphs, first.text.pt.length);
+  assert.deepEqual(got.pixels, first.traces.map((tr) => tr.pixel.join(',')));
+  // A traced pixel's button traces it, as the lesson's trace was made.
+  await page.click('#rs-studio-lesson-info button >> nth=0');
+  await page.waitForFunction((want) => document.body.getAttribute('data-traced') === want, first.traces[0].pixel.join(','));
+  assert.equal(await page.evaluate(() => JSON.stringify(window.RS.app.player.trace)), JSON.stringify(JSON.parse(
+    cli(['trace', LESSON, '--pixel', first.traces[0].pixel.join(','), '--accel', 'list', ...first.traces[0].args]).stdout)));
+
+  // Hovering: I,J and what the pixel hits.
+  const box = await page.locator('#rs-studio-image').boundingBox();
+  const scale = box.width / 320;
+  await page.mouse.move(box.x + 160.5 * scale, box.y + 120.5 * scale);
+  await page.waitForFunction(() => /^pixel 160,120: sphere "gold ball" \(objects\[2\], t = 7\.848\)$/.test(
+    document.getElementById('rs-studio-hover').textContent));
+  await page.mouse.move(box.x + 5.5 * scale, box.y + 5.5 * scale);
+  await page.waitForFunction(() => document.getElementById('rs-studio-hover').textContent === 'pixel 5,5: fundo / background');
+
+  // The cost map: its costliest pixels, one click from their traces.
+  await page.check('#rs-studio-heatmap');
+  await page.waitForFunction(() => document.querySelectorAll('#rs-studio-costliest button').length === 8);
+  const costly = await page.getAttribute('#rs-studio-costliest button >> nth=0', 'data-pixel');
+  const api = JSON.parse(await page.evaluate(() => fetch('api/costliest?accel=list').then((r) => r.text())));
+  assert.equal(costly, api.pixels[0].pixel.join(','));
+  await page.click('#rs-studio-costliest button >> nth=0');
+  await page.waitForFunction((want) => document.body.getAttribute('data-traced') === want, costly);
+  const tr = await page.evaluate(() => window.RS.app.player.trace);
+  assert.equal(tr.stats.primitive_tests + tr.stats.node_visits, api.pixels[0].cost, 'the costliest pixel\'s trace counts its cost');
+
+  // Another lesson picked: its text.
+  await page.selectOption('#rs-studio-lesson', '15-bvh');
+  await page.waitForFunction((want) => {
+    const h = document.querySelector('#rs-studio-lesson-info h2');
+    return h && h.textContent === want;
+  }, lessonOf('15-bvh').title.pt);
+  got = await info();
+  assert.deepEqual(got.pixels, lessonOf('15-bvh').traces.map((x) => x.pixel.join(',')));
+  assert.deepEqual(errors, []);
+  await page.screenshot({path: path.join(H.tmpDir('studio-lessons'), 'studio-lessons.png'), fullPage: true});
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
