@@ -53,6 +53,7 @@
  * bound and hands the doubtful ones to the lecture's test (tri4.h); traced, every
  * test runs whole. */
 #include "bsp_int.h"
+#include "mailbox.h"
 #include "tri4.h"
 
 #include <stdlib.h>
@@ -206,11 +207,6 @@ static RS_COLD rs_step *record_leaf(rs_trace *tr, const rs_bsp *t, const bsp_nod
     return s;
 }
 
-static RS_COLD void record_mailbox(rs_step *s, int32_t k, bool skipped)
-{
-    rs_step_push_int(s, skipped ? "skipped" : "tested", k);
-}
-
 static RS_COLD void record_leaf_end(rs_trace *tr, rs_step *s, const bsp_entry *e, const rs_hit *hit)
 {
     if (hit->prim >= 0) rs_step_int(s, "closest", hit->prim);
@@ -238,7 +234,7 @@ RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
     }
     rs_tri4_ray q;
     int32_t mailbox[BSP_MAILBOX];
-    memset(mailbox, 0xff, sizeof mailbox);   /* every slot −1: no primitive */
+    rs_mailbox_clear(mailbox, BSP_MAILBOX);
     rs_tri4_begin(&q, ray, m, rs_tame_ray(ray));
     rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
     bsp_entry stack[BSP_STACK];
@@ -309,11 +305,9 @@ RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
         int32_t batch[BSP_BATCH], batch_tri[BSP_BATCH];
         uint32_t n_batch = 0;
         for (uint32_t k = 0; k < n; k++) {
-            int32_t *slot = &mailbox[prims[k] & (BSP_MAILBOX - 1)];
-            const bool skipped = *slot == prims[k];
-            if (RS_TRACING(tr)) record_mailbox(s, prims[k], skipped);
+            const bool skipped = rs_mailbox_seen(mailbox, BSP_MAILBOX, prims[k]);
+            if (RS_TRACING(tr)) rs_record_mailbox(s, prims[k], skipped);
             if (skipped) continue;
-            *slot = prims[k];
             batch[n_batch] = prims[k];
             batch_tri[n_batch++] = tri_of[k];
             if (n_batch == BSP_BATCH) {

@@ -29,7 +29,7 @@
 #define BSP_AUTO_KEEP 0.75      /* auto: a plane must leave each side at most this share of the cell */
 #define BSP_AUTO_SAMPLE 256     /* auto: candidates are scored on this many of the cell's primitives */
 #define BSP_AUTO_SMALL 16       /* auto: below this many, a plane need only separate one primitive */
-#define BSP_MAILBOX 32          /* the per-ray table of primitives tested (a power of two) */
+#define BSP_MAILBOX 32          /* the size of its mailbox (mailbox.h), a power of two: half the grid's */
 #define BSP_BATCH 64            /* a leaf's untested primitives go to rs_tri4_leaf this many at a time */
 #define BSP_REL 0x1p-50         /* relative bound on the rounding of a computed dist, with room to spare */
 

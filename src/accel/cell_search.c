@@ -1,4 +1,5 @@
-/* cell_search.c: the grid's and the octree's shared recorders of a cell's search, and
+/* cell_search.c: the grid's and the octree's shared recorders of a cell's search (and
+ * mailbox.h's rs_record_mailbox, which the BSP tree uses too), and
  * the reordering of their per-triangle records (cell_search.h). */
 #include "cell_search.h"
 

@@ -2,21 +2,17 @@
  * octree: a cell's (or leaf's) list of primitives, less those a ray already tested in
  * an earlier cell (the mailbox), through the four-triangle test of tri4.h, and its
  * trace ("prims", "tested", "skipped", the closest hit so far and the decision).
- *
- * Lesson 16: "a primitive spanning several cells is tested once per ray: the mailbox
- * remembers it". The mailbox here is a direct-mapped table of RS_MAILBOX_SLOTS recent
- * primitive ids on the ray's stack: a primitive whose slot holds its own id was tested
- * by this ray (a skip is always right); one evicted by another is tested again (never
- * wrong, only slower). */
+ * Lesson 16: the cells along the ray, each searched in turn; the mailbox is
+ * mailbox.h. */
 #ifndef RS_CELL_SEARCH_H
 #define RS_CELL_SEARCH_H
 
 #include "accel_int.h"
+#include "mailbox.h"
 #include "tri4.h"
 
 #include <string.h>
 
-#define RS_MAILBOX_SLOTS 64   /* a power of two */
 #define RS_CELL_BATCH 32      /* primitives per call of rs_tri4_leaf_pre, at most */
 
 /* A cell's primitive, with the index of its rs_edges_pre record beside it (one load
@@ -27,18 +23,11 @@ struct rs_cell_ref {
                        not within the float test's range (rs_tri_of_tame) */
 };
 
-/* Every slot −1: no primitive. */
-static inline void rs_mailbox_clear(int32_t mailbox[RS_MAILBOX_SLOTS])
-{
-    memset(mailbox, 0xff, RS_MAILBOX_SLOTS * sizeof *mailbox);
-}
-
 /* Traced: a cell's list ("prims", with "tested" and "skipped" opened empty), one
  * primitive tested or skipped, and the cell's end: the closest hit so far and what the
  * walk does next: stop (the next cell is entered at or beyond min_t, so it cannot hold
  * a nearer hit), leave (the ray leaves the structure) or go on to the next cell. */
 RS_COLD void rs_record_cell_prims(rs_step *s, const rs_cell_ref *refs, uint32_t n);
-RS_COLD void rs_record_mailbox(rs_step *s, int32_t k, bool skipped);
 RS_COLD void rs_record_cell_end(rs_trace *tr, rs_step *s, const rs_hit *hit, bool stop, bool leaves);
 
 /* One cell's part of the closest-hit loop: refs[0..n), less those the mailbox has
@@ -52,11 +41,9 @@ RS_TWIN void rs_cell_search(const rs_scene *scene, const rs_cell_ref *refs, uint
     uint32_t kept = 0;
     for (uint32_t r = 0; r < n; r++) {
         const int32_t k = refs[r].prim;
-        int32_t *slot = &mailbox[k & (RS_MAILBOX_SLOTS - 1)];
-        const bool skipped = *slot == k;
+        const bool skipped = rs_mailbox_seen(mailbox, RS_MAILBOX_SLOTS, k);
         if (RS_TRACING(tr)) rs_record_mailbox(s, k, skipped);
         /* Kept unless skipped, without a branch: which it is is as good as random. */
-        *slot = k;
         batch[kept] = k;
         tris[kept] = refs[r].tri;
         kept += !skipped;

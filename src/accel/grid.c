@@ -13,11 +13,9 @@
  *    triangle's ray-free part computed once at build and stored in the cells' order);
  *    untraced, only nonempty cells make that call, and the walk's loop stays small.
  *  - Planes (unbounded) are kept apart and tested for every ray, before the walk.
- *  - Mailbox: a direct-mapped table of the RS_MAILBOX_SLOTS most recent primitive ids
- *    on the stack of each ray (slot = id mod RS_MAILBOX_SLOTS), so the per-ray path never
- *    allocates and threads share nothing. A collision only evicts an id: that
- *    primitive may then be tested twice, which costs a test but never changes the
- *    hit (the same t is not accepted twice).
+ *  - Mailbox (mailbox.h): the RS_MAILBOX_SLOTS most recent primitive ids on the
+ *    stack of each ray; a collision only evicts an id: that primitive may then be
+ *    tested twice, which costs a test but never changes the hit.
  *  - Exactness: every hit found is real and kept as min_t, wherever it lies; the walk
  *    stops after the cell whose exit is at or beyond min_t (with the tie margin of
  *    rs_beyond_min_t): a hit then "counts" only once the walk has reached the cell
@@ -306,7 +304,7 @@ RS_TWIN bool grid_intersect(const rs_accel *accel, const rs_ray *ray, const rs_m
     rs_tri4_begin(&q, ray, m, rs_tame_ray(ray));
     rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
     int32_t mailbox[RS_MAILBOX_SLOTS];
-    rs_mailbox_clear(mailbox);
+    rs_mailbox_clear(mailbox, RS_MAILBOX_SLOTS);
     rs_grid_cell c;
     while (walk_next(&w, &c, tr)) {
         count.node_visits++;

@@ -336,7 +336,7 @@ RS_TWIN bool octree_intersect(const rs_accel *accel, const rs_ray *ray, const rs
     rs_tri4_begin(&q, ray, m, rs_tame_ray(ray));
     rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
     int32_t mailbox[RS_MAILBOX_SLOTS];
-    rs_mailbox_clear(mailbox);
+    rs_mailbox_clear(mailbox, RS_MAILBOX_SLOTS);
     oct_cell c;   /* each field written by walk_next before it is read */
     while (walk_next(&w, &c, &count, tr)) {
         count.node_visits++;
