@@ -217,6 +217,30 @@ static RS_COLD void record_leaf_end(rs_trace *tr, rs_step *s, const bsp_entry *e
     rs_trace_close(tr);
 }
 
+/* A leaf's part of the closest-hit loop: its n primitives from slot `first`, less
+ * those this ray has tested already (the mailbox), to rs_tri4_leaf BSP_BATCH at a
+ * time. Traced, each is recorded in s as tested or skipped. */
+RS_TWIN void search_leaf(const rs_bsp *t, const rs_scene *scene, uint32_t first, uint32_t n, int32_t *mailbox,
+                         rs_step *s, rs_tri4_ray *q, const rs_ray *ray, const rs_methods *m, rs_hit *hit,
+                         rs_stats *count, rs_trace *tr)
+{
+    const int32_t *prims = t->prims + first, *tri_of = t->tri_of + first;
+    int32_t batch[BSP_BATCH], batch_tri[BSP_BATCH];
+    uint32_t n_batch = 0;
+    for (uint32_t k = 0; k < n; k++) {
+        const bool skipped = rs_mailbox_seen(mailbox, BSP_MAILBOX, prims[k]);
+        if (RS_TRACING(tr)) rs_record_mailbox(s, prims[k], skipped);
+        if (skipped) continue;
+        batch[n_batch] = prims[k];
+        batch_tri[n_batch++] = tri_of[k];
+        if (n_batch == BSP_BATCH) {
+            rs_tri4_leaf(scene, q, batch, batch_tri, n_batch, ray, m, hit, count, tr);
+            n_batch = 0;
+        }
+    }
+    if (n_batch > 0) rs_tri4_leaf(scene, q, batch, batch_tri, n_batch, ray, m, hit, count, tr);
+}
+
 RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m, rs_hit *hit,
                            rs_stats *stats, rs_trace *tr)
 {
@@ -299,23 +323,7 @@ RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
         const uint32_t n = node->bits >> 3;
         rs_step *s = NULL;
         if (RS_TRACING(tr)) s = record_leaf(tr, t, node, &e, hit->t);
-        /* The leaf's primitives this ray has not tested yet (the mailbox), to
-         * rs_tri4_leaf BSP_BATCH at a time. */
-        const int32_t *prims = t->prims + node->u.index, *tri_of = t->tri_of + node->u.index;
-        int32_t batch[BSP_BATCH], batch_tri[BSP_BATCH];
-        uint32_t n_batch = 0;
-        for (uint32_t k = 0; k < n; k++) {
-            const bool skipped = rs_mailbox_seen(mailbox, BSP_MAILBOX, prims[k]);
-            if (RS_TRACING(tr)) rs_record_mailbox(s, prims[k], skipped);
-            if (skipped) continue;
-            batch[n_batch] = prims[k];
-            batch_tri[n_batch++] = tri_of[k];
-            if (n_batch == BSP_BATCH) {
-                rs_tri4_leaf(scene, &q, batch, batch_tri, n_batch, ray, m, hit, &count, tr);
-                n_batch = 0;
-            }
-        }
-        if (n_batch > 0) rs_tri4_leaf(scene, &q, batch, batch_tri, n_batch, ray, m, hit, &count, tr);
+        search_leaf(t, scene, node->u.index, n, mailbox, s, &q, ray, m, hit, &count, tr);
         if (RS_TRACING(tr)) record_leaf_end(tr, s, &e, hit);
     }
     rs_tri4_end(scene, &q, ray, hit);
