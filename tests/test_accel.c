@@ -492,7 +492,7 @@ static void accelerators_match_brute_force_on_a_mesh(void **state)
  * and its bytes, and finds the hit of brute force. The octree and the BSP tree hold
  * less than 64 bytes a triangle more than the BVH (their own byte counts,
  * rs_accel_memory); the octree lists at most 8 references a primitive (its first
- * tree's cap, octree.c), the grid at most its budget of 32 (grid.c). */
+ * tree's cap, octree_build.c), the grid at most its budget of 32 (grid_build.c). */
 static void fans_of_triangles_sharing_a_vertex_stay_small_and_exact(void **state)
 {
     (void)state;

@@ -1,4 +1,4 @@
-/* test_bsp.c: the BSP tree (src/accel/bsp.c): the lecture's RayTreeIntersect, node by
+/* test_bsp.c: the BSP tree (src/accel/bsp_build.c, bsp.c): the lecture's RayTreeIntersect, node by
  * node (dist and its bounds, near_child, far_child, the near/far/both decision,
  * [min, max]); the auto-partition by the scene's own planes; the mailbox; exactness
  * against brute force with planes through vertices, rays in, on and across split
@@ -15,7 +15,7 @@
 /* Two unit spheres on the z axis: prim 0 at z = −5 (bounds z ∈ [−6, −4]), prim 1 at
  * z = −10 (z ∈ [−11, −9]). The root cell is their box, 2×2×7, area A = 64. The exact
  * SAH scores the planes between consecutive bounds, a plane costing
- * 1 + A_L/A·leaf(n_L) + A_R/A·leaf(n_R) with leaf(n) = 4 + 8n (bsp.c); on z, in the gap
+ * 1 + A_L/A·leaf(n_L) + A_R/A·leaf(n_R) with leaf(n) = 4 + 8n (bsp_build.c); on z, in the gap
  * (−9, −6) each side holds one sphere, the cost is flat and the plane goes halfway:
  *   z = −7.5: 1 + 36/64·12 + 36/64·12 = 14.5   ← the best, below the leaf's 4 + 8·2 = 20
  * (the gaps (−11, −9) and (−6, −4), and those on x and y, leave every sphere on one side

@@ -1,4 +1,4 @@
-/* test_bvh.c: the BVH (src/accel/bvh.c): its build and its traversal, node by node. */
+/* test_bvh.c: the BVH (src/accel/bvh_build.c, bvh.c): its build and its traversal, node by node. */
 #include "trace_util.h"
 
 /* Three unit spheres on the z axis at z = −5, −10, −15 (prims 0, 1, 2). Binned SAH

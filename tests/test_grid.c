@@ -1,4 +1,4 @@
-/* test_grid.c: the uniform grid (src/accel/grid.c): its resolution heuristic, the
+/* test_grid.c: the uniform grid (src/accel/grid_build.c, grid.c): its resolution heuristic, the
  * 3D-DDA walk cell by cell, the mailbox, and exactness against brute force on the
  * cases a grid gets wrong: rays along cell boundaries, from inside the grid, with
  * ±0 direction components, at resolutions from 1×1×1 to very fine. */

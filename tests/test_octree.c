@@ -1,4 +1,4 @@
-/* test_octree.c: the octree (src/accel/octree.c): its adaptive subdivision, the walk
+/* test_octree.c: the octree (src/accel/octree_build.c, octree.c): its adaptive subdivision, the walk
  * from leaf to neighbouring leaf (exit face, lattice point past it, climb to the
  * common ancestor, descend), the mailbox, and exactness against brute force on rays
  * along cell boundaries, from inside, with ±0 direction components. */
@@ -379,7 +379,7 @@ static void compare_with_list(int depth, int leaf, int n_rays)
         assert_true(hits > n_rays / 4);
         printf("depth %d leaf %d seed %llu: a tree %.0f deep, %.0f references\n", depth, leaf, (unsigned long long)seed,
                rs_t_describe_num(oct, "depth"), rs_t_describe_num(oct, "references"));
-        /* Deep trees stay deep under the octree's cap on references (octree.c): 86
+        /* Deep trees stay deep under the octree's cap on references (octree_build.c): 86
          * primitives may list 65536 references, where this scene's uncapped tree took
          * 44 million. */
         if (depth == 16) assert_true(rs_t_describe_num(oct, "depth") >= 12);

@@ -45,7 +45,7 @@ typedef enum rs_bsp_planes {
 
 /* Build options. A zeroed struct asks for every default. */
 typedef struct rs_accel_options {
-    int grid_res[3];          /* grid: cells along x, y, z; all 0: the resolution heuristic (grid.c) */
+    int grid_res[3];          /* grid: cells along x, y, z; all 0: the resolution heuristic (grid_build.c) */
     rs_bsp_planes bsp_planes; /* bsp: which planes split the space */
     int octree_max_depth;     /* octree: deepest level (root 0); 0: the default, 10 */
     int octree_leaf_prims;    /* octree: a cell holding at most this many is a leaf; 0: the default, 8 */

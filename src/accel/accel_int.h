@@ -165,7 +165,8 @@ bool rs_bounds_intersect(const rs_accel *accel, const rs_ray *ray, const rs_meth
                          rs_hit *hit, rs_stats *stats, rs_trace *tr);
 void rs_bounds_describe(const rs_bounds_accel *b, rs_step *out);
 
-/* bvh.c: binned-SAH bounding volume hierarchy. */
+/* bvh_build.c (build, destroy) and bvh.c (the rest): binned-SAH bounding volume
+ * hierarchy. */
 rs_bvh *rs_bvh_build(const rs_scene *scene, rs_error *err);
 void rs_bvh_destroy(rs_bvh *bvh);
 bool rs_bvh_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m,
@@ -201,7 +202,8 @@ static inline bool rs_accel_cells_tame(double scale, int limit)
 #define RS_CELLS_LIMIT 400        /* grid and octree: doubles */
 #define RS_CELLS_LIMIT_FLOAT 120  /* BSP: its bounds and splits are floats (below 2^128) */
 
-/* grid.c: a uniform grid walked by 3D-DDA. res: cells per axis, or all 0 for the
+/* grid_build.c (build, destroy) and grid.c (the rest): a uniform grid walked by
+ * 3D-DDA. res: cells per axis, or all 0 for the
  * heuristic. NULL with err (status 2) when res asks for too many cells or
  * references, (status 1) when out of memory. */
 rs_grid *rs_grid_build(const rs_scene *scene, const int res[3], double scale, rs_error *err);
@@ -218,7 +220,8 @@ void rs_grid_cell_box(const rs_grid *g, int i, int j, int k, rs_vec3 *lo, rs_vec
 /* The primitives listed in cell (i, j, k): *count of them from the returned array. */
 const rs_cell_ref *rs_grid_cell_prims(const rs_grid *g, int i, int j, int k, int *count);
 
-/* bsp.c: a BSP tree (RayTreeIntersect), split planes from `planes`. NULL with err
+/* bsp_build.c (build, destroy) and bsp.c (the rest): a BSP tree
+ * (RayTreeIntersect), split planes from `planes`. NULL with err
  * (status 1) when out of memory. */
 rs_bsp *rs_bsp_build(const rs_scene *scene, rs_bsp_planes planes, double scale, rs_error *err);
 void rs_bsp_destroy(rs_bsp *t);
@@ -227,7 +230,8 @@ bool rs_bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods
 void rs_bsp_describe(const rs_bsp *t, rs_step *out);
 size_t rs_bsp_memory(const rs_bsp *t);
 
-/* octree.c: an octree walked leaf to neighbouring leaf. max_depth 0 and leaf_prims
+/* octree_build.c (build, destroy) and octree.c (the rest): an octree walked leaf
+ * to neighbouring leaf. max_depth 0 and leaf_prims
  * 0 ask for the defaults (10 and 8). NULL with err (status 2) for values out of
  * range, (status 1) when out of memory. */
 rs_octree *rs_octree_build(const rs_scene *scene, int max_depth, int leaf_prims, int fork_min, double scale,

@@ -1,6 +1,6 @@
 /* tribox.h: does a triangle meet a box? The separating-axis test, made safe from
  * rounding, for listing a triangle only in the grid cells and octree octants it
- * touches (grid.c, octree.c).
+ * touches (grid_build.c, octree_build.c).
  * Lessons 16 and 17: "a primitive is listed in every cell it overlaps"; the test is
  * Akenine-Möller's, "Fast 3D triangle-box overlap testing" (2001).
  *
