@@ -99,6 +99,7 @@ test-c: $(TEST_BIN) $(BUILD)/raystep
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_completion_test.sh
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_readme_test.sh
 	@RAYSTEP=$(BUILD)/raystep bash tests/cli_i18n_test.sh
+	@RAYSTEP=$(BUILD)/raystep bash tests/cli_diff_test.sh
 	@RAYSTEP=$(BUILD)/raystep BUILD=$(BUILD) bash tests/cli_install_test.sh
 
 # Lesson traces: regenerated from lessons/*/lesson.json; the committed copies must stay current.

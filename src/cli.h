@@ -23,13 +23,17 @@ typedef enum rs_cli_command {
     RS_CMD_BENCH,
     RS_CMD_LOCATE,
     RS_CMD_SERVE,
+    RS_CMD_DIFF,
     RS_CMD_COUNT
 } rs_cli_command;
 
 typedef struct rs_cli {
     rs_cli_command command;
-    const char *command_name; /* "render", "trace", "bench", "locate" or "serve" */
-    const char *scene_path;   /* "-": standard input */
+    const char *command_name; /* "render", "trace", "bench", "locate", "serve" or "diff" */
+    const char *scene_path;   /* "-": standard input; diff: the first trace */
+    const char *second_path;  /* diff: the second trace */
+    bool json;                /* diff --json */
+    bool all_rows;            /* diff --all */
     const char *output;       /* "-": standard output */
     const char *html;         /* trace, locate: standalone viewer page */
     const char *stats;        /* render: statistics file */

@@ -11,6 +11,9 @@ enum { OPTION_COLUMN = 28, LINE_WIDTH = 79 };
 static const char stdin_note[] =
     N_("SCENE.json may be - to read the scene from standard input; mesh files are then\n"
        "found relative to the current folder.\n");
+static const char diff_exit_note[] =
+    N_("Exit status: 0 the same hit, 1 different hits, 2 trouble (bad usage, a file that cannot be\n"
+       "read or is not a trace).\n");
 static const char exit_note[] = N_("Exit status: 0 success, 1 run-time failure (I/O), 2 bad usage or invalid scene.\n");
 
 /* The columns a UTF-8 string takes on a terminal: its characters, not its bytes (every
@@ -87,6 +90,11 @@ void rs_cli_print_command_help(rs_cli_command cmd, FILE *out)
     fputs(_("options:\n"), out);
     for (int k = 0; k < info->n_entries; k++) print_entry(&info->entries[k], out);
     fputs("\n", out);
+    /* diff reads traces, not a scene, and its exit status is its verdict (in its about). */
+    if (cmd == RS_CMD_DIFF) {
+        fputs(_(diff_exit_note), out);
+        return;
+    }
     fputs(_(stdin_note), out);
     fputs(_(exit_note), out);
 }

@@ -36,7 +36,9 @@ typedef enum rs_opt_id {
     RS_OPT_PORT,
     RS_OPT_HOST,
     RS_OPT_OPEN,
-    RS_OPT_WRITABLE
+    RS_OPT_WRITABLE,
+    RS_OPT_JSON,
+    RS_OPT_ALL
 } rs_opt_id;
 
 /* One long option (and its short letter, if any). */

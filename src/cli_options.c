@@ -35,6 +35,8 @@ const rs_cli_option rs_cli_options[] = {
     {"host", RS_OPT_HOST, true},
     {"open", RS_OPT_OPEN, false},
     {"writable", RS_OPT_WRITABLE, false},
+    {"json", RS_OPT_JSON, false},
+    {"all", RS_OPT_ALL, false},
 };
 const int rs_cli_n_options = (int)(sizeof rs_cli_options / sizeof rs_cli_options[0]);
 
@@ -116,6 +118,12 @@ static const rs_cli_entry serve_entries[] = {
     HELP_ENTRY,
 };
 
+static const rs_cli_entry diff_entries[] = {
+    {RS_OPT_JSON, NULL, N_("print every row as a JSON document (the steps' ids, the fields that differ) instead of text")},
+    {RS_OPT_ALL, NULL, N_("text: print every row, without folding long runs of one side's steps into one line")},
+    HELP_ENTRY,
+};
+
 #define ENTRIES(a) a, (int)(sizeof(a) / sizeof((a)[0]))
 
 const rs_cli_command_info rs_cli_commands[RS_CMD_COUNT] = {
@@ -147,6 +155,14 @@ const rs_cli_command_info rs_cli_commands[RS_CMD_COUNT] = {
                       "traces as render and trace. DIR: a lessons folder (each DIR/NAME/scene.json);\n"
                       "with neither, the lessons installed with raystep. Ctrl-C stops it."),
                       ENTRIES(serve_entries)},
+    [RS_CMD_DIFF] = {"diff", N_("A.json B.json [--json] [--all]"),
+                     N_("compare two traces of one pixel, step by step"),
+                     N_("Aligns two traces by what each step tests (a primitive by its ray and\n"
+                     "number, a node or cell by its id) and prints both side by side with the\n"
+                     "fields that differ: two methods, or brute force against an accelerator.\n"
+                     "A or B may name one run of an --accel all trace: FILE#bvh. Exit status 0\n"
+                     "when both end on the same hit (object, primitive and t), 1 when not."),
+                     ENTRIES(diff_entries)},
 };
 
 const rs_cli_option *rs_cli_option_by_id(int id)

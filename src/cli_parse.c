@@ -130,6 +130,21 @@ static int top_level(int argc, char **argv)
     return RS_CLI_RUN;
 }
 
+/* A word that is not an option: the scene (diff: the first trace, then the second).
+ * False when the command takes no more of them. */
+static bool take_argument(rs_cli *c, const char *word)
+{
+    if (c->scene_path == NULL) {
+        c->scene_path = word;
+        return true;
+    }
+    if (c->command == RS_CMD_DIFF && c->second_path == NULL) {
+        c->second_path = word;
+        return true;
+    }
+    return false;
+}
+
 int rs_cli_parse(int argc, char **argv, rs_cli *c)
 {
     rs_cli_set_defaults(c);
@@ -167,8 +182,7 @@ int rs_cli_parse(int argc, char **argv, rs_cli *c)
     while ((opt = getopt_long(sub_argc, sub_argv, shortopts, longopts, NULL)) != -1) {
         const char *word = sub_argv[optind - 1];
         if (opt == 1) {
-            if (c->scene_path != NULL) return rs_cli_usage_error(c->command_name, "unexpected argument '%s'", optarg);
-            c->scene_path = optarg;
+            if (!take_argument(c, optarg)) return rs_cli_usage_error(c->command_name, "unexpected argument '%s'", optarg);
         } else if (opt == ':') {
             const rs_cli_option *o = rs_cli_option_by_id(optopt);
             if (strncmp(word, "--", 2) == 0 && o != NULL)
@@ -188,10 +202,11 @@ int rs_cli_parse(int argc, char **argv, rs_cli *c)
         }
     }
     /* After `--`: everything is an argument, even "-x". */
-    for (int k = optind; k < sub_argc; k++) {
-        if (c->scene_path != NULL) return rs_cli_usage_error(c->command_name, "unexpected argument '%s'", sub_argv[k]);
-        c->scene_path = sub_argv[k];
-    }
+    for (int k = optind; k < sub_argc; k++)
+        if (!take_argument(c, sub_argv[k]))
+            return rs_cli_usage_error(c->command_name, "unexpected argument '%s'", sub_argv[k]);
+    if (c->command == RS_CMD_DIFF && c->second_path == NULL)
+        return rs_cli_usage_error(c->command_name, "diff needs two traces");
     /* serve alone serves the installed lessons (serve.c finds them). */
     if (c->scene_path == NULL && c->command != RS_CMD_SERVE)
         return rs_cli_usage_error(c->command_name, "%s needs a scene file", c->command_name);

@@ -102,6 +102,7 @@ int rs_cli_check_stdout(const rs_cli *c)
         users[n++] = (stdout_user){"--dump-hits", c->dump_hits, N_("binary hits")};
         break;
     case RS_CMD_SERVE:
+    case RS_CMD_DIFF:
     case RS_CMD_COUNT: break;
     }
     const stdout_user *first = NULL;

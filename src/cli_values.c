@@ -108,6 +108,8 @@ bool rs_cli_take_value(rs_cli *c, int id, const char *v, rs_error *err)
     case RS_OPT_QUIET: c->quiet = true; break;
     case RS_OPT_OPEN: c->open_browser = true; break;
     case RS_OPT_WRITABLE: c->writable = true; break;
+    case RS_OPT_JSON: c->json = true; break;
+    case RS_OPT_ALL: c->all_rows = true; break;
     case RS_OPT_HELP: break;
     case RS_OPT_SIZE:
         if (!rs_cli_parse_pair(v, 'x', 1, RS_MAX_IMAGE_SIDE, &x, &y) || x * y > RS_MAX_IMAGE_PIXELS)

@@ -22,6 +22,7 @@
 #include "scene.h"
 #include "serve.h"
 #include "trace.h"
+#include "trace_diff.h"
 #include "trace_pixel.h"
 #include "trace_scene.h"
 
@@ -197,6 +198,23 @@ static int run_locate(const rs_cli *c, const rs_scene *scene, const rs_accel *ac
     return text != NULL ? emit_text(c, text) : fail(&err);
 }
 
+/* Two traces side by side (trace_diff.c): 0 for the same hit, 1 for different ones. */
+static int run_diff(const rs_cli *c)
+{
+    rs_error err = {0};
+    int status = rs_trace_diff_files(c->scene_path, c->second_path, c->json, c->all_rows, stdout, &err);
+    if (status == 2) {
+        rs_error_print(&err, stderr);
+        return 2;
+    }
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        rs_error_set(&err, 2, NULL, NULL, "could not write to standard output");
+        rs_error_print(&err, stderr);
+        return 2;
+    }
+    return status;
+}
+
 int main(int argc, char **argv)
 {
     rs_i18n_init();
@@ -207,6 +225,7 @@ int main(int argc, char **argv)
     status = rs_cli_check_stdout(&c);
     if (status != RS_CLI_RUN) return status;
     if (c.command == RS_CMD_SERVE) return rs_serve_run(&c);
+    if (c.command == RS_CMD_DIFF) return run_diff(&c);
 
     rs_error err = {0};
     rs_scene *scene = rs_cli_load_scene(&c, stderr, &err);
@@ -225,7 +244,8 @@ int main(int argc, char **argv)
     case RS_CMD_RENDER: status = run_render(&c, scene, accel); break;
     case RS_CMD_BENCH: status = run_bench(&c, scene, accel); break;
     case RS_CMD_LOCATE: status = run_locate(&c, scene, accel); break;
-    case RS_CMD_SERVE: break; /* run above, before any scene is loaded */
+    case RS_CMD_SERVE:
+    case RS_CMD_DIFF: break; /* run above, before any scene is loaded */
     case RS_CMD_TRACE:
     case RS_CMD_COUNT: status = run_trace(&c, scene, accel); break;
     }

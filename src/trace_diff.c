@@ -731,7 +731,8 @@ int rs_trace_diff_files(const char *spec_a, const char *spec_b, bool json, bool 
     const char *spec[2] = {spec_a, spec_b};
     cJSON *doc[2] = {NULL, NULL};
     rs_diff_side side[2];
-    int status = RS_ERR_INPUT;
+    /* As diff(1): 1 is the verdict "different", so every failure, I/O included, is 2. */
+    int status = 2;
     for (int k = 0; k < 2; k++) {
         split_spec(spec[k], file[k], sizeof file[k], &run[k]);
         doc[k] = read_doc(file[k], err);
@@ -739,13 +740,10 @@ int rs_trace_diff_files(const char *spec_a, const char *spec_b, bool json, bool 
             goto done;
     }
     rs_diff d;
-    if (!rs_diff_compute(&d, &side[0], &side[1], err)) {
-        status = err->status;
+    if (!rs_diff_compute(&d, &side[0], &side[1], err))
         goto done;
-    }
     if (json) {
         if (!rs_diff_print_json(&d, out, err)) {
-            status = err->status;
             rs_diff_free(&d);
             goto done;
         }

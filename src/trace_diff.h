@@ -66,7 +66,8 @@ void rs_diff_print_text(const rs_diff *diff, bool all_rows, FILE *out);
 bool rs_diff_print_json(const rs_diff *diff, FILE *out, rs_error *err);
 
 /* `raystep diff A B [--json] [--all]`: reads two files (each FILE or FILE#RUN), prints, and
- * returns 0 when both reach the same hit, 1 when not, 2 with err on bad input. */
+ * returns 0 when both reach the same hit, 1 when not, 2 with err on any failure (bad input,
+ * a file that cannot be read, no memory: as diff(1), 1 is only ever the verdict). */
 int rs_trace_diff_files(const char *spec_a, const char *spec_b, bool json, bool all_rows, FILE *out,
                         rs_error *err);
 

@@ -28,13 +28,13 @@ same() {
 }
 lines() { printf '%s\n' "$@" | sort; }
 
-same "raystep <TAB>" "$(lines --help --version bench help locate render serve trace)" "$(offers raystep "")"
+same "raystep <TAB>" "$(lines --help --version bench diff help locate render serve trace)" "$(offers raystep "")"
 same "raystep re<TAB>" "render" "$(offers raystep re)"
-same "raystep help <TAB>" "$(lines bench locate render serve trace)" "$(offers raystep help "")"
+same "raystep help <TAB>" "$(lines bench diff locate render serve trace)" "$(offers raystep help "")"
 same "raystep se<TAB>" "serve" "$(offers raystep se)"
 
 # Each command's options are those its --help lists, long and short.
-for cmd in render trace bench locate serve; do
+for cmd in render trace bench locate serve diff; do
     want=$("$RAYSTEP" "$cmd" --help | sed -nE 's/^  (-[a-z]), (--[a-z-]+).*/\1\n\2/p; s/^      (--[a-z-]+).*/\1/p' | sort -u)
     [ -n "$want" ] && ok || bad "$cmd --help lists no options"
     same "raystep $cmd -<TAB>" "$want" "$(offers raystep "$cmd" "$SCENE" -)"

@@ -25,7 +25,7 @@ grep -q "^\.TH RAYSTEP 1 [0-9-]* \"$("$RAYSTEP" --version)\"" "$PAGE" && ok || b
 for section in NAME SYNOPSIS DESCRIPTION COMMANDS OPTIONS "STANDARD STREAMS" "SCENE FORMAT" "EXIT STATUS" FILES EXAMPLES; do
     grep -q "^$section\$" "$TMP/man.txt" && ok || bad "the page has no $section section"
 done
-for cmd in render trace bench locate serve help; do
+for cmd in render trace bench locate serve diff help; do
     grep -qE "^       $cmd( |\$)" "$TMP/man.txt" && ok || bad "COMMANDS does not describe $cmd"
 done
 # Exit statuses 0, 1 and 2 each have their entry.
@@ -36,7 +36,7 @@ done
 # Options: those of the source (\- is a dash there) against every command's --help.
 sed 's/\\-/-/g' "$PAGE" | grep -oE -- '(^|[^a-z-])--[a-z][a-z-]*' | grep -oE -- '--[a-z-]+' | sort -u > "$TMP/man-opts"
 : > "$TMP/help-opts"
-for cmd in render trace bench locate serve; do
+for cmd in render trace bench locate serve diff; do
     "$RAYSTEP" "$cmd" --help | sed -nE 's/^  -[a-z], (--[a-z-]+).*/\1/p; s/^      (--[a-z-]+).*/\1/p' >> "$TMP/help-opts"
     # Each short option, with its long one, as the help pairs them.
     "$RAYSTEP" "$cmd" --help | sed -nE 's/^  (-[a-z]), (--[a-z-]+).*/\1 \2/p' | while read -r short long; do

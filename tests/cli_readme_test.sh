@@ -22,7 +22,7 @@ awk -F'|' '
 [ "$(wc -l < "$TMP/readme-table")" -gt 40 ] && ok || bad "the README's option table has $(wc -l < "$TMP/readme-table") entries"
 
 : > "$TMP/help-table"
-for cmd in render trace bench locate serve; do
+for cmd in render trace bench locate serve diff; do
     "$RAYSTEP" "$cmd" --help | sed -nE "s/^  (-[a-z]), (--[a-z-]+).*/$cmd \\1 \\2/p; s/^      (--[a-z-]+).*/$cmd \\1/p" >> "$TMP/help-table"
 done
 sort "$TMP/help-table" -o "$TMP/help-table"
@@ -48,5 +48,9 @@ done
 # serve's scene is optional (without it, the installed lessons), as its --help says.
 grep -qF "$("$RAYSTEP" serve --help | sed -n 's/^usage: raystep serve /raystep serve  /p')" "$TMP/section" && ok \
     || bad "the README's usage line for serve is not its --help's: $("$RAYSTEP" serve --help | head -1)"
+
+# diff compares two traces, as its --help says.
+grep -qF "$("$RAYSTEP" diff --help | sed -n 's/^usage: raystep diff /raystep diff   /p')" "$TMP/section" && ok \
+    || bad "the README's usage line for diff is not its --help's: $("$RAYSTEP" diff --help | head -1)"
 
 finish cli-readme
