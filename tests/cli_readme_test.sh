@@ -53,4 +53,16 @@ grep -qF "$("$RAYSTEP" serve --help | sed -n 's/^usage: raystep serve /raystep s
 grep -qF "$("$RAYSTEP" diff --help | sed -n 's/^usage: raystep diff /raystep diff   /p')" "$TMP/section" && ok \
     || bad "the README's usage line for diff is not its --help's: $("$RAYSTEP" diff --help | head -1)"
 
+# The "Layout" section names every source file of src/ and viewer/ (the tree it describes).
+sed -n '/^## Layout$/,/^## /p' "$README" > "$TMP/layout"
+missing=""
+for f in $(cd "$(dirname "$README")" && ls src/*.c src/*.h src/shapes/* src/accel/* viewer/*.js viewer/*.html viewer/diagrams/*.js 2>/dev/null); do
+    b=$(basename "$f")
+    case $b in studio.html|studio.js|index.html|assets.h) continue ;; esac   # named as studio.*, the page
+    # A module's header goes with its .c (camera.h with camera.c).
+    named() { grep -qE "(^|[^A-Za-z0-9_.-])${1//./\\.}([^A-Za-z0-9_-]|\$)" "$TMP/layout"; }
+    named "$b" || { [ "${b%.h}" != "$b" ] && named "${b%.h}.c"; } || missing="$missing $f"
+done
+[ -z "$missing" ] && ok || bad "the README's Layout section does not name:$missing"
+
 finish cli-readme
