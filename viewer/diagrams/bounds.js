@@ -10,6 +10,33 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'view.bounds.sorted': {pt: 'Volumes atingidos, por bv_t', en: 'Volumes hit, by bv_t'},
+    'view.bounds.unbounded': {pt: 'sem volume (um plano): bv_t = 0, procura-se sempre', en: 'no volume (a plane): bv_t = 0, always searched'},
+    'view.bounds.missed': {pt: 'o raio falha o volume: o seu conteúdo é ignorado', en: 'the ray misses the volume: its content is skipped'},
+    'view.bounds.decision': {pt: 'if (min_t < bv_t[i]) break;', en: 'if (min_t < bv_t[i]) break;'},
+    'word.searched': {pt: 'procurado', en: 'searched'},
+    'word.skipped': {pt: 'ignorado', en: 'skipped'},
+    'word.volumes': {pt: 'volumes', en: 'volumes'},
+    'word.volume.sphere': {pt: 'Esfera envolvente de', en: 'Bounding sphere of'},
+    'word.volume.box': {pt: 'Caixa envolvente de', en: 'Bounding box of'},
+    'word.volume.unbounded': {pt: 'Sem volume envolvente (ilimitado):', en: 'No bounding volume (unbounded):'},
+    'word.always': {pt: 'procura-se sempre', en: 'always searched'},
+    'word.candidate.volume': {pt: 'atingido: entra na lista a ordenar', en: 'hit: it joins the list to sort'},
+    'word.volume.miss': {pt: 'o raio falha o volume: falha o conteúdo, que nem é testado', en: 'the ray misses the volume, so it misses its content, which is never tested'},
+    'word.sorted': {pt: 'Ordenados por bv\\_t', en: 'Sorted by bv\\_t'},
+    'word.sorted.then': {pt: 'para cada i: if (min\\_t < bv\\_t[i]) break; senão procurar no conteúdo', en: 'for each i: if (min\\_t < bv\\_t[i]) break; else search its content'},
+    'word.break.why': {pt: 'todos os volumes seguintes começam depois de min\\_t, nenhum pode ter um t menor', en: 'every volume after this one starts beyond min\\_t, so none can hold a smaller t'},
+    'word.search.contents': {pt: 'procurar no conteúdo de', en: 'search the content of'},
+    'kind.bounds.test': {pt: 'Volume envolvente: o raio entra?', en: 'Bounding volume: does the ray enter?'},
+    'kind.bounds.sort': {pt: 'Volumes ordenados por bv_t', en: 'Volumes sorted by bv_t'},
+    'kind.bounds.visit': {pt: 'Procurar no volume, ou parar', en: 'Search the volume, or break'},
+    'explain.bounds.test': {pt: '“Testa primeiro a forma mais simples”: se o raio falha o volume envolvente, falha o seu conteúdo; bv_t é onde o raio entra nele.', en: '“Check the simpler shape first”: if the ray misses the bounding volume it misses its content; bv_t is where the ray enters it.'},
+    'explain.bounds.sort': {pt: 'Os volumes atingidos, ordenados por bv_t da frente para trás, para os procurar por essa ordem.', en: 'The volumes hit, sorted by bv_t front to back, to search them in that order.'},
+    'explain.bounds.visit': {pt: 'Por ordem: if (min\\_t < bv\\_t[i]) break; — se já se conhece um t mais próximo do que a entrada neste volume, nenhum dos seguintes pode ser melhor; senão procura no seu conteúdo.', en: 'In order: if (min\\_t < bv\\_t[i]) break; — when a hit closer than this volume’s entry is known, none of the rest can be better; otherwise search its content.'}
+  });
+
   var MAX_FAINT = 400;
 
   var tr = D.tr;

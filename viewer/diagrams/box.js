@@ -9,6 +9,22 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'view.box.faces': {pt: 'Faces testadas', en: 'Faces tried'},
+    'word.nearest': {pt: 'mais próximo', en: 'nearest'},
+    'word.farfaces': {pt: 'faces de trás (saída)', en: 'far faces (the exit)'},
+    'word.face': {pt: 'face', en: 'face'},
+    'word.insideface': {pt: 'dentro', en: 'inside'},
+    'word.frontfaces': {pt: 'Faces viradas para o raio', en: 'Faces facing the ray'},
+    'word.exitfaces': {pt: 'A origem está dentro da caixa: nenhuma face da frente está à frente dela, as faces de trás dão a saída', en: 'The origin is inside the box: no front face lies ahead of it, the far faces give the exit'},
+    'word.parallel.face': {pt: 'o raio é paralelo a esta face', en: 'the ray is parallel to this face'},
+    'kind.box': {pt: 'Raio–caixa: faces da frente', en: 'Ray–box: front faces'},
+    'explain.box': {pt: 'As três faces viradas para o raio (escolhidas pelos sinais de V): para cada uma t = −(P₀·N + d) / (V·N) e P = P₀ + tV; fica a mais próxima cujo P está dentro da sua face.', en: 'The three faces that face the ray (chosen by the signs of V): for each, t = −(P₀·N + d) / (V·N) and P = P₀ + tV; keep the closest whose P lies inside its face.'},
+    'note.box.axis_parallel': {pt: 'V tem uma componente nula: esse eixo não tem face da frente', en: 'V has a zero component: that axis has no front face'},
+    'note.box.origin_inside': {pt: 'A origem está dentro da caixa', en: 'The origin is inside the box'}
+  });
+
   var AXES = {x: 0, y: 1, z: 2};
 
   var tr = D.tr;

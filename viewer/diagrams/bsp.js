@@ -14,6 +14,24 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'kind.bsp.node': {pt: 'Árvore BSP: RayTreeIntersect', en: 'BSP tree: RayTreeIntersect'},
+    'explain.bsp.node': {pt: 'RayTreeIntersect(raio, nó, min, max): dist é o t do plano do nó; o filho próximo tem a origem. Se dist > max ou dist < 0 só o próximo; se dist < min só o distante; senão o próximo em [min, dist] e depois o distante em [dist, max].', en: 'RayTreeIntersect(ray, node, min, max): dist is the t of the node’s plane; the near child holds the origin. If dist > max or dist < 0 only the near one; if dist < min only the far one; else the near one over [min, dist], then the far one over [dist, max].'},
+    'view.bsp.miss': {pt: 'o raio falha a célula da raiz: só os planos são testados', en: 'the ray misses the root cell: only the planes are tested'},
+    'view.bsp.path': {pt: 'Recursão: da raiz a este nó', en: 'Recursion: from the root to this node'},
+    'word.near': {pt: 'próximo', en: 'near'},
+    'word.far': {pt: 'distante', en: 'far'},
+    'word.bsp.rootmiss': {pt: 'O raio falha a célula da raiz: a árvore não é percorrida', en: 'The ray misses the root cell: the tree is not walked'},
+    'word.bsp.prune.why': {pt: 'podado: este lado distante começa depois da interseção mais próxima', en: 'pruned: this far side starts beyond the closest hit'},
+    'word.bsp.hitincell': {pt: 'A interseção está antes do fim desta célula: nenhuma célula seguinte pode ser melhor', en: 'The hit lies before this cell’s far end: no later cell can beat it'},
+    'word.bsp.onside': {pt: 'está no', en: 'lies on the'},
+    'word.bsp.near.behind': {pt: 'o plano está atrás da origem: só o filho próximo', en: 'the plane is behind the origin: the near child only'},
+    'word.bsp.near.beyond': {pt: 'o plano está para lá desta célula: só o filho próximo', en: 'the plane lies beyond this cell: the near child only'},
+    'word.bsp.far.why': {pt: 'o raio já passou o plano ao entrar: só o filho distante', en: 'the ray is past the plane when it enters: the far child only'},
+    'word.bsp.both.why': {pt: 'o próximo em [min, dist], depois o distante em [dist, max]', en: 'the near child over [min, dist], then the far child over [dist, max]'}
+  });
+
   var MAX_PLANES = 300, MAX_BARS = 6;
 
   var tr = D.tr;

@@ -8,6 +8,21 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'view.bvh.rootmiss': {pt: 'o raio falha a caixa da raiz: nada na árvore pode ser atingido', en: 'the ray misses the root’s box: nothing in the tree can be hit'},
+    'view.bvh.visits': {pt: 'Nós visitados, por ordem', en: 'Nodes reached, in order'},
+    'view.bvh.children': {pt: 'Filhos, o mais próximo primeiro', en: 'Children, nearer first'},
+    'word.inner': {pt: 'interno', en: 'inner'},
+    'word.nearer': {pt: 'mais próximo', en: 'nearer'},
+    'word.bvh.rootmiss': {pt: 'O raio falha a caixa da raiz: nenhuma primitiva da árvore é testada', en: 'The ray misses the root’s box: no primitive of the tree is tested'},
+    'word.prune.why': {pt: 'podado: o raio entra na caixa depois do melhor t encontrado, nada lá dentro pode estar mais perto', en: 'pruned: the ray enters the box beyond the best t found, nothing inside can be closer'},
+    'word.visit': {pt: 'visitar', en: 'visit'},
+    'word.children.order': {pt: 'filhos por ordem de visita (o mais próximo primeiro)', en: 'children in visit order (nearer first)'},
+    'kind.bvh.node': {pt: 'Nó da BVH', en: 'BVH node'},
+    'explain.bvh.node': {pt: 'Caixas dentro de caixas: o raio atravessa a caixa do nó em [t_{entry}, t_{exit}]; se entra depois de min\\_t o nó é podado; senão visita primeiro o filho mais próximo, e numa folha testa as primitivas.', en: 'Boxes inside boxes: the ray crosses the node’s box over [t_{entry}, t_{exit}]; if it enters beyond min\\_t the node is pruned; otherwise it visits the nearer child first, and a leaf tests its primitives.'}
+  });
+
   var MAX_BOXES = 600;
 
   var tr = D.tr;

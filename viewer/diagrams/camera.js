@@ -4,6 +4,15 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
+
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'view.cameraDetail': {pt: 'A câmara de perto', en: 'The camera, close up'},
+    'view.image': {pt: 'Imagem', en: 'Image'},
+    'kind.camera.ray': {pt: 'Raio através do pixel', en: 'Ray through the pixel'},
+    'explain.camera.ray': {pt: 'ConstructRayThroughPixel: P₁ e P₂ são as pontas da linha do pixel no plano de visão, P é o centro do pixel e V a direção unitária de P₀ para P.',
+                           en: 'ConstructRayThroughPixel: P₁ and P₂ are the ends of the pixel’s row on the view plane, P is the pixel’s centre and V the unit direction from P₀ to P.'}
+  });
   var tr = D.tr, vecArrow = D.vecArrow, point = D.point, segment = D.segment, dimension = D.dimension;
 
   /* ---- camera.ray ---------------------------------------------------------- */

@@ -12,6 +12,22 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw, h = RS.h;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'kind.accel.run': {pt: 'O mesmo pixel com outro acelerador', en: 'The same pixel with another accelerator'},
+    'explain.accel.run': {pt: 'O mesmo pixel com cada um dos seis aceleradores: todos têm de dar o mesmo ponto e a mesma cor que list; muda só o trabalho (testes de primitivas, nós visitados).', en: 'The same pixel through each of the six accelerators: all must give the same hit and colour as list; only the work changes (primitive tests, nodes visited).'},
+    'view.compare.title': {pt: 'Seis aceleradores, o mesmo pixel', en: 'Six accelerators, the same pixel'},
+    'view.compare.scale': {pt: 'barras em escala logarítmica por coluna', en: 'bars on one logarithmic scale per column'},
+    'word.hit': {pt: 'ponto', en: 'hit'},
+    'word.rays': {pt: 'raios', en: 'rays'},
+    'word.primtests': {pt: 'testes de primitivas', en: 'primitive tests'},
+    'word.nodevisits': {pt: 'nós visitados', en: 'node visits'},
+    'word.tests.short': {pt: 'testes', en: 'tests'},
+    'word.visits.short': {pt: 'nós', en: 'visits'},
+    'word.agrees': {pt: 'concorda com list: o mesmo ponto e a mesma cor, bit a bit', en: 'agrees with list: the same hit and colour, bit for bit'},
+    'word.disagrees': {pt: 'NÃO concorda com list: o ponto ou a cor diferem', en: 'DISAGREES with list: the hit or the colour differs'}
+  });
+
   var tr = D.tr;
   function arr(v) { return Array.isArray(v) ? v : []; }
 

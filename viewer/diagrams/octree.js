@@ -10,6 +10,25 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'kind.octree.cell': {pt: 'Octree: uma folha', en: 'Octree: one leaf'},
+    'explain.octree.cell': {pt: 'Células adaptativas: o raio atravessa a folha em [t_{entry}, t_{exit}] e sai pela face do primeiro cruzamento; a folha vizinha é encontrada subindo até ao antepassado comum e descendo pelo ponto da rede logo a seguir à face.', en: 'Adaptive cells: the ray crosses the leaf over [t_{entry}, t_{exit}] and leaves through the face it crosses first; the neighbouring leaf is found by climbing to the common ancestor and descending by the lattice point just past that face.'},
+    'view.octree.walk': {pt: 'Folhas percorridas, por ordem', en: 'Leaves walked, in order'},
+    'view.octree.miss': {pt: 'o raio falha a célula da raiz: só os planos são testados', en: 'the ray misses the root cell: only the planes are tested'},
+    'word.exit': {pt: 'saída', en: 'exit'},
+    'word.exitface': {pt: 'face de saída', en: 'exit face'},
+    'word.found': {pt: 'encontrada', en: 'found'},
+    'word.found.neighbour': {pt: 'vizinha pela face', en: 'neighbour via face'},
+    'word.found.entry': {pt: 'pelo ponto de entrada', en: 'from the entry point'},
+    'word.ancestor': {pt: 'antepassado', en: 'ancestor'},
+    'word.up': {pt: 'sobe', en: 'up'},
+    'word.down': {pt: 'desce', en: 'down'},
+    'word.octree.miss': {pt: 'O raio falha a célula da raiz: nenhuma folha é percorrida', en: 'The ray misses the root cell: no leaf is walked'},
+    'word.octree.leave.why': {pt: 'Não há folha para além desta face: o raio sai do octree', en: 'No leaf lies beyond this face: the ray leaves the octree'},
+    'word.octree.next.why': {pt: 'continuar na folha vizinha pela face', en: 'go on to the neighbouring leaf through face'}
+  });
+
   var MAX_BOXES = 400, AXES = ['x', 'y', 'z'];
 
   var tr = D.tr;

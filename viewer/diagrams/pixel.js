@@ -5,6 +5,17 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'kind.pixel': {pt: 'A cor do pixel', en: 'The pixel’s colour'},
+    'explain.pixel': {pt: 'O fim de Image() para este pixel: image[i][j] = GetColor(hit), ou a cor de fundo quando o raio não atinge nada.',
+                      en: 'The end of Image() for this pixel: image[i][j] = GetColor(hit), or the background colour when the ray hits nothing.'},
+    'pixel.shade': {pt: 'o pixel recebe a cor calculada no ponto atingido (GetColor)', en: 'the pixel takes the colour computed at the hit (GetColor)'},
+    'pixel.background': {pt: 'o raio não atinge nada: o pixel recebe a cor de fundo', en: 'the ray hits nothing: the pixel takes the background colour'},
+    'pixel.mixed': {pt: 'a média das amostras: umas atingem um objeto, outras ficam com a cor de fundo', en: 'the mean of the samples: some hit an object, the others take the background colour'},
+    'pixel.hits': {pt: 'atingem um objeto', en: 'hit an object'}
+  });
+
   function sourceKey(step) {
     return step.source === 'background' ? 'pixel.background' : step.source === 'mixed' ? 'pixel.mixed' : 'pixel.shade';
   }

@@ -7,6 +7,11 @@
   'use strict';
   var S = RS.svg, G = RS.geom, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'view.nodiagram': {pt: 'sem diagrama para este tipo de passo', en: 'no diagram for this kind of step'}
+  });
+
   /* The outline of the projected box min..max (the hull of its 8 corners). */
   function boxOutline(view, lo, hi, cls) {
     return S.poly(G.hull2(G.boxCorners(lo, hi).map(function (C) { return view.pt(C); })), true, cls);

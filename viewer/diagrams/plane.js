@@ -5,6 +5,16 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'view.noline': {pt: 'o plano é paralelo ao desenho', en: 'the plane is parallel to the drawing'},
+    'kind.plane': {pt: 'Raio–plano', en: 'Ray–plane'},
+    'explain.plane': {pt: 'Substituir P = P₀ + tV em P·N + d = 0 dá t = −(P₀·N + d) / (V·N).',
+                      en: 'Substituting P = P₀ + tV into P·N + d = 0 gives t = −(P₀·N + d) / (V·N).'},
+    'note.plane.parallel': {pt: 'Raio paralelo ao plano', en: 'Ray parallel to the plane'},
+    'note.plane.edge_on': {pt: 'Raio ao longo do plano (V·N no arredondamento)', en: 'Ray along the plane (V·N within rounding)'}
+  });
+
   /* The visible segment of the plane's section line, in SVG pixels, or null. */
   function sectionSegment(view, N, d) {
     if (!G.finite(N) || !isFinite(d)) return null;

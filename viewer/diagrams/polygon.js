@@ -11,6 +11,29 @@
 (function (RS) {
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
+
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'view.polygon.2d': {pt: 'Em 2D, sem {axis} · semirreta de P', en: 'In 2D, {axis} dropped · half-line from P'},
+    'view.polygon.plane': {pt: 'No plano do polígono', en: 'In the polygon’s plane'},
+    'word.crossed': {pt: 'cruza', en: 'crossed'},
+    'word.notcrossed': {pt: 'não cruza', en: 'not crossed'},
+    'word.parity': {pt: 'paridade', en: 'parity'},
+    'word.odd': {pt: 'ímpar', en: 'odd'},
+    'word.even': {pt: 'par', en: 'even'},
+    'word.untested': {pt: 'não testada', en: 'not tested'},
+    'word.earlyreturn': {pt: 'parou na 1.ª mudança de sinal', en: 'stopped at the first sign change'},
+    'word.earlyreturn.long': {pt: 'o pseudo-código da aula retorna na primeira aresta de sinal contrário: as seguintes não são testadas', en: 'the lecture’s pseudo-code returns at the first edge of the other sign: the rest are not tested'},
+    'word.method.crossings': {pt: 'Não convexo: contagem de cruzamentos em 2D, sem o maior eixo de N,', en: 'Not convex: a crossing count in 2D, dropping N’s largest axis,'},
+    'word.method.edges': {pt: 'Convexo: o teste das normais das arestas, como no triângulo', en: 'Convex: the edge-normal test, as for the triangle'},
+    'kind.polygon': {pt: 'Raio–polígono', en: 'Ray–polygon'},
+    'kind.polygon.edges': {pt: 'Raio–polígono convexo: normais das arestas', en: 'Ray–convex polygon: edge normals'},
+    'kind.polygon.crossings': {pt: 'Raio–polígono não convexo: cruzamentos', en: 'Ray–non-convex polygon: crossings'},
+    'explain.polygon': {pt: 'Primeiro o plano do polígono dá P; depois o teste de dentro: num polígono convexo as normais das arestas, como no triângulo; num não convexo, em 2D (sem o maior eixo de N), conta as arestas que a semirreta de P cruza: ímpar = dentro.', en: 'First the polygon’s plane gives P; then the inside test: for a convex polygon the edge normals, as for the triangle; for a non-convex one, in 2D (N’s largest axis dropped), count the edges the half-line from P crosses: odd = inside.'},
+    'note.polygon.back_facing': {pt: 'Polígono de costas para o raio', en: 'Polygon facing away from the ray'},
+    'note.polygon.vertex_on_half_line': {pt: 'A semirreta passa num vértice', en: 'The half-line passes through a vertex'},
+    'note.polygon.edges_would_fail': {pt: 'O teste das arestas falharia aqui', en: 'The edge test would be wrong here'}
+  });
   RS.substeps = RS.substeps || {};
 
   var AXES = ['x', 'y', 'z'];

@@ -11,6 +11,30 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'view.candidates': {pt: 'Candidatos', en: 'Candidates'},
+    'word.body': {pt: 'corpo', en: 'body'},
+    'word.parallel.short': {pt: 'paralelo', en: 'parallel'},
+    'word.noroots': {pt: 'sem raízes reais', en: 'no real roots'},
+    'word.apex': {pt: 'vértice', en: 'apex'},
+    'word.part': {pt: 'parte', en: 'part'},
+    'word.noroot.quadric': {pt: 'Δ < 0: sem raízes reais, o raio falha a superfície (restam as tampas)', en: 'Δ < 0: no real roots, the ray misses the surface (the caps remain)'},
+    'word.beyond': {pt: 'fora da altura', en: 'beyond the height'},
+    'word.parallel.cap': {pt: 'raio paralelo à tampa', en: 'ray parallel to the cap'},
+    'kind.cylinder': {pt: 'Raio–cilindro', en: 'Ray–cylinder'},
+    'kind.cone': {pt: 'Raio–cone', en: 'Ray–cone'},
+    'kind.ellipsoid': {pt: 'Raio–elipsoide', en: 'Ray–ellipsoid'},
+    'explain.cylinder': {pt: 'Como a esfera: no referencial do cilindro (eixo A = z) o raio em x² + y² = r² dá a t² + b t + c = 0; uma raiz só conta se 0 ≤ h ≤ altura, e as tampas testam-se como plano + disco.', en: 'Like the sphere: in the cylinder’s own frame (axis A = z) the ray in x² + y² = r² gives a t² + b t + c = 0; a root only counts when 0 ≤ h ≤ height, and the caps are tested as plane + disc.'},
+    'explain.cone': {pt: 'Como a esfera: no referencial do cone o raio em x² + y² = (k (h − z))², k = r / h, dá a t² + b t + c = 0; acima do vértice está o cone espelhado, por isso uma raiz só conta se 0 ≤ z ≤ h; a base é plano + disco.', en: 'Like the sphere: in the cone’s own frame the ray in x² + y² = (k (h − z))², k = r / h, gives a t² + b t + c = 0; above the apex lies the mirrored cone, so a root only counts when 0 ≤ z ≤ h; the base is plane + disc.'},
+    'explain.ellipsoid': {pt: 'Dividido pelos raios, o elipsoide é a esfera unitária: P′₀ = (P₀ − C) / raios e V′ = V / raios dão a equação da esfera, com o mesmo t.', en: 'Divided by its radii the ellipsoid is the unit sphere: P′₀ = (P₀ − C) / radii and V′ = V / radii give the sphere’s equation, with the same t.'},
+    'note.quadric.grazing': {pt: 'Raio rasante (Δ ≈ 0)', en: 'Grazing ray (Δ ≈ 0)'},
+    'note.quadric.cancellation': {pt: 'b² − 4ac sem cancelamento', en: 'b² − 4ac without cancellation'},
+    'note.quadric.beyond_height': {pt: 'Raiz fora da altura', en: 'Root beyond the height'},
+    'note.quadric.cap_missed_by_body': {pt: 'A tampa que só o corpo não veria', en: 'A cap that the body alone would miss'},
+    'note.quadric.a_zero': {pt: 'a = 0: a equação é linear', en: 'a = 0: the equation is linear'}
+  });
+
   var tr = D.tr;
 
   /* The solid from an object or a step: {kind, solid(X), body(X) or null, lo, hi}.

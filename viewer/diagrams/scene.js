@@ -7,6 +7,22 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'kind.scene.intersect': {pt: 'Interseção com a cena', en: 'Intersecting the scene'},
+    'kind.scene.intersect.shadow': {pt: 'Raio de sombra', en: 'Shadow ray'},
+    'kind.scene.closest': {pt: 'Interseção mais próxima (min_t)', en: 'Closest hit so far (min_t)'},
+    'explain.scene.intersect': {pt: 'FindIntersection: testa cada objeto e guarda o menor t (min\\_t) entre t_{min} e t_{max}.',
+                                en: 'FindIntersection: test every object and keep the smallest t (min\\_t) between t_{min} and t_{max}.'},
+    'explain.scene.intersect.shadow': {pt: 'Raio de sombra de P para a luz: qualquer objeto com t_{min} < t < t_{max} (a distância à luz) tapa a luz.',
+                                       en: 'Shadow ray from P toward the light: any object with t_{min} < t < t_{max} (the distance to the light) blocks it.'},
+    'explain.scene.closest': {pt: 'No ciclo de FindIntersection: o candidato só é aceite se t_{min} < t < min\\_t, e então min\\_t = t.',
+                              en: 'Inside FindIntersection’s loop: a candidate is accepted only when t_{min} < t < min\\_t, and then min\\_t = t.'},
+    'word.lit': {pt: 'iluminado', en: 'lit'},
+    'word.candidates': {pt: 'candidatos', en: 'candidates'},
+    'word.previous': {pt: 'anterior', en: 'previous'}
+  });
+
   var MAX_LABELLED = 12;
 
   /* The loop a step belongs to: its nearest scene.intersect ancestor (the parent, or

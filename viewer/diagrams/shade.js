@@ -5,6 +5,19 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'view.phong': {pt: 'No ponto P: N, E, L, R', en: 'At the hit P: N, E, L, R'},
+    'view.phong.note': {pt: 'plano de N e E; L, R projetados', en: 'plane of N and E; L, R projected'},
+    'kind.shade': {pt: 'Cor do ponto (GetColor)', en: 'Colour of the hit (GetColor)'},
+    'explain.shade': {pt: 'Iluminação local: ambiente mais, para cada luz que não está na sombra, difusa kd(N·L) e especular ks(R·E)ⁿ.',
+                      en: 'Local illumination: ambient plus, for each light not in shadow, diffuse kd(N·L) and specular ks(R·E)ⁿ.'},
+    'word.behind': {pt: 'luz atrás da superfície', en: 'light behind the surface'},
+    'word.blocker': {pt: 'tapada por', en: 'blocked by'},
+    'word.colour': {pt: 'cor', en: 'colour'},
+    'word.flipped': {pt: 'N foi invertida para o lado do raio', en: 'N was flipped to the ray’s side'}
+  });
+
   function lightOf(view, id) {
     var ls = (view.trace && view.trace.lights) || [];
     for (var i = 0; i < ls.length; i++) if (ls[i] && (ls[i].id === id || (ls[i].id === undefined && i === id))) return ls[i];

@@ -6,6 +6,26 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'view.offplane': {pt: 'O está a {d} do plano do desenho: d e r aparecem projetados', en: 'O lies {d} off the drawing plane: d and r are drawn projected'},
+    'view.quadratic': {pt: 'f(t) = a t² + b t + c', en: 'f(t) = a t² + b t + c'},
+    'view.offplane.slice': {pt: 'O está a {d} do plano do desenho: o círculo é o corte da esfera', en: 'O lies {d} off the drawing plane: the circle is the sphere’s slice'},
+    'view.offplane.nocut': {pt: 'O está a {d} do plano do desenho, mais que r = {r}: o plano não corta a esfera; o contorno tracejado é só a projeção', en: 'O lies {d} off the drawing plane, more than r = {r}: the plane does not cut the sphere; the dashed outline is only its projection'},
+    'view.geoPlane': {pt: 'Plano de P₀, V, O (medidas reais)', en: 'Plane of P₀, V, O (true lengths)'},
+    'kind.sphere.algebraic': {pt: 'Raio–esfera: método algébrico', en: 'Ray–sphere: algebraic method'},
+    'kind.sphere.geometric': {pt: 'Raio–esfera: método geométrico', en: 'Ray–sphere: geometric method'},
+    'explain.sphere.algebraic': {pt: 'Substituir P = P₀ + tV em |P − O|² − r² = 0 dá a t² + b t + c = 0; as raízes são as interseções.',
+                                 en: 'Substituting P = P₀ + tV into |P − O|² − r² = 0 gives a t² + b t + c = 0; its roots are the hits.'},
+    'explain.sphere.geometric': {pt: 'L vai de P₀ ao centro O; t_{ca} é a projeção de L em V, d a distância de O ao raio e t_{hc} metade da corda.',
+                                 en: 'L runs from P₀ to the centre O; t_{ca} is L projected on V, d the distance from O to the ray and t_{hc} half the chord.'},
+    'word.noroot': {pt: 'Δ < 0: sem raízes reais, o raio falha a esfera', en: 'Δ < 0: no real roots, the ray misses the sphere'},
+    'word.exit.tca': {pt: 't_{ca} < 0 e P₀ fora da esfera: a esfera está atrás, falha', en: 't_{ca} < 0 and P₀ outside: the sphere is behind, miss'},
+    'word.exit.d2': {pt: 'd² > r²: o raio passa ao lado, falha', en: 'd² > r²: the ray passes beside it, miss'},
+    'note.sphere.t_ca_negative_inside': {pt: 't_ca < 0 com a origem dentro da esfera', en: 't_ca < 0 with the origin inside the sphere'},
+    'note.sphere.cancellation': {pt: 'd² sem cancelamento', en: 'd² without cancellation'}
+  });
+
   function drawSphere(view, O, r, name, cls) {
     var g = S.g('rs-obj rs-obj-sphere ' + (cls || ''));
     if (!G.finite(O) || !(r > 0)) return g;

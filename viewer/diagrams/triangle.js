@@ -7,6 +7,21 @@
   'use strict';
   var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
 
+  /* The texts of this file's steps, beside their drawing and formula. */
+  RS.i18n.add({
+    'view.triangle.plane': {pt: 'No plano do triângulo', en: 'In the triangle’s plane'},
+    'kind.triangle.edges': {pt: 'Raio–triângulo: normais das arestas', en: 'Ray–triangle: edge normals'},
+    'kind.triangle.barycentric': {pt: 'Raio–triângulo: áreas baricêntricas', en: 'Ray–triangle: barycentric areas'},
+    'explain.triangle.edges': {pt: 'Primeiro o plano do triângulo dá P; depois, para cada aresta, o plano por P₀ e pela aresta (normal N₁): P está dentro se estiver do mesmo lado das três.',
+                               en: 'First the triangle’s plane gives P; then for each edge the plane through P₀ and that edge (normal N₁): P is inside when it is on the same side of all three.'},
+    'explain.triangle.barycentric': {pt: 'Primeiro o plano do triângulo dá P; depois as razões de áreas do slide, α = Área(T₁ T₂ P)/Área(T₁ T₂ T₃) e β = Área(T₁ P T₃)/Área(T₁ T₂ T₃), com P = T₁ + β(T₂ − T₁) + α(T₃ − T₁).',
+                                     en: 'First the triangle’s plane gives P; then the slide’s ratios of areas, α = Area(T₁ T₂ P)/Area(T₁ T₂ T₃) and β = Area(T₁ P T₃)/Area(T₁ T₂ T₃), with P = T₁ + β(T₂ − T₁) + α(T₃ − T₁).'},
+    'word.front': {pt: 'de frente', en: 'facing'},
+    'word.back': {pt: 'de costas', en: 'back-facing'},
+    'word.firstfail': {pt: 'o pseudo-código da aula pararia aqui', en: 'the lecture’s pseudo-code would stop here'},
+    'note.triangle.back_facing': {pt: 'Triângulo de costas para o raio', en: 'Triangle facing away from the ray'}
+  });
+
   function drawTriangle(view, T, name, cls) {
     var g = S.g('rs-obj rs-obj-triangle ' + (cls || ''));
     if (!T || T.length < 3 || !T.every(G.finite)) return g;
