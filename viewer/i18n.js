@@ -12,13 +12,13 @@
     'app.theme.light': {pt: 'Claro', en: 'Light'},
     'app.theme.dark': {pt: 'Escuro', en: 'Dark'},
     'app.empty.title': {pt: 'Nenhum traço aberto', en: 'No trace open'},
-    'app.empty.text': {pt: 'Abra um ficheiro de traço (.json) ou arraste-o para esta página. Um traço conta, passo a passo, o percurso do raio de um pixel:',
+    'app.empty.text': {pt: 'Abra um arquivo de traço (.json) ou arraste-o para esta página. Um traço conta, passo a passo, o percurso do raio de um pixel:',
                        en: 'Open a trace file (.json) or drop it on this page. A trace tells, step by step, the journey of one pixel’s ray:'},
-    'app.drop': {pt: 'Largue o traço aqui', en: 'Drop the trace here'},
+    'app.drop': {pt: 'Solte o traço aqui', en: 'Drop the trace here'},
     'app.error': {pt: 'Não foi possível abrir', en: 'Could not open'},
     'app.truncated': {pt: 'Traço truncado: só os primeiros passos foram gravados (max_steps).', en: 'Truncated trace: only the first steps were recorded (max_steps).'},
     'app.pixel': {pt: 'pixel', en: 'pixel'},
-    'app.file': {pt: 'ficheiro', en: 'file'},
+    'app.file': {pt: 'arquivo', en: 'file'},
     'app.embedded': {pt: 'traço incluído', en: 'embedded trace'},
     /* view */
     'view.ray': {pt: 'Plano do raio', en: 'Ray plane'},
@@ -31,7 +31,7 @@
     'view.camera': {pt: 'Plano da câmera', en: 'Camera plane'},
     'view.caption.test': {pt: 'Plano do raio e do centro (P₀, V, O): o corte é o círculo máximo · arrastar: mover · roda: ampliar',
                           en: 'Plane of the ray and the centre (P₀, V, O): the section is the great circle · drag: pan · wheel: zoom'},
-    'view.reset': {pt: 'Repor vista', en: 'Reset view'},
+    'view.reset': {pt: 'Redefinir vista', en: 'Reset view'},
     'view.svg': {pt: 'Exportar SVG', en: 'Export SVG'},
     'view.png': {pt: 'Exportar PNG', en: 'Export PNG'},
     'view.caption.ray': {pt: 'Plano por P₀ com V e right, visto de cima · arrastar: mover · roda: ampliar',
@@ -82,8 +82,8 @@
     'res.miss': {pt: 'falha', en: 'miss'},
     'res.inside': {pt: 'dentro', en: 'inside'},
     'res.outside': {pt: 'fora', en: 'outside'},
-    'res.accepted': {pt: 'aceite: min_t = t', en: 'accepted: min_t = t'},
-    'reason.hit': {pt: 't_{min} < t < min\\_t: aceite, min\\_t passa a t', en: 't_{min} < t < min\\_t: accepted, min\\_t becomes t'},
+    'res.accepted': {pt: 'aceito: min_t = t', en: 'accepted: min_t = t'},
+    'reason.hit': {pt: 't_{min} < t < min\\_t: aceito, min\\_t passa a t', en: 't_{min} < t < min\\_t: accepted, min\\_t becomes t'},
     'reason.miss': {pt: 'sem interseção: min\\_t fica', en: 'no intersection: min\\_t stays'},
     'reason.behind': {pt: 't < 0: atrás do olho (da origem do raio), rejeitado', en: 't < 0: behind the eye (the ray’s origin), rejected'},
     'reason.self_hit': {pt: '0 ≤ t ≤ t_{min} = ε: na própria origem (auto-interseção), rejeitado', en: '0 ≤ t ≤ t_{min} = ε: at the origin itself (a self-hit), rejected'},
@@ -132,7 +132,7 @@
     'word.cellsize': {pt: 'tamanho da célula', en: 'cell size'},
     'word.prims': {pt: 'primitivas', en: 'prims'},
     'word.tested': {pt: 'testadas', en: 'tested'},
-    'word.skipped.mailbox': {pt: 'saltadas (caixa de correio)', en: 'skipped (mailbox)'},
+    'word.skipped.mailbox': {pt: 'puladas (caixa de correio)', en: 'skipped (mailbox)'},
     'word.closestprim': {pt: 'primitiva mais próxima', en: 'closest prim'},
     'word.walk.stop.why': {pt: 'parar: qualquer interseção mais próxima estaria numa célula já procurada', en: 'stop: any nearer hit would lie in a cell already searched'},
     'word.bsp.near': {pt: 'só o próximo', en: 'near only'},
@@ -150,11 +150,11 @@
   /* What each field means (tooltips of the values table). */
   var F = {
     i: ['coluna do pixel', 'pixel column'], j: ['linha do pixel (de cima)', 'pixel row (from the top)'],
-    x: ['posição horizontal da amostra, i + 0.5', 'horizontal sample position, i + 0.5'],
-    y: ['posição vertical da amostra, j + 0.5', 'vertical sample position, j + 0.5'],
+    x: ['posição horizontal da amostra, i + 0,5', 'horizontal sample position, i + 0.5'],
+    y: ['posição vertical da amostra, j + 0,5', 'vertical sample position, j + 0.5'],
     W: ['largura da imagem', 'image width'], H: ['altura da imagem', 'image height'],
     P0: ['origem do raio (o olho no raio primário)', 'ray origin (the eye for the primary ray)'],
-    towards: ['direção para onde a câmara olha', 'the direction the camera looks'],
+    towards: ['direção para onde a câmera olha', 'the direction the camera looks'],
     up: ['vetor up da cena', 'the scene’s up vector'], right: ['towards × up, normalizado', 'towards × up, normalised'],
     up_prime: ['up′ = right × towards', 'up′ = right × towards'],
     d: ['distância ao plano de visão / termo d do plano', 'distance to the view plane / the plane’s d'],
@@ -165,7 +165,7 @@
     P: ['ponto: o pixel, ou a interseção', 'point: the pixel, or the hit'],
     V: ['direção do raio (unitária)', 'ray direction (unit)'],
     purpose: ['raio primário ou de sombra', 'primary or shadow ray'], accel: ['estrutura de aceleração', 'acceleration structure'],
-    t_min: ['menor t aceite (ε)', 'smallest accepted t (ε)'], t_max: ['maior t aceite', 'largest accepted t'],
+    t_min: ['menor t aceito (ε)', 'smallest accepted t (ε)'], t_max: ['maior t aceito', 'largest accepted t'],
     object: ['id do objeto', 'object id'], prim: ['id da primitiva', 'primitive id'],
     t: ['parâmetro ao longo do raio: P = P₀ + tV', 'parameter along the ray: P = P₀ + tV'],
     O: ['centro da esfera', 'sphere centre'], r: ['raio da esfera', 'sphere radius'],
@@ -182,7 +182,7 @@
     N1: ['N₁ = V₂ × V₁ normalizado', 'N₁ = V₂ × V₁ normalised'], dot: ['(P − P₀)·N₁', '(P − P₀)·N₁'],
     area: ['área do triângulo', 'triangle area'], area_alpha: ['Área(T₁ T₂ P) com sinal', 'signed Area(T₁ T₂ P)'],
     area_beta: ['Área(T₁ P T₃) com sinal', 'signed Area(T₁ P T₃)'], alpha: ['α = Área(T₁ T₂ P) / Área, o peso de T₃', 'α = Area(T₁ T₂ P) / Area, the weight of T₃'], beta: ['β = Área(T₁ P T₃) / Área, o peso de T₂', 'β = Area(T₁ P T₃) / Area, the weight of T₂'], gamma: ['γ = 1 − α − β', 'γ = 1 − α − β'],
-    accepted: ['candidato aceite', 'candidate accepted'], reason: ['porquê', 'why'], min_t: ['o menor t até agora', 'the smallest t so far'],
+    accepted: ['candidato aceito', 'candidate accepted'], reason: ['porquê', 'why'], min_t: ['o menor t até agora', 'the smallest t so far'],
     E: ['direção para o olho, −V', 'direction to the eye, −V'], flipped: ['N invertida', 'N flipped'], material: ['material', 'material'],
     kd: ['cor difusa', 'diffuse colour'], ks: ['cor especular', 'specular colour'], n: ['expoente especular', 'specular exponent'],
     ambient: ['I_A · kd', 'I_A · kd'], light: ['id da luz', 'light id'], NdotL: ['N·L', 'N·L'],
@@ -219,7 +219,7 @@
     B: ['fim da aresta (2D)', 'edge end (2D)'],
     crossed: ['a semirreta cruza a aresta', 'the half-line crosses the edge'],
     parity: ['paridade até aqui (ímpar = true)', 'parity so far (odd = true)'],
-    volume: ['tipo de volume envolvente', 'kind of bounding volume'],
+    volume: ['tipo de volume limítrofe', 'kind of bounding volume'],
     bv_t: ['t de entrada no volume', 't where the ray enters the volume'],
     order: ['objetos por ordem de bv_t', 'objects in bv_t order'],
     decision: ['break ou procurar', 'break or search'],
@@ -241,7 +241,7 @@
     tDelta: ['t entre dois planos de células por eixo', 't between two cell boundaries per axis'],
     next_axis: ['eixo do menor tMax: o da célula seguinte', 'axis of the smallest tMax: the next cell’s'],
     tested: ['primitivas testadas nesta célula', 'primitives tested in this cell'],
-    skipped: ['saltadas pela caixa de correio (já testadas)', 'skipped by the mailbox (already tested)'],
+    skipped: ['puladas pela caixa de correio (já testadas)', 'skipped by the mailbox (already tested)'],
     closest: ['a primitiva mais próxima até agora', 'the closest primitive so far'],
     hit_in_cell: ['a interseção mais próxima está já decidida aqui', 'the closest hit is settled here'],
     exit_face: ['a face por onde o raio sai da folha', 'the face the ray leaves the leaf by'],
@@ -249,8 +249,8 @@
     via_face: ['a face da folha anterior', 'the previous leaf’s face'],
     lattice: ['ponto da rede mais fina', 'point of the finest lattice'],
     lattice_size: ['passos da rede por eixo (2^profundidade máxima)', 'lattice steps per axis (2^max depth)'],
-    ancestor: ['o antepassado comum', 'the common ancestor'],
-    ancestor_depth: ['profundidade do antepassado', 'depth of the ancestor'],
+    ancestor: ['o ancestral comum', 'the common ancestor'],
+    ancestor_depth: ['profundidade do ancestral', 'depth of the ancestor'],
     up: ['níveis subidos', 'levels climbed'],
     down: ['níveis descidos', 'levels descended'],
     dist: ['t do plano do nó: −(P₀·N + d) / (V·N)', 't of the node’s plane: −(P₀·N + d) / (V·N)'],
@@ -262,7 +262,7 @@
     P0dotN_plus_d: ['P₀·N + d: o lado da origem', 'P₀·N + d: the side of the origin'],
     child: ['o filho onde está P', 'the child holding P'],
     octant: ['octante de P: x + 2y + 4z', 'octant of P: x + 2y + 4z'],
-    grid_min: ['canto mínimo da grelha', 'the grid’s minimum corner'],
+    grid_min: ['canto mínimo do grid', 'the grid’s minimum corner'],
     rays: ['raios lançados (primário e sombras)', 'rays cast (primary and shadows)'],
     primitive_tests: ['testes de primitivas', 'primitive tests'],
     node_visits: ['nós ou células visitados', 'nodes or cells visited'],
@@ -280,6 +280,12 @@
   function field(name, lang) {
     var e = F[name];
     return e ? e[lang === 'pt' ? 0 : 1] : '';
+  }
+  /* Every field's tooltip as {name: {pt, en}}, a copy (for the same tests). */
+  function fields() {
+    var out = {};
+    Object.keys(F).forEach(function (name) { out[name] = {pt: F[name][0], en: F[name][1]}; });
+    return out;
   }
   function has(key) { return Object.prototype.hasOwnProperty.call(L, key); }
   /* Every key with its {pt, en}, as a copy (for the tests that check both languages). */
@@ -313,5 +319,5 @@
     return has('explain.' + k) ? t('explain.' + k, lang) : t('explain.unknown', lang);
   }
 
-  RS.i18n = {t: t, field: field, has: has, add: add, table: table, pick: pick, kindTitle: kindTitle, kindExplain: kindExplain, langs: ['pt', 'en']};
+  RS.i18n = {t: t, field: field, has: has, add: add, table: table, fields: fields, pick: pick, kindTitle: kindTitle, kindExplain: kindExplain, langs: ['pt', 'en']};
 })(window.RS = window.RS || {});

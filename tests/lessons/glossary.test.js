@@ -4,36 +4,9 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert');
-const fs = require('fs');
-const path = require('path');
 const { fillLesson } = require('../../lessons/placeholders.js');
-const { root, lessons, strings } = require('./lesson_util.js');
-
-const glossary = JSON.parse(fs.readFileSync(path.join(root, 'lessons', 'glossary.json'), 'utf8'));
-
-/* The glossary's words to avoid as [{re, term, word}]. */
-function avoidList() {
-  const out = [];
-  const esc = (s) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
-  for (const t of glossary.terms) {
-    for (const w of t.avoid || []) out.push({ re: new RegExp(`(?<![\\p{L}-])${esc(w)}(?![\\p{L}-])`, 'iu'), term: t.pt, word: w });
-    for (const p of t.avoid_patterns || []) out.push({ re: new RegExp(p, 'iu'), term: t.pt, word: p });
-  }
-  return out;
-}
-
-/* What in one Portuguese string goes against the glossary, as messages. */
-function glossaryProblems(text) {
-  const bad = [];
-  for (const a of avoidList()) {
-    const m = a.re.exec(text);
-    if (m) bad.push(`"${m[0]}": the lecture says "${a.term}"`);
-  }
-  // A decimal point reads as a thousands separator in Portuguese ("2.253 testes").
-  for (const m of text.matchAll(/(?<![\p{L}\p{N}_.-])\d+\.\d+(?![\p{L}_])/gu)) bad.push(`"${m[0]}": Portuguese writes a decimal comma`);
-  return bad;
-}
-module.exports = { glossaryProblems };
+const { lessons, strings } = require('./lesson_util.js');
+const { glossary, glossaryProblems } = require('./glossary.js');
 
 test('the glossary lists each term with what to avoid', () => {
   assert.ok(glossary.terms.length >= 20);
@@ -60,13 +33,15 @@ test('the checker finds the European forms the issue names', () => {
   for (const s of ['a grelha uniforme', 'os volumes envolventes', 'o lado afastado', 'a travessia', 'os primitivos',
     'os berlindes', 'o ficheiro', 'partilham vértices', 'até ao ecrã', 'o troço', 'à volta do toro', 'o antepassado',
     'logo a seguir a ela', 'aceite se', 'rejeitá-lo-ia', 'estender-se-ia', 'ver-se-ia', 'nessa altura', 'auto-interseta',
-    'intersetar', 'os pixéis', 'pára', 'em todo o lado', '2.253 testes', 't = 5.977']) {
+    'intersetar', 'os pixéis', 'pára', 'em todo o lado', '2.253 testes', 't = 5.977', 'a câmara', 'Repor vista',
+    'Largue o traço aqui', 'saltadas pela caixa de correio']) {
     assert.ok(found(s) > 0, s);
   }
   for (const s of ['o grid uniforme', 'volumes limítrofes', 'o lado distante', 'o caminhamento', 'as primitivas',
     'bolinhas de gude', 'o arquivo', 'compartilham', 'até a tela', 'o trecho', 'ao redor do toro', 'o ancestral',
     'logo depois dela', 'aceito se', 'o rejeitaria', 'nesse momento', 'autointersecta', 'pixels', 'para na', 'em toda parte',
-    '2,253 testes', 'make_mesh.js', 'scaling.md', 'P0', 'para o olho']) {
+    '2,253 testes', 'make_mesh.js', 'scaling.md', 'P0', 'para o olho', 'a câmera', 'Redefinir vista',
+    'Solte o traço aqui', 'puladas pela caixa de correio']) {
     assert.deepStrictEqual(glossaryProblems(s), [], s);
   }
 });

@@ -153,7 +153,7 @@ test('grid in the top view, in Portuguese and in the dark theme', async () => {
   const r = await go(page, i);
   assert.equal(r.placeholder, false);
   assert.equal(r.error, null);
-  assert.equal(await page.textContent('.rs-step-title'), 'Grelha uniforme: uma c\u00e9lula');
+  assert.equal(await page.textContent('.rs-step-title'), 'Grid uniforme: uma c\u00e9lula');
   assert.equal(await page.locator('svg.rs-diagram .rs-step > .rs-grid-walk > .rs-grid-cell').count(), walkSoFar(trace, i, ['grid.cell']).length);
   assert.match(await page.textContent('svg.rs-diagram .rs-grid-card .rs-inset-title'), /C\u00e9lulas percorridas/);
   /* The dark theme restyles the same drawing. */

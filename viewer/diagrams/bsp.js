@@ -16,7 +16,7 @@
 
   /* The texts of this file's steps, beside their drawing and formula. */
   RS.i18n.add({
-    'kind.bsp.node': {pt: 'Árvore BSP: RayTreeIntersect', en: 'BSP tree: RayTreeIntersect'},
+    'kind.bsp.node': {pt: 'BSP tree: RayTreeIntersect', en: 'BSP tree: RayTreeIntersect'},
     'explain.bsp.node': {pt: 'RayTreeIntersect(raio, nó, min, max): dist é o t do plano do nó; o filho próximo tem a origem. Se dist > max ou dist < 0 só o próximo; se dist < min só o distante; senão o próximo em [min, dist] e depois o distante em [dist, max].', en: 'RayTreeIntersect(ray, node, min, max): dist is the t of the node’s plane; the near child holds the origin. If dist > max or dist < 0 only the near one; if dist < min only the far one; else the near one over [min, dist], then the far one over [dist, max].'},
     'view.bsp.miss': {pt: 'o raio falha a célula da raiz: só os planos são testados', en: 'the ray misses the root cell: only the planes are tested'},
     'view.bsp.path': {pt: 'Recursão: da raiz a este nó', en: 'Recursion: from the root to this node'},

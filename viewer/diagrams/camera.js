@@ -7,7 +7,7 @@
 
   /* The texts of this file's steps, beside their drawing and formula. */
   RS.i18n.add({
-    'view.cameraDetail': {pt: 'A câmara de perto', en: 'The camera, close up'},
+    'view.cameraDetail': {pt: 'A câmera de perto', en: 'The camera, close up'},
     'view.image': {pt: 'Imagem', en: 'Image'},
     'kind.camera.ray': {pt: 'Raio através do pixel', en: 'Ray through the pixel'},
     'explain.camera.ray': {pt: 'ConstructRayThroughPixel: P₁ e P₂ são as pontas da linha do pixel no plano de visão, P é o centro do pixel e V a direção unitária de P₀ para P.',

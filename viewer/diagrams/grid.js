@@ -16,23 +16,23 @@
 
   /* The texts of this file's steps, beside their drawing and formula. */
   RS.i18n.add({
-    'kind.grid.setup': {pt: 'Grelha uniforme: a entrada do raio', en: 'Uniform grid: where the ray enters'},
-    'kind.grid.cell': {pt: 'Grelha uniforme: uma célula', en: 'Uniform grid: one cell'},
-    'explain.grid.setup': {pt: 'O raio entra na caixa da grelha em t_{entry}, no ponto P; a célula de entrada é floor((P − min) / tamanho da célula). Por eixo, tMax é o t do primeiro plano de células a cruzar e tDelta o t entre dois planos.', en: 'The ray enters the grid’s box at t_{entry}, at P; the entry cell is floor((P − min) / cell size). Per axis, tMax is the t of the first cell boundary to cross and tDelta the t between two boundaries.'},
+    'kind.grid.setup': {pt: 'Grid uniforme: a entrada do raio', en: 'Uniform grid: where the ray enters'},
+    'kind.grid.cell': {pt: 'Grid uniforme: uma célula', en: 'Uniform grid: one cell'},
+    'explain.grid.setup': {pt: 'O raio entra na caixa do grid em t_{entry}, no ponto P; a célula de entrada é floor((P − min) / tamanho da célula). Por eixo, tMax é o t do primeiro plano de células a cruzar e tDelta o t entre dois planos.', en: 'The ray enters the grid’s box at t_{entry}, at P; the entry cell is floor((P − min) / cell size). Per axis, tMax is the t of the first cell boundary to cross and tDelta the t between two boundaries.'},
     'explain.grid.cell': {pt: 'Percurso 3D-DDA: testa as primitivas da célula (a caixa de correio salta as já testadas); a próxima célula é a do eixo com o menor tMax. Para quando t_{exit} ≥ min\\_t: uma interseção só conta dentro da célula atual.', en: '3D-DDA walk: test the cell’s primitives (the mailbox skips those already tested); the next cell is along the axis with the smallest tMax. Stop once t_{exit} ≥ min\\_t: a hit counts only inside the current cell.'},
     'view.grid.walk': {pt: 'Células percorridas, por ordem', en: 'Cells walked, in order'},
-    'view.grid.setup': {pt: 'A grelha', en: 'The grid'},
-    'view.grid.miss': {pt: 'o raio falha a caixa da grelha: só os planos são testados', en: 'the ray misses the grid’s box: only the planes are tested'},
-    'word.grid': {pt: 'grelha', en: 'grid'},
+    'view.grid.setup': {pt: 'O grid', en: 'The grid'},
+    'view.grid.miss': {pt: 'o raio falha a caixa do grid: só os planos são testados', en: 'the ray misses the grid’s box: only the planes are tested'},
+    'word.grid': {pt: 'grid', en: 'grid'},
     'word.resolution': {pt: 'resolução', en: 'resolution'},
     'word.entrycell': {pt: 'célula de entrada', en: 'entry cell'},
-    'word.grid.miss': {pt: 'O raio falha a caixa da grelha: nenhuma célula é percorrida', en: 'The ray misses the grid’s box: no cell is walked'},
+    'word.grid.miss': {pt: 'O raio falha a caixa do grid: nenhuma célula é percorrida', en: 'The ray misses the grid’s box: no cell is walked'},
     'word.nextaxis': {pt: 'eixo seguinte', en: 'next axis'},
-    'word.grid.edge': {pt: 'a célula seguinte estaria fora da grelha', en: 'the next cell would lie outside the grid'},
+    'word.grid.edge': {pt: 'a célula seguinte estaria fora do grid', en: 'the next cell would lie outside the grid'},
     'word.walk.next': {pt: 'seguinte', en: 'next'},
     'word.walk.stop': {pt: 'parar', en: 'stop'},
-    'word.walk.leave': {pt: 'sai da grelha', en: 'leaves'},
-    'word.walk.leave.why': {pt: 'A célula seguinte está fora da grelha: o percurso acaba', en: 'The next cell lies outside the grid: the walk ends'},
+    'word.walk.leave': {pt: 'sai do grid', en: 'leaves'},
+    'word.walk.leave.why': {pt: 'A célula seguinte está fora do grid: o percurso acaba', en: 'The next cell lies outside the grid: the walk ends'},
     'word.walk.next.why': {pt: 'continuar na célula seguinte, ao longo de', en: 'go on to the next cell, along'}
   });
 

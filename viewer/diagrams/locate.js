@@ -15,11 +15,11 @@
   RS.i18n.add({
     'kind.bsp.locate': {pt: 'Localizar um ponto: nó da BSP', en: 'Locating a point: BSP node'},
     'kind.octree.locate': {pt: 'Localizar um ponto: célula do octree', en: 'Locating a point: octree cell'},
-    'kind.grid.locate': {pt: 'Localizar um ponto: célula da grelha', en: 'Locating a point: grid cell'},
+    'kind.grid.locate': {pt: 'Localizar um ponto: célula do grid', en: 'Locating a point: grid cell'},
     'explain.bsp.locate': {pt: 'Descer a árvore: o sinal de P·N + d diz de que lado do plano está P, e esse filho é o seguinte, até a uma folha.', en: 'Going down the tree: the sign of P·N + d says which side of the plane P lies on, and that child is next, down to a leaf.'},
     'explain.octree.locate': {pt: 'Descer o octree: em cada célula o octante de P (x + 2y + 4z, dos bits do ponto da rede) é o filho seguinte, até a uma folha.', en: 'Going down the octree: in each cell the octant of P (x + 2y + 4z, from the lattice point’s bits) is the next child, down to a leaf.'},
-    'explain.grid.locate': {pt: 'Numa grelha uniforme a célula de P calcula-se de uma vez: floor((P − min) / tamanho da célula) em cada eixo.', en: 'In a uniform grid the cell of P is computed at once: floor((P − min) / cell size) on each axis.'},
-    'view.locate.path': {pt: 'Descida até à célula de P', en: 'Descent to the cell of P'},
+    'explain.grid.locate': {pt: 'Em um grid uniforme a célula de P se calcula de uma vez: floor((P − min) / tamanho da célula) em cada eixo.', en: 'In a uniform grid the cell of P is computed at once: floor((P − min) / cell size) on each axis.'},
+    'view.locate.path': {pt: 'Descida até a célula de P', en: 'Descent to the cell of P'},
     'word.locate.final': {pt: 'célula de P; primitivas:', en: 'the cell of P; primitives:'},
     'word.locate.onplane': {pt: 'P está no plano: as duas células contêm P, fica a negativa', en: 'P lies on the plane: both cells hold P, the negative one is taken'},
     'word.child': {pt: 'filho', en: 'child'}

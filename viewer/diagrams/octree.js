@@ -13,7 +13,7 @@
   /* The texts of this file's steps, beside their drawing and formula. */
   RS.i18n.add({
     'kind.octree.cell': {pt: 'Octree: uma folha', en: 'Octree: one leaf'},
-    'explain.octree.cell': {pt: 'Células adaptativas: o raio atravessa a folha em [t_{entry}, t_{exit}] e sai pela face do primeiro cruzamento; a folha vizinha é encontrada subindo até ao antepassado comum e descendo pelo ponto da rede logo a seguir à face.', en: 'Adaptive cells: the ray crosses the leaf over [t_{entry}, t_{exit}] and leaves through the face it crosses first; the neighbouring leaf is found by climbing to the common ancestor and descending by the lattice point just past that face.'},
+    'explain.octree.cell': {pt: 'Células adaptativas: o raio atravessa a folha em [t_{entry}, t_{exit}] e sai pela face do primeiro cruzamento; a folha vizinha é encontrada subindo até o ancestral comum e descendo pelo ponto da rede logo depois da face.', en: 'Adaptive cells: the ray crosses the leaf over [t_{entry}, t_{exit}] and leaves through the face it crosses first; the neighbouring leaf is found by climbing to the common ancestor and descending by the lattice point just past that face.'},
     'view.octree.walk': {pt: 'Folhas percorridas, por ordem', en: 'Leaves walked, in order'},
     'view.octree.miss': {pt: 'o raio falha a célula da raiz: só os planos são testados', en: 'the ray misses the root cell: only the planes are tested'},
     'word.exit': {pt: 'saída', en: 'exit'},
@@ -21,7 +21,7 @@
     'word.found': {pt: 'encontrada', en: 'found'},
     'word.found.neighbour': {pt: 'vizinha pela face', en: 'neighbour via face'},
     'word.found.entry': {pt: 'pelo ponto de entrada', en: 'from the entry point'},
-    'word.ancestor': {pt: 'antepassado', en: 'ancestor'},
+    'word.ancestor': {pt: 'ancestral', en: 'ancestor'},
     'word.up': {pt: 'sobe', en: 'up'},
     'word.down': {pt: 'desce', en: 'down'},
     'word.octree.miss': {pt: 'O raio falha a célula da raiz: nenhuma folha é percorrida', en: 'The ray misses the root cell: no leaf is walked'},

@@ -16,7 +16,7 @@
                                 en: 'FindIntersection: test every object and keep the smallest t (min\\_t) between t_{min} and t_{max}.'},
     'explain.scene.intersect.shadow': {pt: 'Raio de sombra de P para a luz: qualquer objeto com t_{min} < t < t_{max} (a distância à luz) tapa a luz.',
                                        en: 'Shadow ray from P toward the light: any object with t_{min} < t < t_{max} (the distance to the light) blocks it.'},
-    'explain.scene.closest': {pt: 'No ciclo de FindIntersection: o candidato só é aceite se t_{min} < t < min\\_t, e então min\\_t = t.',
+    'explain.scene.closest': {pt: 'No ciclo de FindIntersection: o candidato só é aceito se t_{min} < t < min\\_t, e então min\\_t = t.',
                               en: 'Inside FindIntersection’s loop: a candidate is accepted only when t_{min} < t < min\\_t, and then min\\_t = t.'},
     'word.lit': {pt: 'iluminado', en: 'lit'},
     'word.candidates': {pt: 'candidatos', en: 'candidates'},
