@@ -1,4 +1,6 @@
-/* i18n.js: every label of the viewer in Portuguese (the lecture's language) and English.
+/* i18n.js: the viewer's shared labels in Portuguese (the lecture's language) and English.
+ * Each step kind's own texts (its 'kind.X' title, 'explain.X' paragraph, pitfall notes and
+ * the words only its drawing uses) live in its diagram file, added with RS.i18n.add.
  * RS.i18n.t(key, lang) returns the label, or the key itself when there is none. */
 (function (RS) {
   'use strict';
@@ -72,9 +74,8 @@
     'panel.summary': {pt: 'Resumo do traço', en: 'Trace summary'},
     'panel.expand': {pt: 'expandir', en: 'expand'},
     'panel.collapse': {pt: 'recolher', en: 'collapse'},
-    /* kinds */
+    /* a kind no diagram file knows */
     'kind.unknown': {pt: 'Passo de tipo desconhecido', en: 'Step of an unknown kind'},
-    /* one-line explanations */
     'explain.unknown': {pt: 'Este visualizador ainda não conhece este tipo de passo; os valores estão todos na tabela.',
                         en: 'This viewer does not know this kind of step yet; all its values are in the table.'},
     /* results and words */
@@ -100,10 +101,10 @@
     'word.edge': {pt: 'aresta', en: 'edge'},
     'word.steps': {pt: 'passos', en: 'steps'},
     'word.parallel': {pt: 'V·N = 0: raio paralelo ao plano', en: 'V·N = 0: the ray is parallel to the plane'},
-    /* notes (pitfalls) */
+    /* notes (pitfalls) of any ray */
     'note.ray.self_hit': {pt: 'Auto-interseção (t ≈ 0)', en: 'Self-intersection (t ≈ 0)'},
     'note.ray.not_unit': {pt: 'V não é unitário', en: 'V is not a unit vector'},
-    /* the other primitives and the accelerators */
+    /* words several primitives and accelerators share */
     'part.body': {pt: 'corpo', en: 'body'},
     'part.base': {pt: 'base', en: 'base'},
     'part.top': {pt: 'topo', en: 'top'},
