@@ -24,7 +24,8 @@
   Player.prototype.hashLesson = function () { return this._parseHash().lesson || null; };
   Player.prototype._setHash = function (step, lessonIndex) {
     var l = typeof lessonIndex === 'number' ? this.lessons[lessonIndex] : (typeof this.meta.lessonIndex === 'number' ? this.lessons[this.meta.lessonIndex] : null);
-    var hash = '#step=' + step + (l && l.lesson && this.lessons.length > 1 ? '&lesson=' + encodeURIComponent(l.lesson) + (l.file ? '&file=' + encodeURIComponent(l.file) : '') : '');
+    var hash = '#step=' + step + (l && l.lesson && this.lessons.length > 1 ? '&lesson=' + encodeURIComponent(l.lesson) + (l.file ? '&file=' + encodeURIComponent(l.file) : '') : '') +
+      (this._hashMore ? this._hashMore() : '');   /* &mode=quiz (quiz.js) */
     if (window.location.hash === hash) return;
     this._hashSelf = hash;
     try { window.history.replaceState(null, '', hash); }
