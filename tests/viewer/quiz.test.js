@@ -206,3 +206,23 @@ test('every kind of question is asked through the page on some lesson trace', as
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a standalone --html page asks too; the tree is hidden while asking; the toggle turns the quiz off', async () => {
+  const {trace} = load('03-sphere-algebraic.centre.json');
+  const url = H.standalone(trace, path.join(H.tmpDir('quiz-html'), 'page.html'));
+  const {page, errors, context} = await H.newPage(browser);
+  await page.goto(url + '#step=0&mode=quiz');
+  const s = await forwardToQuestion(page);
+  assert.equal(s.asking.step, firstAsked(trace).k);
+  assert.equal(await page.$eval('.rs-tree-inner', (e) => getComputedStyle(e).visibility), 'hidden');
+  await page.click('.rs-quiz-toggle');
+  assert.equal(await page.getAttribute('.rs-quiz-toggle', 'aria-pressed'), 'false');
+  assert.doesNotMatch((await state(page)).hash, /mode=quiz/);
+  assert.equal(await page.$eval('.rs-tree-inner', (e) => getComputedStyle(e).visibility), 'visible');
+  const at = await H.currentStep(page);
+  await page.keyboard.press('ArrowRight');
+  assert.equal(await H.currentStep(page), at + 1, 'quiz off: → steps onto the step');
+  assert.equal((await state(page)).shown, false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
