@@ -215,6 +215,11 @@ test('a standalone --html page asks too; the tree is hidden while asking; the to
   const s = await forwardToQuestion(page);
   assert.equal(s.asking.step, firstAsked(trace).k);
   assert.equal(await page.$eval('.rs-tree-inner', (e) => getComputedStyle(e).visibility), 'hidden');
+  /* In English the same question, in English. */
+  await page.click('[data-lang="en"]');
+  assert.equal(await page.textContent('.rs-quiz-prompt'), Q.questionsFor(trace, s.asking.step)[0].prompt.en);
+  assert.equal(await page.textContent('.rs-quiz-toggle'), 'Quiz');
+  assert.equal(await H.currentStep(page), s.step, 'still before the step');
   await page.click('.rs-quiz-toggle');
   assert.equal(await page.getAttribute('.rs-quiz-toggle', 'aria-pressed'), 'false');
   assert.doesNotMatch((await state(page)).hash, /mode=quiz/);
