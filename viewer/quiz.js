@@ -68,7 +68,10 @@
   var baseGo = Player.prototype.go;
   Player.prototype.go = function (n, opt) {
     var qz = this._quiz;
-    if (!qz || !qz.on || !this.ix || this.ix.n === 0 || (opt && opt.replace)) { if (qz) this._quizHide(); return baseGo.call(this, n, opt); }
+    if (!qz || !qz.on || !this.ix || this.ix.n === 0 || (opt && opt.replace)) {
+      if (qz) this._quizHide();
+      return baseGo.call(this, n, opt);
+    }
     var k = Math.max(0, Math.min(this.ix.n - 1, Math.floor(Number(n) || 0)));
     if (opt && opt.quizReveal) return baseGo.call(this, k, opt);
     if (k > this.index) {
@@ -92,6 +95,7 @@
     var qz = this._quiz;
     if (!qz) return;
     qz.asking = null;
+    qz.feedback = null;
     qz.box.hidden = true;
     this.root.classList.remove('rs-quiz-asking');
   };
@@ -106,9 +110,11 @@
     var self = this, qz = this._quiz, lang = this.lang;
     var q = this._quizPending(m)[0];
     qz.asking = q;
+    qz.feedback = null;
     this.root.classList.add('rs-quiz-asking');
     var box = this._quizClear();
-    box.appendChild(h('h3', {'class': 'rs-quiz-head', text: this._qt('head') + ' · ' + this._qt('step') + ' ' + (m + 1) + ' (' + q.kind + ')'}));
+    box.appendChild(h('h3', {'class': 'rs-quiz-head',
+                             text: this._qt('head') + ' · ' + this._qt('step') + ' ' + (m + 1) + ' (' + q.kind + ')'}));
     box.appendChild(h('p', {'class': 'rs-quiz-prompt', id: 'rs-quiz-prompt', text: q.prompt[lang]}));
     var first;
     if (q.type === 'choice') {
@@ -140,7 +146,7 @@
   }
 
   Player.prototype._quizAnswer = function (given) {
-    var self = this, qz = this._quiz, q = qz.asking, lang = this.lang;
+    var qz = this._quiz, q = qz.asking;
     if (!q) return;
     var ok = Q.check(q, given);
     qz.rec.results[q.key] = {ok: ok, kind: q.kind};
@@ -150,14 +156,21 @@
     if (!more) baseGo.call(this, m, {quizReveal: true});
     qz.asking = null;
     this.root.classList.remove('rs-quiz-asking');
+    this._quizFeedback(q, ok);
+  };
+
+  /* Right or wrong, the explanation, and the way on: the step's next question, the next
+   * step, or (the trace's last question) the summary. */
+  Player.prototype._quizFeedback = function (q, ok) {
+    var self = this, lang = this.lang, m = q.step, more = this._quizPending(m).length > 0;
+    this._quiz.feedback = {q: q, ok: ok};
     var box = this._quizClear();
     box.appendChild(h('h3', {'class': 'rs-quiz-head', text: this._qt('head') + ' · ' + this._qt('step') + ' ' + (m + 1)}));
     box.appendChild(h('p', {'class': 'rs-quiz-prompt', text: q.prompt[lang]}));
     box.appendChild(h('p', {'class': 'rs-quiz-verdict ' + (ok ? 'rs-quiz-right' : 'rs-quiz-wrong'), role: 'status',
                             text: ok ? this._qt('ok') : this._qt('wrong') + ' ' + answerText(q, lang)}));
     box.appendChild(h('p', {'class': 'rs-quiz-explain', text: q.explain[lang]}));
-    var last = !more && this._quizNext(m) < 0;
-    if (last) { this._quizSummary(box); return; }
+    if (!more && this._quizNext(m) < 0) { this._quizSummary(box); return; }
     var btn = h('button', {type: 'button', 'class': 'rs-btn rs-quiz-next', text: more ? this._qt('more') : this._qt('go'),
                            on: {click: function () { if (more) self._quizAsk(m); else self.go(self.index + 1); }}});
     box.appendChild(btn);
@@ -249,6 +262,7 @@
     if (!qz) return;
     qz.btn.textContent = this._qt('toggle');
     if (qz.asking) this._quizAsk(qz.asking.step);
+    else if (qz.feedback) this._quizFeedback(qz.feedback.q, qz.feedback.ok);
   };
 
   /* Digits 1–9 pick a choice (Tab and Enter work as on any button). */

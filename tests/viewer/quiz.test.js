@@ -91,6 +91,9 @@ test('going forward stops before the step; a right then a wrong answer; the step
   assert.ok(t.text.includes(Q.show(qs[1].answer, 'pt')), 'the right number is shown');
   assert.ok(t.text.includes(qs[1].explain.pt));
   assert.equal(t.step, k, 'the step is revealed');
+  await page.click('[data-lang="en"]');
+  t = await state(page);
+  assert.ok(t.text.includes('Wrong. The answer: ' + Q.show(qs[1].answer, 'en')) && t.text.includes(qs[1].explain.en), 'in English');
   const rec = await page.evaluate((key) => JSON.parse(localStorage.getItem(key)), 'raystep.quiz.' + file);
   assert.deepEqual(Object.values(rec.results).map((r) => r.ok), [true, false]);
   assert.deepEqual(errors, []);
