@@ -68,9 +68,11 @@ let browser;
 before(async () => { browser = await H.launch(); });
 after(async () => { if (browser) await browser.close(); });
 
-/* RS_KIT_STEPS=N checks only the first N steps of each trace (a quick run while working);
- * the default is every step. */
-const MOST = process.env.RS_KIT_STEPS ? +process.env.RS_KIT_STEPS : Infinity;
+/* The first RS_KIT_STEPS steps of each trace (default 25: every kind of every lesson, over
+ * a thousand steps, in a few minutes of make test on a 2-core machine);
+ * RS_KIT_STEPS=all checks every step of every lesson (some 4,900; a quarter of an hour). */
+const KIT_STEPS = process.env.RS_KIT_STEPS || '25';
+const MOST = KIT_STEPS === 'all' ? Infinity : +KIT_STEPS;
 
 test('every lesson step: the SVG built in Node equals the one the viewer draws', async () => {
   const RS = loadViewer();
@@ -115,6 +117,6 @@ test('every lesson step: the SVG built in Node equals the one the viewer draws',
   const kinds = Object.keys(byKind).sort();
   console.log(`# ${steps} steps of ${traces.length} lesson traces, ${kinds.length} kinds: ${bad.length} differ`);
   kinds.filter((x) => byKind[x].differ).forEach((x) => console.log(`#   ${x}: ${byKind[x].differ} of ${byKind[x].steps} differ`));
-  if (MOST === Infinity) assert.ok(steps >= 1000, `only ${steps} steps`);
+  if (MOST >= 25) assert.ok(steps >= 1000, `only ${steps} steps`);
   assert.deepEqual(bad.map((b) => traces[b.k].file + ' step ' + b.i).slice(0, 20), [], 'steps whose Node SVG differs from the viewer\'s');
 });
