@@ -68,8 +68,8 @@ let browser;
 before(async () => { browser = await H.launch(); });
 after(async () => { if (browser) await browser.close(); });
 
-/* The first RS_KIT_STEPS steps of each trace (default 25: every kind of every lesson, over
- * a thousand steps, in a few minutes of make test on a 2-core machine);
+/* The first RS_KIT_STEPS steps of each trace (default 25: over a thousand steps, of most
+ * kinds, in a few minutes of make test on a 2-core machine);
  * RS_KIT_STEPS=all checks every step of every lesson (some 4,900; a quarter of an hour). */
 const KIT_STEPS = process.env.RS_KIT_STEPS || '25';
 const MOST = KIT_STEPS === 'all' ? Infinity : +KIT_STEPS;
