@@ -163,5 +163,7 @@
     return result;
   }
 
-  RS.compare = {side: side, align: align, differences: differences};
+  /* Beside diagrams/compare.js's RS.compare (runsOf, problems, runsTable), loaded before. */
+  var C = RS.compare || (RS.compare = {});
+  C.side = side; C.align = align; C.differences = differences;
 })(typeof window !== 'undefined' ? (window.RS = window.RS || {}) : module.exports);

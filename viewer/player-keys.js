@@ -23,6 +23,8 @@
       if (!self.trace || ev.ctrlKey || ev.metaKey || ev.altKey) return;
       var target = ev.target;
       if (isTextField(target)) return;
+      /* The compare view (compare-view.js) steps through its aligned rows instead. */
+      if (self.cmp) { if (self._compareKey(ev)) ev.preventDefault(); return; }
       /* In a drop-down, ↑ ↓ still move through its options (and Alt+↓ opens it);
        * ← → Home End Space, which would also change the option, step instead. */
       var inList = target && target.tagName === 'SELECT';

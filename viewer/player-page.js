@@ -29,9 +29,11 @@
     var E = this.el;
     E.lessonSelect = h('select', {'class': 'rs-select', 'aria-label': 'lesson', on: {change: function () { self._pickLesson(E.lessonSelect.value); self._focusDiagram(); }}});
     E.lessonWrap = h('label', {'class': 'rs-field rs-lesson-field'}, [E.lessonLabel = h('span', {'class': 'rs-field-label'}), E.lessonSelect]);
-    E.fileInput = h('input', {type: 'file', accept: '.json,application/json', 'class': 'rs-file-input', on: {change: function () {
-      var f = E.fileInput.files && E.fileInput.files[0];
-      if (f && self.opts.onFile) self.opts.onFile(f);
+    /* Two files picked together open the compare view (compare-view.js). */
+    E.fileInput = h('input', {type: 'file', multiple: true, accept: '.json,application/json', 'class': 'rs-file-input', on: {change: function () {
+      var fs = E.fileInput.files, f = fs && fs[0];
+      if (fs && fs.length >= 2 && self.openCompareFiles) self.openCompareFiles(fs);
+      else if (f && self.opts.onFile) self.opts.onFile(f);
       E.fileInput.value = '';
     }}});
     E.openBtn = h('button', {type: 'button', 'class': 'rs-btn', on: {click: function () { E.fileInput.click(); }}});
@@ -269,8 +271,9 @@
       self.el.drop.hidden = true;
       if (!hasFiles(ev)) return;
       ev.preventDefault();
-      var f = ev.dataTransfer.files[0];
-      if (f && self.opts.onFile) self.opts.onFile(f);
+      var fs = ev.dataTransfer.files, f = fs[0];
+      if (fs.length >= 2 && self.openCompareFiles) self.openCompareFiles(fs);
+      else if (f && self.opts.onFile) self.opts.onFile(f);
     });
     function hasFiles(ev) {
       var dt = ev.dataTransfer;

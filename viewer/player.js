@@ -130,6 +130,7 @@
     this.index = -1;
     this.go(want === null ? 0 : want, {replace: true});
     this._indexRest();
+    if (this._compareAfterOpen) this._compareAfterOpen();   /* compare-view.js: #compare=, run pickers */
   };
 
   /* The rest of a big trace's index, a slice of about INDEX_SLICE_MS at a time with
