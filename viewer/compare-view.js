@@ -118,12 +118,12 @@
   Player.prototype._runPickers = function () {
     var self = this, E = this.el, tr = this.trace;
     if (!E.cmpRuns) {
-      E.cmpRunA = h('select', {'class': 'rs-select rs-cmp-run-a'});
-      E.cmpRunB = h('select', {'class': 'rs-select rs-cmp-run-b'});
-      E.cmpRunGo = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-cmp-run-go', on: {click: function () {
+      E.cmpRunA = h('select', {'class': 'rs-select rs-cv-run-a'});
+      E.cmpRunB = h('select', {'class': 'rs-select rs-cv-run-b'});
+      E.cmpRunGo = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-cv-run-go', on: {click: function () {
         self.openCompare({doc: self.trace, run: E.cmpRunA.value, name: E.cmpRunA.value}, {doc: self.trace, run: E.cmpRunB.value, name: E.cmpRunB.value});
       }}});
-      E.cmpRuns = h('div', {'class': 'rs-cmp-runs'}, [E.cmpRunA, E.cmpRunB, E.cmpRunGo]);
+      E.cmpRuns = h('div', {'class': 'rs-cv-runs'}, [E.cmpRunA, E.cmpRunB, E.cmpRunGo]);
       E.toolbar.insertBefore(E.cmpRuns, E.resetBtn);
     }
     var runs = tr && Array.isArray(tr.runs) ? tr.runs.map(function (r) { return String(r.accel); }) : [];
@@ -145,16 +145,16 @@
     E.main.hidden = true;
     E.transport.hidden = true;
     E.banner.hidden = true;
-    E.cmpPrev = h('button', {type: 'button', 'class': 'rs-btn rs-cmp-prev', text: '←', title: this._ct('prev'), 'aria-label': this._ct('prev'),
+    E.cmpPrev = h('button', {type: 'button', 'class': 'rs-btn rs-cv-prev', text: '←', title: this._ct('prev'), 'aria-label': this._ct('prev'),
                              on: {click: function () { self.compareGo(c.row - 1); }}});
-    E.cmpNext = h('button', {type: 'button', 'class': 'rs-btn rs-cmp-next', text: '→', title: this._ct('next'), 'aria-label': this._ct('next'),
+    E.cmpNext = h('button', {type: 'button', 'class': 'rs-btn rs-cv-next', text: '→', title: this._ct('next'), 'aria-label': this._ct('next'),
                              on: {click: function () { self.compareGo(c.row + 1); }}});
-    E.cmpCounter = h('span', {'class': 'rs-cmp-counter'});
-    E.cmpVerdict = h('p', {'class': 'rs-cmp-verdict ' + (c.res.sameHit ? 'rs-cmp-samehit' : 'rs-cmp-diffhit'), role: 'status', text: this._verdict()});
+    E.cmpCounter = h('span', {'class': 'rs-cv-counter'});
+    E.cmpVerdict = h('p', {'class': 'rs-cv-verdict ' + (c.res.sameHit ? 'rs-cv-samehit' : 'rs-cv-diffhit'), role: 'status', text: this._verdict()});
     var counts = this._ct('counts').replace('{m}', c.res.matched).replace('{a}', c.res.onlyA).replace('{b}', c.res.onlyB).replace('{d}', c.res.differing);
-    E.cmpDiagrams = h('div', {'class': 'rs-cmp-diagrams'}, [E.cmpDiagA = h('div', {'class': 'rs-cmp-diagram rs-cmp-side-a'}), E.cmpDiagB = h('div', {'class': 'rs-cmp-diagram rs-cmp-side-b'})]);
-    E.cmpDetail = h('div', {'class': 'rs-cmp-detail'});
-    E.cmpRows = h('div', {'class': 'rs-cmp-rows', role: 'listbox', tabindex: '0'});
+    E.cmpDiagrams = h('div', {'class': 'rs-cv-diagrams'}, [E.cmpDiagA = h('div', {'class': 'rs-cv-diagram rs-cv-side-a'}), E.cmpDiagB = h('div', {'class': 'rs-cv-diagram rs-cv-side-b'})]);
+    E.cmpDetail = h('div', {'class': 'rs-cv-detail'});
+    E.cmpRows = h('div', {'class': 'rs-cv-rows', role: 'listbox', tabindex: '0'});
     E.cmpRows.addEventListener('click', function (ev) {
       var row = ev.target.closest ? ev.target.closest('[data-row]') : null;
       if (row) self.compareGo(parseInt(row.getAttribute('data-row'), 10));
@@ -162,19 +162,22 @@
     var frag = document.createDocumentFragment();
     c.res.rows.forEach(function (r, k) { frag.appendChild(self._compareRow(r, k)); });
     E.cmpRows.appendChild(frag);
-    E.cmp = h('section', {'class': 'rs-cmp'}, [
-      h('div', {'class': 'rs-cmp-head'}, [
-        h('h2', {'class': 'rs-cmp-title', text: this._ct('title')}),
-        h('span', {'class': 'rs-cmp-names', text: 'A: ' + sideName(c.a) + '   B: ' + sideName(c.b)}),
+    E.cmp = h('section', {'class': 'rs-cv'}, [
+      h('div', {'class': 'rs-cv-head'}, [
+        h('h2', {'class': 'rs-cv-title', text: this._ct('title')}),
+        h('span', {'class': 'rs-cv-names', text: 'A: ' + sideName(c.a) + '   B: ' + sideName(c.b)}),
         h('div', {'class': 'rs-spacer'}),
         E.cmpPrev, E.cmpCounter, E.cmpNext,
-        h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-cmp-close', text: this._ct('close'), on: {click: function () { self.closeCompare(); }}})
+        h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-cv-close', text: this._ct('close'), on: {click: function () { self.closeCompare(); }}})
       ]),
       E.cmpVerdict,
-      h('p', {'class': 'rs-cmp-counts', text: counts}),
-      E.cmpDiagrams, E.cmpDetail,
-      h('div', {'class': 'rs-cmp-colhead'}, [h('span', {text: 'A'}), h('span', {text: 'B'}), h('span', {text: ''})]),
-      E.cmpRows
+      h('p', {'class': 'rs-cv-counts', text: counts}),
+      E.cmpDiagrams,
+      h('div', {'class': 'rs-cv-lower'}, [
+        h('div', {'class': 'rs-cv-list'}, [
+          h('div', {'class': 'rs-cv-colhead'}, [h('span', {text: 'A'}), h('span', {text: 'B'}), h('span', {text: ''})]),
+          E.cmpRows]),
+        E.cmpDetail])
     ]);
     this.root.insertBefore(E.cmp, E.main);
   };
@@ -209,13 +212,15 @@
     var c = this.cmp, cls = rowClass(c, r);
     var gap = this._ct('gap');
     function cell(steps, i, j, side) {
-      if (i < 0) return h('span', {'class': 'rs-cmp-cell rs-cmp-gap', title: gap, text: '—'});
-      return h('span', {'class': 'rs-cmp-cell rs-cmp-side-' + side, text: stepLabel(steps[i]) + (j >= 0 ? ' → ' + steps[j].kind : '')});
+      if (i < 0) return h('span', {'class': 'rs-cv-cell rs-cv-gap', title: gap, text: '—'});
+      /* A test with its scene.closest: the primitive it tested, which the rows align on. */
+      var prim = j >= 0 && typeof steps[j].prim === 'number' ? ' prim ' + steps[j].prim : '';
+      return h('span', {'class': 'rs-cv-cell rs-cv-side-' + side, text: stepLabel(steps[i]) + prim + (j >= 0 ? ' → ' + steps[j].kind : '')});
     }
-    return h('div', {'class': 'rs-cmp-row rs-cmp-' + cls, role: 'option', 'data-row': String(k),
+    return h('div', {'class': 'rs-cv-row rs-cv-' + cls, role: 'option', 'data-row': String(k),
                      'data-a': r.a < 0 ? '' : String(r.a), 'data-b': r.b < 0 ? '' : String(r.b), 'data-mark': cls}, [
       cell(c.sa.steps, r.a, r.aClosest, 'a'), cell(c.sb.steps, r.b, r.bClosest, 'b'),
-      h('span', {'class': 'rs-cmp-mark', text: this._ct(cls)})
+      h('span', {'class': 'rs-cv-mark', text: this._ct(cls)})
     ]);
   };
 
@@ -226,12 +231,15 @@
     if (!n) { E.cmpCounter.textContent = '0 / 0'; return; }
     k = Math.max(0, Math.min(n - 1, k | 0));
     var old = E.cmpRows.children[c.row];
-    if (old) { old.classList.remove('rs-cmp-current'); old.setAttribute('aria-selected', 'false'); }
+    if (old) { old.classList.remove('rs-cv-current'); old.setAttribute('aria-selected', 'false'); }
     c.row = k;
     var cur = E.cmpRows.children[k];
-    cur.classList.add('rs-cmp-current');
+    cur.classList.add('rs-cv-current');
     cur.setAttribute('aria-selected', 'true');
-    if (cur.scrollIntoView) cur.scrollIntoView({block: 'nearest'});
+    /* Scroll the list alone (scrollIntoView would move the whole page too). */
+    var top = cur.offsetTop - E.cmpRows.offsetTop, box = E.cmpRows;
+    if (top < box.scrollTop) box.scrollTop = top;
+    else if (top + cur.offsetHeight > box.scrollTop + box.clientHeight) box.scrollTop = top + cur.offsetHeight - box.clientHeight;
     E.cmpCounter.textContent = this._ct('row') + ' ' + (k + 1) + ' / ' + n;
     E.cmpPrev.disabled = k <= 0;
     E.cmpNext.disabled = k >= n - 1;
@@ -261,7 +269,7 @@
     var c = this.cmp, E = this.el, self = this;
     while (E.cmpDetail.firstChild) E.cmpDetail.removeChild(E.cmpDetail.firstChild);
     if (r.a < 0 || r.b < 0) {
-      E.cmpDetail.appendChild(h('p', {'class': 'rs-cmp-note', text: (r.a < 0 ? 'A' : 'B') + ': ' + this._ct('gap')}));
+      E.cmpDetail.appendChild(h('p', {'class': 'rs-cv-note', text: (r.a < 0 ? 'A' : 'B') + ': ' + this._ct('gap')}));
       return;
     }
     var pairs = [[r.a, r.b]];
@@ -276,9 +284,9 @@
       names.forEach(function (f) {
         rows.push(h('tr', {'data-field': f}, [h('td', {text: f}), h('td', {text: f in x ? F.full(x[f]) : '—'}), h('td', {text: f in y ? F.full(y[f]) : '—'})]));
       });
-      E.cmpDetail.appendChild(h('table', {'class': 'rs-cmp-table'}, rows));
+      E.cmpDetail.appendChild(h('table', {'class': 'rs-cv-table'}, rows));
     });
-    if (!any) E.cmpDetail.appendChild(h('p', {'class': 'rs-cmp-note', text: this._ct('same')}));
+    if (!any) E.cmpDetail.appendChild(h('p', {'class': 'rs-cv-note', text: this._ct('same')}));
   };
 
   /* One side's step drawn as the player draws it: the scene's context and the step, in the
@@ -286,13 +294,13 @@
   Player.prototype._compareDiagram = function (box, trace, ix, index, label) {
     while (box.firstChild) box.removeChild(box.firstChild);
     var w = Math.max(240, Math.round(box.clientWidth) || 480), hgt = Math.max(220, Math.round(box.clientHeight) || 340);
-    var svg = S.el('svg', {'class': 'rs-cmp-svg', xmlns: S.NS, role: 'img', viewBox: '0 0 ' + w + ' ' + hgt, width: String(w), height: String(hgt),
+    var svg = S.el('svg', {'class': 'rs-cv-svg', xmlns: S.NS, role: 'img', viewBox: '0 0 ' + w + ' ' + hgt, width: String(w), height: String(hgt),
                            'data-step': index < 0 ? '' : String(index)});
     box.appendChild(svg);
     svg.appendChild(S.rect(0, 0, w, hgt, 'rs-bg'));
     var step = index >= 0 ? trace.steps[index] : null;
     if (!step) {
-      svg.appendChild(S.text([14, 24], label + ': ' + this._ct('gap'), 'rs-step-tag rs-cmp-gap-tag'));
+      svg.appendChild(S.text([14, 24], label + ': ' + this._ct('gap'), 'rs-step-tag rs-cv-gap-tag'));
       return;
     }
     try {

@@ -34,7 +34,7 @@ async function shot(page, name) {
 
 /* The rows the page shows: each row's step indices (null for a gap) and its mark. */
 function shownRows(page) {
-  return page.$$eval('.rs-cmp-row', (rows) => rows.map((r) => ({
+  return page.$$eval('.rs-cv-row', (rows) => rows.map((r) => ({
     a: r.dataset.a === '' ? null : Number(r.dataset.a), b: r.dataset.b === '' ? null : Number(r.dataset.b), mark: r.dataset.mark})));
 }
 function expectedRows(res) {
@@ -44,7 +44,7 @@ function expectedRows(res) {
 test('#compare= opens lesson 04\'s pair: test for test, the kind differing, → one row', async () => {
   const {page, errors, context} = await H.newPage(browser);
   await page.goto(site.url + '#step=0&lesson=04-sphere-geometric&file=' + DOME + '&compare=dome-algebraic');
-  await page.waitForSelector('.rs-cmp-row');
+  await page.waitForSelector('.rs-cv-row');
   const a = load(DOME), b = load(ALGEBRAIC), res = C.align(C.side(a), C.side(b));
   const rows = await shownRows(page);
   assert.deepEqual(rows.map((r) => ({a: r.a, b: r.b})), expectedRows(res), 'the rows of RS.compare.align');
@@ -57,27 +57,27 @@ test('#compare= opens lesson 04\'s pair: test for test, the kind differing, → 
   }
   /* Rows whose steps are equal are marked so, and the others list their fields. */
   rows.forEach((r, k) => { if (r.mark !== 'kind') assert.equal(r.mark, res.rows[k].same ? 'same' : 'fields'); });
-  const verdict = await page.textContent('.rs-cmp-verdict');
+  const verdict = await page.textContent('.rs-cv-verdict');
   assert.equal(res.sameHit, true);
   assert.match(verdict, new RegExp('^(mesmo acerto: objeto|same hit: object) ' + a.hit.object + ', .* ' + a.hit.prim + ', t = ' + String(a.hit.t).replace('.', '\\.') + '$'));
 
   /* → moves one row; both sides' diagrams show that row's steps; the detail lists fields. */
   const k = rows.indexOf(tests[0]);
-  await page.click('.rs-cmp-row[data-row="' + k + '"]');
+  await page.click('.rs-cv-row[data-row="' + k + '"]');
   const cur = () => page.evaluate(() => window.RS.app.player.cmp.row);
   assert.equal(await cur(), k);
   await page.keyboard.press('ArrowRight');
   assert.equal(await cur(), k + 1);
-  assert.equal(await page.$$eval('.rs-cmp-current', (e) => e.map((x) => x.dataset.row)).then((x) => x.join()), String(k + 1));
-  const drawn = await page.$$eval('.rs-cmp-svg', (s) => s.map((x) => x.dataset.step));
+  assert.equal(await page.$$eval('.rs-cv-current', (e) => e.map((x) => x.dataset.row)).then((x) => x.join()), String(k + 1));
+  const drawn = await page.$$eval('.rs-cv-svg', (s) => s.map((x) => x.dataset.step));
   assert.deepEqual(drawn, [String(rows[k + 1].a), String(rows[k + 1].b)]);
   await page.keyboard.press('ArrowLeft');
   assert.equal(await cur(), k);
-  const fields = await page.$$eval('.rs-cmp-table tr[data-field]', (t) => t.map((x) => x.dataset.field));
+  const fields = await page.$$eval('.rs-cv-table tr[data-field]', (t) => t.map((x) => x.dataset.field));
   const d = C.differences(a.steps[rows[k].a], b.steps[rows[k].b]);
   assert.ok(fields.includes('kind'));
   assert.deepEqual(fields.slice(0, d.differs.length + d.onlyA.length + d.onlyB.length), d.differs.concat(d.onlyA, d.onlyB));
-  assert.ok(await page.$$eval('.rs-cmp-svg .rs-focus, .rs-cmp-svg [data-object]', (e) => e.length) > 0, 'the test is drawn');
+  assert.ok(await page.$$eval('.rs-cv-svg .rs-focus, .rs-cv-svg [data-object]', (e) => e.length) > 0, 'the test is drawn');
   await shot(page, 'compare-04.png');
   await page.keyboard.press('End');
   assert.equal(await cur(), rows.length - 1);
@@ -90,11 +90,11 @@ test('#compare= opens lesson 04\'s pair: test for test, the kind differing, → 
 test('lesson 19\'s list run against its BVH run: skipped tests and node visits are gaps', async () => {
   const {page, errors, context} = await H.newPage(browser);
   await page.goto(site.url + '#step=0&lesson=19-acceleration-compared&file=' + ALL);
-  await page.waitForSelector('.rs-cmp-runs:not([hidden])');
-  await page.selectOption('.rs-cmp-run-a', 'list');
-  await page.selectOption('.rs-cmp-run-b', 'bvh');
-  await page.click('.rs-cmp-run-go');
-  await page.waitForSelector('.rs-cmp-row');
+  await page.waitForSelector('.rs-cv-runs:not([hidden])');
+  await page.selectOption('.rs-cv-run-a', 'list');
+  await page.selectOption('.rs-cv-run-b', 'bvh');
+  await page.click('.rs-cv-run-go');
+  await page.waitForSelector('.rs-cv-row');
   const doc = load(ALL), res = C.align(C.side(doc, 'list'), C.side(doc, 'bvh'));
   const rows = await shownRows(page);
   assert.deepEqual(rows.map((r) => ({a: r.a, b: r.b})), expectedRows(res));
@@ -106,12 +106,12 @@ test('lesson 19\'s list run against its BVH run: skipped tests and node visits a
   }
   assert.ok(gapsA.some((r) => doc.steps[r.b].kind === 'bvh.node'), 'the BVH\'s node visits are gaps on the list side');
   for (const r of gapsA) assert.equal(r.mark, 'onlyB');
-  assert.equal(await page.$$eval('.rs-cmp-onlyA .rs-cmp-side-b.rs-cmp-gap, .rs-cmp-onlyA .rs-cmp-gap', (e) => e.length), gapsB.length);
-  assert.match(await page.textContent('.rs-cmp-verdict'), /^(mesmo acerto|same hit)/);
+  assert.equal(await page.$$eval('.rs-cv-onlyA .rs-cv-side-b.rs-cv-gap, .rs-cv-onlyA .rs-cv-gap', (e) => e.length), gapsB.length);
+  assert.match(await page.textContent('.rs-cv-verdict'), /^(mesmo acerto|same hit)/);
   /* A gap's diagram says so. */
   const g = rows.indexOf(gapsB[0]);
-  await page.click('.rs-cmp-row[data-row="' + g + '"]');
-  assert.deepEqual(await page.$$eval('.rs-cmp-svg', (s) => s.map((x) => x.dataset.step)), [String(gapsB[0].a), '']);
+  await page.click('.rs-cv-row[data-row="' + g + '"]');
+  assert.deepEqual(await page.$$eval('.rs-cv-svg', (s) => s.map((x) => x.dataset.step)), [String(gapsB[0].a), '']);
   await shot(page, 'compare-19.png');
   assert.deepEqual(errors, []);
   await context.close();
@@ -121,11 +121,11 @@ test('two files picked in the open dialog open the compare view; Escape closes i
   const {page, errors, context} = await H.newPage(browser);
   await page.goto(site.url);
   await page.setInputFiles('input.rs-file-input', [path.join(TRACES, ALGEBRAIC), path.join(TRACES, DOME)]);
-  await page.waitForSelector('.rs-cmp-row');
+  await page.waitForSelector('.rs-cv-row');
   const res = C.align(C.side(load(ALGEBRAIC)), C.side(load(DOME)));
   assert.deepEqual((await shownRows(page)).map((r) => ({a: r.a, b: r.b})), expectedRows(res));
   await page.keyboard.press('Escape');
-  assert.equal(await page.$('.rs-cmp'), null);
+  assert.equal(await page.$('.rs-cv'), null);
   assert.equal(await page.isVisible('.rs-main'), true);
   await page.keyboard.press('ArrowRight');
   assert.equal(await H.currentStep(page), 1, 'the player steps again');
