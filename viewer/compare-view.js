@@ -224,7 +224,16 @@
     ]);
   };
 
-  /* ---- stepping ---- */
+  /* The language changed: the view again in it, on the same row. */
+  Player.prototype._relabelCompare = function () {
+    var row = this.cmp.row;
+    this._buildCompare();
+    this.cmp.row = 0;
+    this.compareGo(row);
+    this._runPickers();
+  };
+
+    /* ---- stepping ---- */
 
   Player.prototype.compareGo = function (k) {
     var c = this.cmp, E = this.el, n = c.res.rows.length;

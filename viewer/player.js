@@ -210,6 +210,7 @@
     this._labels();
     if (this.trace) { this._renderBanner(); this._renderSource(); this._renderLesson(); this._render(); this._treeRendered = null; this._renderTreeRows(); }
     else this._renderEmpty();
+    if (this.cmp) this._relabelCompare();   /* compare-view.js */
   };
   Player.prototype.setTheme = function (t) {
     this.theme = t === 'dark' ? 'dark' : 'light';

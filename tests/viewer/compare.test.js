@@ -79,6 +79,11 @@ test('#compare= opens lesson 04\'s pair: test for test, the kind differing, → 
   assert.deepEqual(fields.slice(0, d.differs.length + d.onlyA.length + d.onlyB.length), d.differs.concat(d.onlyA, d.onlyB));
   assert.ok(await page.$$eval('.rs-cv-svg .rs-focus, .rs-cv-svg [data-object]', (e) => e.length) > 0, 'the test is drawn');
   await shot(page, 'compare-04.png');
+  /* English, on the same row. */
+  await page.click('button[data-lang="en"]');
+  assert.equal(await cur(), k);
+  assert.match(await page.textContent('.rs-cv-verdict'), /^same hit: object /);
+  assert.equal(await page.textContent('.rs-cv-row[data-row="' + k + '"] .rs-cv-mark'), 'kind differs');
   await page.keyboard.press('End');
   assert.equal(await cur(), rows.length - 1);
   await page.keyboard.press('ArrowRight');
