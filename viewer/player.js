@@ -130,6 +130,7 @@
     this.index = -1;
     this.go(want === null ? 0 : want, {replace: true});
     this._indexRest();
+    if (this._compareAfterOpen) this._compareAfterOpen();   /* compare-view.js: #compare=, run pickers */
   };
 
   /* The rest of a big trace's index, a slice of about INDEX_SLICE_MS at a time with
@@ -209,6 +210,7 @@
     this._labels();
     if (this.trace) { this._renderBanner(); this._renderSource(); this._renderLesson(); this._render(); this._treeRendered = null; this._renderTreeRows(); }
     else this._renderEmpty();
+    if (this.cmp) this._relabelCompare();   /* compare-view.js */
   };
   Player.prototype.setTheme = function (t) {
     this.theme = t === 'dark' ? 'dark' : 'light';
