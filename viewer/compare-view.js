@@ -33,7 +33,8 @@
 
   /* #compare=... as the page was opened: read before the player rewrites the address. */
   var wanted = (function () {
-    var m = /(?:^#|&)compare=([^&]*)/.exec(String(window.location.hash || ''));
+    /* (No location where the scripts run without a page: tests/viewer/kit.test.js.) */
+    var m = /(?:^#|&)compare=([^&]*)/.exec(String((window.location && window.location.hash) || ''));
     try { return m ? decodeURIComponent(m[1]) : null; } catch (e) { return null; }
   })();
 
