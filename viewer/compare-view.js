@@ -92,6 +92,13 @@
    * #compare=... of the address the page was opened with (once). */
   Player.prototype._compareAfterOpen = function () {
     this._runPickers();
+    /* Showing or hiding the run pickers changes the toolbar's height, so the diagram drawn
+     * before them would be scaled to its new box: draw it again at its true size (the truth
+     * test measures drawn points against the ray in pixels). */
+    if (this.ix && this._renderDiagram) {
+      this._wrapSize = null;
+      this._renderDiagram();
+    }
     if (this.cmp) this.closeCompare();
     if (wanted === null) return;
     var want = wanted;
