@@ -356,31 +356,12 @@ static bool load_root(rs_loader *ld, const rs_json *root, rs_scene *scene)
 
 /* ---- text → JSON ------------------------------------------------------------------- */
 
-/* 1-based line and column of offset `at` in text; columns count UTF-8 characters (and
- * each byte of invalid UTF-8 as one, as messages print it). */
-static void line_col(const char *text, size_t at, int *line, int *col)
-{
-    int l = 1, c = 1;
-    for (size_t k = 0; k < at && text[k] != '\0';) {
-        int len = rs_utf8_char_len(text + k);
-        if (text[k] == '\n') {
-            l++;
-            c = 1;
-        } else {
-            c++;
-        }
-        k += len > 0 ? (size_t)len : 1;
-    }
-    *line = l;
-    *col = c;
-}
-
 /* A syntax error at offset `at`: `what`, or else "near '...'" quoting up to 10 bytes of
  * the text there (on one line). */
 static void syntax_error(rs_error *err, const char *file, const char *text, size_t at, const char *what)
 {
     int line, col;
-    line_col(text, at, &line, &col);
+    rs_text_line_col(text, at, &line, &col);
     if (what != NULL) {
         rs_error_set_at(err, RS_ERR_INPUT, file, line, col, "JSON syntax error: %s", _(what));
         return;

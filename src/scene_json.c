@@ -30,6 +30,25 @@ int rs_utf8_char_len(const char *s)
     return n;
 }
 
+/* 1-based line and column of offset `at` in text; columns count UTF-8 characters (and
+ * each byte of invalid UTF-8 as one, as messages print it). */
+void rs_text_line_col(const char *text, size_t at, int *line, int *col)
+{
+    int l = 1, c = 1;
+    for (size_t k = 0; k < at && text[k] != '\0';) {
+        int len = rs_utf8_char_len(text + k);
+        if (text[k] == '\n') {
+            l++;
+            c = 1;
+        } else {
+            c++;
+        }
+        k += len > 0 ? (size_t)len : 1;
+    }
+    *line = l;
+    *col = c;
+}
+
 /* Copies at most max bytes of src into dst (which holds max + 1) fit to print in a
  * message: control characters, invalid UTF-8 and (when quote) '"' become '?'; a
  * character is never split. Stops at a line end when one_line. Returns where it stopped. */

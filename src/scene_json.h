@@ -34,6 +34,9 @@ enum { RS_MAX_KEY_WARNINGS = 20 };
 
 /* Bytes in the valid UTF-8 character starting at s (1 to 4), or 0 when none starts there. */
 int rs_utf8_char_len(const char *s);
+/* 1-based line and column of byte offset `at` in text, columns in UTF-8 characters (an
+ * invalid byte counts as one): where a JSON syntax error is, for FILE:LINE:COL. */
+void rs_text_line_col(const char *text, size_t at, int *line, int *col);
 
 /* Copies at most max bytes of src into dst (which holds max + 1) fit to print in a
  * message: control characters, invalid UTF-8 and (when quote) '"' become '?'; a

@@ -9,6 +9,7 @@
 
 #include "fileio.h"
 #include "i18n.h"
+#include "scene_json.h"
 
 /* Runs of at least this many one-sided rows print as one line (unless all rows asked). */
 #define RS_DIFF_FOLD 4
@@ -678,21 +679,6 @@ bool rs_diff_print_json(const rs_diff *d, FILE *out, rs_error *err)
 
 /* ---- files ------------------------------------------------------------------------------ */
 
-/* 1-based line and column of byte `at` (columns in bytes: a trace is ASCII but for names). */
-static void line_col(const char *text, size_t at, int *line, int *col)
-{
-    *line = 1;
-    *col = 1;
-    for (size_t k = 0; k < at && text[k] != '\0'; k++) {
-        if (text[k] == '\n') {
-            ++*line;
-            *col = 1;
-        } else if (((unsigned char)text[k] & 0xC0) != 0x80) {
-            ++*col;
-        }
-    }
-}
-
 /* FILE or FILE#RUN: the whole spec when such a file exists, else split at the last '#'. */
 static void split_spec(const char *spec, char *file, size_t size, const char **run)
 {
@@ -716,7 +702,7 @@ static cJSON *read_doc(const char *file, rs_error *err)
     cJSON *doc = cJSON_ParseWithOpts(text, &end, 1);
     if (doc == NULL) {
         int line, col;
-        line_col(text, end != NULL ? (size_t)(end - text) : 0, &line, &col);
+        rs_text_line_col(text, end != NULL ? (size_t)(end - text) : 0, &line, &col);
         rs_error_set_at(err, RS_ERR_INPUT, file, line, col, "JSON syntax error: not a trace");
     }
     free(text);
