@@ -811,10 +811,13 @@ static int find_scenes(const char *path, server *sv)
     qsort(names, (size_t)n, sizeof names[0], by_name);
     for (int k = 0; k < n; k++) {
         char scene[4096];
-        const size_t len = strlen(path);
-        snprintf(scene, sizeof scene, "%s%s%s/scene.json", path, len > 0 && path[len - 1] == '/' ? "" : "/",
-                 names[k] != NULL ? names[k] : "");
-        if (names[k] != NULL && rs_served_scene_init(&sv->scenes[sv->n_scenes], scene, names[k], path)) sv->n_scenes++;
+        const size_t path_len = strlen(path);
+        const int len = snprintf(scene, sizeof scene, "%s%s%s/scene.json", path,
+                                 path_len > 0 && path[path_len - 1] == '/' ? "" : "/",
+                                 names[k] != NULL ? names[k] : "");
+        const bool fits = len > 0 && (size_t)len < sizeof scene; /* the first loop checked it too */
+        if (names[k] != NULL && fits && rs_served_scene_init(&sv->scenes[sv->n_scenes], scene, names[k], path))
+            sv->n_scenes++;
         free(names[k]);
     }
     if (sv->n_scenes == 0) {
