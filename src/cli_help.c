@@ -16,19 +16,9 @@ static const char diff_exit_note[] =
        "read or is not a trace).\n");
 static const char exit_note[] = N_("Exit status: 0 success, 1 run-time failure (I/O), 2 bad usage or invalid scene.\n");
 
-/* The columns a UTF-8 string takes on a terminal: its characters, not its bytes (every
- * character of raystep's languages is one column wide). */
-static size_t display_width_n(const char *s, size_t len)
-{
-    size_t n = 0;
-    for (size_t k = 0; k < len; k++)
-        if (((unsigned char)s[k] & 0xC0) != 0x80) n++;
-    return n;
-}
-
 static size_t display_width(const char *s)
 {
-    return display_width_n(s, strlen(s));
+    return rs_text_columns(s, strlen(s));
 }
 
 void rs_cli_print_overview(FILE *out)
@@ -66,7 +56,7 @@ static void print_entry(const rs_cli_entry *e, FILE *out)
     const char *p = _(e->help);
     while (*p != '\0') {
         size_t word = strcspn(p, " ");
-        const int word_width = (int)display_width_n(p, word);
+        const int word_width = (int)rs_text_columns(p, word);
         if (column > OPTION_COLUMN && column + 1 + word_width > LINE_WIDTH) {
             fprintf(out, "\n%*s", OPTION_COLUMN, "");
             column = OPTION_COLUMN;

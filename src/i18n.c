@@ -79,3 +79,11 @@ void rs_i18n_init(void)
     bindtextdomain(RS_TEXT_DOMAIN, dir);
     textdomain(RS_TEXT_DOMAIN);
 }
+
+size_t rs_text_columns(const char *s, size_t len)
+{
+    size_t n = 0;
+    for (size_t k = 0; k < len; k++)
+        if (((unsigned char)s[k] & 0xC0) != 0x80) n++; /* not a continuation byte */
+    return n;
+}

@@ -11,6 +11,7 @@
 #define RS_I18N_H
 
 #include <libintl.h>
+#include <stddef.h>
 
 #define RS_TEXT_DOMAIN "raystep"
 #define _(text) gettext(text)
@@ -24,5 +25,10 @@
  * the machine has no such locale generated, the messages are Portuguese all the same
  * (C.UTF-8 with LANGUAGE=pt_BR). */
 void rs_i18n_init(void);
+
+/* The columns the first len bytes of a UTF-8 string take on a terminal: its characters,
+ * not its bytes (every character of raystep's two languages is one column wide). For
+ * aligning columns whatever the translation's length. */
+size_t rs_text_columns(const char *s, size_t len);
 
 #endif

@@ -430,9 +430,7 @@ void rs_diff_free(rs_diff *d)
 /* Prints s and pads it to width characters (UTF-8 code points, not bytes). */
 static void print_padded(FILE *out, const char *s, int width)
 {
-    int chars = 0;
-    for (const char *c = s; *c != '\0'; c++)
-        chars += ((unsigned char)*c & 0xC0) != 0x80;
+    const int chars = (int)rs_text_columns(s, strlen(s));
     fprintf(out, "%s%*s", s, chars < width ? width - chars : 0, "");
 }
 

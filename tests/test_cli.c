@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "../src/cli_int.h"
+#include "../src/i18n.h"
 #include "../src/suggest.h"
 
 /* Parses a NULL-terminated list of words after "raystep", with stderr and stdout
@@ -124,6 +125,20 @@ static void the_tables_are_consistent(void **state)
     for (int k = 0; k < rs_cli_n_options; k++) assert_true(used[rs_cli_options[k].id]);
 }
 
+/* Columns count characters, not bytes: "Você está à frente" is 18 characters in 21 bytes
+ * (ê, á and à are two bytes each); a prefix cut inside the text counts only its own. */
+static void text_columns_count_characters(void **state)
+{
+    (void)state;
+    const char *pt = "Voc\u00ea est\u00e1 \u00e0 frente";
+    assert_int_equal(strlen(pt), 21);
+    assert_int_equal(rs_text_columns(pt, strlen(pt)), 18);
+    assert_int_equal(rs_text_columns(pt, 5), 4); /* "Você" and the space */
+    assert_int_equal(rs_text_columns("abc", 3), 3);
+    assert_int_equal(rs_text_columns("\u2212", strlen("\u2212")), 1); /* the minus sign, three bytes */
+    assert_int_equal(rs_text_columns("", 0), 0);
+}
+
 static void suggestions_are_near_and_not_rewrites(void **state)
 {
     (void)state;
@@ -147,6 +162,7 @@ int main(void)
         cmocka_unit_test(each_command_takes_only_its_own_options),
         cmocka_unit_test(the_tables_are_consistent),
         cmocka_unit_test(suggestions_are_near_and_not_rewrites),
+        cmocka_unit_test(text_columns_count_characters),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
