@@ -7,7 +7,8 @@
 // file:// pages:
 //
 //   window.RS_TRACES = [ { lesson: "03-sphere-algebraic", title: {pt, en}, text: {pt: [..], en: [..]}, asides (optional),
-//                          name: "centre", caption: {pt, en}, images: [{src, caption}] (optional),
+//                          name: "centre", label: {pt, en} (optional), caption: {pt, en}, images: [{src, caption}] (optional),
+//                          objectNames: {"teal ball": {pt, en}, ...} (optional),
 //                          file: "03-sphere-algebraic.centre.json", trace: { ...the whole trace... } }, ... ];
 //
 //   node lessons/make_traces.js [--raystep PATH] [--out DIR]   writes DIR (default traces/)
@@ -17,6 +18,14 @@
 //
 // A trace entry is {name, pixel: [I, J], args, caption} for `raystep trace`, or
 // {name, point: [X, Y, Z], args, caption} for `raystep locate` (point location).
+// Its "name" is a string or {"pt": "centro", "en": "centre"}: the viewer shows it in the
+// page's language (the index's "label"), while the English (or the string) stays its key:
+// the file name, the index's "name", NAME@ in placeholders. The lesson's "objects" names
+// its scene's objects in both languages, keyed by the name in scene.json:
+//   "objects": {"teal ball": {"pt": "bola verde-azulada", "en": "teal ball"}, ...}
+// Every named object of the scene must be there, and nothing else (the build stops
+// otherwise); the trace keeps the scene's own names, and the viewer shows the page's
+// language's (the index's "objectNames"). A scene of the user's own has no such map.
 // The lesson's "asides" ({pt: [..], en: [..]}, optional) are paragraphs of detail that the
 // viewer shows collapsed under the text. A trace entry may carry "asserts": the claims its
 // caption makes in words ("count(1>triangle.edges) = 0"), checked when the lesson is built.
@@ -29,7 +38,7 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const { execFileSync } = require('child_process');
-const { fillLesson } = require('./placeholders.js');
+const { fillLesson, slugOf, traceKey } = require('./placeholders.js');
 
 const root = path.resolve(__dirname, '..');
 
@@ -67,8 +76,9 @@ function traceJobs() {
   const jobs = [];
   for (const { name, meta } of lessons()) {
     for (const t of meta.traces || []) {
-      // File names from trace names: lower case, runs of anything else become '-'.
-      const slug = t.name.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '');
+      // File names from trace names (the English of a {pt, en} one): lower case, runs of
+      // anything else become '-'.
+      const slug = slugOf(t.name);
       const scene = path.posix.join('lessons', name, 'scene.json');
       const where = t.point ? ['locate', scene, '--point', t.point.join(',')]
         : ['trace', scene, '--pixel', `${t.pixel[0]},${t.pixel[1]}`];
@@ -83,28 +93,49 @@ if (args.includes('--list')) {
   process.exit(0);
 }
 
+/* What is wrong with a lesson's "objects" map against its scene's names, as messages. */
+function objectNameProblems(name, meta) {
+  const scene = JSON.parse(fs.readFileSync(path.join(root, 'lessons', name, 'scene.json'), 'utf8'));
+  const names = new Set((scene.objects || []).map((o) => o.name).filter((n) => typeof n === 'string' && n !== ''));
+  const map = meta.objects || {};
+  const bad = [];
+  for (const n of names) if (!Object.prototype.hasOwnProperty.call(map, n)) bad.push(`"${n}" (in scene.json) has no entry`);
+  for (const [n, v] of Object.entries(map)) {
+    if (!names.has(n)) bad.push(`"${n}" names no object of scene.json`);
+    else if (!v || typeof v.pt !== 'string' || typeof v.en !== 'string' || !v.pt || !v.en) bad.push(`"${n}" needs {"pt", "en"}`);
+  }
+  for (const [k, t] of (meta.traces || []).entries()) {
+    if (t.name && typeof t.name === 'object' && (typeof t.name.pt !== 'string' || typeof t.name.en !== 'string')) bad.push(`traces[${k}].name needs {"pt", "en"}`);
+  }
+  return bad;
+}
+
 function generate() {
   fs.mkdirSync(outDir, { recursive: true });
   const jobs = traceJobs(), parsed = new Map();
   for (const { t, file, args: command } of jobs) {
     execFileSync(raystep, [...command, '-o', path.join(outDir, file)], { cwd: root, stdio: ['ignore', 'inherit', 'inherit'] });
-    parsed.set(file, { name: t.name, trace: JSON.parse(fs.readFileSync(path.join(outDir, file), 'utf8')) });
+    parsed.set(file, { name: traceKey(t.name), trace: JSON.parse(fs.readFileSync(path.join(outDir, file), 'utf8')) });
   }
   // Each lesson's strings, with the numbers they quote filled from its traces and stats
   // files (lessons/placeholders.js); a placeholder that cannot be filled stops the build.
   const filled = new Map();
   for (const { name, meta } of lessons()) {
-    const traces = jobs.filter((j) => j.name === name).map((j) => [j.t.name, parsed.get(j.file).trace]);
+    const traces = jobs.filter((j) => j.name === name).map((j) => [traceKey(j.t.name), parsed.get(j.file).trace]);
+    const bad = objectNameProblems(name, meta);
+    if (bad.length) { console.error(bad.map((m) => `lessons/${name}/lesson.json: objects: ${m}`).join('\n')); process.exit(2); }
     try { filled.set(name, fillLesson(path.join(root, 'lessons', name), meta, traces)); }
     catch (e) { console.error(`lessons/${e.message}`); process.exit(2); }
   }
   const index = [];
-  for (const { name, t, file } of jobs) {
+  for (const { name, meta, t, file } of jobs) {
     const f = filled.get(name);
     // Pictures of the lesson, as paths from viewer/ (where the page is).
     const images = f.images.map((img) => ({ src: `../lessons/${name}/${img.file}`, caption: img.caption || null }));
-    index.push({ lesson: name, title: f.title, text: f.text, asides: f.asides || undefined, name: t.name,
-      caption: f.captions.get(t.name) || null, images: images.length > 0 ? images : undefined, file, trace: parsed.get(file).trace });
+    index.push({ lesson: name, title: f.title, text: f.text, asides: f.asides || undefined, name: traceKey(t.name),
+      label: t.name && typeof t.name === 'object' ? { pt: t.name.pt, en: t.name.en } : undefined,
+      caption: f.captions.get(traceKey(t.name)) || null, images: images.length > 0 ? images : undefined,
+      objectNames: meta.objects || undefined, file, trace: parsed.get(file).trace });
   }
   fs.writeFileSync(path.join(outDir, 'index.js'), renderIndex(index));
   return index.length;

@@ -45,8 +45,14 @@ const path = require('path');
 const MINUS = '\u2212';
 const SUPERSCRIPT = { '-': '\u207b', 0: '\u2070', 1: '\u00b9', 2: '\u00b2', 3: '\u00b3', 4: '\u2074', 5: '\u2075', 6: '\u2076', 7: '\u2077', 8: '\u2078', 9: '\u2079' };
 
+/* A trace's key: its "name" as written, or the English of a {pt, en} name. The key names
+ * the trace everywhere the tools do (its file, NAME@ sources, the caption it owns), so
+ * translating a name never renames its file. */
+function traceKey(name) {
+  return name && typeof name === 'object' ? String(name.en) : String(name);
+}
 function slugOf(name) {
-  return String(name).toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '');
+  return traceKey(name).toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '');
 }
 
 /* Everything one lesson's placeholders may read: its traces (parsed, with steps indexed
@@ -384,7 +390,7 @@ function strip(str) {
   return String(str).replace(/\{\{|\}\}|\{[^{}]*\}/g, (all) => (all === '{{' ? '{' : all === '}}' ? '}' : '\u2039\u203a'));
 }
 
-module.exports = { LessonSources, fill, fillLang, imageSource, strip, slugOf, formatValue };
+module.exports = { LessonSources, fill, fillLang, imageSource, strip, slugOf, traceKey, formatValue };
 
 /* The claims a caption makes in words ("the primary ray tests no triangle", "the right
  * face has the largest t"), written beside it as "asserts": ["count(1>triangle.edges) = 0",
@@ -411,13 +417,13 @@ function failedAsserts(asserts, sources, defaultSource) {
 
 /* One lesson with every placeholder filled: its title, text and asides (no default source),
  * each trace's caption (its own trace) and each image's caption (its stats file).
- * `traces` maps each trace entry's name to the parsed trace. */
+ * `traces` maps each trace entry's name to the parsed trace; `captions` is keyed by traceKey. */
 function fillLesson(dir, meta, traces) {
   const sources = new LessonSources(dir);
-  for (const [name, trace] of traces) sources.addTrace(name, trace);
+  for (const [name, trace] of traces) sources.addTrace(traceKey(name), trace);
   const lesson = path.basename(dir);
   (meta.traces || []).forEach((t, k) => {
-    const bad = failedAsserts(t.asserts, sources, t.name);
+    const bad = failedAsserts(t.asserts, sources, traceKey(t.name));
     if (bad.length) throw new Error(`${lesson}/lesson.json: traces[${k}].asserts: ${bad.join('; ')}`);
   });
   return {
@@ -425,7 +431,7 @@ function fillLesson(dir, meta, traces) {
     text: fillLang(meta.text, sources, null, `${lesson}/lesson.json: text`),
     asides: fillLang(meta.asides, sources, null, `${lesson}/lesson.json: asides`),
     captions: new Map((meta.traces || []).map((t, k) =>
-      [t.name, fillLang(t.caption || null, sources, t.name, `${lesson}/lesson.json: traces[${k}].caption`)])),
+      [traceKey(t.name), fillLang(t.caption || null, sources, traceKey(t.name), `${lesson}/lesson.json: traces[${k}].caption`)])),
     images: (meta.images || []).map((img, k) => ({ file: img.file,
       caption: fillLang(img.caption || null, sources, imageSource(dir, img.file), `${lesson}/lesson.json: images[${k}].caption`) }))
   };

@@ -4,7 +4,7 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert');
-const { fillLesson } = require('../../lessons/placeholders.js');
+const { fillLesson, traceKey } = require('../../lessons/placeholders.js');
 const { lessons, strings } = require('./lesson_util.js');
 const { glossary, glossaryProblems } = require('./glossary.js');
 
@@ -18,8 +18,8 @@ test('every Portuguese lesson string uses the lecture\'s terms', () => {
   for (const l of lessons()) {
     const filled = fillLesson(l.dir, l.meta, l.traces);
     const asMeta = { title: filled.title, text: filled.text, asides: filled.asides,
-      traces: (l.meta.traces || []).map((t) => ({ name: t.name, caption: filled.captions.get(t.name) })),
-      images: filled.images };
+      traces: (l.meta.traces || []).map((t) => ({ name: t.name, caption: filled.captions.get(traceKey(t.name)) })),
+      images: filled.images, objects: l.meta.objects };
     for (const s of strings(asMeta)) {
       if (s.lang !== 'pt') continue;
       for (const msg of glossaryProblems(s.text)) problems.push(`${l.name}/lesson.json ${s.where}: ${msg}`);

@@ -103,6 +103,8 @@ function inFormula(text, index, len) {
 
 /* The literal numbers of one string that are not allowed, as messages. */
 function strayNumbers(s, meta, counts) {
+  // An object's name is the scene's label ("marble 9" is scene.json's own), not a value.
+  if (s.role === 'name') return [];
   const bad = [];
   let text;
   try { text = blankContexts(strip(s.text), meta); }
