@@ -34,17 +34,22 @@
 (function (RS) {
   'use strict';
 
-  /* Parses and checks a trace; returns the trace or throws an Error with a message. */
-  function parseTrace(text) {
+  /* Parses and checks a trace; returns the trace or throws an Error whose message says,
+   * in the page's language (or `lang`), what is wrong and how to make a trace. */
+  function parseTrace(text, lang) {
     var data;
     try { data = JSON.parse(text); }
-    catch (e) { throw new Error('JSON: ' + e.message); }
-    return checkTrace(data);
+    catch (e) { throw new Error(say('app.notrace.json', lang) + ' (' + e.message + '): ' + say('app.notrace.hint', lang)); }
+    return checkTrace(data, lang);
   }
-  function checkTrace(data) {
-    if (!data || typeof data !== 'object' || Array.isArray(data)) throw new Error('not a raystep trace (no JSON object)');
-    if (data.format !== undefined && data.format !== 'raystep-trace') throw new Error('not a raystep trace (format "' + String(data.format) + '")');
-    if (!Array.isArray(data.steps)) throw new Error('not a raystep trace (no "steps" array)');
+  function say(key, lang) { return RS.i18n.t(key, lang || RS.format.lang()); }
+  function notTrace(why, lang) {
+    return new Error(say('app.notrace', lang) + ' (' + why + '): ' + say('app.notrace.hint', lang));
+  }
+  function checkTrace(data, lang) {
+    if (!data || typeof data !== 'object' || Array.isArray(data)) throw notTrace(say('app.notrace.object', lang), lang);
+    if (data.format !== undefined && data.format !== 'raystep-trace') throw notTrace(say('app.notrace.format', lang).replace('{f}', String(data.format)), lang);
+    if (!Array.isArray(data.steps)) throw notTrace(say('app.notrace.steps', lang), lang);
     if (data.version !== undefined && data.version !== 1 && window.console) {
       window.console.warn('raystep: trace version ' + data.version + ', this viewer knows version 1');
     }
@@ -71,7 +76,7 @@
         var reader = new FileReader();
         reader.onload = function () {
           try {
-            var tr = parseTrace(String(reader.result));
+            var tr = parseTrace(String(reader.result), player.lang);
             player.open(tr, {name: file.name});
           } catch (e) {
             player.showError(player.t('app.error') + ' ' + file.name + ': ' + e.message);
@@ -86,7 +91,7 @@
     var embedded = window.RS_EMBEDDED_TRACE;
     if (embedded !== undefined && embedded !== null) {
       try {
-        var tr = typeof embedded === 'string' ? parseTrace(embedded) : checkTrace(embedded);
+        var tr = typeof embedded === 'string' ? parseTrace(embedded, player.lang) : checkTrace(embedded, player.lang);
         var meta = window.RS_EMBEDDED_META || {};
         player.open(tr, {name: meta.name || RS.i18n.t('app.embedded', player.lang), lesson: meta.lesson, title: meta.title, text: meta.text,
                          caption: meta.caption, traceName: meta.traceName});

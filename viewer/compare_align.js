@@ -32,14 +32,21 @@
     return -1;
   }
 
+  /* A message in the page's language (i18n.js, format.js's page language); English in
+   * Node, where the viewer's tables are not loaded. */
+  function say(key, en) {
+    return RS.i18n && RS.format ? RS.i18n.t(key, RS.format.lang()) : en;
+  }
+
   /* One side: the document, or the run `run` of an `--accel all` document. Throws an Error
-   * whose message says what is wrong. */
+   * whose message says what is wrong, and what to do. */
   function side(doc, run) {
     if (!doc || typeof doc !== 'object' || doc.format !== 'raystep-trace' || !Array.isArray(doc.steps))
-      throw new Error('not a raystep trace');
+      throw new Error(say('app.notrace', 'not a raystep trace') + ': ' +
+        say('app.notrace.hint', 'make one with `raystep trace SCENE.json --pixel I,J -o trace.json`'));
     var steps = doc.steps, n = steps.length;
     if (run === undefined || run === null) {
-      if (Array.isArray(doc.runs)) throw new Error('a trace of every accelerator: name one of its runs');
+      if (Array.isArray(doc.runs)) throw new Error(say('app.notrace.all', 'a trace of every accelerator: name one of its runs'));
       return {doc: doc, steps: steps, begin: 0, end: n, accel: doc.accel, hit: hitOf(doc.hit)};
     }
     var runs = Array.isArray(doc.runs) ? doc.runs : [];
@@ -50,7 +57,7 @@
       var last = typeof next === 'number' && next > first && next <= n ? next : n;
       return {doc: doc, steps: steps, begin: first, end: last, accel: run, hit: hitOf(steps[first])};
     }
-    throw new Error('no run #' + run + ' in this trace');
+    throw new Error(say('app.notrace.run', 'no run #{run} in this trace').replace('{run}', String(run)));
   }
 
   function hitOf(from) {

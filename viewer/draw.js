@@ -23,7 +23,11 @@
       o = (view.trace.objects || []).filter(function (x) { return x && x.id === id; })[0] || o;
     }
     if (!o) return id === null || id === undefined ? '' : '#' + id;
-    return (o.name !== undefined && o.name !== null && o.name !== '') ? String(o.name) : (o.type || 'object') + ' ' + id;
+    if (o.name === undefined || o.name === null || o.name === '') return (o.type || 'object') + ' ' + id;
+    /* A lesson scene's name in the page's language (lesson.json's "objects"); a user's
+     * own scene has no such map and keeps its names as they are. */
+    var own = view.names && Object.prototype.hasOwnProperty.call(view.names, o.name) ? view.names[o.name] : null;
+    return own ? RS.i18n.pick(own, view.lang) || String(o.name) : String(o.name);
   }
   function objectById(view, id) {
     var list = (view.trace && view.trace.objects) || [];
@@ -292,6 +296,7 @@
 
   /* Everything every step is drawn over: objects, lights, camera, the primary ray. */
   function context(view) {
+    F.setLang(view.lang);   /* numbers in the view's language, in a page or in Node */
     var g = S.g('rs-context');
     var objects = (view.trace && view.trace.objects) || [];
     var og = S.g('rs-objects');
@@ -494,7 +499,7 @@
   function lit(v) { return String(v === null || v === undefined ? '—' : v).replace(/[\\{}_^]/g, '\\$&'); }
   function list(v) { return Array.isArray(v) && v.length ? lit(v.join(', ')) : '—'; }
 
-  function vec3s(v) { return Array.isArray(v) ? '(' + v.map(function (x) { return F.num(x, 4); }).join(', ') + ')' : '—'; }
+  function vec3s(v) { return Array.isArray(v) ? F.vec(v, 4) : '—'; }
   function ijk(v) { return Array.isArray(v) ? '(' + v.join(', ') + ')' : '—'; }
 
   function polyPath(view, poly, cls, attrs) {
@@ -510,6 +515,7 @@
   /* The step's own layer: its kind's diagram (the placeholder when there is none or
    * it fails), with the outlines it drew marked as the step's object's. */
   function stepNode(step, view) {
+    F.setLang(view.lang);
     var fn = step && RS.diagrams[step.kind], node = null;
     if (fn) {
       try { node = fn(step, view); } catch (e) { node = null; }

@@ -22,6 +22,17 @@
     'app.pixel': {pt: 'pixel', en: 'pixel'},
     'app.file': {pt: 'arquivo', en: 'file'},
     'app.embedded': {pt: 'traço incluído', en: 'embedded trace'},
+    /* a file that is not a trace, and what to do (app.js, compare_align.js) */
+    'app.notrace': {pt: 'não é um traço do raystep', en: 'not a raystep trace'},
+    'app.notrace.object': {pt: 'não é um objeto JSON', en: 'no JSON object'},
+    'app.notrace.format': {pt: 'formato "{f}"', en: 'format "{f}"'},
+    'app.notrace.steps': {pt: 'sem a lista "steps"', en: 'no "steps" array'},
+    'app.notrace.json': {pt: 'JSON inválido', en: 'invalid JSON'},
+    'app.notrace.hint': {pt: 'gere um com `raystep trace CENA.json --pixel I,J -o traço.json`',
+                         en: 'make one with `raystep trace SCENE.json --pixel I,J -o trace.json`'},
+    'app.notrace.all': {pt: 'um traço de todos os aceleradores: escolha uma de suas execuções',
+                        en: 'a trace of every accelerator: name one of its runs'},
+    'app.notrace.run': {pt: 'não há a execução #{run} neste traço', en: 'no run #{run} in this trace'},
     /* view */
     'view.ray': {pt: 'Plano do raio', en: 'Ray plane'},
     'view.top': {pt: 'Vista de topo', en: 'Top view'},
@@ -145,7 +156,28 @@
     'word.side.on_plane': {pt: 'no plano', en: 'on the plane'},
     'word.finalcell': {pt: 'célula final', en: 'final cell'},
     'word.locate.outside': {pt: 'P está fora da estrutura', en: 'P lies outside the structure'},
-    'word.octant': {pt: 'octante', en: 'octant'}
+    'word.octant': {pt: 'octante', en: 'octant'},
+    /* the trace's codes as the tree and the tables say them (I.value) */
+    'reason.word.hit': {pt: 'acerta', en: 'hit'},
+    'reason.word.miss': {pt: 'falha', en: 'miss'},
+    'reason.word.behind': {pt: 'atrás do olho', en: 'behind'},
+    'reason.word.farther': {pt: 'mais longe', en: 'farther'},
+    'reason.word.outside': {pt: 'fora', en: 'outside'},
+    'reason.word.parallel': {pt: 'paralelo', en: 'parallel'},
+    'reason.word.self_hit': {pt: 'auto-interseção', en: 'self-hit'},
+    'decision.word.near': {pt: 'só o próximo', en: 'near'},
+    'decision.word.far': {pt: 'só o distante', en: 'far'},
+    'decision.word.both': {pt: 'ambos', en: 'both'},
+    'decision.word.next': {pt: 'seguinte', en: 'next'},
+    'decision.word.stop': {pt: 'parar', en: 'stop'},
+    'decision.word.leave': {pt: 'sair', en: 'leave'},
+    'decision.word.search': {pt: 'procurar', en: 'search'},
+    'decision.word.break': {pt: 'break', en: 'break'},
+    'side.word.negative': {pt: 'negativo', en: 'negative'},
+    'side.word.positive': {pt: 'positivo', en: 'positive'},
+    'side.word.on_plane': {pt: 'no plano', en: 'on the plane'},
+    'side.word.min': {pt: 'min', en: 'min'},
+    'side.word.max': {pt: 'max', en: 'max'}
   };
 
   /* What each field means (tooltips of the values table). */
@@ -308,6 +340,12 @@
     if (typeof obj === 'string') return obj;
     return obj[lang] || obj.en || obj.pt || '';
   }
+  /* A code of the trace (a reason, a decision, a side: GROUP.word.CODE) in words; the code
+   * itself when it has none. */
+  function value(group, code, lang) {
+    var key = group + '.word.' + code;
+    return has(key) ? t(key, lang) : String(code);
+  }
   function kindTitle(step, lang) {
     var k = step && step.kind;
     if (k === 'scene.intersect' && step.purpose === 'shadow') return t('kind.scene.intersect.shadow', lang);
@@ -320,5 +358,5 @@
     return has('explain.' + k) ? t('explain.' + k, lang) : t('explain.unknown', lang);
   }
 
-  RS.i18n = {t: t, field: field, has: has, add: add, table: table, fields: fields, pick: pick, kindTitle: kindTitle, kindExplain: kindExplain, langs: ['pt', 'en']};
+  RS.i18n = {t: t, field: field, has: has, add: add, table: table, fields: fields, pick: pick, value: value, kindTitle: kindTitle, kindExplain: kindExplain, langs: ['pt', 'en']};
 })(window.RS = window.RS || {});

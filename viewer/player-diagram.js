@@ -104,6 +104,7 @@
     view.trace = this.trace;
     view.ix = this.ix;
     view.lang = this.lang;
+    view.names = this.meta.objectNames || null;   /* a lesson scene's names in both languages */
     view.index = this.index;
     view.sub = this.sub;
     return view;

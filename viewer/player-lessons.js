@@ -17,8 +17,15 @@
     var title = I.pick(l.title, this.lang) || l.lesson || l.file || '?';
     var num = /^(\d+)-/.exec(String(l.lesson || ''));
     var px = l.trace && Array.isArray(l.trace.pixel) ? this.t('app.pixel') + ' ' + l.trace.pixel.join(',') :
-      l.trace && l.trace.mode === 'locate' && Array.isArray(l.trace.point) ? this.t('app.locate') + ' ' + l.trace.point.join(',') : '';
-    return (num ? num[1] + ' · ' : '') + title + ' — ' + (l.name ? String(l.name) + (px ? ' (' + px + ')' : '') : px);
+      l.trace && l.trace.mode === 'locate' && Array.isArray(l.trace.point) ? this.t('app.locate') + ' ' + RS.format.vec(l.trace.point, 4, this.lang) : '';
+    var name = I.pick(l.label || l.name, this.lang);
+    return (num ? num[1] + ' · ' : '') + title + ' — ' + (name ? String(name) + (px ? ' (' + px + ')' : '') : px);
+  };
+
+  /* Object `id`'s name as the page shows it: a lesson scene's in the page's language
+   * (its lesson.json "objects", carried as the index's objectNames), else the scene's own. */
+  Player.prototype.objectName = function (id) {
+    return RS.draw.objectName({trace: this.trace, names: this.meta.objectNames || null, lang: this.lang}, id);
   };
 
 
@@ -55,7 +62,8 @@
     E.caption.hidden = !caption;
     while (E.caption.firstChild) E.caption.removeChild(E.caption.firstChild);
     if (caption) {
-      E.caption.appendChild(h('span', {'class': 'rs-caption-label', text: this.t('panel.thistrace') + (m.traceName ? ' · ' + m.traceName : '')}));
+      var traceName = I.pick(m.traceName, this.lang);
+      E.caption.appendChild(h('span', {'class': 'rs-caption-label', text: this.t('panel.thistrace') + (traceName ? ' · ' + traceName : '')}));
       E.caption.appendChild(h('span', {text: String(caption)}));
     }
   };
@@ -71,7 +79,7 @@
     var l = this.lessons[k];
     if (!l || !l.trace) return;
     this.open(l.trace, {name: l.file || l.lesson, lessonIndex: k, title: l.title, text: l.text, asides: l.asides, lesson: l.lesson,
-                        caption: l.caption, traceName: l.name, images: l.images});
+                        caption: l.caption, traceName: l.label || l.name, images: l.images, objectNames: l.objectNames});
   };
   /* The lesson the address names (file=..., else lesson=...), or -1. */
   Player.prototype.lessonFromHash = function () {

@@ -32,9 +32,9 @@
   Player.prototype._ctx = function () {
     var self = this;
     return {
-      lang: this.lang, ix: this.ix, trace: this.trace, sub: this.sub,
+      lang: this.lang, ix: this.ix, trace: this.trace, sub: this.sub, names: this.meta.objectNames || null,
       t: function (key) { return I.t(key, self.lang); },
-      objectName: function (id) { return RS.draw.objectName({trace: self.trace}, id); }
+      objectName: function (id) { return self.objectName(id); }
     };
   };
 
@@ -99,8 +99,8 @@
     var tbody = h('tbody');
     var objectish = {object: 1, blocker: 1};
     rows.forEach(function (r) {
-      var valCell = h('td', {'class': 'rs-vcell'}, [h('span', {'class': 'rs-v', 'data-path': r.path, text: F.full(r.value)})]);
-      if (objectish[r.key] && typeof r.value === 'number') valCell.appendChild(h('span', {'class': 'rs-hint', text: RS.draw.objectName({trace: self.trace}, r.value)}));
+      var valCell = h('td', {'class': 'rs-vcell'}, [h('span', {'class': 'rs-v', 'data-path': r.path, text: F.full(r.value, self.lang)})]);
+      if (objectish[r.key] && typeof r.value === 'number') valCell.appendChild(h('span', {'class': 'rs-hint', text: self.objectName(r.value)}));
       if (r.key === 'shadow_step' && typeof r.value === 'number') {
         valCell.appendChild(h('button', {type: 'button', 'class': 'rs-link rs-hint', text: '→ #' + r.value, on: {click: function () { self.go(self.ix.pos(r.value)); }}}));
       }
@@ -118,21 +118,21 @@
     var tr = this.trace, hit = tr.hit;
     var parts = [this.t('panel.summary') + ': ' + this.ix.n + ' ' + this.t('word.steps')];
     if (tr.scene) parts.push(String(tr.scene));
-    if (hit && typeof hit === 'object') parts.push(this.t('res.hit') + ' ' + RS.draw.objectName({trace: tr}, hit.object) + ' t = ' + F.num(hit.t));
+    if (hit && typeof hit === 'object') parts.push(this.t('res.hit') + ' ' + this.objectName(hit.object) + ' t = ' + F.num(hit.t));
     else if (hit === null) parts.push(this.t('word.nothing'));
     /* Point location: the cell that holds the point, in place of a hit. */
     if (tr.mode === 'locate') {
       var cell = tr.cell && typeof tr.cell === 'object' ? tr.cell : null;
       parts.push(!cell ? this.t('word.nothing') : cell.inside === false ? this.t('word.locate.outside') :
         this.t('word.finalcell') + ' ' + (cell.node !== undefined ? this.t('word.node') + ' ' + cell.node : '') +
-        (Array.isArray(cell.cell) ? ' (' + cell.cell.join(', ') + ')' : '') + (cell.depth !== undefined ? ' d' + cell.depth : '') +
-        ' · ' + (Array.isArray(cell.prims) ? cell.prims.length : 0) + ' prims');
+        (Array.isArray(cell.cell) ? ' ' + F.vec(cell.cell, 4, this.lang) : '') + (cell.depth !== undefined ? ' d' + cell.depth : '') +
+        ' · ' + (Array.isArray(cell.prims) ? cell.prims.length : 0) + ' ' + this.t('word.prims'));
     }
     E.summary.appendChild(h('span', {'class': 'rs-summary-text', text: parts.join(' · ')}));
     var col = (hit && hit.color) || tr.color;
     if (G.isVec(col)) E.summary.appendChild(h('span', {'class': 'rs-swatch-inline', title: F.full(col), style: 'background:' + F.srgb(col)}));
     /* --accel all: the runs side by side, whatever the step. */
-    var runs = RS.compare && step.kind !== 'accel.run' ? RS.compare.runsTable(tr, this.ix, this.lang, null) : null;
+    var runs = RS.compare && step.kind !== 'accel.run' ? RS.compare.runsTable(tr, this.ix, this.lang, null, this.meta.objectNames) : null;
     if (runs) E.summary.appendChild(runs);
   };
 

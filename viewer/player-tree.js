@@ -3,7 +3,7 @@
  * Lesson: all. */
 (function (RS) {
   'use strict';
-  var Player = RS.Player, h = RS.h, F = RS.format, family = RS.player.family;
+  var Player = RS.Player, h = RS.h, F = RS.format, I = RS.i18n, family = RS.player.family;
 
   var ROW_H = 24;            /* px per row of the step tree */
 
@@ -95,33 +95,36 @@
     return row;
   };
   Player.prototype._summary = function (s) {
-    var name = function (id) { return RS.draw.objectName({trace: this.trace}, id); }.bind(this);
+    var name = this.objectName.bind(this), lang = this.lang;
+    /* A decision or reason code ("near", "farther") in the page's language. */
+    var word = function (group, v) { return v === undefined || v === null ? '' : I.value(group, v, lang); };
+    var cell = function (c) { return '(' + (Array.isArray(c) ? c.join(',') : '') + ')'; };
     switch (s.kind) {
       case 'camera.ray': return '(' + s.i + ', ' + s.j + ')';
       case 'scene.intersect': return (s.purpose ? this.t('word.' + s.purpose) + ' ' : '') + '→ ' + (s.t === null || s.t === undefined ? this.t('word.nothing') : name(s.object) + ' t=' + F.num(s.t, 3));
-      case 'scene.closest': return name(s.object) + ' · ' + (s.reason || '');
+      case 'scene.closest': return name(s.object) + ' · ' + word('reason', s.reason);
       case 'shade': return name(s.object);
       case 'pixel': return '(' + s.i + ', ' + s.j + ') · ' + (s.source === 'background' ? this.t('word.background') : s.source === 'mixed' ? this.t('word.mean') : 'GetColor');
       case 'bounds.test': return name(s.object) + (s.hit ? ' ✓ bv_t=' + F.num(s.bv_t, 3) : ' ✗');
       case 'bounds.sort': return (Array.isArray(s.order) ? s.order : []).map(name).join(' < ');
-      case 'bounds.visit': return name(s.object) + ' · ' + (s.decision === 'break' ? 'break' : this.t('word.search'));
-      case 'grid.setup': return s.hit === false ? this.t('res.miss') : (Array.isArray(s.resolution) ? s.resolution.join('×') : '') + ' → (' + (Array.isArray(s.cell) ? s.cell.join(',') : '') + ')';
-      case 'grid.cell': return '(' + (Array.isArray(s.cell) ? s.cell.join(',') : '') + ') [' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']' + (s.next_axis ? ' → ' + s.next_axis : ' · ' + (s.decision || ''));
+      case 'bounds.visit': return name(s.object) + ' · ' + word('decision', s.decision);
+      case 'grid.setup': return s.hit === false ? this.t('res.miss') : (Array.isArray(s.resolution) ? s.resolution.join('×') : '') + ' → ' + cell(s.cell);
+      case 'grid.cell': return cell(s.cell) + ' ' + F.interval(s.t_entry, s.t_exit, 3) + (s.next_axis ? ' → ' + s.next_axis : ' · ' + word('decision', s.decision));
       case 'octree.cell':
         if (s.hit === false) return this.t('res.miss');
-        return '#' + s.node + ' d' + s.depth + ' [' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']' + (s.exit_face ? ' → ' + s.exit_face : ' · ' + (s.decision || ''));
+        return '#' + s.node + ' d' + s.depth + ' ' + F.interval(s.t_entry, s.t_exit, 3) + (s.exit_face ? ' → ' + s.exit_face : ' · ' + word('decision', s.decision));
       case 'bsp.node':
         if (s.hit === false) return this.t('res.miss');
-        return '#' + s.node + ' d' + s.depth + (s.pruned ? ' · ' + this.t('word.pruned') : s.leaf ? ' · ' + this.t('word.leaf') : ' · ' + (s.decision || '')) +
-          ' [' + F.num(s.min, 3) + ', ' + F.num(s.max, 3) + ']';
+        return '#' + s.node + ' d' + s.depth + (s.pruned ? ' · ' + this.t('word.pruned') : s.leaf ? ' · ' + this.t('word.leaf') : ' · ' + word('decision', s.decision)) +
+          ' ' + F.interval(s.min, s.max, 3);
       case 'bsp.locate': case 'octree.locate':
-        return '#' + s.node + ' d' + s.depth + (s.leaf ? ' · ' + this.t('word.leaf') : s.side ? ' · ' + s.side + ' → ' + s.child : s.octant !== undefined ? ' · ' + this.t('word.octant') + ' ' + s.octant : '');
-      case 'grid.locate': return '(' + (Array.isArray(s.cell) ? s.cell.join(',') : '') + ')';
-      case 'accel.run': return String(s.accel) + (s.agrees === false ? ' ✗' : s.agrees === true ? ' ✓' : '') + ' · ' + s.primitive_tests + ' tests';
+        return '#' + s.node + ' d' + s.depth + (s.leaf ? ' · ' + this.t('word.leaf') : s.side ? ' · ' + word('side', s.side) + ' → ' + s.child : s.octant !== undefined ? ' · ' + this.t('word.octant') + ' ' + s.octant : '');
+      case 'grid.locate': return cell(s.cell);
+      case 'accel.run': return String(s.accel) + (s.agrees === false ? ' ✗' : s.agrees === true ? ' ✓' : '') + ' · ' + s.primitive_tests + ' ' + this.t('word.tests.short');
       case 'bvh.node':
         if (s.hit === false) return this.t('res.miss');
         return '#' + s.node + ' d' + s.depth + (s.pruned ? ' · ' + this.t('word.pruned') : s.leaf ? ' · ' + this.t('word.leaf') : '') +
-          ' [' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']';
+          ' ' + F.interval(s.t_entry, s.t_exit, 3);
       default:
         if (s.object !== undefined) {
           var t = s.t !== undefined ? s.t : (s.plane && s.plane.t);

@@ -48,6 +48,7 @@
     this.index = 0;
     this.meta = {};
     this.lang = this._pref('lang', 'pt');
+    RS.format.setLang(this.lang);   /* every number the page writes, in its language */
     this.theme = this._pref('theme', (window.matchMedia && window.matchMedia('(prefers-color-scheme: dark)').matches) ? 'dark' : 'light');
     this.mode = 'ray';
     this.zoom = 1;
@@ -205,6 +206,7 @@
   Player.prototype.setLang = function (l) {
     if (I.langs.indexOf(l) < 0) return;
     this.lang = l;
+    RS.format.setLang(l);
     this._save('lang', l);
     this.ctxCache = null;
     this._labels();

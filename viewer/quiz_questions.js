@@ -11,12 +11,13 @@
 (function (RS) {
   'use strict';
 
-  /* A number for reading: 4 significant digits, the decimal comma in Portuguese. */
+  /* The viewer's one number formatter (format.js: 4 significant digits, the decimal comma
+   * in Portuguese); in Node it is loaded beside this file. */
+  var F = RS.format || require('./format.js').format;
   function show(x, lang) {
+    if (Array.isArray(x)) return F.vec(x, 4, lang || 'en');
     if (typeof x !== 'number') return String(x);
-    var s = Math.abs(x) >= 1e6 || (x !== 0 && Math.abs(x) < 1e-4) ? x.toExponential(3) : String(Number(x.toPrecision(4)));
-    s = s.replace('-', '\u2212');
-    return lang === 'pt' ? s.replace('.', ',') : s;
+    return F.num(x, 4, lang || 'en');
   }
 
   /* x for squaring: a negative number in parentheses, (−12,11)², never −12,11². */
@@ -148,7 +149,7 @@
         both('A próxima célula fica ao longo de qual eixo (o menor tMax)?', 'Along which axis is the next cell (the smallest tMax)?'),
         ['x', 'y', 'z'].map(function (a) { return {value: a, label: both(a, a)}; }),
         s.next_axis, text(function (l) {
-          return 'tMax = (' + s.tMax.map(function (v) { return show(v, l); }).join('; ') + ') → ' + s.next_axis;
+          return 'tMax = ' + F.vec(s.tMax, 4, l) + ' → ' + s.next_axis;
         }))];
     },
     'octree.cell': function (s, k) {
@@ -221,7 +222,7 @@
   function check(q, given) {
     if (q.type === 'choice') return given === q.answer;
     if (q.type === 'number') {
-      var x = typeof given === 'string' ? Number(given.replace(',', '.').replace('\u2212', '-')) : given;
+      var x = typeof given === 'string' ? F.parse(given) : given;
       if (typeof x !== 'number' || !isFinite(x)) return false;
       var room = q.tolerance.abs !== undefined ? q.tolerance.abs : Math.abs(q.answer) * q.tolerance.rel;
       return Math.abs(x - q.answer) <= room;

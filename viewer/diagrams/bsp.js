@@ -12,7 +12,7 @@
  * cell is cut at the eye's height; planes parallel to the view are not drawn. */
 (function (RS) {
   'use strict';
-  var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
+  var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw, I = RS.i18n;
 
   /* The texts of this file's steps, beside their drawing and formula. */
   RS.i18n.add({
@@ -249,11 +249,11 @@
     var first = Math.max(0, anc.length - 6), rows = [];
     for (var i = first; i < anc.length; i++) {
       var a = anc[i], s = a.step;
-      rows.push({cells: ['d' + s.depth, String(s.node), '[' + F.num(s.min, 3) + ', ' + F.num(s.max, 3) + ']', String(s.decision || ''),
+      rows.push({cells: ['d' + s.depth, String(s.node), F.interval(s.min, s.max, 3), I.value('decision', s.decision || '', view.lang),
         (a.near ? tr(view, 'word.near') : tr(view, 'word.far')) + ' → ' + (a.near ? s.near_child : s.far_child)], cls: 'rs-row-anc'});
     }
-    var status = step.pruned ? tr(view, 'word.pruned') : step.leaf ? tr(view, 'word.leaf') : String(step.decision || '');
-    rows.push({cells: ['d' + step.depth, String(step.node), '[' + F.num(step.min, 3) + ', ' + F.num(step.max, 3) + ']', status, ''],
+    var status = step.pruned ? tr(view, 'word.pruned') : step.leaf ? tr(view, 'word.leaf') : I.value('decision', step.decision || '', view.lang);
+    rows.push({cells: ['d' + step.depth, String(step.node), F.interval(step.min, step.max, 3), status, ''],
       cls: 'rs-row-now' + (step.pruned ? ' rs-row-off' : '')});
     var extra = step.leaf === true ? 64 : step.pruned ? 24 : 40;
     var h = 46 + (rows.length + (first > 0 ? 1 : 0)) * 16 + extra;

@@ -192,13 +192,13 @@
     for (var i = first; i < list.length; i++) {
       var s = list[i];
       var status = s.hit === false ? tr(view, 'res.miss') : s.pruned ? tr(view, 'word.pruned') : s.leaf ? tr(view, 'word.leaf') + (Array.isArray(s.prims) ? ' (' + s.prims.length + ')' : '') : tr(view, 'word.inner');
-      var iv = s.hit === false ? '—' : '[' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']';
+      var iv = s.hit === false ? '—' : F.interval(s.t_entry, s.t_exit, 3);
       rows.push({cells: [String(i + 1), String(s.node), 'd' + (s.depth === undefined ? '?' : s.depth), iv, status],
                  cls: (s === step ? 'rs-row-now ' : '') + (s.pruned ? 'rs-row-off' : '') + ' ' + (s.pruned ? '' : depthClass(s.depth, md)), depth: s.depth});
     }
     var kids = Array.isArray(step.children) ? step.children : [];
     var kidRows = kids.map(function (c, k) {
-      return {cells: [(k + 1) + '.', String(c.node), '', c.hit ? '[' + F.num(c.t_entry, 3) + ', ' + F.num(c.t_exit, 3) + ']' : '—', c.hit ? (k === 0 ? tr(view, 'word.nearer') : '') : '✗ ' + tr(view, 'res.miss')],
+      return {cells: [(k + 1) + '.', String(c.node), '', c.hit ? F.interval(c.t_entry, c.t_exit, 3) : '—', c.hit ? (k === 0 ? tr(view, 'word.nearer') : '') : '✗ ' + tr(view, 'res.miss')],
               cls: c.hit ? '' : 'rs-row-off'};
     });
     var h = 48 + (rows.length + (first > 0 ? 1 : 0)) * 16 + (kidRows.length ? 22 + kidRows.length * 16 : 0);
@@ -233,7 +233,7 @@
     } else {
       var kids = Array.isArray(step.children) ? step.children : [];
       var parts = kids.map(function (c) {
-        return ctx.t('word.node') + ' ' + c.node + (c.hit ? ' [' + F.num(c.t_entry) + ', ' + F.num(c.t_exit) + ']' : ' ✗');
+        return ctx.t('word.node') + ' ' + c.node + (c.hit ? ' ' + F.interval(c.t_entry, c.t_exit) : ' ✗');
       });
       out.push(f(ctx.t('word.children.order') + ':  ' + parts.join(',  '), step));
     }

@@ -67,9 +67,10 @@
     if (trace && trace.agree === false && !out.length) out.push({accel: '?', message: ''});
     return out;
   }
-  function hitText(trace, r) {
+  /* A run's hit in words; `view` gives the trace, the lesson's names and the language. */
+  function hitText(view, r) {
     if (r.prim === null || r.t === null) return '—';
-    var name = r.object !== undefined && r.object !== null ? D.objectName({trace: trace}, r.object) + ' · ' : '';
+    var name = r.object !== undefined && r.object !== null ? D.objectName(view, r.object) + ' · ' : '';
     return name + 'prim ' + r.prim + ' · t ' + F.num(r.t);
   }
   function logW(v, max, w) {
@@ -115,7 +116,7 @@
       if (now) row.appendChild(S.rect(x0 - 6, y, W - 2 * x0 + 12, rowH - 2, 'rs-trow-bg', {rx: 4, ry: 4}));
       var base = y + rowH / 2 + 4;
       row.appendChild(S.text([cx[0], base], String(r.accel), 'rs-tcell rs-compare-accel'));
-      row.appendChild(S.text([cx[1], base], hitText(trace, r), 'rs-tcell rs-tcell-name rs-compare-hit'));
+      row.appendChild(S.text([cx[1], base], hitText(view, r), 'rs-tcell rs-tcell-name rs-compare-hit'));
       var wp = logW(r.primitive_tests, maxP, barW - 46), wn = logW(r.node_visits, maxN, barW - 46);
       row.appendChild(S.rect(cx[2], y + 6, wp, rowH - 14, 'rs-compare-bar rs-compare-bar-tests'));
       row.appendChild(S.text([cx[2] + wp + 5, base], String(r.primitive_tests), 'rs-tcell rs-compare-tests'));
@@ -148,20 +149,22 @@
     out.push(f(ctx.t('word.rays') + ' {rays},  ' + ctx.t('word.primtests') + ' {primitive_tests},  ' + ctx.t('word.nodevisits') + ' {node_visits}', step));
     if (step.agrees === false) out.push({node: f(ctx.t('word.disagrees'), step), tone: 'miss'});
     else if (step.agrees === true) out.push({node: f(ctx.t('word.agrees'), step), tone: 'hit'});
-    out.push({node: runsTable(ctx.trace, ctx.ix, ctx.lang, step.id)});
+    out.push({node: runsTable(ctx.trace, ctx.ix, ctx.lang, step.id, ctx.names)});
     return out;
   };
 
   /* The runs as an HTML table (panel): accel, hit, tests, visits, agreement; plus the
-   * disagreements, as an error. Returns null when the trace has no runs. */
-  function runsTable(trace, ix, lang, currentId) {
+   * disagreements, as an error. Returns null when the trace has no runs. `names`: a lesson
+   * scene's object names in both languages (optional). */
+  function runsTable(trace, ix, lang, currentId, names) {
+    var view = {trace: trace, lang: lang, names: names || null};
     var runs = runsOf(trace, ix);
     if (!runs.length) return null;
     var bad = problems(trace, runs);
     var body = h('tbody', null, runs.map(function (r) {
       return h('tr', {'class': 'rs-run-row' + (r.step === currentId ? ' rs-run-now' : '') + (r.agrees === false ? ' rs-run-bad' : ''), 'data-accel': String(r.accel)}, [
         h('td', {'class': 'rs-run-accel', text: String(r.accel)}),
-        h('td', {'class': 'rs-run-hit', title: hitText(trace, r), text: r.prim === null || r.t === null ? '—' : 'prim ' + r.prim + ', t ' + F.num(r.t)}),
+        h('td', {'class': 'rs-run-hit', title: hitText(view, r), text: r.prim === null || r.t === null ? '—' : 'prim ' + r.prim + ', t ' + F.num(r.t)}),
         h('td', {'class': 'rs-run-tests', text: String(r.primitive_tests)}),
         h('td', {'class': 'rs-run-visits', text: String(r.node_visits)}),
         h('td', {'class': 'rs-run-agrees', text: r.agrees === false ? '✗' : r.agrees === true ? '✓' : '?'})

@@ -12,7 +12,7 @@
  * clipped to a cell, a list of primitive chips. Drawn from the trace alone. */
 (function (RS) {
   'use strict';
-  var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
+  var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw, I = RS.i18n;
 
   /* The texts of this file's steps, beside their drawing and formula. */
   RS.i18n.add({
@@ -265,8 +265,8 @@
     var rows = [];
     for (var i = first; i < cells.length; i++) {
       var s = cells[i];
-      rows.push({cells: [String(i + 1), Array.isArray(s.cell) ? '(' + s.cell.join(',') + ')' : '—', '[' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']',
-        String(arr(s.prims).length), s.next_axis ? '→ ' + s.next_axis : (s.decision || '')],
+      rows.push({cells: [String(i + 1), Array.isArray(s.cell) ? '(' + s.cell.join(',') + ')' : '—', F.interval(s.t_entry, s.t_exit, 3),
+        String(arr(s.prims).length), s.next_axis ? '→ ' + s.next_axis : I.value('decision', s.decision || '', view.lang)],
         cls: (s === step ? 'rs-row-now ' : '') + (arr(s.prims).length ? 'rs-row-full' : '')});
     }
     var tm = arr(step.tMax);

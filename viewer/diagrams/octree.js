@@ -8,7 +8,7 @@
  *                the octree.cell steps up to this one under the same scene.intersect. */
 (function (RS) {
   'use strict';
-  var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw;
+  var S = RS.svg, G = RS.geom, F = RS.format, D = RS.draw, I = RS.i18n;
 
   /* The texts of this file's steps, beside their drawing and formula. */
   RS.i18n.add({
@@ -170,7 +170,7 @@
     for (var i = first; i < list.length; i++) {
       var s = list[i];
       rows.push({cells: [String(i + 1), String(s.node), 'd' + (s.depth === undefined ? '?' : s.depth),
-        '[' + F.num(s.t_entry, 3) + ', ' + F.num(s.t_exit, 3) + ']', s.exit_face ? String(s.exit_face) : String(s.decision || '')],
+        F.interval(s.t_entry, s.t_exit, 3), s.exit_face ? String(s.exit_face) : I.value('decision', s.decision || '', view.lang)],
         cls: (s === step ? 'rs-row-now ' : '') + D.depthClass(s.depth, md)});
     }
     var f = step.found && typeof step.found === 'object' ? step.found : null;
