@@ -59,7 +59,9 @@ test('#compare= opens lesson 04\'s pair: test for test, the kind differing, → 
   rows.forEach((r, k) => { if (r.mark !== 'kind') assert.equal(r.mark, res.rows[k].same ? 'same' : 'fields'); });
   const verdict = await page.textContent('.rs-cv-verdict');
   assert.equal(res.sameHit, true);
-  assert.match(verdict, new RegExp('^(mesmo acerto: objeto|same hit: object) ' + a.hit.object + ', .* ' + a.hit.prim + ', t = ' + String(a.hit.t).replace('.', '\\.') + '$'));
+  /* The trace's own digits, with the decimal comma in Portuguese (format.js). */
+  assert.match(verdict, new RegExp('^(mesmo acerto: objeto ' + a.hit.object + ', .* ' + a.hit.prim + ', t = ' + String(a.hit.t).replace('.', ',') +
+    '|same hit: object ' + a.hit.object + ', .* ' + a.hit.prim + ', t = ' + String(a.hit.t).replace('.', '\\.') + ')$'));
 
   /* → moves one row; both sides' diagrams show that row's steps; the detail lists fields. */
   const k = rows.indexOf(tests[0]);
