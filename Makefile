@@ -126,9 +126,12 @@ chart: $(BUILD)/raystep
 	RAYSTEP=$(BUILD)/raystep BENCH_SECTIONS=scaling BENCH_OUT=lessons/19-acceleration-compared \
 	EMBREE=$$(test -x $(BUILD)/bench/embree_bench && echo $(BUILD)/bench/embree_bench) bash tests/bench/run.sh
 
-# SVG and PNG figures of every step of every lesson trace, for slides (headless chromium).
-figures: $(BUILD)/raystep
-	node tests/viewer/figures.js
+# Figures for slides of every step of every lesson trace, without a browser (viewer/figures.js;
+# PNG and PDF through rsvg-convert): FIGURES=svg,png adds PNGs. A rerun with nothing changed
+# does no work.
+FIGURES ?= svg
+figures:
+	node viewer/figures.js traces/*.json -o $(BUILD)/figures --format $(FIGURES)
 
 test-traces: $(BUILD)/raystep
 	node lessons/make_traces.js --check --raystep $(BUILD)/raystep

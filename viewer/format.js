@@ -88,7 +88,7 @@
     var h = RS.h;
     var root = h('span', {'class': 'rs-formula'});
     var buf = '';
-    function flush() { if (buf) { root.appendChild(document.createTextNode(buf)); buf = ''; } }
+    function flush() { if (buf) { RS.svg.append(root, buf);   /* a text node in a page or in Node */ buf = ''; } }
     function group(i) {
       if (template[i] === '{') {
         var j = template.indexOf('}', i);

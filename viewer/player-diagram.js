@@ -65,48 +65,9 @@
     /* The stage's size, measured once per size (reading it would force a layout). */
     if (!this._wrapSize) this._wrapSize = [Math.round(E.svgWrap.clientWidth) || 820, Math.round(E.svgWrap.clientHeight) || 560];
     var w = this._wrapSize[0], hgt = this._wrapSize[1];
-    var frameMode = this.mode === 'top' ? 'top' : 'ray';
-    if (!this._frame || this._frameKey !== frameMode || this._frameTrace !== this.trace) {
-      this._frame = G.makeFrame(this.trace, frameMode);
-      this._bounds = G.contextBounds(this.trace, this._frame);
-      this._frameKey = frameMode;
-      this._frameTrace = this.trace;
-    }
-    /* "Ray plane": a quadric test is drawn in the plane of its ray and its centre,
-     * where a miss is visibly a miss (d > r); "Camera plane" keeps the lecture's
-     * plane of P0, V and right for every step. */
-    var frame = this._frame, bounds = this._bounds, frameId = 'camera';
-    var step = this.step();
-    var tf = this.mode === 'ray' ? G.testFrame(step, this._frame) : null;
-    if (tf) {
-      frameId = 'test:' + step.id;
-      if (!this._testFrame || this._testFrame.id !== frameId || this._testFrame.trace !== this.trace)
-        this._testFrame = {id: frameId, trace: this.trace, frame: tf, bounds: G.testBounds(tf, step) || G.contextBounds(this.trace, tf)};
-      frame = this._testFrame.frame;
-      bounds = this._testFrame.bounds;
-    }
-    var opts = {width: w, height: hgt, bounds: bounds, zoom: this.zoom, pan: this.pan, margin: [36, 40, 44, 48]};
-    var view = new G.View(frame, opts);
-    /* A test's hit point off the picture: widen the picture to it (unless the user
-     * zoomed or panned), so that a hit is drawn where the ray meets the object. */
-    var hitT = step && step.hit === true ? G.num(step.t !== undefined ? step.t : step.plane && step.plane.t) : NaN;
-    var sP0 = step && G.vec(step.P0), sV = step && G.vec(step.V);
-    if (isFinite(hitT) && G.finite(sP0) && G.finite(sV) && this.zoom === 1 && !this.pan[0] && !this.pan[1]) {
-      var HP = G.rayAt(sP0, sV, hitT), q = view.pt(HP);
-      if (q[0] < 40 || q[0] > view.width - 40 || q[1] < 40 || q[1] > view.height - 60) {
-        var p2 = G.to2(frame, HP);
-        opts.bounds = {a0: Math.min(bounds.a0, p2[0]), a1: Math.max(bounds.a1, p2[0]), b0: Math.min(bounds.b0, p2[1]), b1: Math.max(bounds.b1, p2[1])};
-        view = new G.View(frame, opts);
-        frameId += ':fit' + step.id;
-      }
-    }
-    view.frameId = frameId;
-    view.trace = this.trace;
-    view.ix = this.ix;
-    view.lang = this.lang;
-    view.index = this.index;
-    view.sub = this.sub;
-    return view;
+    this._viewCache = this._viewCache || {};
+    return RS.figure.view(this.trace, this.ix, this.index, {width: w, height: hgt, mode: this.mode, zoom: this.zoom, pan: this.pan,
+                                                            lang: this.lang, sub: this.sub, cache: this._viewCache});
   };
 
   Player.prototype._renderDiagram = function () {
@@ -157,7 +118,7 @@
       while (Ly.bg.firstChild) Ly.bg.removeChild(Ly.bg.firstChild);
       Ly.bg.appendChild(S.rect(0, 0, view.width, view.height, 'rs-bg'));
       while (Ly.over.firstChild) Ly.over.removeChild(Ly.over.firstChild);
-      Ly.over.appendChild(RS.draw.caption(view, this.t(view.mode === 'top' ? 'view.caption.top' : view.frame.test ? 'view.caption.test' : this.trace.mode === 'locate' ? 'view.caption.locate' : 'view.caption.ray')));
+      Ly.over.appendChild(RS.draw.caption(view, this.t(view.mode === 'top' ? 'view.caption.top' : view.frame.test ? 'view.caption.test' : this.trace.mode === 'locate' ? 'view.caption.locate' : 'view.caption.ray') + ' · ' + this.t('view.hint')));
       Ly.over.appendChild(RS.draw.scaleBar(view));
       Ly.over.appendChild(Ly.tag = S.text([14, 24], '', 'rs-step-tag'));
     }

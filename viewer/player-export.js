@@ -1,47 +1,62 @@
-/* player-export.js: the current diagram as a standalone SVG (styles inlined) or as a
- * PNG, for slides and notes. Lesson: all. */
+/* player-export.js: the current step as a figure for slides, SVG (styles inlined) or PNG,
+ * through RS.figure.build (figure.js), the code and the file names of the figure command
+ * (viewer/figures.js): LESSON.TRACE.step-NNN.kind, cropped to the step's subject, white,
+ * no hints, no ids, 16:9, in the viewer's language and theme. Lesson: all. */
 (function (RS) {
   'use strict';
-  var Player = RS.Player, h = RS.h, S = RS.svg;
+  var Player = RS.Player, h = RS.h;
 
   var STYLE_PROPS = ['fill', 'fill-opacity', 'stroke', 'stroke-width', 'stroke-opacity', 'stroke-dasharray', 'stroke-linecap',
                      'stroke-linejoin', 'opacity', 'font-family', 'font-size', 'font-weight', 'font-style', 'paint-order', 'visibility', 'display'];
 
-  /* The current diagram as a standalone SVG document (styles inlined). */
-  Player.prototype.exportSvgString = function () {
-    var src = this.el.svg, below = this.el.svgCtx;
-    var clone = src.cloneNode(false);
-    var origs = [];
-    [below, src].forEach(function (svg) {
-      for (var c = svg.firstChild; c; c = c.nextSibling) {
-        clone.appendChild(c.cloneNode(true));
-        origs.push(c);
+  /* The figure's options, those of `node viewer/figures.js` by default; `over` changes some
+   * (the tests ask for {crop: false, hints: true, ids: true, size: [w, h]}). */
+  Player.prototype.figureOptions = function (over) {
+    return Object.assign({file: String(this.meta.name || this.meta.lesson || 'trace'), lang: this.lang, mode: this.mode,
+                          aspect: '16:9', crop: true, hints: false, ids: false, background: this.theme === 'dark' ? 'theme' : 'white',
+                          formula: false, pngWidth: RS.figure.PNG_WIDTH}, over || {});
+  };
+
+  /* The figure of the current step as a standalone SVG document. It is drawn in a hidden
+   * copy of the page's frame (its theme), so the label pass can measure it and every mark
+   * takes its computed style inline. */
+  Player.prototype.exportSvgString = function (over) {
+    var o = this.figureOptions(over);
+    var sz = o.size || RS.figure.size(o.aspect);
+    var host = h('div', {'class': 'rs-app', 'data-theme': this.theme, 'aria-hidden': 'true',
+      style: 'position:absolute;left:-100000px;top:0;overflow:hidden;width:' + sz[0] + 'px;height:' + sz[1] + 'px;' +
+             (o.background === 'white' || o.background === 'transparent' && this.theme !== 'dark' ? '--diagram-bg:#ffffff;' : '')});
+    document.body.appendChild(host);
+    try {
+      /* Measured in drawing units: the SVG at its viewBox's size while the labels are placed. */
+      o.mount = function (svg) {
+        var w = svg.getAttribute('width'), hh = svg.getAttribute('height');
+        svg.setAttribute('width', String(sz[0]));
+        svg.setAttribute('height', String(sz[1]));
+        host.appendChild(svg);
+        return function () { svg.setAttribute('width', w); svg.setAttribute('height', hh); };
+      };
+      var fig = RS.figure.build(this.trace, this.ix, this.index, o);
+      var svg = fig.svg;
+      if (svg.parentNode !== host) host.appendChild(svg);
+      var all = svg.querySelectorAll('*');
+      for (var i = 0; i < all.length; i++) {
+        var cs = window.getComputedStyle(all[i]), style = '';
+        for (var k = 0; k < STYLE_PROPS.length; k++) {
+          var v = cs.getPropertyValue(STYLE_PROPS[k]);
+          if (v) style += STYLE_PROPS[k] + ':' + v + ';';
+        }
+        if (all[i].tagName !== 'title') all[i].setAttribute('style', style);
       }
-    });
-    var a = [], b = clone.querySelectorAll('*');
-    origs.forEach(function (o) { a.push(o); Array.prototype.push.apply(a, o.querySelectorAll('*')); });
-    for (var i = 0; i < a.length && i < b.length; i++) {
-      var cs = window.getComputedStyle(a[i]);
-      var style = '';
-      for (var k = 0; k < STYLE_PROPS.length; k++) {
-        var v = cs.getPropertyValue(STYLE_PROPS[k]);
-        if (v) style += STYLE_PROPS[k] + ':' + v + ';';
-      }
-      b[i].setAttribute('style', style);
-      b[i].removeAttribute('class');
+      svg.setAttribute('font-family', window.getComputedStyle(host).getPropertyValue('font-family'));
+      this._lastFigure = {name: fig.name, width: +svg.getAttribute('width'), height: +svg.getAttribute('height')};
+      return '<?xml version="1.0" encoding="UTF-8"?>\n' + new XMLSerializer().serializeToString(svg);
+    } finally {
+      host.remove();
     }
-    clone.removeAttribute('class');
-    clone.removeAttribute('data-size');
-    clone.setAttribute('xmlns', S.NS);
-    clone.setAttribute('font-family', window.getComputedStyle(src).getPropertyValue('font-family'));
-    var title = S.el('title');
-    title.textContent = 'raystep · ' + this._figureName();
-    clone.insertBefore(title, clone.firstChild);
-    return '<?xml version="1.0" encoding="UTF-8"?>\n' + new XMLSerializer().serializeToString(clone);
   };
   Player.prototype._figureName = function () {
-    var base = String(this.meta.lesson || this.meta.name || 'trace').replace(/\.json$/i, '').replace(/[^A-Za-z0-9._-]+/g, '_');
-    return base + '-step-' + this.index + (this.mode === 'top' ? '-top' : '');
+    return RS.figure.name(this.figureOptions().file, this.index, this.step());
   };
   Player.prototype._download = function (blob, name) {
     var url = URL.createObjectURL(blob);
@@ -55,22 +70,19 @@
     if (!this.trace) return;
     this._download(new Blob([this.exportSvgString()], {type: 'image/svg+xml'}), this._figureName() + '.svg');
   };
-  /* PNG through a canvas, at twice the screen size; calls done(blob) when given. */
+  /* PNG through a canvas at the figure's size (1920×1080); calls done(blob) when given. */
   Player.prototype.downloadPng = function (done) {
     if (!this.trace) return;
-    var self = this, svg = this.exportSvgString();
-    var w = parseFloat(this.el.svg.getAttribute('width')), hgt = parseFloat(this.el.svg.getAttribute('height'));
+    var self = this, svg = this.exportSvgString(), f = this._lastFigure;
     var img = new Image();
     img.onload = function () {
       var c = document.createElement('canvas');
-      c.width = Math.round(w * 2); c.height = Math.round(hgt * 2);
-      var g = c.getContext('2d');
-      g.scale(2, 2);
-      g.drawImage(img, 0, 0, w, hgt);
+      c.width = f.width; c.height = f.height;
+      c.getContext('2d').drawImage(img, 0, 0, f.width, f.height);
       c.toBlob(function (blob) {
         if (!blob) return;
         if (typeof done === 'function') done(blob);
-        else self._download(blob, self._figureName() + '.png');
+        else self._download(blob, f.name + '.png');
       }, 'image/png');
     };
     img.onerror = function () { self.showError(self.t('app.error') + ' PNG'); };
