@@ -307,7 +307,7 @@
     var v = view(trace, ix, index, vo);
     if (o.crop !== false) v = cropped(v, step, vo);
 
-    var svg = S.el('svg', {xmlns: S.NS, viewBox: '0 0 ' + W + ' ' + H, 'class': 'rs-figure'});
+    var svg = S.el('svg', {xmlns: S.NS, viewBox: '0 0 ' + W + ' ' + H, 'class': 'rs-figure', 'data-kind': String(step.kind || ''), 'data-step': String(index)});
     var pw = o.pngWidth || PNG_WIDTH;
     svg.setAttribute('width', String(Math.round(pw)));
     svg.setAttribute('height', String(Math.round(pw * H / W)));

@@ -233,3 +233,23 @@ test('PNG and PDF through rsvg-convert: 1920x1080, white or transparent', async 
   assert.deepEqual([q.w, q.h], [800, 600]);
   assert.equal(q.px[3], 0, 'a transparent corner');
 });
+
+test('every step of a trace: one SVG each, of its kind, rendered by rsvg-convert, listed in the index', async () => {
+  const out = tmp('all'), file = path.join(H.FIXTURES, 'lesson08-bvh.json');
+  const trace = H.loadFixture('lesson08-bvh.json'), ix = RS.player.buildIndex(trace);
+  const formats = HAVE_RSVG ? 'svg,png' : 'svg';
+  const r = await F.run(F.parseArgs([file, '-o', out, '--format', formats, '--lang', 'en', '-q']));
+  assert.equal(r.drawn, ix.n);
+  const svgs = fs.readdirSync(out).filter((f) => f.endsWith('.svg')).sort();
+  assert.equal(svgs.length, ix.n);
+  const index = fs.readFileSync(path.join(out, 'index.en.html'), 'utf8');
+  svgs.forEach((f, i) => {
+    const text = fs.readFileSync(path.join(out, f), 'utf8');
+    assert.match(text, /^<\?xml version="1\.0" encoding="UTF-8"\?>\n<svg xmlns="http:\/\/www\.w3\.org\/2000\/svg"/);
+    assert.ok(text.includes(' data-kind="' + ix.steps[i].kind + '" data-step="' + i + '"'), f);
+    assert.equal(f, 'lesson08-bvh.step-' + String(i).padStart(3, '0') + '.' + ix.steps[i].kind + '.svg');
+    assert.match(text, /<style>[^<]*\.rs-bg\{fill:#ffffff\}/, f + ': its stylesheet');
+    assert.ok(index.includes('href="' + f + '"'), f + ' in the index');
+    if (HAVE_RSVG) assert.equal(pngInfo(path.join(out, f.replace(/\.svg$/, '.png'))).w, 1920, f);
+  });
+});

@@ -2,7 +2,7 @@
  * box, cylinder, cone, ellipsoid, polygon (edges and crossings), meshes, bounds.* and
  * bvh.node draw on real traces (tests/viewer/fixtures) with no console error and no
  * placeholder; the polygon's parity strip is the trace's; the BVH greys its pruned
- * nodes; the header shows the accelerator; figures.js writes valid figures. */
+ * nodes; the header shows the accelerator (figures for slides: figures.test.js). */
 'use strict';
 const test = require('node:test');
 const {before, after} = test;
@@ -10,7 +10,6 @@ const assert = require('node:assert/strict');
 const fs = require('fs');
 const path = require('path');
 const H = require('./helpers.js');
-const {makeFigures} = require('./figures.js');
 
 const FILES = ['lesson10-box-inside.json', 'lesson11-top-cap.json', 'lesson11-above-apex.json', 'lesson12-star.json',
   'lesson08-bounds-break.json', 'lesson08-bvh.json', 'torus-bvh.json'];
@@ -253,37 +252,4 @@ test('bvh: boxes by depth in visit order, pruned ones greyed, the interval, the 
   assert.equal(info, `bvh · ${ai.nodes} nodes · depth ${ai.depth} · SAH cost ${ai.sah_cost.toFixed(2)}`);
   assert.deepEqual(errors, []);
   await context.close();
-});
-
-test('figures.js writes a valid SVG and a PNG for every step, and an index', async () => {
-  const out = H.tmpDir('figures');
-  const file = path.join(H.FIXTURES, 'lesson08-bvh.json');
-  const n = H.loadFixture('lesson08-bvh.json').steps.length;
-  const res = await makeFigures([file], {out, browser, jobs: 1, lang: 'en'});
-  assert.equal(res.count, n);
-  assert.deepEqual(res.errors, []);
-  const dir = path.join(out, 'lesson08-bvh');
-  const svgs = fs.readdirSync(dir).filter((f) => f.endsWith('.svg')).sort();
-  const pngs = fs.readdirSync(dir).filter((f) => f.endsWith('.png'));
-  assert.equal(svgs.length, n);
-  assert.equal(pngs.length, n);
-  assert.equal(svgs[0], 'step-000.svg');
-  const k = res.traces[0].steps.findIndex((s) => s.kind === 'bvh.node');
-  const text = fs.readFileSync(path.join(dir, svgs[k]), 'utf8');
-  const {page, context} = await H.newPage(browser);
-  const check = await page.evaluate((text) => {
-    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
-    const root = doc.documentElement;
-    return {err: doc.getElementsByTagName('parsererror').length, name: root.localName, ns: root.namespaceURI,
-            kind: root.getAttribute('data-kind'), boxes: root.querySelectorAll('polygon, path').length, styled: root.querySelectorAll('[style]').length};
-  }, text);
-  await context.close();
-  assert.equal(check.err, 0);
-  assert.equal(check.name, 'svg');
-  assert.equal(check.ns, 'http://www.w3.org/2000/svg');
-  assert.equal(check.kind, 'bvh.node');
-  assert.ok(check.styled > 20 && check.boxes > 5, JSON.stringify(check));
-  assert.deepEqual([...fs.readFileSync(path.join(dir, pngs[0])).subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
-  const index = fs.readFileSync(path.join(out, 'index.html'), 'utf8');
-  assert.ok(index.includes('lesson08-bvh/step-000.svg') && index.includes('lesson08-bvh/step-000.png'));
 });
