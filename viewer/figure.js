@@ -265,10 +265,12 @@
   }
   /* An HTML formula (text, sub, sup, .rs-num, .rs-name) as tspans of one SVG text. */
   function formulaText(html, p, fs, tone) {
-    var t = S.el('text', {x: S.f(p[0]), y: S.f(p[1]), 'class': 'rs-fig-formula' + (tone ? ' rs-fig-tone-' + tone : ''), 'font-size': fs});
+    /* xml:space: the spaces between the parts are the formula's (renderers drop them otherwise). */
+    var t = S.el('text', {x: S.f(p[0]), y: S.f(p[1]), 'class': 'rs-fig-formula' + (tone ? ' rs-fig-tone-' + tone : ''), 'font-size': fs, 'xml:space': 'preserve'});
     var chars = 0;
     (function walk(n, shift) {
-      for (var c = n.firstChild; c; c = c.nextSibling) {
+      for (var ci = 0; ci < n.childNodes.length; ci++) {   /* (Node's nodes have no nextSibling) */
+        var c = n.childNodes[ci];
         if (c.nodeType === 3) {
           var s = c.textContent || c.data || '';
           chars += s.length;
@@ -319,6 +321,14 @@
     var below = S.g('rs-diagram-context'), above = S.g('rs-diagram');
     svg.appendChild(below);
     svg.appendChild(above);
+    if (foot) {
+      /* The drawing stops where the formula starts. */
+      var clip = S.el('clipPath', {id: 'rs-fig-drawing'});
+      clip.appendChild(S.rect(0, 0, W, H - foot));
+      svg.insertBefore(S.el('defs', null, [clip]), below);
+      below.setAttribute('clip-path', 'url(#rs-fig-drawing)');
+      above.setAttribute('clip-path', 'url(#rs-fig-drawing)');
+    }
     var Ly = {bg: S.g('rs-layer-bg'), ctx: S.g('rs-layer-context'), step: S.g('rs-layer-step'), over: S.g('rs-layer-over')};
     below.appendChild(Ly.bg); below.appendChild(Ly.ctx);
     above.appendChild(Ly.step); above.appendChild(Ly.over);
@@ -371,7 +381,7 @@
         if (need > W - 56) ft.node.setAttribute('font-size', S.f(Math.max(10.5, FS * (W - 56) / need)));
         g.appendChild(ft.node);
       });
-      above.appendChild(g);
+      svg.appendChild(g);
     }
     return {svg: svg, width: W, height: H, view: v, name: name(o.file, index, step)};
   }
