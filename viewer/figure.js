@@ -109,21 +109,33 @@
   /* The font sizes of the diagram's texts by class (style.css), for a text's box. */
   var FONT = [['rs-label-t', 10.5], ['rs-label-small', 11], ['rs-caption', 11.5], ['rs-step-tag', 11.5], ['rs-label-obj', 12],
               ['rs-label-vec', 13], ['rs-label-L', 13], ['rs-label-d', 13]];
-  function hasClass(e, c) { return (' ' + (e.getAttribute('class') || '') + ' ').indexOf(' ' + c + ' ') >= 0; }
-  function fontSize(e) {
-    for (var n = e; n && n.getAttribute; n = n.parentNode) {
-      for (var i = 0; i < FONT.length; i++) if (hasClass(n, FONT[i][0])) return FONT[i][1];
-      var fs = n.getAttribute('font-size');
-      if (fs && /px$|^[\d.]+$/.test(fs)) return parseFloat(fs);
-    }
-    return 12.5;
+  /* An attribute, read straight from Node's nodes (this runs over every mark of a figure). */
+  function attr(e, k) {
+    if (e.attrValues) { var v = e.attrValues[k]; return v === undefined ? null : v; }
+    return e.getAttribute ? e.getAttribute(k) : null;
+  }
+  function classes(e) { return ' ' + (attr(e, 'class') || '') + ' '; }
+  function hasClass(e, c) { return classes(e).indexOf(' ' + c + ' ') >= 0; }
+  /* A text's size: its class's, or the size an ancestor passes down. */
+  function ownFont(e, cl, up) {
+    for (var i = 0; i < FONT.length; i++) if (cl.indexOf(' ' + FONT[i][0] + ' ') >= 0) return FONT[i][1];
+    var fs = attr(e, 'font-size');
+    return fs && /px$|^[\d.]+$/.test(fs) ? parseFloat(fs) : up;
+  }
+  function fontOf(e) {
+    var chain = [];
+    for (var n = e; n && n.getAttribute; n = n.parentNode) chain.push(n);
+    var fs = 12.5;
+    for (var i = chain.length - 1; i >= 0; i--) fs = ownFont(chain[i], classes(chain[i]), fs);
+    return fs;
   }
   /* What style.css hides (display: none, visibility: hidden) by class: no box. `up`: the
-   * hiding an ancestor passes down (1: hidden, 2: names hidden), else walked up to find it. */
-  function hiddenSelf(e, up) {
+   * hiding an ancestor passes down (1: hidden, 2: names hidden). */
+  function hiddenSelf(e, up, cl) {
     if (up === 1) return 1;
-    if (hasClass(e, 'rs-label-hidden') || hasClass(e, 'rs-under-focus') || e.getAttribute('display') === 'none') return 1;
-    if (up === 2 || hasClass(e, 'rs-unlabelled')) return hasClass(e, 'rs-label-obj') ? 1 : 2;
+    cl = cl || classes(e);
+    if (cl.indexOf(' rs-label-hidden ') >= 0 || cl.indexOf(' rs-under-focus ') >= 0 || attr(e, 'display') === 'none') return 1;
+    if (up === 2 || cl.indexOf(' rs-unlabelled ') >= 0) return cl.indexOf(' rs-label-obj ') >= 0 ? 1 : 2;
     return 0;
   }
   function inherited(e) {
@@ -135,62 +147,74 @@
   }
   function hidden(e) { return hiddenSelf(e, inherited(e)) === 1; }
   function translate(e) {
-    var m = /translate\(\s*([-\d.e]+)[\s,]+([-\d.e]+)\s*\)/.exec(e.getAttribute && e.getAttribute('transform') || '');
-    return m ? [+m[1], +m[2]] : [0, 0];
+    var tr = attr(e, 'transform');
+    var m = tr && /translate\(\s*([-\d.e]+)[\s,]+([-\d.e]+)\s*\)/.exec(tr);
+    return m ? [+m[1], +m[2]] : null;
   }
-  function num(e, k) { return parseFloat(e.getAttribute(k)) || 0; }
+  function num(e, k) { return parseFloat(attr(e, k)) || 0; }
+  var NUM = /-?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?/g;
   /* The box of one mark in its parent's coordinates, or null; `leaf(e, box)` is told each
    * leaf mark's box (in the same coordinates as the top call). */
-  function box(e, leaf, off, up) {
+  function box(e, leaf, off, up, fsz) {
     if (!e || e.nodeType !== 1) return null;
-    off = off || [0, 0];
-    var hid = hiddenSelf(e, up === undefined ? inherited(e) : up);
-    var t = translate(e), o = [off[0] + t[0], off[1] + t[1]], b = null, tag = e.tagName.toLowerCase();
-    function add(x, y) {
-      if (!isFinite(x) || !isFinite(y)) return;
-      if (!b) b = {x0: x, y0: y, x1: x, y1: y};
-      else { b.x0 = Math.min(b.x0, x); b.y0 = Math.min(b.y0, y); b.x1 = Math.max(b.x1, x); b.y1 = Math.max(b.y1, y); }
-    }
-    if (tag === 'title' || tag === 'style' || hid === 1) return null;
+    var cl = classes(e);
+    var hid = hiddenSelf(e, up === undefined ? inherited(e) : up, cl);
+    var tag = e.tagName.toLowerCase();
+    if (hid === 1 || tag === 'title' || tag === 'style') return null;
+    var t = translate(e), ox = (off ? off[0] : 0) + (t ? t[0] : 0), oy = (off ? off[1] : 0) + (t ? t[1] : 0);
+    var x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity, i;
     if (tag === 'g' || tag === 'svg') {
-      var kids = e.childNodes;
-      for (var i = 0; i < kids.length; i++) {
-        var c = box(kids[i], leaf, o, hid);
-        if (c) { add(c.x0, c.y0); add(c.x1, c.y1); }
+      var kids = e.childNodes, o = [ox, oy], fs = fsz === undefined ? fontOf(e) : ownFont(e, cl, fsz);
+      for (i = 0; i < kids.length; i++) {
+        var c = box(kids[i], leaf, o, hid, fs);
+        if (!c) continue;
+        if (c.x0 < x0) x0 = c.x0; if (c.y0 < y0) y0 = c.y0; if (c.x1 > x1) x1 = c.x1; if (c.y1 > y1) y1 = c.y1;
       }
-      return b;
+      return x0 <= x1 ? {x0: x0, y0: y0, x1: x1, y1: y1} : null;
     }
-    if (tag === 'line') { add(num(e, 'x1'), num(e, 'y1')); add(num(e, 'x2'), num(e, 'y2')); }
-    else if (tag === 'circle') { var r = num(e, 'r'), cx = num(e, 'cx'), cy = num(e, 'cy'); add(cx - r, cy - r); add(cx + r, cy + r); }
-    else if (tag === 'rect') { add(num(e, 'x'), num(e, 'y')); add(num(e, 'x') + num(e, 'width'), num(e, 'y') + num(e, 'height')); }
+    var xs = [], ys = [];
+    if (tag === 'line') { xs = [num(e, 'x1'), num(e, 'x2')]; ys = [num(e, 'y1'), num(e, 'y2')]; }
+    else if (tag === 'circle') { var r = num(e, 'r'), cx = num(e, 'cx'), cy = num(e, 'cy'); xs = [cx - r, cx + r]; ys = [cy - r, cy + r]; }
+    else if (tag === 'rect') { xs = [num(e, 'x'), num(e, 'x') + num(e, 'width')]; ys = [num(e, 'y'), num(e, 'y') + num(e, 'height')]; }
     else if (tag === 'path') {
-      /* M, L and Z (and the end point of an A): absolute commands, as svg.js writes them. */
-      var d = e.getAttribute('d') || '', re = /([MLAZ])([^MLAZ]*)/gi, m;
-      while ((m = re.exec(d))) {
-        var ns = m[2].trim().split(/[\s,]+/).filter(Boolean).map(Number);
-        if (m[1] === 'A' || m[1] === 'a') { for (var a = 0; a + 6 < ns.length; a += 7) add(ns[a + 5], ns[a + 6]); }
-        else for (var p = 0; p + 1 < ns.length; p += 2) add(ns[p], ns[p + 1]);
+      /* M, L and Z as svg.js writes them (absolute); an arc's end point. */
+      var d = attr(e, 'd') || '';
+      if (/[Aa]/.test(d)) {
+        var re = /([MLAZ])([^MLAZ]*)/gi, m;
+        while ((m = re.exec(d))) {
+          var ns = m[2].match(NUM) || [];
+          if (m[1] === 'A' || m[1] === 'a') { for (var a = 0; a + 6 < ns.length; a += 7) { xs.push(+ns[a + 5]); ys.push(+ns[a + 6]); } }
+          else for (var q = 0; q + 1 < ns.length; q += 2) { xs.push(+ns[q]); ys.push(+ns[q + 1]); }
+        }
+      } else {
+        var all = d.match(NUM) || [];
+        for (i = 0; i + 1 < all.length; i += 2) { xs.push(+all[i]); ys.push(+all[i + 1]); }
       }
     } else if (tag === 'text') {
-      var fs = fontSize(e), w = e.textContent.length * fs * 0.56, x = num(e, 'x'), y = num(e, 'y');
-      var anchor = e.getAttribute('text-anchor');
-      var x0 = anchor === 'middle' ? x - w / 2 : anchor === 'end' ? x - w : x;
-      add(x0, y - fs * 0.8); add(x0 + w, y + fs * 0.25);
+      var f = fsz === undefined ? fontOf(e) : ownFont(e, cl, fsz), w = e.textContent.length * f * 0.56, x = num(e, 'x'), y = num(e, 'y');
+      var anchor = attr(e, 'text-anchor');
+      var tx = anchor === 'middle' ? x - w / 2 : anchor === 'end' ? x - w : x;
+      xs = [tx, tx + w]; ys = [y - f * 0.8, y + f * 0.25];
     } else return null;
-    if (!b) return null;
-    b = {x0: b.x0 + o[0], y0: b.y0 + o[1], x1: b.x1 + o[0], y1: b.y1 + o[1]};
+    for (i = 0; i < xs.length; i++) {
+      var X = xs[i], Y = ys[i];
+      if (!isFinite(X) || !isFinite(Y)) continue;
+      if (X < x0) x0 = X; if (X > x1) x1 = X; if (Y < y0) y0 = Y; if (Y > y1) y1 = Y;
+    }
+    if (!(x0 <= x1)) return null;
+    var b = {x0: x0 + ox, y0: y0 + oy, x1: x1 + ox, y1: y1 + oy};
     if (leaf) leaf(e, b);
     return b;
   }
   /* A mark's box in its root's coordinates (the translations of its ancestors added). */
   function rootBox(e) {
     var off = [0, 0];
-    for (var n = e.parentNode; n && n.getAttribute; n = n.parentNode) { var t = translate(n); off[0] += t[0]; off[1] += t[1]; }
+    for (var n = e.parentNode; n && n.getAttribute; n = n.parentNode) { var t = translate(n); if (t) { off[0] += t[0]; off[1] += t[1]; } }
     return box(e, null, off);
   }
   function leafBoxes(node) {
     var out = [];
-    box(node, function (e, b) { out.push({e: e, b: b}); }, null, 0);
+    box(node, function (e, b) { out.push({e: e, b: b}); }, null, 0, 12.5);
     return out;
   }
 

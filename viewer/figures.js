@@ -34,7 +34,8 @@ Writes one figure per step of each trace: DIR/LESSON.TRACE.step-NNN.kind.svg (an
                          collapse buttons
   --ids                  keep the step's id in the corner ("#2 sphere.algebraic")
   --no-crop              the whole view the viewer shows, not cropped to the step's subject
-  -j, --jobs N           rsvg-convert processes at once (default: the number of CPUs)
+  -j, --jobs N           processes drawing and converting at once (default: the number
+                         of CPUs)
   -q, --quiet            no summary line
   -h, --help             this text
 
@@ -180,7 +181,7 @@ function figureSvg(RS, fr, trace, ix, i, o, file, cache) {
 }
 
 /* rsvg-convert, `jobs` at a time: [{svg, out, format}]. */
-function convertAll(list, o) {
+function convertAll(list, jobs) {
   if (!list.length) return Promise.resolve();
   const bin = process.env.RSVG_CONVERT || 'rsvg-convert';
   if (spawnSync(bin, ['--version']).error) {
@@ -198,7 +199,7 @@ function convertAll(list, o) {
       p.on('close', (code) => (code === 0 ? resolve() : reject(new Error('rsvg-convert ' + t.svg + ': ' + (err.trim() || 'exit ' + code)))));
     }).then(one);
   };
-  return Promise.all(Array.from({length: Math.min(o.jobs, list.length)}, one));
+  return Promise.all(Array.from({length: Math.min(jobs, list.length)}, one));
 }
 
 const INDEX_TEXT = {
@@ -233,6 +234,63 @@ function indexPage(done, o) {
   return p.join('\n');
 }
 
+/* Draws the traces of `todo` ([{file, base, key, keyFile}]) and converts their PNG/PDF;
+ * returns their records ({key, base, pixel, steps, pending}). */
+async function drawSet(todo, o, jobs) {
+  const out = path.resolve(o.out);
+  let RS = null, fr = null;
+  const recs = [], toConvert = [], tmp = [];
+  for (const t of todo) {
+    let trace;
+    try { trace = JSON.parse(fs.readFileSync(t.file, 'utf8')); } catch (e) { fail(t.file + ': not JSON (' + e.message + ')'); }
+    if (!RS) {
+      RS = L.loadViewer({layout: true});
+      fr = L.figureRules(fs.readFileSync(path.join(L.VIEWER, 'style.css'), 'utf8'), o.theme, o.background === 'white' ? '#ffffff' : o.background);
+      fr.font = (fr.vars['--font'] || 'sans-serif').replace(/"/g, "'");
+    }
+    const ix = RS.player.buildIndex(trace);
+    const steps = RS.figure.parseSteps(o.steps, ix);
+    const rec = {key: t.key, base: t.base, pixel: trace.pixel, steps: [], pending: t.keyFile};
+    const cache = {};
+    const size = RS.figure.size(o.aspect), h = Math.round(o.width * size[1] / size[0]);
+    for (const i of steps) {
+      const fig = figureSvg(RS, fr, trace, ix, i, o, t.base, cache);
+      const svgFile = o.formats.includes('svg') ? path.join(out, fig.name + '.svg') : path.join(os.tmpdir(), 'rs-fig-' + process.pid + '-' + fig.name + '.svg');
+      fs.writeFileSync(svgFile, fig.text);
+      if (!o.formats.includes('svg')) tmp.push(svgFile);
+      for (const x of ['png', 'pdf']) if (o.formats.includes(x)) toConvert.push({svg: svgFile, out: path.join(out, fig.name + '.' + x), format: x, width: o.width, height: h});
+      rec.steps.push({index: i, name: fig.name, kind: fig.kind});
+    }
+    recs.push(rec);
+  }
+  try {
+    await convertAll(toConvert, jobs);
+  } finally {
+    for (const f of tmp) fs.rmSync(f, {force: true});
+  }
+  return recs;
+}
+
+/* The traces shared among `jobs` processes (this file, run with --worker), the largest
+ * first to the least loaded: a 2-core machine draws in about half the time. */
+function drawParallel(todo, o) {
+  const {fork} = require('child_process');
+  const parts = Array.from({length: Math.min(o.jobs, todo.length)}, () => ({load: 0, todo: []}));
+  todo.map((t) => ({t, size: fs.statSync(t.file).size})).sort((a, b) => b.size - a.size).forEach(({t, size}) => {
+    const p = parts.reduce((m, q) => (q.load < m.load ? q : m));
+    p.todo.push(t);
+    p.load += size;
+  });
+  return Promise.all(parts.map((p) => new Promise((resolve, reject) => {
+    const w = fork(__filename, ['--worker'], {stdio: ['ignore', 'inherit', 'inherit', 'ipc']});
+    let got = null;
+    w.on('message', (m) => { got = m; });
+    w.on('error', reject);
+    w.on('exit', (code) => (got && got.recs ? resolve(got.recs) : reject(new Error('figures: a worker failed' + (got && got.error ? ': ' + got.error : ' (exit ' + code + ')')))));
+    w.send({todo: p.todo, o});
+  }))).then((lists) => [].concat(...lists));
+}
+
 /* Makes the figures; returns {figures, drawn, skipped, traces, out, index}. */
 async function run(o) {
   const out = path.resolve(o.out);
@@ -241,9 +299,8 @@ async function run(o) {
   const vkey = viewerKey();
   const optKey = JSON.stringify({steps: o.steps, lang: o.lang, theme: o.theme, background: o.background, aspect: o.aspect, width: o.width,
     formats: o.formats, formula: o.formula, hints: o.hints, ids: o.ids, crop: o.crop});
-  let RS = null, fr = null;
-  const done = [], toConvert = [], tmp = [];
-  let drawn = 0, skipped = 0;
+  const slots = [], todo = [];
+  let skipped = 0;
   const seen = new Map();
   for (const f of o.files) {
     const bytes = fs.readFileSync(f);
@@ -255,44 +312,23 @@ async function run(o) {
     let old = null;
     try { old = JSON.parse(fs.readFileSync(keyFile, 'utf8')); } catch (e) { old = null; }
     if (old && old.key === key && old.steps.every((s) => o.formats.every((x) => fs.existsSync(path.join(out, s.name + '.' + x))))) {
-      done.push(old);
+      slots.push(old);
       skipped += old.steps.length;
       continue;
     }
-    let trace;
-    try { trace = JSON.parse(bytes.toString('utf8')); } catch (e) { fail(f + ': not JSON (' + e.message + ')'); }
-    if (!RS) {
-      RS = L.loadViewer({layout: true});
-      fr = L.figureRules(fs.readFileSync(path.join(L.VIEWER, 'style.css'), 'utf8'), o.theme, o.background === 'white' ? '#ffffff' : o.background);
-      fr.font = (fr.vars['--font'] || 'sans-serif').replace(/"/g, "'");
-    }
-    const ix = RS.player.buildIndex(trace);
-    const steps = RS.figure.parseSteps(o.steps, ix);
-    const rec = {key, base, pixel: trace.pixel, steps: []};
-    const cache = {};
-    for (const i of steps) {
-      const fig = figureSvg(RS, fr, trace, ix, i, o, base, cache);
-      const svgFile = o.formats.includes('svg') ? path.join(out, fig.name + '.svg') : path.join(os.tmpdir(), 'rs-fig-' + process.pid + '-' + fig.name + '.svg');
-      fs.writeFileSync(svgFile, fig.text);
-      if (!o.formats.includes('svg')) tmp.push(svgFile);
-      const h = Math.round(o.width * RS.figure.size(o.aspect)[1] / RS.figure.size(o.aspect)[0]);
-      for (const x of ['png', 'pdf']) if (o.formats.includes(x)) toConvert.push({svg: svgFile, out: path.join(out, fig.name + '.' + x), format: x, width: o.width, height: h});
-      rec.steps.push({index: i, name: fig.name, kind: fig.kind});
-      drawn++;
-    }
-    rec.pending = keyFile;
-    done.push(rec);
+    slots.push(base);
+    todo.push({file: path.resolve(f), base, key, keyFile});
   }
-  try {
-    await convertAll(toConvert, o);
-  } finally {
-    for (const t of tmp) fs.rmSync(t, {force: true});
-  }
+  const recs = !todo.length ? [] : o.jobs > 1 && todo.length > 1 ? await drawParallel(todo, o) : await drawSet(todo, o, o.jobs);
+  const byBase = new Map(recs.map((r) => [r.base, r]));
+  const done = slots.map((s) => (typeof s === 'string' ? byBase.get(s) : s));
+  let drawn = 0;
   /* The keys last: an interrupted run draws its traces again next time. */
   for (const rec of done) {
     if (!rec.pending) continue;
     const file = rec.pending;
     delete rec.pending;
+    drawn += rec.steps.length;
     writeIfChanged(file, JSON.stringify(rec) + '\n');
   }
   const index = path.join(out, 'index.' + o.lang + '.html');
@@ -316,7 +352,12 @@ async function main(argv) {
 
 module.exports = {parseArgs, run, figureSvg, HELP};
 
-if (require.main === module) {
+if (require.main === module && process.argv[2] === '--worker') {
+  process.on('message', ({todo, o}) => {
+    drawSet(todo, o, 1).then((recs) => process.send({recs}, () => process.exit(0)),
+      (e) => process.send({error: e && e.message || String(e)}, () => process.exit(1)));
+  });
+} else if (require.main === module) {
   main(process.argv.slice(2)).then((code) => process.exit(code), (e) => {
     console.error(e && e.usage ? 'figures: ' + e.message : (e && e.stack || e));
     process.exit(e && e.usage ? 2 : 1);
