@@ -53,6 +53,34 @@ function shimLayout(RS, ctx) {
       toggle: (c, on) => { const l = list().filter((x) => x !== c); if (on === undefined ? !list().includes(c) : on) l.push(c); set(l); }
     };
   }});
+  /* A path's or circle's outline, for the points the inset placement keeps clear of (the
+   * tested object's outline): a polyline through the path's points (M and L, as svg.js
+   * writes them; an arc by its end points), a circle's 48 points. */
+  const outline = (e) => {
+    if (e.tagName === 'circle') {
+      const cx = +e.getAttribute('cx'), cy = +e.getAttribute('cy'), r = +e.getAttribute('r');
+      return Array.from({length: 49}, (x, k) => [cx + r * Math.cos(k * Math.PI / 24), cy + r * Math.sin(k * Math.PI / 24)]);
+    }
+    const n = ((e.getAttribute('d') || '').match(/-?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?/g) || []).map(Number), pts = [];
+    for (let k = 0; k + 1 < n.length; k += 2) pts.push([n[k], n[k + 1]]);
+    return pts;
+  };
+  proto.getTotalLength = function () {
+    const p = outline(this);
+    let L = 0;
+    for (let k = 1; k < p.length; k++) L += Math.hypot(p[k][0] - p[k - 1][0], p[k][1] - p[k - 1][1]);
+    return L;
+  };
+  proto.getPointAtLength = function (at) {
+    const p = outline(this);
+    for (let k = 1; k < p.length; k++) {
+      const l = Math.hypot(p[k][0] - p[k - 1][0], p[k][1] - p[k - 1][1]);
+      if (at <= l && l > 0) return {x: p[k - 1][0] + (p[k][0] - p[k - 1][0]) * at / l, y: p[k - 1][1] + (p[k][1] - p[k - 1][1]) * at / l};
+      at -= l;
+    }
+    const q = p[p.length - 1] || [0, 0];
+    return {x: q[0], y: q[1]};
+  };
   ctx.getComputedStyle = (e) => {
     const h = RS.figure.hidden(e);
     return {display: h ? 'none' : 'inline', visibility: h ? 'hidden' : 'visible', getPropertyValue: () => ''};

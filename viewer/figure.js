@@ -386,6 +386,7 @@
     }
     if (o.cache) o.cache.under = under || null;
     Ly.step.appendChild(node);
+    v.noTag = !o.ids;   /* the insets may take the top left corner */
     var unmount = o.mount ? o.mount(svg) : null;
     try {
       RS.layout.insets(Ly.step, v, step, {collapsed: {}}, function () {});

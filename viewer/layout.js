@@ -89,7 +89,7 @@
             if (q[0] > r.x0 - 8 && q[0] < r.x1 + 8 && q[1] > r.y0 - 8 && q[1] < r.y1 + 8) score += q[2];
           }
           for (var j = 0; j < placed.length; j++) if (overlap(r, placed[j], 6)) score += 1e6;
-          if (xs[xi] < 200 && y < 34) score += 1e5;   /* the step's tag, top left */
+          if (!view.noTag && xs[xi] < 200 && y < 34) score += 1e5;   /* the step's tag, top left (a figure may have none) */
           score += (Math.abs(r.x0 - x0) + Math.abs(r.y0 - y0)) / 1000;
           if (!best || score < best.score) best = {score: score, r: r};
         }

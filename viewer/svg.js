@@ -13,29 +13,47 @@
 
   /* ---- nodes without a browser --------------------------------------------- */
 
-  /* A selector of the kind the diagrams ask for: a list of compound selectors
-   * "tag.class[attr=\"value\"]", comma-separated, with no combinators. */
+  /* A selector of the kind the diagrams and the layout ask for: a list of compound
+   * selectors "tag.class[attr=\"value\"]", comma-separated, each maybe after ancestors
+   * (descendant combinators: ".rs-focus .rs-shape"). */
+  function parseCompound(part) {
+    var m, one = {tag: null, cls: [], attrs: []}, re = /([a-zA-Z][\w-]*)|\.([\w-]+)|\[([\w-]+)(?:="([^"]*)")?\]/g;
+    while ((m = re.exec(part))) {
+      if (m[1]) one.tag = m[1];
+      else if (m[2]) one.cls.push(m[2]);
+      else one.attrs.push([m[3], m[4]]);
+    }
+    return one;
+  }
   function parseSelector(sel) {
     return String(sel).split(',').map(function (part) {
-      var m, one = {tag: null, cls: [], attrs: []}, re = /([a-zA-Z][\w-]*)|\.([\w-]+)|\[([\w-]+)(?:="([^"]*)")?\]/g;
-      part = part.trim();
-      while ((m = re.exec(part))) {
-        if (m[1]) one.tag = m[1];
-        else if (m[2]) one.cls.push(m[2]);
-        else one.attrs.push([m[3], m[4]]);
-      }
+      var chain = part.trim().replace(/"[^"]*"/g, function (q) { return q.replace(/\s/g, '\u0000'); }).split(/\s+/)
+        .map(function (c) { return parseCompound(c.replace(/\u0000/g, ' ')); });
+      var one = chain.pop();
+      one.up = chain;
       return one;
     });
   }
+  function matchOne(node, one) {
+    if (one.tag && one.tag !== node.tagName) return false;
+    var cls = ' ' + (node.getAttribute('class') || '').split(/\s+/).join(' ') + ' ';
+    for (var i = 0; i < one.cls.length; i++) if (cls.indexOf(' ' + one.cls[i] + ' ') < 0) return false;
+    for (var k = 0; k < one.attrs.length; k++) {
+      var a = one.attrs[k];
+      if (!node.hasAttribute(a[0]) || (a[1] !== undefined && node.getAttribute(a[0]) !== a[1])) return false;
+    }
+    return true;
+  }
   function matches(node, list) {
     if (node.nodeType !== 1) return false;
-    var cls = ' ' + (node.getAttribute('class') || '').split(/\s+/).join(' ') + ' ';
     return list.some(function (one) {
-      if (one.tag && one.tag !== node.tagName) return false;
-      for (var i = 0; i < one.cls.length; i++) if (cls.indexOf(' ' + one.cls[i] + ' ') < 0) return false;
-      for (var k = 0; k < one.attrs.length; k++) {
-        var a = one.attrs[k];
-        if (!node.hasAttribute(a[0]) || (a[1] !== undefined && node.getAttribute(a[0]) !== a[1])) return false;
+      if (!matchOne(node, one)) return false;
+      /* the ancestors, innermost last, each found further up */
+      var n = node.parentNode;
+      for (var j = one.up.length - 1; j >= 0; j--) {
+        while (n && n.nodeType === 1 && !matchOne(n, one.up[j])) n = n.parentNode;
+        if (!n || n.nodeType !== 1) return false;
+        n = n.parentNode;
       }
       return true;
     });
