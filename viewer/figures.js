@@ -217,7 +217,7 @@ function indexPage(done, o) {
   p.push(`<!DOCTYPE html>\n<html lang="${o.lang === 'pt' ? 'pt-BR' : 'en'}">\n<head>\n<meta charset="utf-8">\n<title>${T.title}</title>`);
   p.push('<style>body{font-family:system-ui,sans-serif;margin:24px;color:#1c2330}h1{font-size:20px}h2{font-size:16px;margin:28px 0 8px}' +
     '.grid{display:flex;flex-wrap:wrap;gap:10px}figure{margin:0;border:1px solid #ddd;border-radius:6px;padding:6px;width:260px}' +
-    'figure img{width:100%;display:block}figcaption{font-size:12px;margin-top:4px;display:flex;gap:8px;flex-wrap:wrap}nav a{margin-right:10px;font-size:13px}</style>\n</head>\n<body>');
+    'figure img{width:100%;display:block}figcaption{font-size:12px;margin-top:4px;display:flex;gap:8px;flex-wrap:wrap}nav a{margin-right:10px;font-size:13px}<\/style>\n</head>\n<body>');
   p.push(`<h1>${T.title}</h1>\n<p>${T.intro(total, done.length)} (${escapeHtml(o.lang)}, ${escapeHtml(o.theme)}, ${escapeHtml(o.aspect)}), ${T.how}.</p>`);
   p.push('<nav>' + done.map((t) => `<a href="#${escapeHtml(t.base)}">${escapeHtml(t.base)}</a>`).join('') + '</nav>');
   for (const t of done) {
