@@ -9,21 +9,11 @@
 const test = require('node:test');
 const {before, after} = test;
 const assert = require('node:assert/strict');
-const fs = require('fs');
-const path = require('path');
-const vm = require('vm');
 const H = require('./helpers.js');
 
-/* The viewer's scripts, in the order index.html loads them, run without a page. */
-function loadViewer() {
-  const html = fs.readFileSync(path.join(H.VIEWER, 'index.html'), 'utf8');
-  const files = [...html.matchAll(/<script src="([^"]+)"><\/script>/g)].map((m) => m[1])
-    .filter((f) => !f.startsWith('../') && f !== 'app.js');
-  const ctx = vm.createContext({console});
-  ctx.window = ctx;
-  for (const f of files) vm.runInContext(fs.readFileSync(path.join(H.VIEWER, f), 'utf8'), ctx, {filename: f});
-  return ctx.RS;
-}
+/* The viewer's scripts, in the order index.html loads them, run without a page (the loader
+ * the figure command uses). */
+const {loadViewer} = require('../../viewer/figure-load.js');
 
 /* 53-bit string hash (cyrb53), run in the page and here: the texts stay where they are made. */
 function hash(str) {
