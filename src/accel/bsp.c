@@ -12,12 +12,13 @@
  *     hit = RayTreeIntersect(ray, near_child, min, dist); if hit, return it
  *     return RayTreeIntersect(ray, far_child, dist, max)
  *
- * Written as a loop over a fixed stack of pending far sides (the per-ray path never
- * allocates). A plane is P·N + d = 0; the child on the negative side (P·N + d < 0)
- * comes first. An axis plane (a kd-tree's) is stored as its axis and its split,
- * N = e_axis and d = −split, and there P0·N + d = P0[axis] − split, V·N = V[axis] and
- * dist = −(P0·N + d)·(1/V[axis]), one subtraction and one product; a general plane
- * (auto) keeps its N and d in a side array and takes the lecture's dot products.
+ * Written as an iterator (bsp_walk_next: one leaf per call, front to back) over a
+ * fixed stack of pending far sides (the per-ray path never allocates). A plane is
+ * P·N + d = 0; the child on the negative side (P·N + d < 0) comes first. An axis
+ * plane (a kd-tree's) is stored as its axis and its split, N = e_axis and d = −split,
+ * and there P0·N + d = P0[axis] − split, V·N = V[axis] and dist = −(P0·N + d)·(1/V[axis]),
+ * one subtraction and one product; a general plane (auto) keeps its N and d in a side
+ * array and takes the lecture's dot products.
  *
  * Builders (--bsp-planes axis, auto): see bsp_build.c.
  *
@@ -241,32 +242,85 @@ RS_TWIN void search_leaf(const rs_bsp *t, const rs_scene *scene, uint32_t first,
     if (n_batch > 0) rs_tri4_leaf(scene, q, batch, batch_tri, n_batch, ray, m, hit, count, tr);
 }
 
-RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m, rs_hit *hit,
-                           rs_stats *stats, rs_trace *tr)
+/* RayTreeIntersect as an iterator, one leaf per call:
+ *     rs_bsp_walk w; rs_bsp_leaf leaf;
+ *     if (bsp_walk_begin(&w, tree, ray, tr)) while (bsp_walk_next(&w, hit, &count, &leaf, tr)) { ... }
+ * The leaves come front to back: at each node the near side (the origin's) first, the
+ * far side waiting on a fixed stack of pending far sides with its interval of t; a far
+ * side entered beyond min_t is pruned when its turn comes. The walk lives on the
+ * caller's stack. */
+typedef struct rs_bsp_walk {
+    const rs_bsp *tree;
+    const rs_ray *ray;
+    double o[3], v[3], inv[3];   /* P0, V and 1/V by axis */
+    int top;                     /* entries in stack */
+    bsp_entry stack[BSP_STACK];  /* the pending far sides, the next on top */
+} rs_bsp_walk;
+
+/* A leaf reached: its primitives and the interval of t the ray spends in its cell. */
+typedef struct rs_bsp_leaf {
+    uint32_t first, n;   /* its n primitives from slot first of tree->prims */
+    bsp_entry e;         /* the node, its depth and [min, max] */
+    rs_step *step;       /* traced: the open bsp.node step (the caller closes it); NULL otherwise */
+} rs_bsp_leaf;
+
+/* Starts the walk: false when the tree has no node, or the ray misses the root's cell
+ * (traced, recorded as the root's `bsp.node` with hit false). */
+RS_TWIN bool bsp_walk_begin(rs_bsp_walk *w, const rs_bsp *t, const rs_ray *ray, rs_trace *tr)
 {
-    const rs_scene *scene = accel->scene;
-    const rs_bsp *t = accel->bsp;
-    for (int k = 0; k < t->n_unbounded; k++) rs_accel_try_prim(scene, t->unbounded[k], ray, m, hit, stats, tr);
-    if (t->n_nodes == 0) return hit->prim >= 0;
+    if (t->n_nodes == 0) return false;
     const rs_vec3 inv3 = rs_inverse_dir(ray->V);
-    const double o[3] = {ray->P0.x, ray->P0.y, ray->P0.z}, v[3] = {ray->V.x, ray->V.y, ray->V.z};
-    const double inv[3] = {inv3.x, inv3.y, inv3.z};
     double t_in, t_out;
     if (!rs_ray_box(ray->P0, inv3, t->lo, t->hi, &t_in, &t_out)) {
         if (RS_TRACING(tr)) record_root_miss(tr, t);
-        return hit->prim >= 0;
+        return false;
     }
-    rs_tri4_ray q;
-    int32_t mailbox[BSP_MAILBOX];
-    rs_mailbox_clear(mailbox, BSP_MAILBOX);
-    rs_tri4_begin(&q, ray, m, rs_tame_ray(ray));
-    rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
-    bsp_entry stack[BSP_STACK];
+    w->tree = t;
+    w->ray = ray;
+    w->o[0] = ray->P0.x;
+    w->o[1] = ray->P0.y;
+    w->o[2] = ray->P0.z;
+    w->v[0] = ray->V.x;
+    w->v[1] = ray->V.y;
+    w->v[2] = ray->V.z;
+    w->inv[0] = inv3.x;
+    w->inv[1] = inv3.y;
+    w->inv[2] = inv3.z;
     /* rs_ray_box widens t_out; t_in, three roundings, is widened here. */
-    stack[0] = (bsp_entry){0, 0, t_in * (1.0 - BSP_REL), t_out};
-    int top = 1;
-    while (top > 0) {
-        bsp_entry e = stack[--top];
+    w->stack[0] = (bsp_entry){0, 0, t_in * (1.0 - BSP_REL), t_out};
+    w->top = 1;
+    return true;
+}
+
+/* The cut of the ray by an axis plane, and the lecture's decision on it for the
+ * interval [e->min, e->max]. */
+RS_TWIN int axis_cut(const rs_bsp_walk *w, const bsp_node *node, unsigned a, const bsp_entry *e, bsp_cut *c)
+{
+    /* dist = −(P0·N + d) / (V·N): lecture, ray–plane; with N = e_axis, d = −split. */
+    const double split = node->u.split;
+    c->P0dotN = w->o[a] - split;
+    c->VdotN = w->v[a];
+    c->dist = -c->P0dotN * w->inv[a];
+    c->dist_lo = c->dist * (1.0 - BSP_REL);
+    c->dist_hi = c->dist * (1.0 + BSP_REL);
+    /* near_child holds the origin; from on the plane, the side the ray heads into. */
+    c->negative_near = c->P0dotN < 0.0 || (c->P0dotN == 0.0 && c->VdotN < 0.0);
+    /* dist ≤ 0: the plane is behind; NaN (in the plane) and −∞ (parallel) too;
+     * +0 from the origin off the plane is an underflow, a crossing right at
+     * the start: the far side. */
+    if (!(c->dist > 0.0)) return (c->dist == 0.0 && c->P0dotN != 0.0 && !signbit(c->dist)) ? BSP_FAR : BSP_NEAR;
+    return c->dist_lo > e->max ? BSP_NEAR : c->dist_hi < e->min ? BSP_FAR : BSP_BOTH;
+}
+
+/* The next leaf along the ray, or false once no far side is pending. hit is the
+ * closest hit so far, for the pruning of far sides; count receives the nodes
+ * visited. Traced, each split and each pruned far side is a `bsp.node` step recorded
+ * here; the leaf's is left open in leaf->step. */
+RS_TWIN bool bsp_walk_next(rs_bsp_walk *w, const rs_hit *hit, rs_stats *count, rs_bsp_leaf *leaf, rs_trace *tr)
+{
+    const rs_bsp *t = w->tree;
+    while (w->top > 0) {
+        bsp_entry e = w->stack[--w->top];
         /* A far side waits its turn; entered beyond min_t it cannot hold a nearer hit. */
         if (rs_beyond_min_t(e.min, hit->t)) {
             if (RS_TRACING(tr)) record_pruned(tr, &e, hit->t);
@@ -274,32 +328,17 @@ RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
         }
         const bsp_node *node = &t->nodes[e.node];
         while (!bsp_node_is_leaf(node)) {
-            count.node_visits++;
+            count->node_visits++;
             const unsigned a = node->bits & 3u;
             bsp_cut c;
             int decision;
             uint32_t first;
             if (__builtin_expect(a != BSP_OTHER, 1)) {
-                /* dist = −(P0·N + d) / (V·N): lecture, ray–plane; with N = e_axis, d = −split. */
-                const double split = node->u.split;
                 first = node->bits >> 2;
-                c.P0dotN = o[a] - split;
-                c.VdotN = v[a];
-                c.dist = -c.P0dotN * inv[a];
-                c.dist_lo = c.dist * (1.0 - BSP_REL);
-                c.dist_hi = c.dist * (1.0 + BSP_REL);
-                /* near_child holds the origin; from on the plane, the side the ray heads into. */
-                c.negative_near = c.P0dotN < 0.0 || (c.P0dotN == 0.0 && c.VdotN < 0.0);
-                /* dist ≤ 0: the plane is behind; NaN (in the plane) and −∞ (parallel) too;
-                 * +0 from the origin off the plane is an underflow, a crossing right at
-                 * the start: the far side. */
-                if (!(c.dist > 0.0))
-                    decision = (c.dist == 0.0 && c.P0dotN != 0.0 && !signbit(c.dist)) ? BSP_FAR : BSP_NEAR;
-                else
-                    decision = c.dist_lo > e.max ? BSP_NEAR : c.dist_hi < e.min ? BSP_FAR : BSP_BOTH;
+                decision = axis_cut(w, node, a, &e, &c);
             } else {
                 first = node->bits >> 3;
-                decision = general_cut(&t->general[node->u.index], ray, e.min, e.max, &c);
+                decision = general_cut(&t->general[node->u.index], w->ray, e.min, e.max, &c);
             }
             const uint32_t near = c.negative_near ? first : first + 1, far = c.negative_near ? first + 1 : first;
             if (RS_TRACING(tr)) record_split(tr, t, node, &e, &c, near, far, decision);
@@ -309,22 +348,44 @@ RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
             } else if (decision == BSP_FAR) {
                 e.node = far;
             } else {
-                stack[top].node = far;
-                stack[top].depth = e.depth;
-                stack[top].min = c.dist_lo > e.min ? c.dist_lo : e.min;
-                stack[top].max = e.max;
-                top++;
+                bsp_entry *pending = &w->stack[w->top++];
+                pending->node = far;
+                pending->depth = e.depth;
+                pending->min = c.dist_lo > e.min ? c.dist_lo : e.min;
+                pending->max = e.max;
                 e.node = near;
                 e.max = c.dist_hi < e.max ? c.dist_hi : e.max;
             }
             node = &t->nodes[e.node];
         }
-        count.node_visits++;
-        const uint32_t n = node->bits >> 3;
-        rs_step *s = NULL;
-        if (RS_TRACING(tr)) s = record_leaf(tr, t, node, &e, hit->t);
-        search_leaf(t, scene, node->u.index, n, mailbox, s, &q, ray, m, hit, &count, tr);
-        if (RS_TRACING(tr)) record_leaf_end(tr, s, &e, hit);
+        count->node_visits++;
+        leaf->first = node->u.index;
+        leaf->n = node->bits >> 3;
+        leaf->e = e;
+        leaf->step = NULL;
+        if (RS_TRACING(tr)) leaf->step = record_leaf(tr, t, node, &e, hit->t);
+        return true;
+    }
+    return false;
+}
+
+RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m, rs_hit *hit,
+                           rs_stats *stats, rs_trace *tr)
+{
+    const rs_scene *scene = accel->scene;
+    const rs_bsp *t = accel->bsp;
+    for (int k = 0; k < t->n_unbounded; k++) rs_accel_try_prim(scene, t->unbounded[k], ray, m, hit, stats, tr);
+    rs_bsp_walk w;
+    if (!bsp_walk_begin(&w, t, ray, tr)) return hit->prim >= 0;
+    rs_tri4_ray q;
+    int32_t mailbox[BSP_MAILBOX];
+    rs_mailbox_clear(mailbox, BSP_MAILBOX);
+    rs_tri4_begin(&q, ray, m, rs_tame_ray(ray));
+    rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
+    rs_bsp_leaf leaf;
+    while (bsp_walk_next(&w, hit, &count, &leaf, tr)) {
+        search_leaf(t, scene, leaf.first, leaf.n, mailbox, leaf.step, &q, ray, m, hit, &count, tr);
+        if (RS_TRACING(tr)) record_leaf_end(tr, leaf.step, &leaf.e, hit);
     }
     rs_tri4_end(scene, &q, ray, hit);
     rs_stats_add(stats, &count);

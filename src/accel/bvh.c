@@ -284,6 +284,153 @@ static RS_COLD void record_children(rs_step *s, const rs_bvh *bvh, const bvh_nod
             record_child(s, node_id(bvh, node->child[c], node->count[c]), false, 0.0, 0.0);
 }
 
+/* The lecture's traversal as an iterator, one leaf per call:
+ *     rs_bvh_walk w; rs_bvh_leaf leaf;
+ *     if (bvh_walk_begin(&w, bvh, ray, hit->t, tr)) while (bvh_walk_next(&w, hit, &count, &leaf, tr)) { ... }
+ * The nodes come in the lecture's order: the root, then the nearest child hit of each
+ * node reached (its other children wait on a stack, nearest on top), then the stack's
+ * top; a node entered beyond min_t is pruned. The walk lives on the caller's stack. */
+typedef struct rs_bvh_walk {
+    const rs_bvh *bvh;
+    const rs_ray *ray;
+    bvh_ray r;               /* the ray prepared for the slab tests */
+    double min_t;            /* the closest hit when prune_t was computed */
+    float prune_t;           /* nodes entered beyond this are pruned (prune_bound(min_t)) */
+    float cull_t;            /* untraced, the box test drops them itself: prune_t; traced, ∞ */
+    bool live;               /* cur is the next node to reach; false once the stack is empty */
+    stack_entry cur;
+    int top;                 /* entries in stack */
+    stack_entry stack[BVH_STACK];   /* the farther children, nearest on top */
+    trace_entry tcur, tstack[BVH_STACK];   /* traced: what the trace reports of cur and of stack */
+} rs_bvh_walk;
+
+/* A leaf reached: its primitives, to test against the ray. */
+typedef struct rs_bvh_leaf {
+    const int32_t *prims;    /* its slots in bvh->prims */
+    const int32_t *tri_of;   /* and in bvh->tri_of */
+    uint32_t count;
+    rs_step *step;           /* traced: the open bvh.node step (the caller closes it); NULL otherwise */
+} rs_bvh_leaf;
+
+/* Starts the walk with the closest hit so far at min_t: false when the tree holds no
+ * primitive, or the ray misses the root's box (traced, recorded as the root's
+ * `bvh.node` with hit false). */
+RS_TWIN bool bvh_walk_begin(rs_bvh_walk *w, const rs_bvh *bvh, const rs_ray *ray, double min_t, rs_trace *tr)
+{
+    if (bvh->n_prims == 0) return false;
+    w->bvh = bvh;
+    w->ray = ray;
+    prepare_ray(bvh, ray, &w->r);
+    w->min_t = min_t;
+    w->prune_t = prune_bound(min_t);
+    /* Untraced, a child entered beyond min_t is dropped by the box test itself; the
+     * trace shows it reached, then pruned, as the lecture does. */
+    w->cull_t = RS_TRACING(tr) ? INFINITY : w->prune_t;
+    float t0[BVH_WIDTH], t1[BVH_WIDTH];
+    const unsigned root = w->r.wide ? box4(&bvh->top, &w->r, w->cull_t, t0, t1)
+                                    : box4_double(&bvh->top, ray, w->cull_t, t0, t1);
+    if (!(root & 1u)) {
+        if (RS_TRACING(tr)) {
+            rs_step *s = rs_trace_step(tr, "bvh.node");
+            rs_step_int(s, "node", 0);
+            rs_step_bool(s, "hit", false);
+        }
+        return false;
+    }
+    w->cur = (stack_entry){bvh->top.child[0], bvh->top.count[0], t0[0]};
+    if (RS_TRACING(tr)) fill_trace_entry(bvh, &bvh->top, 0, 0, t1[0], &w->tcur);
+    w->live = true;
+    w->top = 0;
+    return true;
+}
+
+/* The stack's top becomes the next node to reach; false when it is empty. */
+RS_TWIN bool walk_pop(rs_bvh_walk *w, rs_trace *tr)
+{
+    if (w->top == 0) return false;
+    w->cur = w->stack[--w->top];
+    if (RS_TRACING(tr)) w->tcur = w->tstack[w->top];
+    return true;
+}
+
+/* Interior node `node`, reached: its four boxes tested, the children hit ordered
+ * nearest first, the farther ones pushed and the nearest made the next node to reach.
+ * False when the ray hits none of them. */
+RS_TWIN bool walk_children(rs_bvh_walk *w, const bvh_node *node, rs_step *s, rs_trace *tr)
+{
+    const rs_bvh *bvh = w->bvh;
+    float t0[BVH_WIDTH], t1[BVH_WIDTH];
+    const unsigned mask = __builtin_expect(w->r.wide, 1) ? box4(node, &w->r, w->cull_t, t0, t1)
+                                                         : box4_double(node, w->ray, w->cull_t, t0, t1);
+    if (mask == 0) {
+        if (RS_TRACING(tr)) record_children(s, bvh, node, mask, NULL, 0, t0, t1);
+        return false;
+    }
+    int order[BVH_WIDTH];
+    int n_hit;
+    if ((mask & (mask - 1)) == 0) {
+        order[0] = __builtin_ctz(mask);
+        n_hit = 1;
+    } else if (((mask & (mask - 1)) & ((mask & (mask - 1)) - 1)) == 0) {   /* two */
+        const int a = __builtin_ctz(mask), c = 31 - __builtin_clz(mask);
+        const bool swap = t0[c] < t0[a];
+        order[0] = swap ? c : a;
+        order[1] = swap ? a : c;
+        n_hit = 2;
+    } else {
+        n_hit = order_children(mask, t0, order);
+    }
+    const int depth = RS_TRACING(tr) ? w->tcur.depth + 1 : 0;
+    if (RS_TRACING(tr)) record_children(s, bvh, node, mask, order, n_hit, t0, t1);
+    /* The nearer is visited first: the others pushed, farthest first. */
+    for (int k = n_hit - 1; k > 0; k--) {
+        const int c = order[k];
+        if (RS_TRACING(tr)) fill_trace_entry(bvh, node, c, depth, t1[c], &w->tstack[w->top]);
+        w->stack[w->top++] = (stack_entry){node->child[c], node->count[c], t0[c]};
+    }
+    const int c = order[0];
+    if (RS_TRACING(tr)) fill_trace_entry(bvh, node, c, depth, t1[c], &w->tcur);
+    w->cur = (stack_entry){node->child[c], node->count[c], t0[c]};
+    return true;
+}
+
+/* The next leaf to test, or false once every node reached is done. hit is the closest
+ * hit so far (a leaf just tested may have moved it nearer); count receives the nodes
+ * visited. Traced, each node reached is a `bvh.node` step: interior and pruned ones
+ * are recorded and closed here, the leaf's is left open in leaf->step. */
+RS_TWIN bool bvh_walk_next(rs_bvh_walk *w, const rs_hit *hit, rs_stats *count, rs_bvh_leaf *leaf, rs_trace *tr)
+{
+    if (hit->t < w->min_t) {
+        w->min_t = hit->t;
+        w->prune_t = prune_bound(hit->t);
+        if (!RS_TRACING(tr)) w->cull_t = w->prune_t;
+    }
+    while (w->live) {
+        const stack_entry cur = w->cur;
+        /* Entered beyond the closest hit found so far: nothing inside can be closer. */
+        const bool pruned = cur.t_in > w->prune_t;
+        rs_step *s = NULL;
+        if (RS_TRACING(tr)) s = record_node(tr, &cur, &w->tcur, hit->t, pruned);
+        if (!pruned) {
+            count->node_visits++;
+            if (cur.count > 0) {
+                if (RS_TRACING(tr)) record_leaf(s, w->bvh, &cur);
+                leaf->prims = w->bvh->prims + cur.child;
+                leaf->tri_of = w->bvh->tri_of + cur.child;
+                leaf->count = cur.count;
+                leaf->step = s;
+                w->live = walk_pop(w, tr);
+                return true;
+            }
+            const bool onward = walk_children(w, &w->bvh->nodes[cur.child], s, tr);
+            if (RS_TRACING(tr)) rs_trace_close(tr);
+            if (onward) continue;
+        }
+        w->live = walk_pop(w, tr);
+    }
+    return false;
+}
+
 RS_TWIN bool bvh_intersect(const rs_accel *accel, const rs_ray *ray, const rs_methods *m, rs_hit *hit,
                            rs_stats *stats, rs_trace *tr)
 {
@@ -291,91 +438,15 @@ RS_TWIN bool bvh_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
     const rs_bvh *bvh = accel->bvh;
     /* Unbounded primitives first: a floor found early prunes more of the tree. */
     for (int k = 0; k < bvh->n_unbounded; k++) rs_accel_try_prim(scene, bvh->unbounded[k], ray, m, hit, stats, tr);
-    if (bvh->n_prims == 0) return hit->prim >= 0;
-    bvh_ray r;
-    prepare_ray(bvh, ray, &r);
+    rs_bvh_walk w;
+    if (!bvh_walk_begin(&w, bvh, ray, hit->t, tr)) return hit->prim >= 0;
     rs_tri4_ray q;
-    rs_tri4_begin(&q, ray, m, r.edges);
+    rs_tri4_begin(&q, ray, m, w.r.edges);
     rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
-    float prune_t = prune_bound(hit->t);
-    /* Untraced, a child entered beyond min_t is dropped by the box test itself; the
-     * trace shows it reached, then pruned, as the lecture does. */
-    float cull_t = RS_TRACING(tr) ? INFINITY : prune_t;
-    stack_entry stack[BVH_STACK];
-    trace_entry tstack[BVH_STACK], tcur;
-    int top = 0;
-    float t0[BVH_WIDTH], t1[BVH_WIDTH];
-    const unsigned root = r.wide ? box4(&bvh->top, &r, cull_t, t0, t1) : box4_double(&bvh->top, ray, cull_t, t0, t1);
-    if (!(root & 1u)) {
-        if (RS_TRACING(tr)) {
-            rs_step *s = rs_trace_step(tr, "bvh.node");
-            rs_step_int(s, "node", 0);
-            rs_step_bool(s, "hit", false);
-        }
-        return hit->prim >= 0;
-    }
-    /* The node reached: the root, then the nearest child of each node, then the
-     * stack's top; the stack holds the farther children, nearest on top. */
-    stack_entry cur = {bvh->top.child[0], bvh->top.count[0], t0[0]};
-    if (RS_TRACING(tr)) fill_trace_entry(bvh, &bvh->top, 0, 0, t1[0], &tcur);
-    for (;;) {
-        /* Entered beyond the closest hit found so far: nothing inside can be closer. */
-        const bool pruned = cur.t_in > prune_t;
-        rs_step *s = NULL;
-        if (RS_TRACING(tr)) s = record_node(tr, &cur, &tcur, hit->t, pruned);
-        if (!pruned) {
-            count.node_visits++;
-            if (cur.count > 0) {
-                if (RS_TRACING(tr)) record_leaf(s, bvh, &cur);
-                const bool found =
-                    rs_tri4_leaf(scene, &q, bvh->prims + cur.child, bvh->tri_of + cur.child, cur.count, ray, m, hit,
-                                 &count, tr);
-                if (found) {
-                    prune_t = prune_bound(hit->t);
-                    if (!RS_TRACING(tr)) cull_t = prune_t;
-                }
-            } else {
-                const bvh_node *node = &bvh->nodes[cur.child];
-                const unsigned mask = __builtin_expect(r.wide, 1) ? box4(node, &r, cull_t, t0, t1)
-                                                                  : box4_double(node, ray, cull_t, t0, t1);
-                if (mask != 0) {
-                    int order[BVH_WIDTH];
-                    int n_hit;
-                    if ((mask & (mask - 1)) == 0) {
-                        order[0] = __builtin_ctz(mask);
-                        n_hit = 1;
-                    } else if (((mask & (mask - 1)) & ((mask & (mask - 1)) - 1)) == 0) {   /* two */
-                        const int a = __builtin_ctz(mask), c = 31 - __builtin_clz(mask);
-                        const bool swap = t0[c] < t0[a];
-                        order[0] = swap ? c : a;
-                        order[1] = swap ? a : c;
-                        n_hit = 2;
-                    } else {
-                        n_hit = order_children(mask, t0, order);
-                    }
-                    const int depth = RS_TRACING(tr) ? tcur.depth + 1 : 0;
-                    if (RS_TRACING(tr)) record_children(s, bvh, node, mask, order, n_hit, t0, t1);
-                    /* The nearer is visited first: the others pushed, farthest first. */
-                    for (int k = n_hit - 1; k > 0; k--) {
-                        const int c = order[k];
-                        if (RS_TRACING(tr)) fill_trace_entry(bvh, node, c, depth, t1[c], &tstack[top]);
-                        stack[top++] = (stack_entry){node->child[c], node->count[c], t0[c]};
-                    }
-                    const int c = order[0];
-                    if (RS_TRACING(tr)) {
-                        rs_trace_close(tr);
-                        fill_trace_entry(bvh, node, c, depth, t1[c], &tcur);
-                    }
-                    cur = (stack_entry){node->child[c], node->count[c], t0[c]};
-                    continue;
-                }
-                if (RS_TRACING(tr)) record_children(s, bvh, node, mask, NULL, 0, t0, t1);
-            }
-            if (RS_TRACING(tr)) rs_trace_close(tr);
-        }
-        if (top == 0) break;
-        cur = stack[--top];
-        if (RS_TRACING(tr)) tcur = tstack[top];
+    rs_bvh_leaf leaf;
+    while (bvh_walk_next(&w, hit, &count, &leaf, tr)) {
+        rs_tri4_leaf(scene, &q, leaf.prims, leaf.tri_of, leaf.count, ray, m, hit, &count, tr);
+        if (RS_TRACING(tr)) rs_trace_close(tr);
     }
     rs_tri4_end(scene, &q, ray, hit);
     rs_stats_add(stats, &count);
