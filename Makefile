@@ -56,11 +56,11 @@ $(BUILD)/src/serve.o: CFLAGS_ALL += -DRS_DATADIR='"$(PREFIX)/share/raystep"'
 # (then translate the new and "fuzzy" entries; make test checks none is left).
 # The setters that translate their own format (i18n.h) are keywords beside _ and N_.
 XGETTEXT_KEYWORDS := -k_ -kN_ -kngettext:1,2 -krs_error_set:5 -krs_error_set_at:6 \
-	-krs_cli_usage_error:2 -kfail:2 -kfail_at:3 -krs_json_fail:2 -krs_json_fail_at:3 -kerror_replyf:3 -kbad_value:2 \
+	-krs_cli_usage_error:2 -kfail:2 -kfail_at:3 -krs_json_fail:2 -krs_json_fail_at:3 -krs_reply_errorf:3 -kbad_value:2 \
 	--flag=rs_error_set:5:c-format --flag=rs_error_set_at:6:c-format --flag=rs_cli_usage_error:2:c-format \
 	--flag=fail:2:c-format --flag=fail_at:3:c-format \
 	--flag=rs_json_fail:2:c-format --flag=rs_json_fail_at:3:c-format \
-	--flag=error_replyf:3:c-format --flag=bad_value:2:c-format
+	--flag=rs_reply_errorf:3:c-format --flag=bad_value:2:c-format
 .PHONY: po
 po:
 	xgettext --from-code=UTF-8 --language=C $(XGETTEXT_KEYWORDS) --package-name=raystep \

@@ -1,5 +1,6 @@
-/* serve_int.h: the parts of `raystep serve` (serve.c the HTTP side, serve_query.c a
- * request's options, serve_scene.c the served scenes and their built accelerators).
+/* serve_int.h: the parts of `raystep serve` (serve.c the HTTP side, serve_api.c the
+ * API's handlers (serve_api.h), serve_query.c a request's options, serve_scene.c the
+ * served scenes and their built accelerators).
  * Lesson: none; the studio lets a class click a pixel instead of typing its I,J. */
 #ifndef RS_SERVE_INT_H
 #define RS_SERVE_INT_H
