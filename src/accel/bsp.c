@@ -260,8 +260,8 @@ typedef struct rs_bsp_walk {
 /* A leaf reached: its primitives and the interval of t the ray spends in its cell. */
 typedef struct rs_bsp_leaf {
     uint32_t first, n;   /* its n primitives from slot first of tree->prims */
-    bsp_entry e;         /* the node, its depth and [min, max] */
-    rs_step *step;       /* traced: the open bsp.node step (the caller closes it); NULL otherwise */
+    bsp_entry e;         /* traced: the node, its depth and [min, max] */
+    rs_step *step;       /* traced: the open bsp.node step (the caller closes it) */
 } rs_bsp_leaf;
 
 /* Starts the walk: false when the tree has no node, or the ray misses the root's cell
@@ -270,11 +270,6 @@ RS_TWIN bool bsp_walk_begin(rs_bsp_walk *w, const rs_bsp *t, const rs_ray *ray, 
 {
     if (t->n_nodes == 0) return false;
     const rs_vec3 inv3 = rs_inverse_dir(ray->V);
-    double t_in, t_out;
-    if (!rs_ray_box(ray->P0, inv3, t->lo, t->hi, &t_in, &t_out)) {
-        if (RS_TRACING(tr)) record_root_miss(tr, t);
-        return false;
-    }
     w->tree = t;
     w->ray = ray;
     w->o[0] = ray->P0.x;
@@ -286,6 +281,11 @@ RS_TWIN bool bsp_walk_begin(rs_bsp_walk *w, const rs_bsp *t, const rs_ray *ray, 
     w->inv[0] = inv3.x;
     w->inv[1] = inv3.y;
     w->inv[2] = inv3.z;
+    double t_in, t_out;
+    if (!rs_ray_box(ray->P0, inv3, t->lo, t->hi, &t_in, &t_out)) {
+        if (RS_TRACING(tr)) record_root_miss(tr, t);
+        return false;
+    }
     /* rs_ray_box widens t_out; t_in, three roundings, is widened here. */
     w->stack[0] = (bsp_entry){0, 0, t_in * (1.0 - BSP_REL), t_out};
     w->top = 1;
@@ -319,8 +319,11 @@ RS_TWIN int axis_cut(const rs_bsp_walk *w, const bsp_node *node, unsigned a, con
 RS_TWIN bool bsp_walk_next(rs_bsp_walk *w, const rs_hit *hit, rs_stats *count, rs_bsp_leaf *leaf, rs_trace *tr)
 {
     const rs_bsp *t = w->tree;
-    while (w->top > 0) {
-        bsp_entry e = w->stack[--w->top];
+    /* The stack's height in a local (a register) while the walk runs, back in w at
+     * the leaf. */
+    int top = w->top;
+    while (top > 0) {
+        bsp_entry e = w->stack[--top];
         /* A far side waits its turn; entered beyond min_t it cannot hold a nearer hit. */
         if (rs_beyond_min_t(e.min, hit->t)) {
             if (RS_TRACING(tr)) record_pruned(tr, &e, hit->t);
@@ -348,7 +351,7 @@ RS_TWIN bool bsp_walk_next(rs_bsp_walk *w, const rs_hit *hit, rs_stats *count, r
             } else if (decision == BSP_FAR) {
                 e.node = far;
             } else {
-                bsp_entry *pending = &w->stack[w->top++];
+                bsp_entry *pending = &w->stack[top++];
                 pending->node = far;
                 pending->depth = e.depth;
                 pending->min = c.dist_lo > e.min ? c.dist_lo : e.min;
@@ -361,11 +364,14 @@ RS_TWIN bool bsp_walk_next(rs_bsp_walk *w, const rs_hit *hit, rs_stats *count, r
         count->node_visits++;
         leaf->first = node->u.index;
         leaf->n = node->bits >> 3;
-        leaf->e = e;
-        leaf->step = NULL;
-        if (RS_TRACING(tr)) leaf->step = record_leaf(tr, t, node, &e, hit->t);
+        if (RS_TRACING(tr)) {
+            leaf->e = e;
+            leaf->step = record_leaf(tr, t, node, &e, hit->t);
+        }
+        w->top = top;
         return true;
     }
+    w->top = 0;
     return false;
 }
 
@@ -384,7 +390,8 @@ RS_TWIN bool bsp_intersect(const rs_accel *accel, const rs_ray *ray, const rs_me
     rs_stats count = {0, 0, 0};   /* this ray's counters, added to *stats at the end */
     rs_bsp_leaf leaf;
     while (bsp_walk_next(&w, hit, &count, &leaf, tr)) {
-        search_leaf(t, scene, leaf.first, leaf.n, mailbox, leaf.step, &q, ray, m, hit, &count, tr);
+        search_leaf(t, scene, leaf.first, leaf.n, mailbox, RS_TRACING(tr) ? leaf.step : NULL, &q, ray, m, hit, &count,
+                    tr);
         if (RS_TRACING(tr)) record_leaf_end(tr, leaf.step, &leaf.e, hit);
     }
     rs_tri4_end(scene, &q, ray, hit);

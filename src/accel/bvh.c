@@ -297,11 +297,9 @@ typedef struct rs_bvh_walk {
     double min_t;            /* the closest hit when prune_t was computed */
     float prune_t;           /* nodes entered beyond this are pruned (prune_bound(min_t)) */
     float cull_t;            /* untraced, the box test drops them itself: prune_t; traced, ∞ */
-    bool live;               /* cur is the next node to reach; false once the stack is empty */
-    stack_entry cur;
     int top;                 /* entries in stack */
-    stack_entry stack[BVH_STACK];   /* the farther children, nearest on top */
-    trace_entry tcur, tstack[BVH_STACK];   /* traced: what the trace reports of cur and of stack */
+    stack_entry stack[BVH_STACK];   /* the nodes still to reach: the root, then farther children, nearest on top */
+    trace_entry tcur, tstack[BVH_STACK];   /* traced: what the trace reports of the node reached and of stack */
 } rs_bvh_walk;
 
 /* A leaf reached: its primitives, to test against the ray. */
@@ -337,26 +335,17 @@ RS_TWIN bool bvh_walk_begin(rs_bvh_walk *w, const rs_bvh *bvh, const rs_ray *ray
         }
         return false;
     }
-    w->cur = (stack_entry){bvh->top.child[0], bvh->top.count[0], t0[0]};
-    if (RS_TRACING(tr)) fill_trace_entry(bvh, &bvh->top, 0, 0, t1[0], &w->tcur);
-    w->live = true;
-    w->top = 0;
-    return true;
-}
-
-/* The stack's top becomes the next node to reach; false when it is empty. */
-RS_TWIN bool walk_pop(rs_bvh_walk *w, rs_trace *tr)
-{
-    if (w->top == 0) return false;
-    w->cur = w->stack[--w->top];
-    if (RS_TRACING(tr)) w->tcur = w->tstack[w->top];
+    w->stack[0] = (stack_entry){bvh->top.child[0], bvh->top.count[0], t0[0]};
+    if (RS_TRACING(tr)) fill_trace_entry(bvh, &bvh->top, 0, 0, t1[0], &w->tstack[0]);
+    w->top = 1;
     return true;
 }
 
 /* Interior node `node`, reached: its four boxes tested, the children hit ordered
- * nearest first, the farther ones pushed and the nearest made the next node to reach.
- * False when the ray hits none of them. */
-RS_TWIN bool walk_children(rs_bvh_walk *w, const bvh_node *node, rs_step *s, rs_trace *tr)
+ * nearest first, the farther ones pushed and the nearest made the next node to reach
+ * (*cur). False when the ray hits none of them. */
+RS_TWIN bool walk_children(rs_bvh_walk *w, const bvh_node *node, stack_entry *cur, int *top, rs_step *s,
+                           rs_trace *tr)
 {
     const rs_bvh *bvh = w->bvh;
     float t0[BVH_WIDTH], t1[BVH_WIDTH];
@@ -385,12 +374,12 @@ RS_TWIN bool walk_children(rs_bvh_walk *w, const bvh_node *node, rs_step *s, rs_
     /* The nearer is visited first: the others pushed, farthest first. */
     for (int k = n_hit - 1; k > 0; k--) {
         const int c = order[k];
-        if (RS_TRACING(tr)) fill_trace_entry(bvh, node, c, depth, t1[c], &w->tstack[w->top]);
-        w->stack[w->top++] = (stack_entry){node->child[c], node->count[c], t0[c]};
+        if (RS_TRACING(tr)) fill_trace_entry(bvh, node, c, depth, t1[c], &w->tstack[*top]);
+        w->stack[(*top)++] = (stack_entry){node->child[c], node->count[c], t0[c]};
     }
     const int c = order[0];
     if (RS_TRACING(tr)) fill_trace_entry(bvh, node, c, depth, t1[c], &w->tcur);
-    w->cur = (stack_entry){node->child[c], node->count[c], t0[c]};
+    *cur = (stack_entry){node->child[c], node->count[c], t0[c]};
     return true;
 }
 
@@ -405,13 +394,20 @@ RS_TWIN bool bvh_walk_next(rs_bvh_walk *w, const rs_hit *hit, rs_stats *count, r
         w->prune_t = prune_bound(hit->t);
         if (!RS_TRACING(tr)) w->cull_t = w->prune_t;
     }
-    while (w->live) {
-        const stack_entry cur = w->cur;
-        /* Entered beyond the closest hit found so far: nothing inside can be closer. */
-        const bool pruned = cur.t_in > w->prune_t;
-        rs_step *s = NULL;
-        if (RS_TRACING(tr)) s = record_node(tr, &cur, &w->tcur, hit->t, pruned);
-        if (!pruned) {
+    /* The stack's height in a local (a register) while the walk runs, back in w at
+     * the leaf. */
+    int top = w->top;
+    while (top > 0) {
+        stack_entry cur = w->stack[--top];
+        if (RS_TRACING(tr)) w->tcur = w->tstack[top];
+        /* From cur down its nearest children, without the stack. */
+        bool onward = true;
+        while (onward) {
+            /* Entered beyond the closest hit found so far: nothing inside can be closer. */
+            const bool pruned = cur.t_in > w->prune_t;
+            rs_step *s = NULL;
+            if (RS_TRACING(tr)) s = record_node(tr, &cur, &w->tcur, hit->t, pruned);
+            if (pruned) break;
             count->node_visits++;
             if (cur.count > 0) {
                 if (RS_TRACING(tr)) record_leaf(s, w->bvh, &cur);
@@ -419,15 +415,14 @@ RS_TWIN bool bvh_walk_next(rs_bvh_walk *w, const rs_hit *hit, rs_stats *count, r
                 leaf->tri_of = w->bvh->tri_of + cur.child;
                 leaf->count = cur.count;
                 leaf->step = s;
-                w->live = walk_pop(w, tr);
+                w->top = top;
                 return true;
             }
-            const bool onward = walk_children(w, &w->bvh->nodes[cur.child], s, tr);
+            onward = walk_children(w, &w->bvh->nodes[cur.child], &cur, &top, s, tr);
             if (RS_TRACING(tr)) rs_trace_close(tr);
-            if (onward) continue;
         }
-        w->live = walk_pop(w, tr);
     }
+    w->top = 0;
     return false;
 }
 

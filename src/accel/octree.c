@@ -92,7 +92,7 @@ typedef struct rs_octree_cell {
     int ancestor, ancestor_depth; /* traced: where the search for it started (the lowest common ancestor) */
     int up, down;                 /* traced: levels climbed from the previous leaf, and descended */
     long K[3];                    /* traced: the lattice point it was found by */
-    rs_step *step;                /* traced: the open octree.cell step (the caller closes it); NULL otherwise */
+    rs_step *step;                /* traced: the open octree.cell step (the caller closes it) */
 } rs_octree_cell;
 
 static const char *const faces[2][3] = {{"-x", "-y", "-z"}, {"+x", "+y", "+z"}};
@@ -176,11 +176,10 @@ RS_TWIN void walk_axis(rs_octree_walk *w, const rs_octree *o, int a, double P0, 
  * recorded as the root's `octree.cell` with hit false). */
 RS_TWIN bool octree_walk_begin(rs_octree_walk *w, const rs_octree *o, const rs_ray *ray, rs_trace *tr)
 {
-    if (o->n_nodes == 0) return false;
     const rs_vec3 inv = rs_inverse_dir(ray->V);
     double t_in = 0.0, t_out = 0.0;
-    if (!rs_ray_box(ray->P0, inv, o->lo, o->hi, &t_in, &t_out)) {
-        if (RS_TRACING(tr)) record_miss(tr, o);
+    if (o->n_nodes == 0 || !rs_ray_box(ray->P0, inv, o->lo, o->hi, &t_in, &t_out)) {
+        if (RS_TRACING(tr) && o->n_nodes > 0) record_miss(tr, o);
         return false;
     }
     w->oct = o;
@@ -309,7 +308,7 @@ RS_TWIN bool octree_walk_next(rs_octree_walk *w, rs_octree_cell *c, rs_stats *st
         c->exit_axis = -1;
         c->t_exit = t_exit < w->t_end ? t_exit : (w->t_end > t_entry ? w->t_end : t_entry);
         w->done = true;
-        c->step = RS_TRACING(tr) ? record_cell(tr, w, c, o) : NULL;
+        if (RS_TRACING(tr)) c->step = record_cell(tr, w, c, o);
         return true;
     }
     c->exit_axis = axis;
@@ -333,7 +332,7 @@ RS_TWIN bool octree_walk_next(rs_octree_walk *w, rs_octree_cell *c, rs_stats *st
     w->K[2] = (next & m2) | (k2 & ~m2);
     w->exit_axis = axis;
     w->t = t_exit;
-    c->step = RS_TRACING(tr) ? record_cell(tr, w, c, o) : NULL;
+    if (RS_TRACING(tr)) c->step = record_cell(tr, w, c, o);
     return true;
 }
 
