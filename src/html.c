@@ -31,6 +31,14 @@ static bool match_reference(const char *line, size_t len, const char *prefix, co
     return true;
 }
 
+/* Whether `line` is exactly `what`, surrounding blanks allowed. */
+static bool is_line(const char *line, size_t len, const char *what)
+{
+    while (len > 0 && (*line == ' ' || *line == '\t')) { line++; len--; }
+    while (len > 0 && (line[len - 1] == ' ' || line[len - 1] == '\t' || line[len - 1] == '\r')) len--;
+    return len == strlen(what) && strncmp(line, what, len) == 0;
+}
+
 /* Writes an embedded file inside an element; refuses one that would close it early. */
 static bool put_inline(FILE *out, const char *open, const char *close, const rs_asset *a, rs_error *err)
 {
@@ -44,29 +52,176 @@ static bool put_inline(FILE *out, const char *open, const char *close, const rs_
     return true;
 }
 
-/* The trace as JSON text in a <script type="application/json"> element, which the
- * page reads with JSON.parse (app.js: a string RS_EMBEDDED_TRACE): engines parse JSON
- * text several times faster than the same object written as a script, which matters
- * for a trace of 100,000 steps. Inside any <script> the HTML parser still looks for
- * "</script" and, after "<!--", for "<script" (the "double escaped" state, where
- * "</script>" no longer ends the element): so no "<" may reach it. "<", ">" and "&"
- * become \u003c, \u003e and \u0026, and U+2028, U+2029 \u2028, \u2029: outside its
- * strings JSON has none of these, and inside a string each escape reads back as the
- * same character. */
-static void put_trace(FILE *out, const char *json)
+/* Where a JSON value that starts at p ends: after a string's closing quote, after a
+ * container's closing bracket (strings inside skipped, so a "]" in a name is text), or
+ * at the first byte that cannot continue a number or literal. The text is the
+ * recorder's own, valid JSON; a NUL stops every scan. */
+static const char *value_end(const char *p)
 {
-    fputs("<script type=\"application/json\" id=\"rs-embedded-trace\">\n", out);
-    for (const unsigned char *p = (const unsigned char *)json; *p != '\0'; p++) {
+    int depth = 0;
+    bool in_string = false;
+    for (; *p != '\0'; p++) {
+        if (in_string) {
+            if (*p == '\\' && p[1] != '\0') p++;
+            else if (*p == '"') {
+                in_string = false;
+                if (depth == 0) return p + 1;
+            }
+        } else if (*p == '"') in_string = true;
+        else if (*p == '[' || *p == '{') depth++;
+        else if (*p == ']' || *p == '}') {
+            if (depth == 0) return p;   /* a scalar ends where its container does */
+            if (--depth == 0) return p + 1;
+        } else if (depth == 0 && (*p == ',' || *p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')) return p;
+    }
+    return p;
+}
+
+static const char *skip_blank(const char *p)
+{
+    while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') p++;
+    return p;
+}
+
+/* The trace's "steps" array: *open at its "[", *close at its "]", or false when the
+ * top-level object has none (the page then carries the text whole). */
+static bool find_steps(const char *json, const char **open, const char **close)
+{
+    const char *p = skip_blank(json);
+    if (*p != '{') return false;
+    p = skip_blank(p + 1);
+    while (*p == '"') {
+        const char *key = p, *key_end = value_end(p);
+        p = skip_blank(key_end);
+        if (*p != ':') return false;
+        p = skip_blank(p + 1);
+        const char *end = value_end(p);
+        if (*p == '[' && key_end - key == 7 && strncmp(key, "\"steps\"", 7) == 0) {
+            *open = p;
+            *close = end - 1;
+            return *close > *open && **close == ']';
+        }
+        p = skip_blank(end);
+        if (*p != ',') return false;
+        p = skip_blank(p + 1);
+    }
+    return false;
+}
+
+/* The next step after the one at p (inside the steps array), or the array's "]". */
+static const char *next_step(const char *p)
+{
+    p = skip_blank(value_end(p));
+    return *p == ',' ? skip_blank(p + 1) : p;
+}
+
+/* JSON text [p, end) as it goes inside a <script type="application/json"> element,
+ * which the page reads with JSON.parse (app.js): engines parse JSON text several times
+ * faster than the same object written as a script. The blanks between tokens are
+ * left out (a fifth of a cJSON trace). Inside any <script> the HTML parser still
+ * looks for "</script" and, after "<!--", for "<script" (the "double escaped" state,
+ * where "</script>" no longer ends the element): so no "<" may reach it. "<", ">" and
+ * "&" become \u003c, \u003e and \u0026, and U+2028, U+2029 \u2028, \u2029: outside its
+ * strings JSON has none of these, and inside a string each escape reads back as the
+ * same character. p must be outside a string. */
+static void put_json(FILE *out, const char *from, const char *end)
+{
+    bool in_string = false;
+    for (const unsigned char *p = (const unsigned char *)from; p < (const unsigned char *)end; p++) {
         if (*p == '<') fputs("\\u003c", out);
         else if (*p == '>') fputs("\\u003e", out);
         else if (*p == '&') fputs("\\u0026", out);
-        else if (p[0] == 0xE2 && p[1] == 0x80 && (p[2] == 0xA8 || p[2] == 0xA9)) {
+        else if (p + 2 < (const unsigned char *)end && p[0] == 0xE2 && p[1] == 0x80 && (p[2] == 0xA8 || p[2] == 0xA9)) {
             fputs(p[2] == 0xA8 ? "\\u2028" : "\\u2029", out);
             p += 2;
-        } else fputc(*p, out);
+        } else if (in_string) {
+            fputc(*p, out);
+            if (*p == '\\' && p + 1 < (const unsigned char *)end) fputc(*++p, out);
+            else if (*p == '"') in_string = false;
+        } else if (*p != ' ' && *p != '\t' && *p != '\n' && *p != '\r') {
+            fputc(*p, out);
+            if (*p == '"') in_string = true;
+        }
     }
-    fputs("\n</script>\n<script>window.RS_EMBEDDED_TRACE = document.getElementById('rs-embedded-trace').textContent;</script>\n",
-          out);
+}
+
+/* The trace in parts, so that a page of 100,000 steps shows its first step at once
+ * (issue 13): the element rs-embedded-trace holds the whole document but with only
+ * the steps of its first RS_HTML_FIRST_BYTES, and (a big trace only) the rest of the
+ * steps follow before </body>, RS_HTML_PART_BYTES of the trace at a time, each part
+ * a JSON array in its own element rs-trace-1, rs-trace-2, ... which the viewer reads
+ * while the browser is still reading the page. A trace that fits in the first part
+ * (every lesson's) is one element, as it always was. */
+typedef struct {
+    const char *json;
+    const char *open, *close;   /* the steps array's brackets, or NULL */
+    const char *rest;           /* the first step of part 1, or close when there is none */
+    long first_steps, steps;    /* the steps in the first element, in all */
+    long parts;                 /* the elements rs-trace-1... */
+} trace_parts;
+
+static void split_trace(trace_parts *t, const char *json)
+{
+    memset(t, 0, sizeof *t);
+    t->json = json;
+    if (!find_steps(json, &t->open, &t->close)) {
+        t->open = t->close = t->rest = NULL;
+        return;
+    }
+    const char *p = skip_blank(t->open + 1), *part = p;
+    t->rest = t->close;
+    for (; p < t->close; p = next_step(p)) {
+        const size_t limit = t->rest == t->close ? RS_HTML_FIRST_BYTES : RS_HTML_PART_BYTES;
+        if (p > part && (size_t)(p - part) >= limit) {
+            if (t->rest == t->close) t->rest = p;
+            t->parts++;   /* part k begins at p */
+            part = p;
+        }
+        t->steps++;
+        if (t->rest == t->close) t->first_steps++;
+    }
+}
+
+/* The steps from p up to (not including) the first one at or past `stop`, joined by
+ * commas; returns where it stopped. */
+static const char *put_steps(FILE *out, const trace_parts *t, const char *p, const char *stop)
+{
+    for (bool first = true; p < stop && p < t->close; first = false) {
+        const char *end = value_end(p);
+        if (!first) fputc(',', out);
+        put_json(out, p, end);
+        p = next_step(p);
+    }
+    return p;
+}
+
+static void put_trace_head(FILE *out, const trace_parts *t)
+{
+    fputs("<script type=\"application/json\" id=\"rs-embedded-trace\">\n", out);
+    if (t->open == NULL) put_json(out, t->json, t->json + strlen(t->json));
+    else {
+        put_json(out, t->json, t->open + 1);
+        put_steps(out, t, skip_blank(t->open + 1), t->rest);
+        put_json(out, t->close, t->close + strlen(t->close));
+    }
+    fputs("\n</script>\n<script>window.RS_EMBEDDED_TRACE = document.getElementById('rs-embedded-trace').textContent;", out);
+    /* How many steps and parts are still to come (app.js reads them as they arrive). */
+    if (t->parts > 0) fprintf(out, "\nwindow.RS_EMBEDDED_PARTS = {parts: %ld, steps: %ld};", t->parts, t->steps);
+    fputs("</script>\n", out);
+}
+
+static void put_trace_parts(FILE *out, const trace_parts *t)
+{
+    const char *p = t->rest;
+    for (long k = 1; k <= t->parts; k++) {
+        fprintf(out, "<script type=\"application/json\" id=\"rs-trace-%ld\">[", k);
+        const char *stop = p;
+        /* The same boundaries as split_trace: a part ends at the first step that
+         * begins RS_HTML_PART_BYTES or more after the part's first. */
+        while (stop < t->close && (stop == p || (size_t)(stop - p) < RS_HTML_PART_BYTES)) stop = next_step(stop);
+        p = put_steps(out, t, p, stop);
+        fputs("]</script>\n", out);
+    }
 }
 
 char *rs_html_studio(size_t *size, rs_error *err)
@@ -130,7 +285,9 @@ bool rs_html_write(const char *path, const char *trace_json, rs_error *err)
     rs_outfile out;
     if (!rs_outfile_open(&out, path, err)) return false;
     const char *text = (const char *)page->data;
-    bool ok = true, trace_written = false;
+    trace_parts parts;
+    split_trace(&parts, trace_json);
+    bool ok = true, trace_written = false, parts_written = parts.parts == 0;
     while (ok && *text != '\0') {
         const char *end = strchr(text, '\n');
         const size_t len = end != NULL ? (size_t)(end - text) : strlen(text);
@@ -138,7 +295,7 @@ bool rs_html_write(const char *path, const char *trace_json, rs_error *err)
         const rs_asset *a;
         if (match_reference(text, len, "<script src=\"", "\"></script>", name, sizeof name)) {
             if (strcmp(name, "../traces/index.js") == 0) {
-                put_trace(out.fp, trace_json);
+                put_trace_head(out.fp, &parts);
                 trace_written = true;
             } else if ((a = rs_asset_find(name)) != NULL) {
                 ok = put_inline(out.fp, "<script>", "</script>", a, err);
@@ -154,10 +311,20 @@ bool rs_html_write(const char *path, const char *trace_json, rs_error *err)
                 ok = false;
             }
         } else {
+            /* The rest of a big trace goes last, where the page's own elements are
+             * all in place, so the first step is drawn while it is still arriving. */
+            if (trace_written && !parts_written && is_line(text, len, "</body>")) {
+                put_trace_parts(out.fp, &parts);
+                parts_written = true;
+            }
             fwrite(text, 1, len, out.fp);
             fputc('\n', out.fp);
         }
         text += len + (end != NULL ? 1 : 0);
+    }
+    if (ok && trace_written && !parts_written) {
+        rs_error_set(err, 1, NULL, NULL, "viewer/index.html has no </body> line after the trace");
+        ok = false;
     }
     if (ok && !trace_written) {
         rs_error_set(err, 1, NULL, NULL, "viewer/index.html has no <script src=\"../traces/index.js\"> line to replace");

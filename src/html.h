@@ -7,9 +7,20 @@
 #include "error.h"
 
 /* Writes viewer/index.html with every local stylesheet and script inlined and the
- * lesson index replaced by `window.RS_EMBEDDED_TRACE = TRACE;`. The trace JSON is
- * escaped so that no "</script" can end its script element early. Written whole
- * or not at all; false with err on failure. */
+ * lesson index replaced by the trace as JSON text (the element rs-embedded-trace,
+ * read by app.js through window.RS_EMBEDDED_TRACE). A big trace is written in parts:
+ * that element holds the document with the steps of its first RS_HTML_FIRST_BYTES,
+ * and the other steps follow before </body>, RS_HTML_PART_BYTES at a time, one JSON
+ * array per element rs-trace-1, rs-trace-2, ... (window.RS_EMBEDDED_PARTS = {parts,
+ * steps} says how many), so the page shows its first step while the browser is still
+ * reading the rest. The JSON is escaped so that no "</script" can end its element
+ * early. Written whole or not at all; false with err on failure. */
+/* Sizes of the parts, in bytes of the trace's own text: the first small, so that the
+ * first step is drawn at once; the others each read by one JSON.parse of a few ms
+ * between the page's frames. */
+#define RS_HTML_FIRST_BYTES ((size_t)256 * 1024)
+#define RS_HTML_PART_BYTES ((size_t)1024 * 1024)
+
 bool rs_html_write(const char *path, const char *trace_json, rs_error *err);
 
 /* The line of viewer/studio.html that stands for the viewer's scripts. */
