@@ -4,7 +4,13 @@
  *    inlines every file of viewer/index.html and defines, in a <script> placed before
  *    this one,
  *        window.RS_EMBEDDED_TRACE = { ...the whole trace... };
- *    optionally with window.RS_EMBEDDED_META = {name: "...", lesson: "...",
+ *    or the trace's JSON text (src/html.c: the text of a <script type="application/json">
+ *    element). A big trace's page comes in parts (src/html.c): that text holds only the
+ *    first steps, window.RS_EMBEDDED_PARTS = {parts: K, steps: N} says that the others
+ *    (N in all) follow as JSON arrays in the elements rs-trace-1 ... rs-trace-K, placed
+ *    before </body>; the page then boots at once, shows the first step, and reads the
+ *    parts as the browser reaches them (readParts).
+ *    Optionally with window.RS_EMBEDDED_META = {name: "...", lesson: "...",
  *    title: {pt, en}, text: {pt, en}}. The page opens it directly. (Whoever inlines
  *    JSON into a <script> must write "<\/" for every "<" + "/", so a name holding a closing
  *    script tag cannot end the script early; JSON.stringify output plus that
@@ -51,6 +57,42 @@
     return data;
   }
 
+  /* The parts rs-trace-1 ... rs-trace-K of a page in parts, one per task, as the
+   * browser's parser reaches them: a part is whole once the element after it exists
+   * (or, for the last, once the page is parsed). Each is read by one JSON.parse and
+   * its element emptied, so the page's text is not held twice. */
+  function readParts(player, trace, spec) {
+    var k = 1, parts = spec.parts | 0;
+    function whole(el) {
+      return k < parts ? document.getElementById('rs-trace-' + (k + 1)) !== null : document.readyState !== 'loading';
+    }
+    function fail(msg) {
+      player.showError(player.t('app.error') + ': ' + msg);
+      player.endSteps();
+    }
+    function next() {
+      if (player.trace !== trace) return;   /* another trace was opened meanwhile */
+      if (k > parts) {
+        if (player.ix.loaded < player.ix.n) fail('rs-trace-' + parts + ': ' + player.ix.loaded + ' / ' + player.ix.n);
+        return;
+      }
+      var el = document.getElementById('rs-trace-' + k);
+      if (!el || !whole(el)) {
+        if (document.readyState !== 'loading' && !el) { fail('rs-trace-' + k + ' ?'); return; }
+        setTimeout(next, 20);   /* the parser has not got there yet */
+        return;
+      }
+      var list;
+      try { list = JSON.parse(el.textContent); }
+      catch (e) { fail('rs-trace-' + k + ': JSON: ' + e.message); return; }
+      el.textContent = '';
+      if (!Array.isArray(list) || !player.addSteps(list)) { fail('rs-trace-' + k); return; }
+      k++;
+      setTimeout(next, 0);
+    }
+    setTimeout(next, 0);
+  }
+
   function lessonList() {
     var list = window.RS_TRACES;
     if (!Array.isArray(list)) return [];
@@ -87,9 +129,12 @@
     if (embedded !== undefined && embedded !== null) {
       try {
         var tr = typeof embedded === 'string' ? parseTrace(embedded) : checkTrace(embedded);
-        var meta = window.RS_EMBEDDED_META || {};
+        var meta = window.RS_EMBEDDED_META || {}, parts = window.RS_EMBEDDED_PARTS;
+        var inParts = parts && typeof parts === 'object' && parts.parts > 0 && parts.steps > tr.steps.length;
+        window.RS_EMBEDDED_TRACE = null;   /* the text is read: let it go */
         player.open(tr, {name: meta.name || RS.i18n.t('app.embedded', player.lang), lesson: meta.lesson, title: meta.title, text: meta.text,
-                         caption: meta.caption, traceName: meta.traceName});
+                         caption: meta.caption, traceName: meta.traceName, total: inParts ? parts.steps : undefined});
+        if (inParts) readParts(player, tr, parts);
       } catch (e) {
         player.showError(player.t('app.error') + ': ' + e.message);
       }
@@ -101,6 +146,9 @@
 
   RS.app = {parseTrace: parseTrace, checkTrace: checkTrace, boot: boot, player: null};
 
-  if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', boot);
+  /* A page in parts boots at once: this script comes after the page's elements and
+   * before the parts, which the parser is still to read (DOMContentLoaded waits for
+   * them all). */
+  if (document.readyState === 'loading' && !window.RS_EMBEDDED_PARTS) document.addEventListener('DOMContentLoaded', boot);
   else boot();
 })(window.RS = window.RS || {});

@@ -91,11 +91,13 @@
   /* The hook at the end of Player.open: the run pickers of an `--accel all` trace, and
    * #compare=... of the address the page was opened with (once). */
   Player.prototype._compareAfterOpen = function () {
+    var shown = !!(this.el.cmpRuns && !this.el.cmpRuns.hidden);
     this._runPickers();
     /* Showing or hiding the run pickers changes the toolbar's height, so the diagram drawn
      * before them would be scaled to its new box: draw it again at its true size (the truth
-     * test measures drawn points against the ray in pixels). */
-    if (this.ix && this._renderDiagram) {
+     * test measures drawn points against the ray in pixels). Only then: the first drawing
+     * of a big trace's step costs a second or more on a loaded machine (issue 13). */
+    if (this.ix && this._renderDiagram && shown !== !this.el.cmpRuns.hidden) {
       this._wrapSize = null;
       this._renderDiagram();
     }

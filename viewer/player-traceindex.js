@@ -10,19 +10,29 @@
   /* Indexes the first `first` steps now (all of them when first is undefined); the
    * rest on demand: ix.more(count) indexes count more, ix.ensure(k) through step k.
    * ix.done steps are indexed; ix.complete once all are. Until then the lists are
-   * those of the steps indexed so far (the tree, the loops' candidates). */
-  function buildIndex(trace, first) {
+   * those of the steps indexed so far (the tree, the loops' candidates).
+   * A trace still arriving (a standalone page in parts, app.js): `total` is the number
+   * of steps it will have; ix.n is that number from the start, ix.loaded the steps
+   * present (trace.steps grows by ix.append(list)), and nothing past them is indexed. */
+  function buildIndex(trace, first, total) {
     var steps = Array.isArray(trace.steps) ? trace.steps : [];
-    var n = steps.length;
-    var sequential = true;
-    for (var i = 0; i < n; i++) { if (!steps[i] || steps[i].id !== i) { sequential = false; break; } }
-    var posOf = null;
-    if (!sequential) {
-      posOf = new Map();
-      for (var j = 0; j < n; j++) if (steps[j] && steps[j].id !== undefined) posOf.set(steps[j].id, j);
+    var n = Math.max(steps.length, total > 0 ? Math.floor(total) : 0);
+    var sequential = true, posOf = null;
+    /* Ids equal to positions (every trace raystep writes) need no map. */
+    function check(from) {
+      for (var i = from; i < steps.length; i++) {
+        if (sequential && steps[i] && steps[i].id === i) continue;
+        if (sequential) {
+          sequential = false;
+          posOf = new Map();
+          for (var j = 0; j < i; j++) posOf.set(j, j);
+        }
+        if (steps[i] && steps[i].id !== undefined) posOf.set(steps[i].id, i);
+      }
     }
+    check(0);
     function pos(id) {
-      if (sequential) return (typeof id === 'number' && id >= 0 && id < n) ? id : -1;
+      if (sequential) return (typeof id === 'number' && id >= 0 && id < ix.loaded) ? id : -1;
       var p = posOf.get(id);
       return p === undefined ? -1 : p;
     }
@@ -31,16 +41,32 @@
     var closest = new Map();
     var ix = {
       steps: steps, n: n, parent: parent, depth: depth, children: children, roots: roots, loop: loop,
-      done: 0, complete: n === 0,
+      done: 0, complete: n === 0, loaded: steps.length,
       pos: function (id) { return pos(id); },
       byId: function (id) { var q = pos(id); return q < 0 ? null : steps[q]; },
       closestOf: function (id) { return closest.get(id) || []; },
       more: function (count) { advance(ix.done + Math.max(1, count | 0)); return ix.complete; },
-      ensure: function (k) { advance(k + 1); return ix.complete; }
+      ensure: function (k) { advance(k + 1); return ix.complete; },
+      /* More steps of a trace still arriving, in order; false (and nothing added) when
+       * they would pass the total announced. */
+      append: function (list) {
+        if (ix.loaded + list.length > n) return false;
+        var from = steps.length;
+        for (var i = 0; i < list.length; i++) steps.push(list[i]);
+        ix.loaded = steps.length;
+        check(from);
+        return true;
+      },
+      /* The trace ends where it is (its parts stopped arriving): n shrinks to the steps
+       * present. */
+      truncate: function () {
+        n = ix.n = ix.loaded;
+        ix.complete = ix.done >= n;
+      }
     };
     /* Indexes the steps from ix.done up to (not including) position `upTo`. */
     function advance(upTo) {
-      var end = Math.min(n, upTo);
+      var end = Math.min(n, ix.loaded, upTo);
       for (var k = ix.done; k < end; k++) {
         var s = steps[k] || {};
         var p = s.parent === null || s.parent === undefined ? -1 : pos(s.parent);

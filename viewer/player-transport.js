@@ -8,6 +8,10 @@
   Player.prototype.go = function (n, opt) {
     if (!this.ix || this.ix.n === 0) { this._render(); return; }
     var k = Math.max(0, Math.min(this.ix.n - 1, Math.floor(Number(n) || 0)));
+    /* A step of a page in parts that has not arrived yet: the last one here for now,
+     * that one as soon as it arrives (player.js _indexRest). */
+    this._waitFor = null;
+    if (k >= this.ix.loaded) { this._waitFor = k; k = Math.max(0, this.ix.loaded - 1); }
     this.ix.ensure(k);   /* a big trace's step not yet indexed (player.js _indexRest) */
     var changed = k !== this.index;
     this.index = k;

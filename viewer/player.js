@@ -105,13 +105,15 @@
 
   /* ---- opening a trace ---- */
 
-  /* meta: {name, lessonIndex, title, text} */
+  /* meta: {name, lessonIndex, title, text; total: the steps of a trace still arriving
+   * (app.js, a page in parts), which come through addSteps} */
   Player.prototype.open = function (trace, meta) {
     this.stop();
     this.trace = trace;
     this.meta = meta || {};
+    this._waitFor = null;
     /* A big trace: its first steps indexed now, the rest between frames (_indexRest). */
-    this.ix = RS.player.buildIndex(trace, INDEX_FIRST);
+    this.ix = RS.player.buildIndex(trace, INDEX_FIRST, this.meta.total);
     this.zoom = 1; this.pan = [0, 0];
     this.ctxCache = null;
     this.expanded = null;
@@ -147,13 +149,37 @@
       self._indexTimer = null;
       if (self.ix !== ix) return;   /* another trace was opened meanwhile */
       var t0 = Date.now();
-      while (!ix.complete && Date.now() - t0 < INDEX_SLICE_MS) ix.more(INDEX_CHUNK);
-      if (!ix.complete) { self._indexRest(); return; }
+      while (!ix.complete && ix.done < ix.loaded && Date.now() - t0 < INDEX_SLICE_MS) ix.more(INDEX_CHUNK);
+      /* A step asked for before it had arrived (go): shown once it is here. */
+      if (self._waitFor !== null && self._waitFor < ix.loaded) self.go(self._waitFor);
+      if (!ix.complete) {
+        if (ix.done < ix.loaded) self._indexRest();   /* else addSteps resumes it */
+        return;
+      }
       self._renderBanner();
       self._buildTimeline();
       self._flatten();
+      self._wrapSize = null;   /* the banner's progress line may have gone */
       self._render();
     }, 0);
+  };
+
+  /* More steps of the trace opened with meta.total (app.js reads a page's parts);
+   * false when they do not fit the total announced. The banner says how far it is. */
+  Player.prototype.addSteps = function (list) {
+    if (!this.ix || !this.ix.append(list)) return false;
+    this._renderBanner();
+    this._indexRest();
+    return true;
+  };
+  /* The trace's parts stopped short (a damaged page): what arrived is the trace. */
+  Player.prototype.endSteps = function () {
+    if (!this.ix || this.ix.loaded >= this.ix.n) return;
+    this.ix.truncate();
+    this._waitFor = null;
+    this.el.slider.max = String(Math.max(0, this.ix.n - 1));
+    this._indexRest();
+    if (this.ix.complete) { this._buildTimeline(); this._flatten(); this._render(); }
   };
 
   /* The banner above the diagram: a truncated trace, and (--accel all) a run that
@@ -163,6 +189,16 @@
     if (this._shownError) return;   /* a message of showError stays until the next trace */
     E.banner.hidden = true;
     if (!trace) return;
+    if (this.ix && this.ix.loaded < this.ix.n) {
+      /* A page in parts still arriving: how much of it is here (whole percents, as
+       * the language writes them). */
+      E.banner.hidden = false;
+      E.banner.className = 'rs-banner rs-banner-loading';
+      E.banner.removeAttribute('role');
+      E.banner.textContent = I.t('app.loading', this.lang).replace('{pct}', String(Math.floor(100 * this.ix.loaded / this.ix.n))) +
+        (trace.truncated === true ? ' · ' + this.t('app.truncated') : '');
+      return;
+    }
     var bad = RS.compare ? RS.compare.problems(trace, RS.compare.runsOf(trace, this.ix)) : [];
     if (bad.length) {
       E.banner.hidden = false;
