@@ -58,13 +58,13 @@
   }
 
   /* The parts rs-trace-1 ... rs-trace-K of a page in parts, one per task, as the
-   * browser's parser reaches them: a part is whole once the element after it exists
-   * (or, for the last, once the page is parsed). Each is read by one JSON.parse and
-   * its element emptied, so the page's text is not held twice. */
+   * browser's parser reaches them: a part is whole once the element after it exists,
+   * or once the page is parsed. Each is read by one JSON.parse and its element
+   * emptied, so the page's text is not held twice. */
   function readParts(player, trace, spec) {
     var k = 1, parts = spec.parts | 0;
-    function whole(el) {
-      return k < parts ? document.getElementById('rs-trace-' + (k + 1)) !== null : document.readyState !== 'loading';
+    function whole() {
+      return document.readyState !== 'loading' || document.getElementById('rs-trace-' + (k + 1)) !== null;
     }
     function fail(msg) {
       player.showError(player.t('app.error') + ': ' + msg);
@@ -72,13 +72,16 @@
     }
     function next() {
       if (player.trace !== trace) return;   /* another trace was opened meanwhile */
+      function short() {
+        return player.t('app.parts').replace('{have}', String(player.ix.loaded)).replace('{total}', String(player.ix.n)) + ' (rs-trace-' + k + ')';
+      }
       if (k > parts) {
-        if (player.ix.loaded < player.ix.n) fail('rs-trace-' + parts + ': ' + player.ix.loaded + ' / ' + player.ix.n);
+        if (player.ix.loaded < player.ix.n) fail(short());
         return;
       }
       var el = document.getElementById('rs-trace-' + k);
-      if (!el || !whole(el)) {
-        if (document.readyState !== 'loading' && !el) { fail('rs-trace-' + k + ' ?'); return; }
+      if (!el || !whole()) {
+        if (document.readyState !== 'loading' && !el) { fail(short()); return; }
         setTimeout(next, 20);   /* the parser has not got there yet */
         return;
       }

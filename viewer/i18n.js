@@ -22,6 +22,7 @@
     'app.pixel': {pt: 'pixel', en: 'pixel'},
     'app.file': {pt: 'arquivo', en: 'file'},
     'app.embedded': {pt: 'traço incluído', en: 'embedded trace'},
+    'app.parts': {pt: 'a página termina antes do traço: {have} de {total} passos', en: 'the page ends before the trace does: {have} of {total} steps'},
     'app.loading': {pt: 'Carregando o traço: {pct} % dos passos lidos; os demais passos chegam em seguida.', en: 'Loading the trace: {pct}% of the steps read; the other steps follow.'},
     /* view */
     'view.ray': {pt: 'Plano do raio', en: 'Ray plane'},

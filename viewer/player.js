@@ -160,6 +160,7 @@
       self._buildTimeline();
       self._flatten();
       self._wrapSize = null;   /* the banner's progress line may have gone */
+      self.ctxCache = null;    /* a mesh's triangles near the ray come from the steps (diagrams/triangle.js) */
       self._render();
     }, 0);
   };

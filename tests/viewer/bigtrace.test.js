@@ -2,11 +2,18 @@
  * the player indexes the first steps when it opens a trace and the rest between
  * frames (viewer/player-traceindex.js, player.js _indexRest). The index built a
  * slice at a time is the index built at once; a step not yet indexed can be visited
- * at once; when all is indexed, the timeline and the tree are complete. */
+ * at once; when all is indexed, the timeline and the tree are complete.
+ * A standalone page of a big trace comes in parts (src/html.c): it shows its first
+ * step before the parser has even reached the other parts, then reads them, and the
+ * steps it ends with are exactly those of the trace file (-o). */
 'use strict';
 const test = require('node:test');
 const {before, after} = test;
 const assert = require('node:assert/strict');
+const fs = require('fs');
+const path = require('path');
+const {execFileSync} = require('child_process');
+const {pathToFileURL} = require('url');
 const H = require('./helpers.js');
 const {synthetic} = require('./bench.js');
 
@@ -91,6 +98,127 @@ test('a trace of ' + N + ' steps shows its first step before it is indexed, and 
   /* End goes to the last step. */
   await page.keyboard.press('End');
   assert.equal(await H.currentStep(page), N - 1);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+/* Names that could end an inlined element early or fool a scanner of JSON text
+ * (names.test.js has the first five), in every part of the page. */
+const NAMES = ['<!--<script>', '</script>', ']]>', 'line\u2028sep\u2029para', '<!-- -->&amp;<\/b>', '],[{"id": 1}'];
+
+/* 2,500 spheres on a 50 x 50 lattice (neighbours overlap, so the centre pixel's ray
+ * hits one), traced with --accel list: 10,005 steps, 3.7 MB of trace, so a page of
+ * the first part and three more (src/html.h: 256 KB, then 1 MB each). */
+function bigPage() {
+  const bin = H.raystepBin();
+  assert.ok(bin, 'needs build/raystep (make test builds it)');
+  const dir = H.tmpDir('bigpage');
+  const objects = [];
+  for (let k = 0; k < 2500; k++) {
+    objects.push({type: 'sphere', name: NAMES[k % NAMES.length] + ' ' + k,
+      center: [((k % 50) - 25) * 0.5, (Math.floor(k / 50) - 25) * 0.5, -10 - (k % 7)], radius: 0.35});
+  }
+  const scene = {camera: {eye: [0, 0, 6], towards: [0, 0, -1], up: [0, 1, 0], half_angle: 30}, image: {width: 40, height: 30},
+    lights: [{type: 'point', position: [2, 3, 6]}], objects};
+  const sceneFile = path.join(dir, 'many.json');
+  fs.writeFileSync(sceneFile, JSON.stringify(scene));
+  const file = path.join(dir, 'many.trace.json'), page = path.join(dir, 'many.html');
+  execFileSync(bin, ['trace', sceneFile, '--pixel', '20,15', '--accel', 'list', '-o', file, '--html', page]);
+  return {file, page, trace: JSON.parse(fs.readFileSync(file, 'utf8')), html: fs.readFileSync(page, 'utf8')};
+}
+
+/* Before the page's scripts run: notes the first step drawn, the steps present and
+ * whether the parser had reached the second part. A MutationObserver's callback runs
+ * once app.js's script has run and before the parser goes on, so this sees the page
+ * as it is when its first step is drawn, however fast the machine. */
+function watchFirstStep() {
+  const obs = new MutationObserver(() => {
+    const svg = document.querySelector('svg.rs-diagram');
+    if (!svg || !svg.hasAttribute('data-step') || window.__first) return;
+    const p = window.RS.app.player;
+    window.__first = {step: svg.getAttribute('data-step'), loaded: p.ix.loaded, n: p.ix.n, complete: p.ix.complete,
+      index: p.index, part2: document.getElementById('rs-trace-2') !== null, banner: document.querySelector('.rs-banner').textContent};
+    obs.disconnect();
+  });
+  obs.observe(document, {subtree: true, childList: true, attributes: true, attributeFilter: ['data-step']});
+}
+
+test('a big trace\'s page comes in parts, shows its first step before they are read, and ends with the trace file\'s steps', async () => {
+  const big = bigPage();
+  const n = big.trace.steps.length;
+  const spec = /window\.RS_EMBEDDED_PARTS = \{parts: (\d+), steps: (\d+)\};/.exec(big.html);
+  assert.ok(spec, 'the page announces its parts');
+  assert.equal(Number(spec[2]), n);
+  assert.ok(Number(spec[1]) >= 3, 'parts: ' + spec[1]);
+  const {page, errors, context} = await H.newPage(browser);
+  await page.addInitScript(watchFirstStep);
+  await page.goto(pathToFileURL(big.page).href, {waitUntil: 'commit'});
+  await page.waitForFunction(() => window.__first, null, {timeout: 60000});
+  const first = await page.evaluate(() => window.__first);
+  assert.equal(first.step, '0');
+  assert.equal(first.n, n, 'the whole trace\'s length is known at once');
+  assert.ok(first.loaded > 0 && first.loaded < n / 4, 'only the first part is there: ' + first.loaded);
+  assert.equal(first.part2, false, 'drawn before the parser reached the second part');
+  assert.equal(first.complete, false);
+  assert.match(first.banner, /Carregando o traço: \d+ %/);
+  /* Then the parts, read as they come: the steps are the file's, in order, exactly. */
+  await page.waitForFunction(() => window.RS.app.player.ix.complete === true, null, {timeout: 120000});
+  const got = await page.evaluate(() => {
+    const p = window.RS.app.player;
+    return {steps: JSON.stringify(p.trace.steps), objects: p.trace.objects.map((o) => o.name), hit: p.trace.hit, loaded: p.ix.loaded,
+      emptied: Array.from(document.querySelectorAll('script[id^="rs-trace-"]')).every((e) => e.textContent === ''),
+      banner: document.querySelector('.rs-banner').hidden};
+  });
+  assert.equal(got.loaded, n);
+  assert.ok(got.steps === JSON.stringify(big.trace.steps), 'the parts put together are the trace file\'s steps');
+  assert.deepEqual(got.objects, big.trace.objects.map((o) => o.name), 'every name reads back exactly');
+  assert.deepEqual(got.hit, big.trace.hit);
+  assert.ok(got.emptied, 'each part\'s text let go once read');
+  assert.equal(got.banner, true, 'no progress line once all is read');
+  /* End: the last step, drawn. */
+  await page.keyboard.press('End');
+  assert.equal(await H.currentStep(page), n - 1);
+  assert.equal(await page.evaluate(() => document.querySelector('svg.rs-diagram').getAttribute('data-step')), String(n - 1));
+  assert.ok((await page.textContent('.rs-step-head')).includes(big.trace.steps[n - 1].kind));
+  /* The hit object's name, as the scene wrote it, in the panel of the primary ray's
+   * scene.intersect. */
+  await page.evaluate(() => window.RS.app.player.go(1));
+  assert.ok((await page.textContent('body')).includes(big.trace.objects[big.trace.hit.object].name));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a step of a page in parts asked for before it has arrived is shown once it has', async () => {
+  const big = bigPage();
+  const n = big.trace.steps.length;
+  const {page, errors, context} = await H.newPage(browser);
+  await page.addInitScript(watchFirstStep);
+  await page.goto(pathToFileURL(big.page).href + '#step=' + (n - 2), {waitUntil: 'commit'});
+  await page.waitForFunction(() => window.__first, null, {timeout: 60000});
+  const first = await page.evaluate(() => window.__first);
+  assert.equal(Number(first.step), first.loaded - 1, 'meanwhile the last step present');
+  await page.waitForFunction(() => window.RS.app.player.ix.complete === true, null, {timeout: 120000});
+  assert.equal(await H.currentStep(page), n - 2);
+  assert.equal(await page.evaluate(() => document.querySelector('svg.rs-diagram').getAttribute('data-step')), String(n - 2));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a page whose parts stop short says so and keeps the steps it has', async () => {
+  const big = bigPage();
+  /* The last part cut off (a page truncated in transit): its element is never whole. */
+  const cut = big.html.slice(0, big.html.lastIndexOf('<script type="application/json" id="rs-trace-')) + '</body>\n</html>\n';
+  const file = big.page.replace(/\.html$/, '.cut.html');
+  fs.writeFileSync(file, cut);
+  const {page, errors, context} = await H.newPage(browser);
+  await page.goto(pathToFileURL(file).href);
+  await page.waitForFunction(() => window.RS.app.player.ix.complete === true, null, {timeout: 120000});
+  const got = await page.evaluate(() => ({n: window.RS.app.player.ix.n, banner: document.querySelector('.rs-banner').textContent,
+    steps: window.RS.app.player.trace.steps.length}));
+  assert.ok(got.n < big.trace.steps.length && got.n === got.steps, JSON.stringify(got));
+  assert.match(got.banner, new RegExp('a página termina antes do traço: ' + got.n + ' de ' + big.trace.steps.length + ' passos'));
+  await page.keyboard.press('End');
+  assert.equal(await H.currentStep(page), got.n - 1);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -45,18 +45,23 @@
    * in the trace (each step carries its vertices T): their sections with the drawing
    * plane solid, their projections faint. */
   var MESH_MAX_TRIANGLES = 4000;
-  /* Memo per trace (keyed by its steps array): the same input always gives the same list. */
+  /* Memo per trace (keyed by its steps array): the same input always gives the same list.
+   * A trace still arriving (a page in parts, app.js) grows its steps array: the scan
+   * goes on from where it stopped, so the list is the one of the whole trace's first
+   * steps, as if it had been there at once. */
   var meshMemo = new WeakMap();
   function meshTriangles(view, id) {
     var steps = (view.ix && view.ix.steps) || (view.trace && view.trace.steps) || [];
     var memo = meshMemo.get(steps);
     if (!memo) meshMemo.set(steps, memo = new Map());
-    if (!memo.has(id)) memo.set(id, collectTriangles(steps, id));
-    return memo.get(id);
+    var m = memo.get(id);
+    if (!m) memo.set(id, m = {seen: new Set(), out: [], scanned: 0});
+    if (m.scanned < steps.length && m.out.length < MESH_MAX_TRIANGLES) collectTriangles(steps, id, m);
+    return m.out;
   }
-  function collectTriangles(steps, id) {
-    var seen = new Set(), out = [];
-    for (var i = 0; i < steps.length && out.length < MESH_MAX_TRIANGLES; i++) {
+  function collectTriangles(steps, id, m) {
+    var seen = m.seen, out = m.out, i = m.scanned;
+    for (; i < steps.length && out.length < MESH_MAX_TRIANGLES; i++) {
       var s = steps[i];
       if (!s || s.object !== id || (s.kind !== 'triangle.edges' && s.kind !== 'triangle.barycentric') || !Array.isArray(s.T)) continue;
       var key = JSON.stringify(s.T);
@@ -65,7 +70,7 @@
       var T = s.T.map(G.vec);
       if (T.length === 3 && T.every(G.finite)) out.push(T);
     }
-    return out;
+    m.scanned = i;
   }
 
   RS.shapes.mesh = function (obj, view, cls) {
