@@ -72,11 +72,32 @@ function synthetic(nSteps) {
   return Object.assign({}, fix, {objects, steps, max_steps: nSteps, truncated: false});
 }
 
+/* Defines, in the page, window.__rsMeasure(label, targets, out): the time of go(k) to
+ * the end of style and layout for each k, summed up as out[label] = {count, median,
+ * p95, max}. Both benchmarks below time their step changes with it. */
+function installMeasure() {
+  window.__rsMeasure = function (label, targets, out) {
+    const p = window.RS.app.player, t = [];
+    for (const k of targets) {
+      const t0 = performance.now();
+      p.go(k);
+      void document.body.offsetHeight;
+      t.push(performance.now() - t0);
+    }
+    t.sort((a, b) => a - b);
+    out[label] = {count: t.length, median: t[t.length >> 1], p95: t[Math.floor(t.length * 0.95)], max: t[t.length - 1]};
+  };
+}
+
 /* A standalone page (`raystep trace SCENE --pixel I,J --html FILE`) opened as a student
  * opens it: the time from the start of the navigation to the first step drawn
  * (svg.rs-diagram at data-step 0, polled each frame, so up to one frame late), to
  * the whole trace indexed (the player's ix.complete), then step changes to the end
- * of layout. The goals (issue 13): first step under 1.5 s, a step under 50 ms. */
+ * of layout. The goals (issue 13): first step under 1.5 s, a step under 50 ms. The
+ * first step's time includes starting the page's own scripts, which a page of a small
+ * trace pays too: on a loaded machine, time one for comparison, e.g.
+ *     build/raystep trace lessons/01-first-image/scene.json --pixel 100,100 --html /tmp/small.html
+ *     node tests/viewer/bench.js --html /tmp/small.html */
 async function standalonePage(file) {
   const url = require('url').pathToFileURL(path.resolve(file)).href;
   const browser = await H.launch();
@@ -97,20 +118,11 @@ async function standalonePage(file) {
     }, null, {polling: 100, timeout: 120000});
     firstStep.push({inPage, wall, indexed: await done.jsonValue()});
   }
+  await page.evaluate(installMeasure);
   const steps = await page.evaluate(() => {
     const p = window.RS.app.player, n = p.ix.n;
     const out = {n, kinds: {}};
-    function measure(label, targets) {
-      const t = [];
-      for (const k of targets) {
-        const t0 = performance.now();
-        p.go(k);
-        void document.body.offsetHeight;
-        t.push(performance.now() - t0);
-      }
-      t.sort((a, b) => a - b);
-      out[label] = {count: t.length, median: t[t.length >> 1], p95: t[Math.floor(t.length * 0.95)], max: t[t.length - 1]};
-    }
+    const measure = (label, targets) => window.__rsMeasure(label, targets, out);
     const next = [];
     for (let i = 1; i <= 200; i++) next.push(i);
     measure('next step (\u2192) from the start', next);
@@ -138,7 +150,8 @@ async function standalonePage(file) {
   }));
   await browser.close();
   const f = (x) => x.toFixed(1) + ' ms';
-  console.log('raystep standalone page: ' + file + ' (' + (require('fs').statSync(file).size / 1e6).toFixed(1) + ' MB), ' + steps.n + ' steps');
+  console.log('raystep standalone page: ' + file + ' (' + (require('fs').statSync(file).size / 1e6).toFixed(1) + ' MB), ' + steps.n + ' steps; load average ' +
+    require('os').loadavg().map((x) => x.toFixed(1)).join(' ') + ' on ' + require('os').cpus().length + ' cores');
   firstStep.forEach((r, i) => console.log('  load #' + (i + 1) + ': first step drawn at ' + f(r.inPage) + ' after navigation start (' + r.wall +
     ' ms from goto), whole trace indexed at ' + f(r.indexed)));
   for (const k of Object.keys(steps)) {
@@ -176,20 +189,11 @@ async function main() {
   }
   const n = await page.evaluate(() => window.RS.app.player.ix.n);
   /* Step changes: neighbours (← →), far jumps, and the heaviest kinds. */
+  await page.evaluate(installMeasure);
   const redraw = await page.evaluate((n) => {
     const p = window.RS.app.player;
     const times = {};
-    function measure(label, targets) {
-      const out = [];
-      for (const k of targets) {
-        const t0 = performance.now();
-        p.go(k);
-        void document.body.offsetHeight;
-        out.push(performance.now() - t0);
-      }
-      out.sort((a, b) => a - b);
-      times[label] = {count: out.length, median: out[out.length >> 1], p95: out[Math.floor(out.length * 0.95)], max: out[out.length - 1]};
-    }
+    const measure = (label, targets) => window.__rsMeasure(label, targets, times);
     /* Warm up (JIT, and the garbage of the three loads) before measuring. */
     for (let i = 0; i < 300; i++) { p.go((i * 7919) % n); void document.body.offsetHeight; }
     p.go(Math.floor(n / 2));
