@@ -10,7 +10,10 @@
   Player.prototype._initTree = function () {
     var n = this.ix.n;
     this.expanded = new Uint8Array(n);
-    if (n <= 4000) for (var i = 0; i < n; i++) this.expanded[i] = this.ix.children[i] ? 1 : 0;
+    /* A small trace opens with every row shown: every step marked open (a leaf's mark
+     * is never read), so steps whose children are still to arrive (a page in parts,
+     * app.js) open too. */
+    if (n <= 4000) this.expanded.fill(1);
     this._flatten();
     this.el.tree.scrollTop = 0;
   };
