@@ -62,6 +62,8 @@ static const char *value_end(const char *p)
     bool in_string = false;
     for (; *p != '\0'; p++) {
         if (in_string) {
+            p += strcspn(p, "\"\\");   /* the bulk of a trace's text is its strings' and numbers' */
+            if (*p == '\0') break;
             if (*p == '\\' && p[1] != '\0') p++;
             else if (*p == '"') {
                 in_string = false;
@@ -108,11 +110,17 @@ static bool find_steps(const char *json, const char **open, const char **close)
     return false;
 }
 
-/* The next step after the one at p (inside the steps array), or the array's "]". */
+/* The next step after the one that ends at `end` (inside the steps array), or the
+ * array's "]". */
+static const char *after_step(const char *end)
+{
+    const char *p = skip_blank(end);
+    return *p == ',' ? skip_blank(p + 1) : p;
+}
+
 static const char *next_step(const char *p)
 {
-    p = skip_blank(value_end(p));
-    return *p == ',' ? skip_blank(p + 1) : p;
+    return after_step(value_end(p));
 }
 
 /* JSON text [p, end) as it goes inside a <script type="application/json"> element,
@@ -127,22 +135,33 @@ static const char *next_step(const char *p)
 static void put_json(FILE *out, const char *from, const char *end)
 {
     bool in_string = false;
-    for (const unsigned char *p = (const unsigned char *)from; p < (const unsigned char *)end; p++) {
-        if (*p == '<') fputs("\\u003c", out);
-        else if (*p == '>') fputs("\\u003e", out);
-        else if (*p == '&') fputs("\\u0026", out);
-        else if (p + 2 < (const unsigned char *)end && p[0] == 0xE2 && p[1] == 0x80 && (p[2] == 0xA8 || p[2] == 0xA9)) {
-            fputs(p[2] == 0xA8 ? "\\u2028" : "\\u2029", out);
-            p += 2;
+    const unsigned char *e = (const unsigned char *)end;
+    const unsigned char *run = (const unsigned char *)from;   /* bytes written as they are, one fwrite */
+    for (const unsigned char *p = run; p < e; p++) {
+        const char *esc = NULL;
+        size_t skip = 1;
+        if (*p == '<') esc = "\\u003c";
+        else if (*p == '>') esc = "\\u003e";
+        else if (*p == '&') esc = "\\u0026";
+        else if (p + 2 < e && p[0] == 0xE2 && p[1] == 0x80 && (p[2] == 0xA8 || p[2] == 0xA9)) {
+            esc = p[2] == 0xA8 ? "\\u2028" : "\\u2029";
+            skip = 3;
         } else if (in_string) {
-            fputc(*p, out);
-            if (*p == '\\' && p + 1 < (const unsigned char *)end) fputc(*++p, out);
+            if (*p == '\\' && p + 1 < e) p++;
             else if (*p == '"') in_string = false;
-        } else if (*p != ' ' && *p != '\t' && *p != '\n' && *p != '\r') {
-            fputc(*p, out);
+            continue;
+        } else if (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') {
+            esc = "";
+        } else {
             if (*p == '"') in_string = true;
+            continue;
         }
+        fwrite(run, 1, (size_t)(p - run), out);
+        fputs(esc, out);
+        p += skip - 1;
+        run = p + 1;
     }
+    if (run < e) fwrite(run, 1, (size_t)(e - run), out);
 }
 
 /* The trace in parts, so that a page of 100,000 steps shows its first step at once
@@ -182,15 +201,18 @@ static void split_trace(trace_parts *t, const char *json)
     }
 }
 
-/* The steps from p up to (not including) the first one at or past `stop`, joined by
- * commas; returns where it stopped. */
-static const char *put_steps(FILE *out, const trace_parts *t, const char *p, const char *stop)
+/* The steps from p on, joined by commas, up to (not including) the first one at or
+ * past `stop`, or (stop NULL) the first that begins `bytes` or more after p, but one
+ * step at least; returns where it stopped. These are split_trace's boundaries. */
+static const char *put_steps(FILE *out, const trace_parts *t, const char *p, const char *stop, size_t bytes)
 {
-    for (bool first = true; p < stop && p < t->close; first = false) {
+    const char *from = p;
+    for (bool first = true; p < t->close; first = false) {
+        if (stop != NULL ? p >= stop : (p > from && (size_t)(p - from) >= bytes)) break;
         const char *end = value_end(p);
         if (!first) fputc(',', out);
         put_json(out, p, end);
-        p = next_step(p);
+        p = after_step(end);
     }
     return p;
 }
@@ -201,7 +223,7 @@ static void put_trace_head(FILE *out, const trace_parts *t)
     if (t->open == NULL) put_json(out, t->json, t->json + strlen(t->json));
     else {
         put_json(out, t->json, t->open + 1);
-        put_steps(out, t, skip_blank(t->open + 1), t->rest);
+        put_steps(out, t, skip_blank(t->open + 1), t->rest, 0);
         put_json(out, t->close, t->close + strlen(t->close));
     }
     fputs("\n</script>\n<script>window.RS_EMBEDDED_TRACE = document.getElementById('rs-embedded-trace').textContent;", out);
@@ -215,11 +237,7 @@ static void put_trace_parts(FILE *out, const trace_parts *t)
     const char *p = t->rest;
     for (long k = 1; k <= t->parts; k++) {
         fprintf(out, "<script type=\"application/json\" id=\"rs-trace-%ld\">[", k);
-        const char *stop = p;
-        /* The same boundaries as split_trace: a part ends at the first step that
-         * begins RS_HTML_PART_BYTES or more after the part's first. */
-        while (stop < t->close && (stop == p || (size_t)(stop - p) < RS_HTML_PART_BYTES)) stop = next_step(stop);
-        p = put_steps(out, t, p, stop);
+        p = put_steps(out, t, p, NULL, RS_HTML_PART_BYTES);
         fputs("]</script>\n", out);
     }
 }
