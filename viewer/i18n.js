@@ -33,6 +33,8 @@
     'app.notrace.all': {pt: 'um traço de todos os aceleradores: escolha uma de suas execuções',
                         en: 'a trace of every accelerator: name one of its runs'},
     'app.notrace.run': {pt: 'não há a execução #{run} neste traço', en: 'no run #{run} in this trace'},
+    'app.parts': {pt: 'a página termina antes do traço: {have} de {total} passos', en: 'the page ends before the trace does: {have} of {total} steps'},
+    'app.loading': {pt: 'Carregando o traço: {pct} % dos passos lidos; os demais passos chegam em seguida.', en: 'Loading the trace: {pct}% of the steps read; the other steps follow.'},
     /* view */
     'view.ray': {pt: 'Plano do raio', en: 'Ray plane'},
     'view.top': {pt: 'Vista de topo', en: 'Top view'},
