@@ -131,6 +131,7 @@
     root.appendChild(E.drop);
 
     this._setupDiagram();
+    this._setupTouch();
     this._fillLessons();
     this._labels();
     this._renderEmpty();

@@ -8,7 +8,8 @@
  * it: player-traceindex.js (the steps' index), player-page.js (the page and its
  * labels), player-lessons.js (the lesson list), player-address.js (#step=N),
  * player-transport.js (stepping, play, the timeline), player-keys.js,
- * player-diagram.js, player-panel.js, player-tree.js and player-export.js.
+ * player-diagram.js, player-touch.js (swipe, pinch), player-panel.js, player-tree.js
+ * and player-export.js.
  * Lesson: all. */
 (function (RS) {
   'use strict';
