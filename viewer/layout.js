@@ -19,6 +19,7 @@
     var ox = Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0) + p, oy = Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0) + p;
     return ox > 0 && oy > 0 ? ox * oy : 0;
   }
+  var NARROW = 560;   /* px: a diagram this narrow collapses an inset that would cover its subject */
   function inInset(e) { return !!(e.closest && e.closest('.rs-inset')); }
 
   /* The step's subject as weighted points (SVG px): the hit point and the object's
@@ -56,7 +57,8 @@
 
   /* Places every inset of the step's drawing, in drawing order, where it covers the
    * least weight of the subject and no inset placed before it. state: {collapsed:
-   * {key: true}}; onToggle(key) is called by an inset's control. */
+   * {key: true (collapsed) or false (opened)}}; onToggle(key) is called by an inset's
+   * control. */
   function insets(layer, view, step, state, onToggle) {
     var svg = layer.ownerSVGElement, origin = svg.getBoundingClientRect();
     var list = Array.prototype.slice.call(layer.querySelectorAll('.rs-inset'));
@@ -64,35 +66,51 @@
     var pts = subjectPoints(layer, view, step, origin);
     var placed = [];
     var W = view.width, H = view.height;
-    list.forEach(function (g) {
-      var card = g.querySelector('.rs-inset-card');
-      if (!card) return;
-      var key = g.getAttribute('data-inset') || '';
-      var w = +card.getAttribute('width'), h = +card.getAttribute('height');
-      var collapsed = !!(state.collapsed && state.collapsed[key]);
-      addToggle(g, w, key, collapsed, onToggle, view);
-      if (collapsed) {
-        g.classList.add('rs-collapsed');
-        h = 30;
-        card.setAttribute('height', String(h));
-      }
-      var m0 = /translate\(([-\d.e]+) ([-\d.e]+)\)/.exec(g.getAttribute('transform') || '');
-      var x0 = m0 ? +m0[1] : W - w - 14, y0 = m0 ? +m0[2] : 14;
+    /* The place of a w × h card that covers the least weight of the subject and no card
+     * placed before it, near where its diagram put it (x0, y0). */
+    function place(w, h, x0, y0) {
       var best = null;
       var xs = [W - w - 14, 14, Math.round((W - w) / 2)];
       for (var xi = 0; xi < xs.length; xi++) {
         for (var y = 14; y <= Math.max(14, H - h - 62); y += 8) {
           var r = {x0: xs[xi], y0: y, x1: xs[xi] + w, y1: y + h};
-          var score = 0;
+          var subject = 0;
           for (var k = 0; k < pts.length; k++) {
             var q = pts[k];
-            if (q[0] > r.x0 - 8 && q[0] < r.x1 + 8 && q[1] > r.y0 - 8 && q[1] < r.y1 + 8) score += q[2];
+            if (q[0] > r.x0 - 8 && q[0] < r.x1 + 8 && q[1] > r.y0 - 8 && q[1] < r.y1 + 8) subject += q[2];
           }
+          var score = subject;
           for (var j = 0; j < placed.length; j++) if (overlap(r, placed[j], 6)) score += 1e6;
           if (xs[xi] < 200 && y < 34) score += 1e5;   /* the step's tag, top left */
           score += (Math.abs(r.x0 - x0) + Math.abs(r.y0 - y0)) / 1000;
-          if (!best || score < best.score) best = {score: score, r: r};
+          if (!best || score < best.score) best = {score: score, subject: subject, r: r};
         }
+      }
+      return best;
+    }
+    list.forEach(function (g) {
+      var card = g.querySelector('.rs-inset-card');
+      if (!card) return;
+      var key = g.getAttribute('data-inset') || '';
+      var w = +card.getAttribute('width'), h = +card.getAttribute('height');
+      var chosen = state.collapsed ? state.collapsed[key] : undefined;
+      var collapsed = chosen === true;
+      var m0 = /translate\(([-\d.e]+) ([-\d.e]+)\)/.exec(g.getAttribute('transform') || '');
+      var x0 = m0 ? +m0[1] : W - w - 14, y0 = m0 ? +m0[2] : 14;
+      var best = place(w, collapsed ? 30 : h, x0, y0);
+      /* A narrow diagram (a phone's) has no room beside the subject: an inset that would
+       * cover a hit point or the object's centre (weight 200) shows only its title,
+       * unless the student opened it (chosen === false); its + opens it. */
+      if (!collapsed && chosen !== false && W < NARROW && best && best.subject >= 200) {
+        collapsed = true;
+        g.classList.add('rs-auto-collapsed');
+        best = place(w, 30, x0, y0);
+      }
+      addToggle(g, w, key, collapsed, onToggle, view);
+      if (collapsed) {
+        g.classList.add('rs-collapsed');
+        h = 30;
+        card.setAttribute('height', String(h));
       }
       if (!best) return;
       g.setAttribute('transform', 'translate(' + S.f(best.r.x0) + ' ' + S.f(best.r.y0) + ')');

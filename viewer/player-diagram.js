@@ -10,7 +10,9 @@
     /* Two stacked SVGs: the scene's context below, the step above. Each is its own
      * layout root, so a step change never lays out the whole scene again. */
     E.svgCtx = S.el('svg', {'class': 'rs-diagram-context', xmlns: S.NS, 'aria-hidden': 'true'});
-    E.svg = S.el('svg', {'class': 'rs-diagram', xmlns: S.NS, role: 'img'});
+    /* A group, not an img: the insets' controls inside it are buttons (an img's
+     * content is not reachable). Its name and description: player-page.js. */
+    E.svg = S.el('svg', {'class': 'rs-diagram', xmlns: S.NS, role: 'group'});
     E.svgWrap.appendChild(E.svgCtx);
     E.svgWrap.appendChild(E.svg);
     var drag = null;

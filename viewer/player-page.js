@@ -7,6 +7,16 @@
   var Player = RS.Player, h = RS.h, S = RS.svg, F = RS.format, I = RS.i18n;
 
   var SPEEDS = [0.5, 1, 2, 4, 8, 16, 32];
+  var pages = 0;   /* a page may hold several players: ids made unique by a count */
+
+  /* The names a screen reader gives the page's parts and the diagram (issue 13 item 4). */
+  I.add({
+    'a11y.diagram': {pt: 'Diagrama do passo {k} de {n}: {title}', en: 'Diagram of step {k} of {n}: {title}'},
+    'a11y.panel': {pt: 'O passo', en: 'The step'},
+    'a11y.lang': {pt: 'Idioma', en: 'Language'},
+    'a11y.views': {pt: 'Vistas', en: 'Views'},
+    'a11y.transport': {pt: 'Passo a passo', en: 'Step by step'}
+  });
   var ICONS = {
     first: 'M3 2h2v12H3zM14 2 6 8l8 6z', prev: 'M12 2 4 8l8 6z', play: 'M4 2l10 6-10 6z',
     pause: 'M4 2h3v12H4zM9 2h3v12H9z', next: 'M4 2l8 6-8 6z', last: 'M11 2h2v12h-2zM2 2l8 6-8 6z',
@@ -43,10 +53,10 @@
     });
     E.themeBtn = h('button', {type: 'button', 'class': 'rs-btn rs-btn-icon rs-theme-btn', on: {click: function () { self.setTheme(self.theme === 'dark' ? 'light' : 'dark'); }}});
     E.header = h('header', {'class': 'rs-header'}, [
-      h('div', {'class': 'rs-brand'}, [h('span', {'class': 'rs-logo', 'aria-hidden': 'true'}), h('span', {'class': 'rs-brand-name', text: 'raystep'})]),
+      h('div', {'class': 'rs-brand'}, [h('span', {'class': 'rs-logo', 'aria-hidden': 'true'}), h('h1', {'class': 'rs-brand-name', text: 'raystep'})]),
       E.lessonWrap, E.openBtn, E.fileInput, E.source,
       h('div', {'class': 'rs-spacer'}),
-      h('div', {'class': 'rs-segmented', role: 'group'}, E.langBtns),
+      E.langGroup = h('div', {'class': 'rs-segmented', role: 'group'}, E.langBtns),
       E.themeBtn
     ]);
 
@@ -57,7 +67,7 @@
     E.resetBtn = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet', on: {click: function () { self.resetView(); }}});
     E.svgBtn = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-export-svg', on: {click: function () { self.downloadSvg(); }}});
     E.pngBtn = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-export-png', on: {click: function () { self.downloadPng(); }}});
-    E.toolbar = h('div', {'class': 'rs-toolbar'}, [h('div', {'class': 'rs-segmented'}, E.modeBtns), h('div', {'class': 'rs-spacer'}), E.resetBtn, E.svgBtn, E.pngBtn]);
+    E.toolbar = h('div', {'class': 'rs-toolbar'}, [E.modeGroup = h('div', {'class': 'rs-segmented', role: 'group'}, E.modeBtns), h('div', {'class': 'rs-spacer'}), E.resetBtn, E.svgBtn, E.pngBtn]);
     E.banner = h('div', {'class': 'rs-banner', hidden: true});
     /* Focusable from the script only (tabindex -1): a choice in a drop-down hands the
      * focus back here (player-keys.js). */
@@ -70,7 +80,8 @@
     E.caption = h('p', {'class': 'rs-trace-caption', hidden: true});
     E.stepHead = h('div', {'class': 'rs-step-head'});
     E.stepTitle = h('h2', {'class': 'rs-step-title'});
-    E.explain = h('p', {'class': 'rs-explain'});
+    var uid = 'rs' + (++pages) + '-';
+    E.explain = h('p', {'class': 'rs-explain', id: uid + 'explain'});
     E.subBar = h('div', {'class': 'rs-subbar', hidden: true}, [
       E.subPrev = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-sub-prev', text: '‹', on: {click: function () { self.subStep(-1); }}}),
       E.subText = h('span', {'class': 'rs-sub-text'}),
@@ -83,12 +94,14 @@
     E.valuesHead = h('h3', {'class': 'rs-h3'});
     E.values = h('table', {'class': 'rs-values'});
     E.summary = h('div', {'class': 'rs-trace-summary'});
-    E.panel = h('aside', {'class': 'rs-panel'}, [E.lesson, E.caption, E.stepHead, E.stepTitle, E.explain, E.subBar, E.formulaHead, E.formulas, E.notes, E.valuesHead, E.values, E.summary]);
+    /* Focusable (tabindex 0): a panel taller than its box scrolls from the keyboard
+     * (Page Up, Page Down) even on a step with no link in it. */
+    E.panel = h('aside', {'class': 'rs-panel', tabindex: '0'}, [E.lesson, E.caption, E.stepHead, E.stepTitle, E.explain, E.subBar, E.formulaHead, E.formulas, E.notes, E.valuesHead, E.values, E.summary]);
 
     /* tree */
-    E.treeHead = h('h3', {'class': 'rs-h3 rs-tree-head'});
+    E.treeHead = h('h2', {'class': 'rs-h3 rs-tree-head', id: uid + 'tree-head'});
     E.treeInner = h('div', {'class': 'rs-tree-inner'});
-    E.tree = h('div', {'class': 'rs-tree', role: 'tree', tabindex: '0'}, [E.treeInner]);
+    E.tree = h('div', {'class': 'rs-tree', role: 'tree', tabindex: '0', 'aria-labelledby': uid + 'tree-head'}, [E.treeInner]);
     E.tree.addEventListener('scroll', function () { self._renderTreeRows(); });
     E.tree.addEventListener('click', function (ev) {
       var row = ev.target.closest ? ev.target.closest('[data-pos]') : null;
@@ -97,7 +110,7 @@
       if (ev.target.closest('.rs-caret')) { self._toggle(p); return; }
       self.go(p);
     });
-    E.treePane = h('aside', {'class': 'rs-tree-pane'}, [E.treeHead, E.tree]);
+    E.treePane = h('aside', {'class': 'rs-tree-pane', 'aria-labelledby': uid + 'tree-head'}, [E.treeHead, E.tree]);
 
     E.main = h('main', {'class': 'rs-main'}, [E.treePane, E.stage, E.panel]);
 
@@ -131,6 +144,9 @@
     root.appendChild(E.drop);
 
     this._setupDiagram();
+    /* The diagram's text alternative: its name says which step (_labelDiagram), its
+     * description is the step's one sentence in the panel (the kind's explain.*). */
+    E.svg.setAttribute('aria-describedby', E.explain.id);
     this._setupTouch();
     this._fillLessons();
     this._labels();
@@ -146,6 +162,11 @@
     E.langBtns.forEach(function (b) { b.setAttribute('aria-pressed', String(b.getAttribute('data-lang') === self.lang)); });
     E.themeBtn.textContent = this.theme === 'dark' ? '☀' : '☾';
     E.themeBtn.title = this.t('app.theme') + ': ' + this.t(this.theme === 'dark' ? 'app.theme.light' : 'app.theme.dark');
+    E.themeBtn.setAttribute('aria-label', E.themeBtn.title);
+    E.langGroup.setAttribute('aria-label', this.t('a11y.lang'));
+    E.modeGroup.setAttribute('aria-label', this.t('a11y.views'));
+    E.panel.setAttribute('aria-label', this.t('a11y.panel'));
+    E.transport.setAttribute('aria-label', this.t('a11y.transport'));
     E.modeBtns.forEach(function (b) {
       var m = b.getAttribute('data-mode');
       b.textContent = self.t(m === 'ray' ? 'view.ray' : m === 'camera' ? 'view.camera' : 'view.top');
@@ -164,6 +185,19 @@
     E.valuesHead.textContent = this.t('panel.values');
     E.dropText.textContent = this.t('app.drop');
     for (var k = 0; k < E.lessonSelect.options.length; k++) E.lessonSelect.options[k].textContent = this._lessonLabel(this.lessons[k]);
+  };
+
+  /* The diagram's name, in the page's language: the step's number, its title and
+   * the tree's one-line summary of it (player-tree.js), e.g. "Diagrama do passo 6 de
+   * 36: Interseção mais próxima (min_t) · rose ball · miss". */
+  Player.prototype._labelDiagram = function () {
+    var step = this.step();
+    if (!step) { this.el.svg.removeAttribute('aria-label'); return; }
+    var sum = '';
+    try { sum = this._summary(step) || ''; } catch (e) { sum = ''; }
+    var label = this.t('a11y.diagram').replace('{k}', String(this.index + 1)).replace('{n}', String(this.ix.n))
+      .replace('{title}', I.kindTitle(step, this.lang)) + (sum ? ' · ' + sum : '');
+    this.el.svg.setAttribute('aria-label', label);
   };
 
   Player.prototype._renderEmpty = function () {

@@ -58,6 +58,7 @@
     E.counter.textContent = (n ? this.index + 1 : 0) + ' / ' + n;
     E.first.disabled = E.prev.disabled = this.index <= 0;
     E.last.disabled = E.next.disabled = this.index >= n - 1;
+    this._labelDiagram();
   };
 
   /* The tick marks of the timeline: one path per family, one tick per pixel column. */

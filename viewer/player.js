@@ -71,15 +71,22 @@
       return v && typeof v === 'object' && !Array.isArray(v) ? v : {};
     } catch (e) { return {}; }
   };
-  /* Collapses or opens one inset (by its title), or all of them (key null: the key I). */
+  /* Collapses or opens one inset (by its title), or all of them (key null: the key I),
+   * from what is shown: layout.js may have collapsed one that would cover the subject
+   * of a narrow diagram, and false keeps it open when the student opens it. */
   Player.prototype.toggleInset = function (key) {
     var c = this.insetState.collapsed;
+    var shown = {};
+    Array.prototype.forEach.call(this.el.svg.querySelectorAll('.rs-inset[data-inset]'), function (g) {
+      shown[g.getAttribute('data-inset')] = g.classList.contains('rs-collapsed');
+    });
     if (key === null || key === undefined) {
-      var keys = Array.prototype.map.call(this.el.svg.querySelectorAll('.rs-inset[data-inset]'), function (g) { return g.getAttribute('data-inset'); });
-      var anyOpen = keys.some(function (k) { return !c[k]; });
-      keys.forEach(function (k) { if (anyOpen) c[k] = true; else delete c[k]; });
-    } else if (c[key]) delete c[key];
-    else c[key] = true;
+      var keys = Object.keys(shown);
+      var anyOpen = keys.some(function (k) { return !shown[k]; });
+      keys.forEach(function (k) { c[k] = anyOpen; });
+    } else {
+      c[key] = !(key in shown ? shown[key] : c[key]);
+    }
     this._save('insets', JSON.stringify(c));
     if (this.trace) this._renderDiagram();
   };
