@@ -567,9 +567,9 @@ void rs_step_push_int(rs_step *s, const char *key, long v)
     if (arr != NULL) add_value(arr, NULL, NODE_RAW, buf);
 }
 
-void rs_step_note(rs_step *s, const char *id, const char *fmt, ...)
+rs_step *rs_step_note(rs_step *s, const char *id, const char *fmt, ...)
 {
-    if (s == NULL) return;
+    if (s == NULL) return NULL;
     char body[512];
     va_list ap;
     va_start(ap, fmt);
@@ -578,6 +578,25 @@ void rs_step_note(rs_step *s, const char *id, const char *fmt, ...)
     rs_step *note = rs_step_push(s, "notes");
     rs_step_str(note, "id", id);
     rs_step_str(note, "text", body);
+    return note;
+}
+
+void rs_note_num(rs_step *note, const char *key, double v)
+{
+    if (note == NULL) return;
+    rs_step_num(rs_step_obj(note, "values"), key, v);
+}
+
+void rs_note_int(rs_step *note, const char *key, long v)
+{
+    if (note == NULL) return;
+    rs_step_int(rs_step_obj(note, "values"), key, v);
+}
+
+void rs_note_str(rs_step *note, const char *key, const char *v)
+{
+    if (note == NULL) return;
+    rs_step_str(rs_step_obj(note, "values"), key, v);
 }
 
 bool rs_step_has_note(const rs_step *s, const char *id)

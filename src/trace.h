@@ -81,13 +81,16 @@
  * A step's "t" is the test's candidate: the nearest root in front of P0, else the
  * farthest behind; "hit" says whether it is in front (t > epsilon).
  *
- * Any step may carry "notes": [{"id": "...", "text": "..."}] for the pitfalls of the
- * lecture's pseudo-code (ids: sphere.t_ca_negative_inside, triangle.back_facing,
- * plane.parallel, ray.self_hit, ray.not_unit, among others) and for the places where
- * rounding decides (plane.edge_on: a ray along the plane; triangle.beyond_corner: a
- * point past a needle's tip; disc.on_rim: |P − C|² = r² up to rounding;
- * quadric.cancellation, sphere.cancellation: a formula written out would lose its
- * digits). The JSON Schema of this format is
+ * Any step may carry "notes": [{"id": "...", "text": "...", "values": {...}}] for the
+ * pitfalls of the lecture's pseudo-code (ids: sphere.t_ca_negative_inside,
+ * triangle.back_facing, plane.parallel, ray.self_hit, ray.not_unit, among others) and for
+ * the places where rounding decides (plane.edge_on: a ray along the plane;
+ * triangle.beyond_corner: a point past a needle's tip; disc.on_rim: |P − C|² = r² up to
+ * rounding; quadric.cancellation, sphere.cancellation: a formula written out would lose
+ * its digits). "text" is the note in English; "values" (when its text quotes numbers or
+ * words that vary) holds them at full precision, named, and "case" names the form of the
+ * sentence when one id has several (the viewer's template is note.ID.body[.CASE]). The
+ * JSON Schema of this format is
  * src/trace.schema.json; the tests validate every trace they make against it.
  *
  * Numbers are written in the shortest form that reads back to the same double;
@@ -165,8 +168,15 @@ rs_step *rs_step_push(rs_step *s, const char *key);
 void rs_step_push_vec(rs_step *s, const char *key, rs_vec3 v);
 /* Appends a whole number to the array under key (creating the array). */
 void rs_step_push_int(rs_step *s, const char *key, long v);
-/* Appends {"id": id, "text": ...} to the step's "notes". */
-void rs_step_note(rs_step *s, const char *id, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* Appends {"id": id, "text": ...} to the step's "notes" and returns the note (NULL when
+ * s is NULL), so that the numbers and codes its text quotes can follow under "values"
+ * with rs_note_num, rs_note_int and rs_note_str: the viewer writes the note in the
+ * page's language from them, with the values the code used rather than the digits the
+ * English sentence kept. */
+rs_step *rs_step_note(rs_step *s, const char *id, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+void rs_note_num(rs_step *note, const char *key, double v);
+void rs_note_int(rs_step *note, const char *key, long v);
+void rs_note_str(rs_step *note, const char *key, const char *v);
 bool rs_step_has_note(const rs_step *s, const char *id);
 
 /* The whole trace as JSON text (malloc'ed, caller frees), or NULL when out of memory;

@@ -442,6 +442,90 @@ static void self_hit_and_non_unit_notes_appear_where_they_happen(void **state)
     rs_trace_destroy(tr);
 }
 
+/* The note of `id` on step s, or NULL. */
+static cJSON *note_of(const cJSON *s, const char *id)
+{
+    cJSON *note;
+    cJSON_ArrayForEach(note, cJSON_GetObjectItemCaseSensitive(s, "notes")) {
+        if (strcmp(rs_t_str(note, "id"), id) == 0) return note;
+    }
+    return NULL;
+}
+
+/* A note's value (its "values" member): the viewer writes the note from these. */
+static double note_num(const cJSON *note, const char *key)
+{
+    return rs_t_num(cJSON_GetObjectItemCaseSensitive(note, "values"), key);
+}
+
+/* A note's values are the very numbers of its step (bit for bit, not near), and the
+ * numbers its English text quotes: the viewer, which writes the note in the page's
+ * language from the values, shows what the code used. The one note without values
+ * (scene.closest's self-hit, recorded by src/accel/accel.c) quotes the step's t and the
+ * trace's epsilon, which the viewer takes in their place. */
+static void note_values_are_the_numbers_of_the_step_and_the_text(void **state)
+{
+    (void)state;
+    char want[128];
+    /* Inside a sphere of radius 10 centred 2 ahead: t_ca = −2, |L|² = 4, r² = 100. */
+    traced r = trace_pixel("{" CAMERA ", \"objects\": [{\"type\": \"sphere\", \"center\": [0,0,2], \"radius\": 10}]}",
+                           3, 1, 1, 0, geometric_barycentric);
+    cJSON *s = rs_t_nth_step(r.doc, "sphere.geometric", 0);
+    cJSON *note = note_of(s, "sphere.t_ca_negative_inside");
+    assert_non_null(note);
+    assert_true(note_num(note, "t_ca") == rs_t_num(s, "t_ca"));
+    assert_true(note_num(note, "L2") == rs_t_num(s, "L2"));
+    assert_true(note_num(note, "r2") == rs_t_num(s, "r2"));
+    snprintf(want, sizeof want, "t_ca = %.6g < 0, but the origin is inside the sphere (|L|² = %.6g < r² = %.6g)",
+             rs_t_num(s, "t_ca"), rs_t_num(s, "L2"), rs_t_num(s, "r2"));
+    assert_non_null(strstr(rs_t_str(note, "text"), want));
+    release(&r);
+
+    /* Starting on the unit sphere and looking in: t0 = 0 is passed over, t1 = 2 taken. */
+    rs_trace *tr = rs_trace_create(100);
+    rs_sphere ball = {{0, 0, 0}, 1};
+    rs_ray from_surface = {{0, 0, 1}, {0, 0, -1}};
+    rs_isect is;
+    assert_true(rs_sphere_intersect(&ball, &from_surface, RS_SPHERE_ALGEBRAIC, 7, &is, tr));
+    char *text = rs_trace_print(tr);
+    cJSON *doc = cJSON_Parse(text);
+    s = rs_t_nth_step(doc, "sphere.algebraic", 0);
+    note = note_of(s, "ray.self_hit");
+    assert_non_null(note);
+    cJSON *values = cJSON_GetObjectItemCaseSensitive(note, "values");
+    assert_string_equal(rs_t_str(values, "case"), "passed_over");
+    assert_string_equal(rs_t_str(values, "root"), "t0");
+    assert_true(note_num(note, "t") == rs_t_num(s, "t0"));
+    assert_true(note_num(note, "epsilon") == RS_T_EPS);
+    snprintf(want, sizeof want, "t0 = %.3g ≈ 0", rs_t_num(s, "t0"));
+    assert_non_null(strstr(rs_t_str(note, "text"), want));
+    cJSON_Delete(doc);
+    free(text);
+    rs_trace_destroy(tr);
+
+    /* The plane y + z = 0 holds the eye: scene.closest rejects its t = 0. */
+    r = trace_pixel("{" CAMERA ", \"objects\": [{\"type\": \"plane\", \"normal\": [0,1,1], \"d\": 0}]}",
+                    3, 1, 1, 0, algebraic_edges);
+    s = rs_t_nth_step(r.doc, "scene.closest", 0);
+    note = note_of(s, "ray.self_hit");
+    assert_non_null(note);
+    assert_null(cJSON_GetObjectItemCaseSensitive(note, "values"));
+    snprintf(want, sizeof want, "t = %.3g ≈ 0 is rejected (t ≤ ε = %g)", rs_t_num(s, "t"), rs_t_num(r.doc, "epsilon"));
+    assert_non_null(strstr(rs_t_str(note, "text"), want));
+    release(&r);
+
+    /* Inside a box: the front face z = −3 is behind at t = −1, the far face z = −5 at 1. */
+    cJSON *boxed = rs_t_trace_camera_ray("{\"type\": \"box\", \"min\": [-1,-1,-5], \"max\": [1,1,-3]}",
+                                         rs_v3(0, 0, -4), rs_v3(0, 0, -1));
+    s = rs_t_nth_step(boxed, "box", 0);
+    note = note_of(s, "box.origin_inside");
+    assert_non_null(note);
+    assert_true(note_num(note, "t") == rs_t_num(s, "t"));
+    assert_true(note_num(note, "t_entry") == rs_t_num(cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(s, "faces"), 0), "t"));
+    RS_ASSERT_NEAR(note_num(note, "t_entry"), -1.0, 0.0);
+    cJSON_Delete(boxed);
+}
+
 /* The traced pixel's colour is the rendered pixel's, and the hit is the same with
  * tracing off: the recorder rides along the same code path. */
 static void traced_colour_equals_the_rendered_pixel(void **state)
@@ -547,6 +631,7 @@ int main(void)
         cmocka_unit_test(shade_step_nests_the_shadow_ray_search),
         cmocka_unit_test(shade_step_has_diffuse_and_reflected_R),
         cmocka_unit_test(self_hit_and_non_unit_notes_appear_where_they_happen),
+        cmocka_unit_test(note_values_are_the_numbers_of_the_step_and_the_text),
         cmocka_unit_test(traced_colour_equals_the_rendered_pixel),
         cmocka_unit_test(max_steps_truncates_the_trace),
         cmocka_unit_test(numbers_round_trip_exactly),

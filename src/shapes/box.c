@@ -58,18 +58,23 @@ static RS_COLD void record_end(rs_step *st, const rs_ray *ray, bool found, doubl
     for (int a = 0; a < 3; a++) {
         const double Va = rs_vget(ray->V, a);
         if (Va == 0.0)
-            rs_step_note(st, "box.axis_parallel",
-                         "V.%s = 0: the ray is parallel to the two %s faces, so neither faces it and "
-                         "dividing by V.%s would give ±inf; only the other axes have a front face.",
-                         axis_names[a], axis_names[a], axis_names[a]);
+            rs_note_str(rs_step_note(st, "box.axis_parallel",
+                                     "V.%s = 0: the ray is parallel to the two %s faces, so neither faces it and "
+                                     "dividing by V.%s would give ±inf; only the other axes have a front face.",
+                                     axis_names[a], axis_names[a], axis_names[a]),
+                        "axis", axis_names[a]);
     }
-    if (far && found && t > RS_T_EPS)
-        rs_step_note(st, "box.origin_inside",
-                     "The origin is inside the box (or on its surface): every front face lies behind it "
-                     "(the entry is at t = %.6g ≤ ε), so the lecture's three faces report no hit. raystep "
-                     "intersects the three far faces instead and takes the exit, t = %.6g.", t_entry, t);
+    if (far && found && t > RS_T_EPS) {
+        rs_step *note = rs_step_note(st, "box.origin_inside",
+                                     "The origin is inside the box (or on its surface): every front face lies behind "
+                                     "it (the entry is at t = %.6g ≤ ε), so the lecture's three faces report no hit. "
+                                     "raystep intersects the three far faces instead and takes the exit, t = %.6g.",
+                                     t_entry, t);
+        rs_note_num(note, "t_entry", t_entry);
+        rs_note_num(note, "t", t);
+    }
     rs_note_direction(st, ray);
-    if (far) rs_note_self_hit(st, "t (entry)", t_entry);
+    if (far) rs_note_self_hit(st, "t_entry", t_entry);
 }
 
 /* The faces of one pass: the front faces (far false) or the far ones. For each axis

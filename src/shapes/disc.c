@@ -58,11 +58,14 @@ static RS_COLD void record(rs_trace *tr, const rs_disc *c, const rs_ray *ray, lo
     if (v->parallel) rs_note_parallel(st, v->VdotN, ray, "disc");
     /* d2 and r2 agree to within their rounding: which side of the rim P lies on is
      * rounding's to decide. */
-    if (!v->parallel && fabs(v->d2 - v->r2) <= (4.0 * DBL_EPSILON) * v->r2)
-        rs_step_note(st, "disc.on_rim",
-                     "|P − C|² = %.17g and r² = %.17g agree to within their rounding: P is on the rim, and "
-                     "whether it counts as on the disc (|P − C|² ≤ r²) is decided by the last digits.",
-                     v->d2, v->r2);
+    if (!v->parallel && fabs(v->d2 - v->r2) <= (4.0 * DBL_EPSILON) * v->r2) {
+        rs_step *note = rs_step_note(st, "disc.on_rim",
+                                     "|P − C|² = %.17g and r² = %.17g agree to within their rounding: P is on the rim, "
+                                     "and whether it counts as on the disc (|P − C|² ≤ r²) is decided by the last "
+                                     "digits.", v->d2, v->r2);
+        rs_note_num(note, "d2", v->d2);
+        rs_note_num(note, "r2", v->r2);
+    }
     if (v->inside) rs_note_self_hit(st, "t", v->t);
     rs_note_direction(st, ray);
 }

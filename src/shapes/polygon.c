@@ -323,19 +323,25 @@ static RS_COLD void record_end(rs_step *st, const rs_polygon *p, const rs_ray *r
         const int ua = (p->drop_axis + 1) % 3, va = (p->drop_axis + 2) % 3;
         for (int k = 0; k < p->n; k++) {
             if (rs_vget(p->T[k], va) == P2d[1] && rs_vget(p->T[k], ua) > P2d[0]) {
-                rs_step_note(st, "polygon.vertex_on_half_line",
-                             "The half-line from P passes exactly through vertices[%d]. Counting both edges that "
-                             "meet there would count it twice; an edge counts only when one end is above the line "
-                             "and the other on or below it, so the vertex counts once (or not at all at a tip).", k);
+                rs_note_int(rs_step_note(st, "polygon.vertex_on_half_line",
+                                         "The half-line from P passes exactly through vertices[%d]. Counting both "
+                                         "edges that meet there would count it twice; an edge counts only when one "
+                                         "end is above the line and the other on or below it, so the vertex counts "
+                                         "once (or not at all at a tip).", k),
+                            "vertex", k);
                 break;
             }
         }
         /* What the convex polygons' test would have said here (not used for the answer). */
-        if (!p->convex && inside_by_edges(p, ray, t, NULL) != inside)
-            rs_step_note(st, "polygon.edges_would_fail",
-                         "This polygon is not convex. The edge-normal test (all (P − P0)·N1 of one sign) would "
-                         "say P is %s, but the crossing count says %s: for a non-convex polygon only the "
-                         "crossings are right.", inside ? "outside" : "inside", inside ? "inside" : "outside");
+        if (!p->convex && inside_by_edges(p, ray, t, NULL) != inside) {
+            rs_step *note = rs_step_note(st, "polygon.edges_would_fail",
+                                         "This polygon is not convex. The edge-normal test (all (P − P0)·N1 of one "
+                                         "sign) would say P is %s, but the crossing count says %s: for a non-convex "
+                                         "polygon only the crossings are right.",
+                                         inside ? "outside" : "inside", inside ? "inside" : "outside");
+            rs_note_str(note, "edges", inside ? "outside" : "inside");
+            rs_note_str(note, "crossings", inside ? "inside" : "outside");
+        }
     }
     rs_note_direction(st, ray);
 }

@@ -57,13 +57,16 @@ static void record_notes(rs_step *st, bool cone, const rs_quadric *q, const rs_r
     const char *what = cone ? "cone" : "cylinder";
     if (v->a == 0.0) {
         if (cone)
-            rs_step_note(st, "quadric.a_zero",
-                         "a = 0: the ray is parallel to a line of the cone, so the quadratic is only linear "
-                         "(the formula's 2a is 0): its one root is t = −c/b.");
+            rs_note_str(rs_step_note(st, "quadric.a_zero",
+                                     "a = 0: the ray is parallel to a line of the cone, so the quadratic is only "
+                                     "linear (the formula's 2a is 0): its one root is t = −c/b."),
+                        "case", "cone");
         else
-            rs_step_note(st, "quadric.a_zero",
-                         "a = V_local.x² + V_local.y² = 0: the ray runs parallel to the axis, so the quadratic "
-                         "has no roots (the formula would divide by 2a = 0); only the caps can be hit.");
+            rs_note_str(rs_step_note(st, "quadric.a_zero",
+                                     "a = V_local.x² + V_local.y² = 0: the ray runs parallel to the axis, so the "
+                                     "quadratic has no roots (the formula would divide by 2a = 0); only the caps "
+                                     "can be hit."),
+                        "case", "cylinder");
     } else {
         rs_note_grazing(st, v->discriminant, v->b);
         if (!cone) rs_note_cancellation(st, v->a, v->b, v->c, v->discriminant);
@@ -73,32 +76,47 @@ static void record_notes(rs_step *st, bool cone, const rs_quadric *q, const rs_r
          * nearer than the answer. */
         if (v->within[k] || !(v->t[k] > RS_T_EPS)) continue;
         if (v->found && v->t_hit > RS_T_EPS && v->t_hit <= v->t[k]) continue;
-        rs_step_note(st, "quadric.beyond_height",
-                     "The root t%d = %.6g meets the infinite %s at h = %.6g, outside 0 ≤ h ≤ height = %.6g%s: "
-                     "it is not on the closed %s and is rejected; a test without the height check would draw it.",
-                     k, v->t[k], cone ? "double cone" : "cylinder", v->h[k], q->h,
-                     cone && v->h[k] > q->h ? " (above the apex, on the mirrored cone)" : "", what);
+        const bool mirrored = cone && v->h[k] > q->h;
+        rs_step *note = rs_step_note(st, "quadric.beyond_height",
+                                     "The root t%d = %.6g meets the infinite %s at h = %.6g, outside 0 ≤ h ≤ height = "
+                                     "%.6g%s: it is not on the closed %s and is rejected; a test without the height "
+                                     "check would draw it.", k, v->t[k], cone ? "double cone" : "cylinder", v->h[k], q->h,
+                                     mirrored ? " (above the apex, on the mirrored cone)" : "", what);
+        rs_note_str(note, "case", mirrored ? "cone_mirrored" : what);
+        rs_note_int(note, "root", k);
+        rs_note_num(note, "t", v->t[k]);
+        rs_note_num(note, "h", v->h[k]);
+        rs_note_num(note, "height", q->h);
     }
     if (v->found && v->t_hit > RS_T_EPS && v->part != RS_PART_BODY) {
         double body_t = INFINITY;
         for (int k = 0; k < v->n_roots && k < 2; k++)
             if (v->within[k] && v->t[k] > RS_T_EPS && v->t[k] < body_t) body_t = v->t[k];
-        if (isinf(body_t))
-            rs_step_note(st, "quadric.cap_missed_by_body",
-                         "The hit is on the %s cap (t = %.6g). Testing only the body's quadratic would miss it: "
-                         "no root lies within the height in front of the origin. A closed %s needs its caps.",
-                         part_names[v->part], v->t_hit, what);
-        else
-            rs_step_note(st, "quadric.cap_missed_by_body",
-                         "The hit is on the %s cap (t = %.6g). Testing only the body's quadratic would miss it "
-                         "and see the far side of the body at t = %.6g instead.", part_names[v->part], v->t_hit, body_t);
+        rs_step *note;
+        if (isinf(body_t)) {
+            note = rs_step_note(st, "quadric.cap_missed_by_body",
+                                "The hit is on the %s cap (t = %.6g). Testing only the body's quadratic would miss "
+                                "it: no root lies within the height in front of the origin. A closed %s needs its "
+                                "caps.", part_names[v->part], v->t_hit, what);
+            rs_note_str(note, "case", "no_body_root");
+            rs_note_str(note, "what", what);
+        } else {
+            note = rs_step_note(st, "quadric.cap_missed_by_body",
+                                "The hit is on the %s cap (t = %.6g). Testing only the body's quadratic would miss "
+                                "it and see the far side of the body at t = %.6g instead.",
+                                part_names[v->part], v->t_hit, body_t);
+            rs_note_str(note, "case", "far_side");
+        }
+        rs_note_str(note, "part", part_names[v->part]);
+        rs_note_num(note, "t", v->t_hit);
+        if (!isinf(body_t)) rs_note_num(note, "body_t", body_t);
     }
     rs_note_direction(st, ray);
     for (int k = 0; k < v->n_roots && k < 2; k++)
         if (v->within[k] && !(v->found && v->t[k] == v->t_hit)) rs_note_self_hit(st, k == 0 ? "t0" : "t1", v->t[k]);
     for (int k = 0; k < v->n_caps; k++)
         if (v->caps[k].inside && !(v->found && v->caps[k].t == v->t_hit))
-            rs_note_self_hit(st, v->caps[k].part == RS_PART_TOP ? "t (top cap)" : "t (base cap)", v->caps[k].t);
+            rs_note_self_hit(st, v->caps[k].part == RS_PART_TOP ? "t_top" : "t_base", v->caps[k].t);
 }
 
 void rs_quadric_record(rs_trace *tr, bool cone, const rs_quadric *q, const rs_ray *ray, long id,

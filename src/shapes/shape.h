@@ -282,9 +282,10 @@ rs_polygon_check rs_polygon_setup(rs_polygon *p, const rs_vec3 *T, int n);
 
 /* Common trace pitfall notes on an intersection step: a direction that is not unit
  * length; a root t ≈ 0 that the test passed over (a returned t ≈ 0 is flagged by
- * the closest-hit loop when it rejects it). */
+ * the closest-hit loop when it rejects it). root names that root as the note's values
+ * keep it: "t0", "t1", "t", "t_entry" (a box's), "t_top" or "t_base" (a cap's). */
 void rs_note_direction(rs_step *s, const rs_ray *ray);
-void rs_note_self_hit(rs_step *s, const char *name, double t);
+void rs_note_self_hit(rs_step *s, const char *root, double t);
 /* A quadratic's grazing ray: discriminant ≈ 0 next to b² (quadric.grazing). */
 void rs_note_grazing(rs_step *s, double discriminant, double b);
 

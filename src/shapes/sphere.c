@@ -105,18 +105,26 @@ static RS_COLD void record_geometric(rs_trace *tr, const rs_sphere *s, const rs_
     record_roots(st, g->exit == NULL, g->t0, g->t1, g->t);
     rs_step_str(st, "exit", g->exit);
     rs_step_bool(st, "hit", g->exit == NULL && g->t > RS_T_EPS);
-    if (fabs((g->L2 - (g->t_ca * g->t_ca)) - g->d2) > 1e-9 * g->L2)
-        rs_step_note(st, "sphere.cancellation",
-                     "L·L − t_ca² computed as written gives %.6g, not d² = %.6g: L·L = %.6g and t_ca² agree in "
-                     "nearly all their digits (the eye is far from the sphere), so their difference is mostly "
-                     "rounding. raystep computes d² as |L − t_ca·V|², the squared length of the perpendicular "
-                     "from the ray to O, the same number with the digits that matter.",
-                     g->L2 - (g->t_ca * g->t_ca), g->d2, g->L2);
-    if (g->t_ca < 0.0 && g->inside)
-        rs_step_note(st, "sphere.t_ca_negative_inside",
-                     "t_ca = %.6g < 0, but the origin is inside the sphere (|L|² = %.6g < r² = %.6g): "
-                     "the lecture's early-out \"if (t_ca < 0) return 0\" would miss here; "
-                     "raystep goes on and takes the far root t1.", g->t_ca, g->L2, g->r2);
+    if (fabs((g->L2 - (g->t_ca * g->t_ca)) - g->d2) > 1e-9 * g->L2) {
+        rs_step *note = rs_step_note(st, "sphere.cancellation",
+                                     "L·L − t_ca² computed as written gives %.6g, not d² = %.6g: L·L = %.6g and t_ca² "
+                                     "agree in nearly all their digits (the eye is far from the sphere), so their "
+                                     "difference is mostly rounding. raystep computes d² as |L − t_ca·V|², the squared "
+                                     "length of the perpendicular from the ray to O, the same number with the digits "
+                                     "that matter.", g->L2 - (g->t_ca * g->t_ca), g->d2, g->L2);
+        rs_note_num(note, "as_written", g->L2 - (g->t_ca * g->t_ca));
+        rs_note_num(note, "d2", g->d2);
+        rs_note_num(note, "L2", g->L2);
+    }
+    if (g->t_ca < 0.0 && g->inside) {
+        rs_step *note = rs_step_note(st, "sphere.t_ca_negative_inside",
+                                     "t_ca = %.6g < 0, but the origin is inside the sphere (|L|² = %.6g < r² = %.6g): "
+                                     "the lecture's early-out \"if (t_ca < 0) return 0\" would miss here; "
+                                     "raystep goes on and takes the far root t1.", g->t_ca, g->L2, g->r2);
+        rs_note_num(note, "t_ca", g->t_ca);
+        rs_note_num(note, "L2", g->L2);
+        rs_note_num(note, "r2", g->r2);
+    }
     rs_note_direction(st, ray);
     if (g->exit == NULL) {
         if (g->t != g->t0) rs_note_self_hit(st, "t0", g->t0);
