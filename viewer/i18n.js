@@ -1,7 +1,8 @@
 /* i18n.js: the viewer's shared labels in Portuguese (the lecture's language) and English.
  * Each step kind's own texts (its 'kind.X' title, 'explain.X' paragraph, pitfall notes and
  * the words only its drawing uses) live in its diagram file, added with RS.i18n.add.
- * RS.i18n.t(key, lang) returns the label, or the key itself when there is none. */
+ * RS.i18n.t(key, lang) returns the label, or the key itself when there is none. In Node
+ * (quiz_questions.js and its tests) the file is a module: require('./i18n.js').i18n. */
 (function (RS) {
   'use strict';
   var L = {
@@ -112,9 +113,31 @@
     'word.edge': {pt: 'aresta', en: 'edge'},
     'word.steps': {pt: 'passos', en: 'steps'},
     'word.parallel': {pt: 'V·N = 0: raio paralelo ao plano', en: 'V·N = 0: the ray is parallel to the plane'},
-    /* notes (pitfalls) of any ray */
+    /* notes (pitfalls) of any ray: the title, then the body (note.ID.body[.CASE], noteText) */
     'note.ray.self_hit': {pt: 'Auto-interseção (t ≈ 0)', en: 'Self-intersection (t ≈ 0)'},
+    'note.ray.self_hit.body.passed_over': {
+      pt: '{root:word} = {t:.3} ≈ 0: o raio parte desta superfície e a encontra de novo por arredondamento; as raízes com t ≤ ε = {epsilon:.6} são descartadas, senão a superfície faria sombra sobre si mesma.',
+      en: '{root:word} = {t:.3} ≈ 0: the ray starts on this surface and meets it again through rounding; roots with t ≤ ε = {epsilon:.6} are passed over, or the surface would shadow itself.'},
+    'note.ray.self_hit.body.rejected': {
+      pt: 't = {t:.3} ≈ 0 é rejeitado (t ≤ ε = {epsilon:.6}): um raio que sai de uma superfície não pode acertar essa mesma superfície na sua própria origem.',
+      en: 't = {t:.3} ≈ 0 is rejected (t ≤ ε = {epsilon:.6}): a ray leaving a surface must not hit that same surface at its own origin.'},
     'note.ray.not_unit': {pt: 'V não é unitário', en: 'V is not a unit vector'},
+    'note.ray.not_unit.body': {
+      pt: 'V·V = {VdotV:full} ≠ 1: as fórmulas da aula supõem uma direção unitária (a = 1); o raystep divide por a (ou por |V|) para que t continue sendo um parâmetro ao longo de V.',
+      en: 'V·V = {VdotV:full} ≠ 1: the lecture’s formulas assume a unit direction (a = 1); raystep divides by a (or |V|) so t stays a parameter along V.'},
+    /* the codes a note's values carry ({NAME:word}) */
+    'note.word.t_entry': {pt: 't (entrada)', en: 't (entry)'},
+    'note.word.t_top': {pt: 't (tampa de cima)', en: 't (top cap)'},
+    'note.word.t_base': {pt: 't (tampa da base)', en: 't (base cap)'},
+    'note.word.top': {pt: 'de cima', en: 'top'},
+    'note.word.base': {pt: 'da base', en: 'base'},
+    'note.word.cone': {pt: 'cone', en: 'cone'},
+    'note.word.cylinder': {pt: 'cilindro', en: 'cylinder'},
+    'note.word.disc': {pt: 'disco', en: 'disc'},
+    'note.word.triangle': {pt: 'triângulo', en: 'triangle'},
+    'note.word.polygon': {pt: 'polígono', en: 'polygon'},
+    'note.word.inside': {pt: 'dentro', en: 'inside'},
+    'note.word.outside': {pt: 'fora', en: 'outside'},
     /* words several primitives and accelerators share */
     'part.body': {pt: 'corpo', en: 'body'},
     'part.base': {pt: 'base', en: 'base'},
@@ -346,6 +369,42 @@
     var key = group + '.word.' + code;
     return has(key) ? t(key, lang) : String(code);
   }
+  /* A pitfall note's body in the page's language, from the template note.ID.body (or
+   * note.ID.body.CASE when the note's values name a case) and the note's own values,
+   * which the recorder writes at full precision beside its English "text":
+   *   {name}       the value as it is (a code such as an axis, or a whole number)
+   *   {name:.N}    a number with N significant digits (format.js, the page's language)
+   *   {name:full}  a number with every digit of the trace
+   *   {name:word}  a code in words (note.word.CODE; the code itself when it has none)
+   * Returns [{text}, or {text, full} for a number (its tooltip)], or null when there is no
+   * template or a value it needs is missing (an older trace): the caller then shows the
+   * recorder's English text. The one note recorded without values (src/accel/accel.c:
+   * scene.closest rejecting a t ≈ 0) quotes the step's own t and the trace's ε, so they
+   * are its values. */
+  function noteValues(note, step, trace) {
+    if (note.values && typeof note.values === 'object') return note.values;
+    if (note.id === 'ray.self_hit' && step && step.kind === 'scene.closest' && typeof step.t === 'number' &&
+        trace && typeof trace.epsilon === 'number') return {'case': 'rejected', t: step.t, epsilon: trace.epsilon};
+    return {};
+  }
+  function noteText(note, step, trace, lang) {
+    if (!note || typeof note !== 'object' || typeof note.id !== 'string') return null;
+    var vals = noteValues(note, step, trace);
+    var key = 'note.' + note.id + '.body' + (typeof vals['case'] === 'string' ? '.' + vals['case'] : '');
+    if (!has(key)) return null;
+    var F = RS.format || require('./format.js').format, out = [], ok = true;
+    t(key, lang).replace(/\{([A-Za-z][A-Za-z0-9_]*)(?::(\.\d+|full|word))?\}|[^{]+|\{/g, function (all, name, how) {
+      if (!name) { out.push({text: all}); return all; }
+      var v = vals[name];
+      if (v === undefined || v === null) { ok = false; return all; }
+      if (how === 'word') out.push({text: value('note', v, lang)});
+      else if (typeof v === 'string' && isNaN(F.toNum(v))) out.push({text: v});
+      else if (how === 'full') out.push({text: F.full(v, lang), full: F.full(v, lang)});
+      else out.push({text: F.num(v, how ? Number(how.slice(1)) : undefined, lang), full: F.full(v, lang)});
+      return all;
+    });
+    return ok ? out : null;
+  }
   function kindTitle(step, lang) {
     var k = step && step.kind;
     if (k === 'scene.intersect' && step.purpose === 'shadow') return t('kind.scene.intersect.shadow', lang);
@@ -358,5 +417,5 @@
     return has('explain.' + k) ? t('explain.' + k, lang) : t('explain.unknown', lang);
   }
 
-  RS.i18n = {t: t, field: field, has: has, add: add, table: table, fields: fields, pick: pick, value: value, kindTitle: kindTitle, kindExplain: kindExplain, langs: ['pt', 'en']};
-})(window.RS = window.RS || {});
+  RS.i18n = {t: t, field: field, has: has, add: add, table: table, fields: fields, pick: pick, value: value, noteText: noteText, kindTitle: kindTitle, kindExplain: kindExplain, langs: ['pt', 'en']};
+})(typeof window !== 'undefined' ? (window.RS = window.RS || {}) : module.exports);

@@ -34,7 +34,8 @@
     return {
       lang: this.lang, ix: this.ix, trace: this.trace, sub: this.sub, names: this.meta.objectNames || null,
       t: function (key) { return I.t(key, self.lang); },
-      objectName: function (id) { return self.objectName(id); }
+      objectName: function (id) { return self.objectName(id); },
+      materialName: function (name) { return self.materialName(name); }
     };
   };
 
@@ -87,9 +88,21 @@
       if (!nt || typeof nt !== 'object') return;
       var id = nt.id === undefined ? '' : String(nt.id);
       var title = I.has('note.' + id) ? I.t('note.' + id, self.lang) : self.t('panel.notes');
+      /* The body in the page's language from the note's values; the recorder's English
+       * text when the viewer has no template for it (a note of a newer raystep). */
+      var parts = I.noteText(nt, step, self.trace, self.lang);
+      var body = h('p', {'class': 'rs-note-text'});
+      if (parts) {
+        parts.forEach(function (p) {
+          body.appendChild(p.full === undefined ? document.createTextNode(p.text) : h('span', {'class': 'rs-num', title: p.full, text: p.text}));
+        });
+      } else {
+        body.textContent = nt.text === undefined ? '' : String(nt.text);
+        body.setAttribute('lang', 'en');
+      }
       E.notes.appendChild(h('div', {'class': 'rs-note', role: 'note'}, [
         h('div', {'class': 'rs-note-head'}, [h('span', {'class': 'rs-note-icon', text: '!'}), h('span', {'class': 'rs-note-title', text: title}), h('code', {'class': 'rs-note-id', text: id})]),
-        h('p', {'class': 'rs-note-text', text: nt.text === undefined ? '' : String(nt.text)})
+        body
       ]));
     });
 

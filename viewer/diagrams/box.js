@@ -22,7 +22,13 @@
     'kind.box': {pt: 'Raio–caixa: faces da frente', en: 'Ray–box: front faces'},
     'explain.box': {pt: 'As três faces viradas para o raio (escolhidas pelos sinais de V): para cada uma t = −(P₀·N + d) / (V·N) e P = P₀ + tV; fica a mais próxima cujo P está dentro da sua face.', en: 'The three faces that face the ray (chosen by the signs of V): for each, t = −(P₀·N + d) / (V·N) and P = P₀ + tV; keep the closest whose P lies inside its face.'},
     'note.box.axis_parallel': {pt: 'V tem uma componente nula: esse eixo não tem face da frente', en: 'V has a zero component: that axis has no front face'},
-    'note.box.origin_inside': {pt: 'A origem está dentro da caixa', en: 'The origin is inside the box'}
+    'note.box.axis_parallel.body': {
+      pt: 'V.{axis} = 0: o raio é paralelo às duas faces {axis}, então nenhuma delas está de frente para ele e dividir por V.{axis} daria ±inf; só os outros eixos têm uma face da frente.',
+      en: 'V.{axis} = 0: the ray is parallel to the two {axis} faces, so neither faces it and dividing by V.{axis} would give ±inf; only the other axes have a front face.'},
+    'note.box.origin_inside': {pt: 'A origem está dentro da caixa', en: 'The origin is inside the box'},
+    'note.box.origin_inside.body': {
+      pt: 'A origem está dentro da caixa (ou na sua superfície): todas as faces da frente ficam atrás dela (a entrada é em t = {t_entry:.6} ≤ ε), então as três faces da aula não dão interseção. O raystep intersecta as três faces do fundo e toma a saída, t = {t:.6}.',
+      en: 'The origin is inside the box (or on its surface): every front face lies behind it (the entry is at t = {t_entry:.6} ≤ ε), so the lecture’s three faces report no hit. raystep intersects the three far faces instead and takes the exit, t = {t:.6}.'}
   });
 
   var AXES = {x: 0, y: 1, z: 2};

@@ -18,7 +18,11 @@
     'explain.disc.test': {
       pt: 'O teste das tampas sozinho: o raio contra o plano do disco, que passa por C com normal N; depois o ponto P = P0 + tV precisa ficar a no máximo r de C, |P − C|² ≤ r² (sem raiz quadrada). Um ponto além da borda é um erro, mesmo que o plano seja atingido.',
       en: 'The caps\' test on its own: the ray against the disc\'s plane, through C with normal N; then the point P = P0 + tV must lie within r of C, |P − C|² ≤ r² (no square root needed). A point beyond the rim is a miss, even though the plane is hit.'},
-    'disc.outside': {pt: 'fora da borda', en: 'beyond the rim'}
+    'disc.outside': {pt: 'fora da borda', en: 'beyond the rim'},
+    'note.disc.on_rim': {pt: 'P na borda (no arredondamento)', en: 'P on the rim (within rounding)'},
+    'note.disc.on_rim.body': {
+      pt: '|P − C|² = {d2:full} e r² = {r2:full} coincidem dentro do seu arredondamento: P está na borda, e se ele conta como no disco (|P − C|² ≤ r²) é decidido pelos últimos dígitos.',
+      en: '|P − C|² = {d2:full} and r² = {r2:full} agree to within their rounding: P is on the rim, and whether it counts as on the disc (|P − C|² ≤ r²) is decided by the last digits.'}
   });
 
   /* Two unit vectors spanning the disc's plane. */

@@ -12,7 +12,17 @@
     'explain.plane': {pt: 'Substituir P = P₀ + tV em P·N + d = 0 dá t = −(P₀·N + d) / (V·N).',
                       en: 'Substituting P = P₀ + tV into P·N + d = 0 gives t = −(P₀·N + d) / (V·N).'},
     'note.plane.parallel': {pt: 'Raio paralelo ao plano', en: 'Ray parallel to the plane'},
-    'note.plane.edge_on': {pt: 'Raio ao longo do plano (V·N no arredondamento)', en: 'Ray along the plane (V·N within rounding)'}
+    'note.plane.parallel.body': {
+      pt: 'V·N = 0: o raio é paralelo ao plano; a fórmula dividiria por zero, então o teste responde que não há interseção.',
+      en: 'V·N = 0: the ray is parallel to the plane; the formula would divide by zero, so the test reports a miss.'},
+    /* a triangle's, polygon's or disc's plane (src/shapes/shape.c: rs_note_parallel) */
+    'note.plane.parallel.body.shape': {
+      pt: 'V·N = 0: o raio é paralelo ao plano do {what:word} e não pode cruzá-lo.',
+      en: 'V·N = 0: the ray is parallel to the {what:word}’s plane and cannot cross it.'},
+    'note.plane.edge_on': {pt: 'Raio ao longo do plano (V·N no arredondamento)', en: 'Ray along the plane (V·N within rounding)'},
+    'note.plane.edge_on.body': {
+      pt: 'V·N = {VdotN:.3}, dentro do arredondamento da normal do {what:word} (4ε|V| = {tolerance:.3}): até onde os números conseguem dizer, o raio corre ao longo do plano, e o t em que o cruzaria é arredondamento. O {what:word} é visto de perfil, sem área: tomado como paralelo, não há interseção.',
+      en: 'V·N = {VdotN:.3}, within the rounding of the {what:word}’s normal (4ε|V| = {tolerance:.3}): the ray runs along the plane as far as the numbers can tell, and the t where it would cross is rounding. The {what:word} is seen edge-on, with no area: taken as parallel, a miss.'}
   });
 
   /* The visible segment of the plane's section line, in SVG pixels, or null. */

@@ -31,8 +31,17 @@
     'kind.polygon.crossings': {pt: 'Raio–polígono não convexo: cruzamentos', en: 'Ray–non-convex polygon: crossings'},
     'explain.polygon': {pt: 'Primeiro o plano do polígono dá P; depois o teste de dentro: num polígono convexo as normais das arestas, como no triângulo; num não convexo, em 2D (sem o maior eixo de N), conta as arestas que a semirreta de P cruza: ímpar = dentro.', en: 'First the polygon’s plane gives P; then the inside test: for a convex polygon the edge normals, as for the triangle; for a non-convex one, in 2D (N’s largest axis dropped), count the edges the half-line from P crosses: odd = inside.'},
     'note.polygon.back_facing': {pt: 'Polígono de costas para o raio', en: 'Polygon facing away from the ray'},
+    'note.polygon.back_facing.body': {
+      pt: 'O polígono está de costas para o raio (V·N > 0), então todo (P − P0)·N1 é negativo: o teste da aula "if ((P − P0)·N1 < 0) return FALSE" perderia esta interseção; os polígonos do raystep têm dois lados e aceitam sinais que concordem todos.',
+      en: 'The polygon faces away from the ray (V·N > 0), so every (P − P0)·N1 is negative: the lecture’s test "if ((P − P0)·N1 < 0) return FALSE" would miss this hit; raystep’s polygons are two-sided and accept signs that all agree.'},
     'note.polygon.vertex_on_half_line': {pt: 'A semirreta passa num vértice', en: 'The half-line passes through a vertex'},
-    'note.polygon.edges_would_fail': {pt: 'O teste das arestas falharia aqui', en: 'The edge test would be wrong here'}
+    'note.polygon.vertex_on_half_line.body': {
+      pt: 'A semirreta que parte de P passa exatamente por vertices[{vertex}]. Contar as duas arestas que se encontram ali o contaria duas vezes; uma aresta só conta quando uma ponta está acima da reta e a outra sobre ela ou abaixo, então o vértice conta uma vez (ou nenhuma, numa ponta).',
+      en: 'The half-line from P passes exactly through vertices[{vertex}]. Counting both edges that meet there would count it twice; an edge counts only when one end is above the line and the other on or below it, so the vertex counts once (or not at all at a tip).'},
+    'note.polygon.edges_would_fail': {pt: 'O teste das arestas falharia aqui', en: 'The edge test would be wrong here'},
+    'note.polygon.edges_would_fail.body': {
+      pt: 'Este polígono não é convexo. O teste das normais das arestas (todos os (P − P0)·N1 com o mesmo sinal) diria que P está {edges:word}, mas a contagem de cruzamentos diz {crossings:word}: para um polígono não convexo, só os cruzamentos acertam.',
+      en: 'This polygon is not convex. The edge-normal test (all (P − P0)·N1 of one sign) would say P is {edges:word}, but the crossing count says {crossings:word}: for a non-convex polygon only the crossings are right.'}
   });
   RS.substeps = RS.substeps || {};
 

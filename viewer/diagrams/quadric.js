@@ -29,10 +29,37 @@
     'explain.cone': {pt: 'Como a esfera: no referencial do cone o raio em x² + y² = (k (h − z))², k = r / h, dá a t² + b t + c = 0; acima do vértice está o cone espelhado, por isso uma raiz só conta se 0 ≤ z ≤ h; a base é plano + disco.', en: 'Like the sphere: in the cone’s own frame the ray in x² + y² = (k (h − z))², k = r / h, gives a t² + b t + c = 0; above the apex lies the mirrored cone, so a root only counts when 0 ≤ z ≤ h; the base is plane + disc.'},
     'explain.ellipsoid': {pt: 'Dividido pelos raios, o elipsoide é a esfera unitária: P′₀ = (P₀ − C) / raios e V′ = V / raios dão a equação da esfera, com o mesmo t.', en: 'Divided by its radii the ellipsoid is the unit sphere: P′₀ = (P₀ − C) / radii and V′ = V / radii give the sphere’s equation, with the same t.'},
     'note.quadric.grazing': {pt: 'Raio rasante (Δ ≈ 0)', en: 'Grazing ray (Δ ≈ 0)'},
+    'note.quadric.grazing.body': {
+      pt: 'discriminante = {discriminant:.6} ≈ 0 perto de b² = {b2:.6}: o raio passa rente à superfície e suas duas raízes (quase) coincidem; aqui, no contorno, só o arredondamento decide entre acertar e falhar.',
+      en: 'discriminant = {discriminant:.6} ≈ 0 next to b² = {b2:.6}: the ray grazes the surface and its two roots (nearly) coincide; rounding alone decides between a hit and a miss here, on the outline.'},
     'note.quadric.cancellation': {pt: 'b² − 4ac sem cancelamento', en: 'b² − 4ac without cancellation'},
+    'note.quadric.cancellation.body': {
+      pt: 'b² − 4ac calculado como está escrito dá {as_written:.6}, e não {discriminant:.6}: b² = {b2:.6} e 4ac = {four_ac:.6} coincidem em quase todos os dígitos (o olho está longe da superfície), então a diferença entre eles é quase só arredondamento. O raystep calcula o mesmo discriminante como 4a(r² − d²), com d a distância do centro à reta do raio, o que preserva os dígitos que importam.',
+      en: 'b² − 4ac computed as written gives {as_written:.6}, not {discriminant:.6}: b² = {b2:.6} and 4ac = {four_ac:.6} agree in nearly all their digits (the eye is far from the surface), so their difference is mostly rounding. raystep computes the same discriminant as 4a(r² − d²), with d the distance from the centre to the ray’s line, which keeps the digits that matter.'},
     'note.quadric.beyond_height': {pt: 'Raiz fora da altura', en: 'Root beyond the height'},
+    'note.quadric.beyond_height.body.cylinder': {
+      pt: 'A raiz t{root} = {t:.6} encontra o cilindro infinito em h = {h:.6}, fora de 0 ≤ h ≤ altura = {height:.6}: não está no cilindro fechado e é rejeitada; um teste sem a verificação da altura a desenharia.',
+      en: 'The root t{root} = {t:.6} meets the infinite cylinder at h = {h:.6}, outside 0 ≤ h ≤ height = {height:.6}: it is not on the closed cylinder and is rejected; a test without the height check would draw it.'},
+    'note.quadric.beyond_height.body.cone': {
+      pt: 'A raiz t{root} = {t:.6} encontra o cone duplo infinito em h = {h:.6}, fora de 0 ≤ h ≤ altura = {height:.6}: não está no cone fechado e é rejeitada; um teste sem a verificação da altura a desenharia.',
+      en: 'The root t{root} = {t:.6} meets the infinite double cone at h = {h:.6}, outside 0 ≤ h ≤ height = {height:.6}: it is not on the closed cone and is rejected; a test without the height check would draw it.'},
+    'note.quadric.beyond_height.body.cone_mirrored': {
+      pt: 'A raiz t{root} = {t:.6} encontra o cone duplo infinito em h = {h:.6}, fora de 0 ≤ h ≤ altura = {height:.6} (acima do vértice, no cone espelhado): não está no cone fechado e é rejeitada; um teste sem a verificação da altura a desenharia.',
+      en: 'The root t{root} = {t:.6} meets the infinite double cone at h = {h:.6}, outside 0 ≤ h ≤ height = {height:.6} (above the apex, on the mirrored cone): it is not on the closed cone and is rejected; a test without the height check would draw it.'},
     'note.quadric.cap_missed_by_body': {pt: 'A tampa que só o corpo não veria', en: 'A cap that the body alone would miss'},
-    'note.quadric.a_zero': {pt: 'a = 0: a equação é linear', en: 'a = 0: the equation is linear'}
+    'note.quadric.cap_missed_by_body.body.no_body_root': {
+      pt: 'A interseção está na tampa {part:word} (t = {t:.6}). Testar só a equação do corpo não a encontraria: nenhuma raiz fica dentro da altura à frente da origem. Um {what:word} fechado precisa das suas tampas.',
+      en: 'The hit is on the {part:word} cap (t = {t:.6}). Testing only the body’s quadratic would miss it: no root lies within the height in front of the origin. A closed {what:word} needs its caps.'},
+    'note.quadric.cap_missed_by_body.body.far_side': {
+      pt: 'A interseção está na tampa {part:word} (t = {t:.6}). Testar só a equação do corpo não a encontraria e veria em seu lugar o lado distante do corpo, em t = {body_t:.6}.',
+      en: 'The hit is on the {part:word} cap (t = {t:.6}). Testing only the body’s quadratic would miss it and see the far side of the body at t = {body_t:.6} instead.'},
+    'note.quadric.a_zero': {pt: 'a = 0: a equação é linear', en: 'a = 0: the equation is linear'},
+    'note.quadric.a_zero.body.cone': {
+      pt: 'a = 0: o raio é paralelo a uma geratriz do cone, então a equação do segundo grau é só linear (o 2a da fórmula é 0): sua única raiz é t = −c/b.',
+      en: 'a = 0: the ray is parallel to a line of the cone, so the quadratic is only linear (the formula’s 2a is 0): its one root is t = −c/b.'},
+    'note.quadric.a_zero.body.cylinder': {
+      pt: 'a = V_local.x² + V_local.y² = 0: o raio corre paralelo ao eixo, então a equação do segundo grau não tem raízes (a fórmula dividiria por 2a = 0); só as tampas podem ser atingidas.',
+      en: 'a = V_local.x² + V_local.y² = 0: the ray runs parallel to the axis, so the quadratic has no roots (the formula would divide by 2a = 0); only the caps can be hit.'}
   });
 
   var tr = D.tr;

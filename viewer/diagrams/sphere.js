@@ -23,7 +23,13 @@
     'word.exit.tca': {pt: 't_{ca} < 0 e P₀ fora da esfera: a esfera está atrás, falha', en: 't_{ca} < 0 and P₀ outside: the sphere is behind, miss'},
     'word.exit.d2': {pt: 'd² > r²: o raio passa ao lado, falha', en: 'd² > r²: the ray passes beside it, miss'},
     'note.sphere.t_ca_negative_inside': {pt: 't_ca < 0 com a origem dentro da esfera', en: 't_ca < 0 with the origin inside the sphere'},
-    'note.sphere.cancellation': {pt: 'd² sem cancelamento', en: 'd² without cancellation'}
+    'note.sphere.t_ca_negative_inside.body': {
+      pt: 't_ca = {t_ca:.6} < 0, mas a origem está dentro da esfera (|L|² = {L2:.6} < r² = {r2:.6}): a saída antecipada da aula, "if (t_ca < 0) return 0", perderia a interseção aqui; o raystep continua e toma a raiz distante t1.',
+      en: 't_ca = {t_ca:.6} < 0, but the origin is inside the sphere (|L|² = {L2:.6} < r² = {r2:.6}): the lecture’s early-out "if (t_ca < 0) return 0" would miss here; raystep goes on and takes the far root t1.'},
+    'note.sphere.cancellation': {pt: 'd² sem cancelamento', en: 'd² without cancellation'},
+    'note.sphere.cancellation.body': {
+      pt: 'L·L − t_ca² calculado como está escrito dá {as_written:.6}, e não d² = {d2:.6}: L·L = {L2:.6} e t_ca² coincidem em quase todos os dígitos (o olho está longe da esfera), então a diferença entre eles é quase só arredondamento. O raystep calcula d² como |L − t_ca·V|², o quadrado do comprimento da perpendicular do raio até O: o mesmo número, com os dígitos que importam.',
+      en: 'L·L − t_ca² computed as written gives {as_written:.6}, not d² = {d2:.6}: L·L = {L2:.6} and t_ca² agree in nearly all their digits (the eye is far from the sphere), so their difference is mostly rounding. raystep computes d² as |L − t_ca·V|², the squared length of the perpendicular from the ray to O, the same number with the digits that matter.'}
   });
 
   function drawSphere(view, O, r, name, cls) {

@@ -19,7 +19,14 @@
     'word.front': {pt: 'de frente', en: 'facing'},
     'word.back': {pt: 'de costas', en: 'back-facing'},
     'word.firstfail': {pt: 'o pseudo-código da aula pararia aqui', en: 'the lecture’s pseudo-code would stop here'},
-    'note.triangle.back_facing': {pt: 'Triângulo de costas para o raio', en: 'Triangle facing away from the ray'}
+    'note.triangle.back_facing': {pt: 'Triângulo de costas para o raio', en: 'Triangle facing away from the ray'},
+    'note.triangle.back_facing.body': {
+      pt: 'O triângulo está de costas para o raio (V·N > 0), então todo (P − P0)·N1 é negativo: o teste da aula "if ((P − P0)·N1 < 0) return FALSE" perderia esta interseção; os triângulos do raystep têm dois lados e aceitam três sinais iguais.',
+      en: 'The triangle faces away from the ray (V·N > 0), so every (P − P0)·N1 is negative: the lecture’s test "if ((P − P0)·N1 < 0) return FALSE" would miss this hit; raystep’s triangles are two-sided and accept three equal signs.'},
+    'note.triangle.beyond_corner': {pt: 'P além de um canto agudo', en: 'P beyond a sharp corner'},
+    'note.triangle.beyond_corner.body': {
+      pt: 'O teste de cada aresta só passa dentro da sua faixa de arredondamento, e P fica além da caixa limítrofe do triângulo por mais do que o próprio arredondamento de P: perto de um canto muito agudo, essas faixas se sobrepõem muito além do vértice. P não está no triângulo: não há interseção.',
+      en: 'Every edge’s test passes only within its band of rounding, and P lies beyond the triangle’s bounding box by more than P’s own rounding: near a very sharp corner those bands overlap far past the vertex. P is not on the triangle: a miss.'}
   });
 
   function drawTriangle(view, T, name, cls) {
