@@ -14,9 +14,13 @@
   /* The viewer's one number formatter (format.js: 4 significant digits, the decimal comma
    * in Portuguese); in Node it is loaded beside this file. */
   var F = RS.format || require('./format.js').format;
+  /* The trace's codes (a reason, a decision) in words, as the step tree and the tables
+   * say them (i18n.js: I.value), also loaded beside this file in Node. */
+  var I = RS.i18n || require('./i18n.js').i18n;
   function show(x, lang) {
     if (Array.isArray(x)) return F.vec(x, 4, lang || 'en');
-    if (typeof x !== 'number') return String(x);
+    /* The trace's "inf" as ∞, like every other number the viewer writes. */
+    if (typeof x !== 'number' && typeof x !== 'string') return String(x);
     return F.num(x, 4, lang || 'en');
   }
 
@@ -131,7 +135,7 @@
       return [choice('scene.closest.accepted', s.kind, k,
         both('Este candidato vira o novo mais próximo (min_t)?', 'Does this candidate become the new closest (min_t)?'),
         YES_NO, s.accepted, text(function (l) {
-          return 't = ' + show(s.t, l) + ' → ' + s.reason + ', min_t = ' + show(s.min_t, l);
+          return 't = ' + show(s.t, l) + ' → ' + I.value('reason', s.reason, l) + ', min_t = ' + show(s.min_t, l);
         }))];
     },
     'bounds.visit': function (s, k) {
@@ -140,7 +144,7 @@
         both('O laço para aqui (o volume limítrofe começa depois de min_t)?',
              'Does the loop stop here (the bounding volume starts beyond min_t)?'),
         YES_NO, s.decision === 'break', text(function (l) {
-          return 't do volume = ' + show(s.bv_t, l) + ', min_t = ' + show(s.min_t, l) + ' → ' + s.decision;
+          return (l === 'pt' ? 't do volume = ' : 'the volume\'s t = ') + show(s.bv_t, l) + ', min_t = ' + show(s.min_t, l) + ' → ' + I.value('decision', s.decision, l);
         }))];
     },
     'grid.cell': function (s, k) {
@@ -162,7 +166,7 @@
     'bsp.node': function (s, k) {
       if (s.leaf || typeof s.decision !== 'string' || typeof s.near_side !== 'string') return [];
       var explain = text(function (l) {
-        return 'P0·N + d = ' + show(s.P0dotN_plus_d, l) + ', dist = ' + show(s.dist, l) + ' → ' + s.decision;
+        return 'P0·N + d = ' + show(s.P0dotN_plus_d, l) + ', dist = ' + show(s.dist, l) + ' → ' + I.value('decision', s.decision, l);
       });
       return [
         choice('bsp.node.near_side', s.kind, k,

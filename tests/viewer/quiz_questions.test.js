@@ -139,3 +139,28 @@ test('a number typed the Portuguese way (decimal comma, typographic minus) is re
   const neg = questions.find(({q}) => q.type === 'number' && q.answer < -0.5);
   if (neg) assert.ok(Q.check(neg.q, Q.show(neg.q.answer, 'pt')), Q.show(neg.q.answer, 'pt'));
 });
+
+/* The explanations say the trace's codes (a candidate's reason, a decision) in words, the
+ * words the step tree and the tables use (viewer/i18n.js: reason.word.X, decision.word.X),
+ * never the raw code in Portuguese; every trace value they quote is the step's. */
+test('explanations say the trace\'s reason and decision in the page\'s language', () => {
+  const I = require('../../viewer/i18n.js').i18n;
+  const words = I.table();
+  const field = {'scene.closest': ['reason', 'reason'], 'bounds.visit': ['decision', 'decision'], 'bsp.node': ['decision', 'decision']};
+  const seen = new Set();
+  for (const {file, trace, q} of questions) {
+    const f = field[q.kind];
+    if (!f) continue;
+    const code = trace.steps[q.step][f[0]];
+    const entry = words[`${f[1]}.word.${code}`];
+    assert.ok(entry, `${file} ${q.id}: no words for the code "${code}"`);
+    for (const lang of ['pt', 'en']) {
+      assert.ok(q.explain[lang].endsWith(' → ' + entry[lang]) || q.explain[lang].includes(' → ' + entry[lang] + ','),
+        `${file} ${q.id} (${lang}): ${q.explain[lang]} should say ${entry[lang]}`);
+    }
+    if (entry.pt !== code) assert.ok(!new RegExp(`→ ${code}\\b`).test(q.explain.pt), q.explain.pt);
+    seen.add(`${q.kind} ${code}`);
+  }
+  for (const c of ['scene.closest hit', 'scene.closest farther', 'bounds.visit search', 'bsp.node both'])
+    assert.ok(seen.has(c), `no explanation of ${c} on a lesson trace (${[...seen].join(', ')})`);
+});
