@@ -9,6 +9,7 @@
 //   window.RS_TRACES = [ { lesson: "03-sphere-algebraic", title: {pt, en}, text: {pt: [..], en: [..]}, asides (optional),
 //                          name: "centre", label: {pt, en} (optional), caption: {pt, en}, images: [{src, caption}] (optional),
 //                          objectNames: {"teal ball": {pt, en}, ...} (optional),
+//                          materialNames: {"teal": {pt, en}, ...} (optional),
 //                          file: "03-sphere-algebraic.centre.json", trace: { ...the whole trace... } }, ... ];
 //
 //   node lessons/make_traces.js [--raystep PATH] [--out DIR]   writes DIR (default traces/)
@@ -26,6 +27,11 @@
 // Every named object of the scene must be there, and nothing else (the build stops
 // otherwise); the trace keeps the scene's own names, and the viewer shows the page's
 // language's (the index's "objectNames"). A scene of the user's own has no such map.
+// Its "materials" does the same for the scene's materials (the keys of scene.json's
+// "materials"), which the viewer names where it shows a step's material (shading):
+//   "materials": {"teal": {"pt": "azul-esverdeado", "en": "teal"}, ...}
+// with the same rule: every material of scene.json, and nothing else (the index's
+// "materialNames").
 // The lesson's "asides" ({pt: [..], en: [..]}, optional) are paragraphs of detail that the
 // viewer shows collapsed under the text. A trace entry may carry "asserts": the claims its
 // caption makes in words ("count(1>triangle.edges) = 0"), checked when the lesson is built.
@@ -93,17 +99,22 @@ if (args.includes('--list')) {
   process.exit(0);
 }
 
-/* What is wrong with a lesson's "objects" map against its scene's names, as messages. */
-function objectNameProblems(name, meta) {
-  const scene = JSON.parse(fs.readFileSync(path.join(root, 'lessons', name, 'scene.json'), 'utf8'));
-  const names = new Set((scene.objects || []).map((o) => o.name).filter((n) => typeof n === 'string' && n !== ''));
-  const map = meta.objects || {};
+/* What is wrong with a lesson's name maps against its scene, as messages: "objects"
+ * against the scene's object names, "materials" against its materials' names. */
+function mapProblems(field, map, names, what) {
   const bad = [];
-  for (const n of names) if (!Object.prototype.hasOwnProperty.call(map, n)) bad.push(`"${n}" (in scene.json) has no entry`);
-  for (const [n, v] of Object.entries(map)) {
-    if (!names.has(n)) bad.push(`"${n}" names no object of scene.json`);
-    else if (!v || typeof v.pt !== 'string' || typeof v.en !== 'string' || !v.pt || !v.en) bad.push(`"${n}" needs {"pt", "en"}`);
+  for (const n of names) if (!Object.prototype.hasOwnProperty.call(map || {}, n)) bad.push(`${field}: "${n}" (in scene.json) has no entry`);
+  for (const [n, v] of Object.entries(map || {})) {
+    if (!names.has(n)) bad.push(`${field}: "${n}" names no ${what} of scene.json`);
+    else if (!v || typeof v.pt !== 'string' || typeof v.en !== 'string' || !v.pt || !v.en) bad.push(`${field}: "${n}" needs {"pt", "en"}`);
   }
+  return bad;
+}
+function nameProblems(name, meta) {
+  const scene = JSON.parse(fs.readFileSync(path.join(root, 'lessons', name, 'scene.json'), 'utf8'));
+  const objects = new Set((scene.objects || []).map((o) => o.name).filter((n) => typeof n === 'string' && n !== ''));
+  const materials = new Set(scene.materials && typeof scene.materials === 'object' ? Object.keys(scene.materials) : []);
+  const bad = mapProblems('objects', meta.objects, objects, 'object').concat(mapProblems('materials', meta.materials, materials, 'material'));
   for (const [k, t] of (meta.traces || []).entries()) {
     if (t.name && typeof t.name === 'object' && (typeof t.name.pt !== 'string' || typeof t.name.en !== 'string')) bad.push(`traces[${k}].name needs {"pt", "en"}`);
   }
@@ -122,8 +133,8 @@ function generate() {
   const filled = new Map();
   for (const { name, meta } of lessons()) {
     const traces = jobs.filter((j) => j.name === name).map((j) => [traceKey(j.t.name), parsed.get(j.file).trace]);
-    const bad = objectNameProblems(name, meta);
-    if (bad.length) { console.error(bad.map((m) => `lessons/${name}/lesson.json: objects: ${m}`).join('\n')); process.exit(2); }
+    const bad = nameProblems(name, meta);
+    if (bad.length) { console.error(bad.map((m) => `lessons/${name}/lesson.json: ${m}`).join('\n')); process.exit(2); }
     try { filled.set(name, fillLesson(path.join(root, 'lessons', name), meta, traces)); }
     catch (e) { console.error(`lessons/${e.message}`); process.exit(2); }
   }
@@ -135,7 +146,7 @@ function generate() {
     index.push({ lesson: name, title: f.title, text: f.text, asides: f.asides || undefined, name: traceKey(t.name),
       label: t.name && typeof t.name === 'object' ? { pt: t.name.pt, en: t.name.en } : undefined,
       caption: f.captions.get(traceKey(t.name)) || null, images: images.length > 0 ? images : undefined,
-      objectNames: meta.objects || undefined, file, trace: parsed.get(file).trace });
+      objectNames: meta.objects || undefined, materialNames: meta.materials || undefined, file, trace: parsed.get(file).trace });
   }
   fs.writeFileSync(path.join(outDir, 'index.js'), renderIndex(index));
   return index.length;

@@ -27,6 +27,11 @@
   Player.prototype.objectName = function (id) {
     return RS.draw.objectName({trace: this.trace, names: this.meta.objectNames || null, lang: this.lang}, id);
   };
+  /* A material's name the same way (lesson.json "materials", the index's materialNames). */
+  Player.prototype.materialName = function (name) {
+    var map = this.meta.materialNames;
+    return map && Object.prototype.hasOwnProperty.call(map, name) ? I.pick(map[name], this.lang) : String(name);
+  };
 
 
   /* The lesson's text (a string with blank lines between paragraphs, or a list of
@@ -79,7 +84,8 @@
     var l = this.lessons[k];
     if (!l || !l.trace) return;
     this.open(l.trace, {name: l.file || l.lesson, lessonIndex: k, title: l.title, text: l.text, asides: l.asides, lesson: l.lesson,
-                        caption: l.caption, traceName: l.label || l.name, images: l.images, objectNames: l.objectNames});
+                        caption: l.caption, traceName: l.label || l.name, images: l.images, objectNames: l.objectNames,
+                        materialNames: l.materialNames});
   };
   /* The lesson the address names (file=..., else lesson=...), or -1. */
   Player.prototype.lessonFromHash = function () {

@@ -19,7 +19,7 @@ test('every Portuguese lesson string uses the lecture\'s terms', () => {
     const filled = fillLesson(l.dir, l.meta, l.traces);
     const asMeta = { title: filled.title, text: filled.text, asides: filled.asides,
       traces: (l.meta.traces || []).map((t) => ({ name: t.name, caption: filled.captions.get(traceKey(t.name)) })),
-      images: filled.images, objects: l.meta.objects };
+      images: filled.images, objects: l.meta.objects, materials: l.meta.materials };
     for (const s of strings(asMeta)) {
       if (s.lang !== 'pt') continue;
       for (const msg of glossaryProblems(s.text)) problems.push(`${l.name}/lesson.json ${s.where}: ${msg}`);

@@ -24,7 +24,8 @@ function lessons() {
 /* Every string of one lesson.json (or of its filled form: same shape) as
  * {where, lang, role, trace, text}: role "text" for the title, text and asides (about the
  * method), "caption" for a trace's or an image's caption (about that trace or picture),
- * "name" for a scene object's name in both languages (lesson.json's "objects"). */
+ * "name" for a scene object's or material's name in both languages (lesson.json's
+ * "objects" and "materials"). */
 function strings(meta) {
   const out = [];
   const add = (obj, where, role, trace) => {
@@ -45,6 +46,7 @@ function strings(meta) {
   });
   (meta.images || []).forEach((img, k) => add(img.caption, `images[${k}].caption`, 'caption', null));
   for (const [name, v] of Object.entries(meta.objects || {})) add(v, `objects[${JSON.stringify(name)}]`, 'name', null);
+  for (const [name, v] of Object.entries(meta.materials || {})) add(v, `materials[${JSON.stringify(name)}]`, 'name', null);
   return out;
 }
 

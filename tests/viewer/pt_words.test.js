@@ -12,9 +12,9 @@
  * floor(...)), a field next to "=" ("inside = true",
  * "exit = t_ca<0": the trace's field and value as the values table prints them), the kind
  * chips, and the values table (field paths and the trace's own values; its numbers are
- * checked, its words are the trace's codes). The whole lesson list is checked once.
- * Left to do, and so not read here: a pitfall note's body (.rs-note-text: the recorder's
- * own English sentence; its title is read) and the materials' names. */
+ * checked, its words are the trace's codes). The whole lesson list is checked once. A
+ * pitfall note is read whole, its title and its body (written from the note's values,
+ * tests/viewer/notes.test.js), and so are the materials' names (lesson.json "materials"). */
 'use strict';
 const test = require('node:test');
 const {before, after} = test;
@@ -46,10 +46,7 @@ function prose(text) {
     .replace(/`[^`]*`/g, ' ')
     .replace(/[\p{L}\p{N}]*(?:[._][\p{L}\p{N}]+)+[\p{L}\p{N}]*/gu, ' ')
     .replace(/[\p{L}_]+\(/gu, ' (')
-    .replace(/(?:[\p{L}\p{N}_\]]+\s*)?(?:=|≠)\s*[^\s,;)]+/gu, ' ')
-    /* Left to do (issue 13): the scene's material names ("material floor") have no
-     * translation yet. */
-    .replace(/\bmaterial\s+\S+/g, ' ');
+    .replace(/(?:[\p{L}\p{N}_\]]+\s*)?(?:=|≠)\s*[^\s,;)]+/gu, ' ');
 }
 
 function englishIn(text) { return [...new Set([...prose(text).matchAll(ENGLISH_RE)].map((m) => m[0].toLowerCase()))]; }
@@ -90,7 +87,7 @@ function walkLesson(k) {
       kind: String(step.kind),
       texts: {
         diagram: contexts[view.frameId] + '\n' + words(window.RS.draw.stepNode(step, view)),
-        panel: words(E.panel, '.rs-chip, .rs-values, .rs-lesson, .rs-trace-caption, .rs-note-text'),
+        panel: words(E.panel, '.rs-chip, .rs-values, .rs-lesson, .rs-trace-caption'),
         tree: p._summary(step) || ''
       },
       values: words(E.values)
@@ -210,6 +207,21 @@ test('lesson names in both languages: traces, objects, captions; a user\'s own s
   const centre = lesson.traces.find((t) => t.name.en === 'centre');
   assert.ok(pt.option.includes(centre.name.pt) && en.option.includes('centre'), `${pt.option} / ${en.option}`);
   assert.ok(pt.caption.includes(centre.name.pt), pt.caption);
+  /* The shading step names the hit's material in the page's language (lesson.json
+   * "materials"), the trace keeping the scene's own name. */
+  const shade = (lang) => page.evaluate((lang) => {
+    const p = window.RS.app.player;
+    p.setLang(lang);
+    p.openLesson(p.lessons.findIndex((l) => l.file === '02-ray-through-pixel.centre.json'));
+    const i = p.ix.steps.findIndex((s) => s.kind === 'shade');
+    p.go(i);
+    return {material: p.ix.steps[i].material, formulas: p.el.formulas.textContent};
+  }, lang);
+  const sPt = await shade('pt'), sEn = await shade('en');
+  const mat = lesson.materials[sEn.material];
+  assert.ok(mat && mat.pt !== mat.en, `lesson 02 names the material ${sEn.material} in both languages`);
+  assert.ok(sPt.formulas.includes('material ' + mat.pt) && !sPt.formulas.includes('material ' + mat.en), sPt.formulas);
+  assert.ok(sEn.formulas.includes('material ' + mat.en), sEn.formulas);
   await context.close();
 
   /* The same trace opened as the user's own (no lesson.json beside it): the names as the

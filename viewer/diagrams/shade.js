@@ -127,7 +127,7 @@
 
   RS.formulas.shade = function (step, ctx) {
     var f = F.formula, out = [];
-    var v = Object.assign({}, step, {name: {text: ctx.objectName(step.object)}, mat: {text: String(step.material === undefined ? '' : step.material)}});
+    var v = Object.assign({}, step, {name: {text: ctx.objectName(step.object)}, mat: {text: step.material === undefined ? '' : ctx.materialName ? ctx.materialName(step.material) : String(step.material)}});
     out.push(f('P = {P}  ({name}, material {mat})', v));
     out.push(f('N = {N}' + (step.flipped ? '  — ' + ctx.t('word.flipped') : ''), v));
     out.push(f('E = −V = {E}', v));
