@@ -106,10 +106,10 @@ static void record_notes(rs_step *st, bool cone, const rs_quadric *q, const rs_r
                                 "it and see the far side of the body at t = %.6g instead.",
                                 part_names[v->part], v->t_hit, body_t);
             rs_note_str(note, "case", "far_side");
+            rs_note_num(note, "body_t", body_t);
         }
         rs_note_str(note, "part", part_names[v->part]);
         rs_note_num(note, "t", v->t_hit);
-        if (!isinf(body_t)) rs_note_num(note, "body_t", body_t);
     }
     rs_note_direction(st, ray);
     for (int k = 0; k < v->n_roots && k < 2; k++)
