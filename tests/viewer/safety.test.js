@@ -119,7 +119,9 @@ test('an unknown kind renders the labelled placeholder', async () => {
   assert.equal(await page.evaluate(() => document.querySelector('svg.rs-diagram').classList.contains('rs-is-placeholder')), true);
   assert.equal(await page.textContent('svg.rs-diagram .rs-placeholder-kind'), 'octree.node');
   assert.equal(await page.locator('svg.rs-diagram .rs-placeholder-box').count(), 1, 'its box min..max is drawn');
-  assert.equal(await page.textContent('.rs-values [data-path="bv_t"]'), '3.2', 'its values are listed');
+  /* In the page's language: Portuguese writes the decimal comma (issue 13). */
+  const lang = await page.evaluate(() => window.RS.app.player.lang);
+  assert.equal(await page.textContent('.rs-values [data-path="bv_t"]'), lang === 'pt' ? '3,2' : '3.2', 'its values are listed');
   await page.keyboard.press('ArrowRight');
   assert.equal(await page.textContent('svg.rs-diagram .rs-placeholder-kind'), 'kdtree.cell');
   await page.keyboard.press('ArrowRight');
