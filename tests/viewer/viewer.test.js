@@ -58,9 +58,15 @@ function flatten(obj, prefix, out) {
 }
 
 /* A value as shown ("(1, -2, 3)", "0.5", "null", "inf") back to JSON-comparable form. */
-function parseShown(text) {
-  const num = (s) => (/^-?(\d|\.)/.test(s) && !isNaN(Number(s)) ? Number(s) : s);
-  if (text.startsWith('(') && text.endsWith(')')) return text.slice(1, -1).split(', ').map(num);
+/* A value as the table shows it, in the page's language: Portuguese writes the decimal comma
+ * and separates a vector's components by "; " (issue 13); both write − for minus. */
+function parseShown(text, lang) {
+  const pt = lang === 'pt';
+  const num = (s) => {
+    const plain = (pt ? s.replace(',', '.') : s).replace('\u2212', '-');
+    return /^-?(\d|\.)/.test(plain) && !isNaN(Number(plain)) ? Number(plain) : s;
+  };
+  if (text.startsWith('(') && text.endsWith(')')) return text.slice(1, -1).split(pt ? '; ' : ', ').map(num);
   if (text === 'null') return null;
   if (text === 'true') return true;
   if (text === 'false') return false;
@@ -181,23 +187,28 @@ test('the values shown equal the trace\'s, and the formula uses the step\'s numb
   const {page, errors, context} = await openLesson('lesson01-center.json');
   /* As traces/index.js carries it (JSON.stringify writes -0 as 0). */
   const trace = JSON.parse(JSON.stringify(traces.find((t) => t.file === 'lesson01-center.json').trace));
+  const lang = await page.evaluate(() => window.RS.app.player.lang);
   for (let i = 0; i < trace.steps.length; i++) {
     await page.evaluate((i) => window.RS.app.player.go(i), i);
     const shown = await page.$$eval('.rs-values [data-path]', (els) => els.map((e) => [e.getAttribute('data-path'), e.textContent]));
     const want = flatten(trace.steps[i], '', []);
     assert.deepEqual(shown.map((r) => r[0]), want.map((r) => r[0]), 'fields of step ' + i);
-    for (let k = 0; k < want.length; k++) assert.deepEqual(parseShown(shown[k][1]), want[k][1], 'step ' + i + ' ' + want[k][0]);
+    for (let k = 0; k < want.length; k++) assert.deepEqual(parseShown(shown[k][1], lang), want[k][1], 'step ' + i + ' ' + want[k][0]);
   }
   /* b = 2 V·(P0 − O) with the step's own numbers, rounded to 4 significant digits. */
   const s = trace.steps.find((x) => x.kind === 'sphere.algebraic' && x.hit);
   await page.evaluate((i) => window.RS.app.player.go(i), s.id);
   const lines = await page.$$eval('.rs-fline', (els) => els.map((e) => e.textContent));
   const b = lines.find((l) => l.startsWith('b = 2 V'));
-  const minus = (x) => String(Number(x.toPrecision(4))).replace('-', '\u2212');
+  const minus = (x) => {
+    const text = String(Number(x.toPrecision(4))).replace('-', '\u2212');
+    return lang === 'pt' ? text.replace('.', ',') : text;
+  };
   assert.ok(b.endsWith('= ' + minus(s.b)), b);
-  assert.ok(b.includes('(' + s.V.map(minus).join(', ') + ')'), b);
-  const tooltip = await page.getAttribute('.rs-fline .rs-num[title="' + s.b + '"]', 'title');
-  assert.equal(Number(tooltip), s.b, 'full precision in the tooltip');
+  assert.ok(b.includes('(' + s.V.map(minus).join(lang === 'pt' ? '; ' : ', ') + ')'), b);
+  /* Each number's tooltip holds it at full precision, written in the page's language. */
+  const titles = await page.$$eval('.rs-fline .rs-num[title]', (els) => els.map((e) => e.getAttribute('title')));
+  assert.ok(titles.map((x) => parseShown(x, lang)).includes(s.b), 'full precision in a tooltip: ' + s.b + ' among ' + titles.join(' | '));
   assert.deepEqual(errors, []);
   await context.close();
 });
