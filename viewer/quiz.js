@@ -2,13 +2,20 @@
  * header's toggle. Going forward onto a step that has questions (RS.quiz.questionsFor,
  * quiz_questions.js) stops on the step before it, so the outcome is not yet drawn, and
  * asks; an answer says right or wrong with the explanation (the formula with its
- * numbers), and the last answer of the step reveals it. The answers of a trace are kept
- * in localStorage (raystep.quiz.NAME), so the score survives a reload and an answered
+ * numbers), and the last answer of the step reveals it. A step with no step before it
+ * (step 0) and a click question (camera.ray: "click where P is") are asked on the step
+ * itself with its outcome hidden (class rs-quiz-masked, quiz.css): a click needs the
+ * step's own drawing, and step 0 has nothing before it to stand on. A click on the
+ * diagram (or in its close-up) is mapped back to the drawing plane; a marker moved with
+ * the arrow keys answers without a pointer. A lesson's instructors may choose the
+ * questions (lesson.json "quiz", carried in traces/index.js: RS.quiz.chosenFor); else
+ * every question of every step is asked. The answers of a trace are kept in
+ * localStorage (raystep.quiz.NAME), so the score survives a reload and an answered
  * question is not asked twice; after the trace's last question, a summary: the score,
- * the kinds missed, "another pixel" (the lesson's next trace) and "start again".
- * The click questions (camera.P) are not asked yet: the diagram's view is not mapped
- * back to world coordinates. Its strings, both languages, are here (not in i18n.js).
- * Loaded after the player-*.js files, it wraps a few of their methods. Lesson: all. */
+ * the kinds missed, "another pixel" (the lesson's next trace, or under `raystep serve`
+ * a random pixel of the same scene) and "start again". Its strings, both languages,
+ * are here (not in i18n.js). Loaded after the player-*.js files, it wraps a few of
+ * their methods. Lesson: all. */
 (function (RS) {
   'use strict';
   var Player = RS.Player, h = RS.h, Q = RS.quiz;
@@ -28,8 +35,15 @@
     missed: {pt: 'Tipos de passo errados:', en: 'Kinds of step missed:'},
     none: {pt: 'nenhum', en: 'none'},
     another: {pt: 'Outro pixel', en: 'Another pixel'},
-    again: {pt: 'Recomeçar', en: 'Start again'}
+    again: {pt: 'Recomeçar', en: 'Start again'},
+    marker: {pt: 'Marcador: setas movem, Enter responde', en: 'Marker: arrows move it, Enter answers'},
+    hint: {pt: 'Clique no diagrama (ou no detalhe "A câmera de perto"). Pelo teclado: foque o marcador, mova-o com as setas (Shift: 5 vezes mais) e tecle Enter.',
+           en: 'Click on the diagram (or in the close-up "The camera, close up"). With the keyboard: focus the marker, move it with the arrows (Shift: 5 times as far) and press Enter.'},
+    given: {pt: 'sua resposta', en: 'your answer'}
   };
+  /* One arrow press moves the marker 4 screen pixels (Shift: 20): half the 8 px a click
+   * may be off P (quiz_questions.js), so the keyboard can land on any answer. */
+  var MARK_STEP = 4, MARK_FAST = 5;
 
   function isTextField(el) {
     return !!el && (el.tagName === 'TEXTAREA' || (el.tagName === 'INPUT' && el.type !== 'button' && el.type !== 'range'));
@@ -49,43 +63,59 @@
     try { window.localStorage.setItem(this._quizKey(), JSON.stringify(rec)); } catch (e) { /* file:// storage may be off */ }
   };
 
+  /* The instructors' choice for this trace (lesson.json "quiz", the index's "quiz"), or
+   * null: every question. A trace the studio traced is no lesson's. */
+  Player.prototype._quizPicks = function () {
+    var l = typeof this.meta.lessonIndex === 'number' && this.lessons ? this.lessons[this.meta.lessonIndex] : null;
+    return l && Array.isArray(l.quiz) ? l.quiz : null;
+  };
   /* The questions of step k not yet answered; each keyed step:id:n (a shading step asks
    * one question per light, all with one id). */
   Player.prototype._quizPending = function (k) {
     var rec = this._quiz.rec;
-    return Q.questionsFor({steps: this.ix.steps}, k).map(function (q, n) { q.key = k + ':' + q.id + ':' + n; return q; })
-      .filter(function (q) { return q.type !== 'click' && !(q.key in rec.results); });
+    return Q.chosenFor({steps: this.ix.steps}, k, this._quizPicks()).map(function (q, n) { q.key = k + ':' + q.id + ':' + n; return q; })
+      .filter(function (q) { return !(q.key in rec.results); });
   };
+  /* Whether q is asked on its own step (outcome hidden) rather than on the one before. */
+  function asksHere(q) { return q.step === 0 || q.type === 'click'; }
   /* The first step after `from` with a question left, or -1. */
   Player.prototype._quizNext = function (from) {
     this.ix.ensure(this.ix.n - 1);
-    for (var m = Math.max(1, from + 1); m < this.ix.n; m++) if (this._quizPending(m).length) return m;
+    for (var m = Math.max(0, from + 1); m < this.ix.n; m++) if (this._quizPending(m).length) return m;
     return -1;
   };
 
   /* ---- moving: forward onto a step with questions stops before it ---- */
 
+  /* Going forward stops at the first step with a question left: before it, or on it with
+   * its outcome hidden (asksHere). Landing anywhere else (back, a jump, opening a trace)
+   * on a step whose question is asked there asks it, since the step's own drawing would
+   * otherwise show the answer. */
   var baseGo = Player.prototype.go;
   Player.prototype.go = function (n, opt) {
     var qz = this._quiz;
-    if (!qz || !qz.on || !this.ix || this.ix.n === 0 || (opt && opt.replace)) {
+    if (!qz || !qz.on || !this.ix || this.ix.n === 0) {
       if (qz) this._quizHide();
       return baseGo.call(this, n, opt);
     }
     var k = Math.max(0, Math.min(this.ix.n - 1, Math.floor(Number(n) || 0)));
     if (opt && opt.quizReveal) return baseGo.call(this, k, opt);
-    if (k > this.index) {
+    if (k > this.index && !(opt && opt.replace)) {
       this.ix.ensure(k);
-      for (var m = Math.max(1, this.index + 1); m <= k; m++) {
-        if (!this._quizPending(m).length) continue;
+      for (var m = Math.max(0, this.index + 1); m <= k; m++) {
+        var qs = this._quizPending(m);
+        if (!qs.length) continue;
         if (this.playing) this.stop();
-        baseGo.call(this, m - 1, opt);
+        this._quizHide();
+        baseGo.call(this, asksHere(qs[0]) ? m : m - 1, opt);
         this._quizAsk(m);
         return;
       }
     }
     this._quizHide();
     baseGo.call(this, k, opt);
+    var here = this._quizPending(k);
+    if (here.length && asksHere(here[0])) { if (this.playing) this.stop(); this._quizAsk(k); return; }
     if (k === this.ix.n - 1 && this._quizNext(-1) < 0) this._quizSummary(null);
   };
 
@@ -98,6 +128,9 @@
     qz.feedback = null;
     qz.box.hidden = true;
     this.root.classList.remove('rs-quiz-asking');
+    this.root.classList.remove('rs-quiz-masked');
+    if (qz.modeBefore) { var m = qz.modeBefore; qz.modeBefore = null; this.setMode(m); }
+    this._quizDrawMark();
   };
   Player.prototype._quizClear = function () {
     var box = this._quiz.box;
@@ -112,6 +145,7 @@
     qz.asking = q;
     qz.feedback = null;
     this.root.classList.add('rs-quiz-asking');
+    this.root.classList.toggle('rs-quiz-masked', asksHere(q) && this.index === m);
     var box = this._quizClear();
     box.appendChild(h('h3', {'class': 'rs-quiz-head',
                              text: this._qt('head') + ' · ' + this._qt('step') + ' ' + (m + 1) + ' (' + q.kind + ')'}));
@@ -126,6 +160,23 @@
         list.appendChild(b);
       });
       box.appendChild(list);
+    } else if (q.type === 'click') {
+      /* The marker starts on the eye P0, a point every camera drawing shows, so where it
+       * starts says nothing of where P is. It stays where it was moved (a language change
+       * asks again). */
+      var s = this.ix.steps[m];
+      /* Asked in the top view: the ray plane (and the camera plane, the same frame) is
+       * spanned by V itself, so there P always lies level with P0 and the drawing would
+       * answer. The view chosen before comes back once the feedback is left (_quizHide). */
+      if (this.mode !== 'top') { qz.modeBefore = qz.modeBefore || this.mode; this.setMode('top'); }
+      if (!qz.marker || qz.marker.key !== q.key) qz.marker = {key: q.key, at: (s.P0 || [0, 0, 0]).slice()};
+      box.appendChild(h('p', {'class': 'rs-quiz-hint', id: 'rs-quiz-hint', text: this._qt('hint')}));
+      first = h('button', {type: 'button', 'class': 'rs-btn rs-quiz-marker', 'aria-describedby': 'rs-quiz-prompt rs-quiz-hint',
+                           text: this._qt('marker'), on: {
+        click: function () { self._quizAnswer(self._quizMarkAnswer()); },
+        keydown: function (ev) { if (self._quizMarkKey(ev)) { ev.preventDefault(); ev.stopPropagation(); } }}});
+      box.appendChild(h('div', {'class': 'rs-quiz-buttons'}, [first]));
+      this._quizDrawMark();
     } else {
       var input = h('input', {type: 'text', inputmode: 'decimal', autocomplete: 'off', 'class': 'rs-quiz-number',
                               'aria-label': this._qt('field'), placeholder: this._qt('field')});
@@ -136,6 +187,67 @@
       first = input;
     }
     first.focus();
+  };
+
+  /* ---- a click question: the click or the marker in the drawing plane ---- */
+
+  /* The point of the drawing plane under a click at client (x, y): in the close-up inset
+   * through its own view (diagrams/camera.js keeps it on the inset), else through the
+   * diagram's; null on an inset without one (the image) or on a control. As
+   * quiz_questions.js's check takes it: {point, n, px}. */
+  Player.prototype._quizPlaneAt = function (x, y) {
+    var el = document.elementFromPoint(x, y);
+    if (el && el.closest && el.closest('[role="button"], button')) return null;
+    var inset = el && el.closest ? el.closest('.rs-inset') : null;
+    var view = inset ? inset.rsView : this.view, space = inset || this.el.svg;
+    var m = view && space.getScreenCTM ? space.getScreenCTM() : null;
+    if (!m) return null;
+    var p = new DOMPoint(x, y).matrixTransform(m.inverse());
+    return planePoint(view, view.inv([p.x, p.y]));
+  };
+  function planePoint(view, ab) {
+    var f = view.frame;
+    return {point: [f.Q[0] + ab[0] * f.ex[0] + ab[1] * f.ey[0], f.Q[1] + ab[0] * f.ex[1] + ab[1] * f.ey[1],
+                    f.Q[2] + ab[0] * f.ex[2] + ab[1] * f.ey[2]], n: f.n.slice(), px: 1 / view.k};
+  }
+  Player.prototype._quizMarkAnswer = function () {
+    var v = this.view, at = this._quiz.marker.at;
+    return {point: at.slice(), n: v.frame.n.slice(), px: 1 / v.k};
+  };
+  /* The arrows move the marker on the diagram, in screen pixels turned into the plane's. */
+  Player.prototype._quizMarkKey = function (ev) {
+    var d = {ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1]}[ev.key];
+    var qz = this._quiz, v = this.view;
+    if (!d || !qz.marker || !v || ev.ctrlKey || ev.metaKey || ev.altKey) return false;
+    var px = MARK_STEP * (ev.shiftKey ? MARK_FAST : 1) / v.k, f = v.frame, at = qz.marker.at;
+    for (var i = 0; i < 3; i++) at[i] += px * (d[0] * f.ex[i] + d[1] * f.ey[i]);
+    this._quizDrawMark();
+    return true;
+  };
+  /* The marker (while asking) or the answer given (after it), over the diagram: drawn
+   * again with every diagram (the wrap of _renderDiagram below). */
+  Player.prototype._quizDrawMark = function () {
+    var qz = this._quiz, Ly = this.el && this.el.layers, v = this.view;
+    if (!qz || !Ly) return;
+    if (qz.markNode && qz.markNode.parentNode) qz.markNode.parentNode.removeChild(qz.markNode);
+    qz.markNode = null;
+    var at = qz.asking && qz.asking.type === 'click' && qz.marker ? qz.marker.at
+      : qz.feedback && qz.feedback.q.type === 'click' && qz.feedback.given ? qz.feedback.given.point : null;
+    if (!at || !v) return;
+    var p = v.pt(at), S = RS.svg, r = 9;
+    var g = S.g('rs-quiz-mark' + (qz.asking ? '' : ' rs-quiz-mark-given'));
+    g.appendChild(S.circle(p, r, 'rs-quiz-mark-ring'));
+    g.appendChild(S.line([p[0] - r - 4, p[1]], [p[0] + r + 4, p[1]], 'rs-quiz-mark-hair'));
+    g.appendChild(S.line([p[0], p[1] - r - 4], [p[0], p[1] + r + 4], 'rs-quiz-mark-hair'));
+    if (!qz.asking) g.appendChild(S.text([p[0] + r + 5, p[1] + r + 10], this._qt('given'), 'rs-label rs-label-small'));
+    Ly.over.appendChild(g);
+    qz.markNode = g;
+  };
+
+  var baseRender = Player.prototype._renderDiagram;
+  Player.prototype._renderDiagram = function () {
+    baseRender.call(this);
+    this._quizDrawMark();
   };
 
   /* The answer in words: a choice's label, or the number as the step recorded it. */
@@ -156,14 +268,16 @@
     if (!more) baseGo.call(this, m, {quizReveal: true});
     qz.asking = null;
     this.root.classList.remove('rs-quiz-asking');
-    this._quizFeedback(q, ok);
+    if (!more) this.root.classList.remove('rs-quiz-masked');
+    this._quizFeedback(q, ok, q.type === 'click' ? given : null);
   };
 
   /* Right or wrong, the explanation, and the way on: the step's next question, the next
    * step, or (the trace's last question) the summary. */
-  Player.prototype._quizFeedback = function (q, ok) {
+  Player.prototype._quizFeedback = function (q, ok, given) {
     var self = this, lang = this.lang, m = q.step, more = this._quizPending(m).length > 0;
-    this._quiz.feedback = {q: q, ok: ok};
+    this._quiz.feedback = {q: q, ok: ok, given: given || null};
+    this._quizDrawMark();
     var box = this._quizClear();
     box.appendChild(h('h3', {'class': 'rs-quiz-head', text: this._qt('head') + ' · ' + this._qt('step') + ' ' + (m + 1)}));
     box.appendChild(h('p', {'class': 'rs-quiz-prompt', text: q.prompt[lang]}));
@@ -197,8 +311,9 @@
       self.go(0);
     }}});
     var next = this._quizAnotherPixel(), buttons = [];
-    if (next >= 0)
+    if (next !== -1)
       buttons.push(h('button', {type: 'button', 'class': 'rs-btn rs-quiz-another', text: this._qt('another'), on: {click: function () {
+        if (Array.isArray(next)) { RS.studio.trace(next); return; }
         self._setHash(0, next);
         self.openLesson(next);
       }}}));
@@ -208,9 +323,25 @@
     buttons[0].focus();
   };
 
-  /* The lesson list's next trace of the same lesson (wrapping round), else the next
-   * entry of the list, or -1 when there is no other. */
+  /* Under `raystep serve` (the studio, studio.js, is on the page: RS.studio.trace traces a
+   * pixel of the served scene with the options chosen there) a random pixel [I, J] of
+   * the image, whose W × H the trace's camera ray recorded. Math.random, not a seed: each
+   * press, each student and each reload should meet a new pixel; the trace records which
+   * one it is. Else the index of the lesson list's next trace of the same lesson
+   * (wrapping round), else the next entry of the list, or -1 when there is no other. */
   Player.prototype._quizAnotherPixel = function () {
+    if (RS.studio && typeof RS.studio.trace === 'function') {
+      var cam = null;
+      for (var c = 0; c < this.ix.n && c < 64 && !cam; c++) if (this.ix.steps[c].kind === 'camera.ray') cam = this.ix.steps[c];
+      var W = cam && cam.W, H = cam && cam.H, was = this.trace.pixel || [];
+      if (W > 0 && H > 0) {
+        var px;
+        /* Not the pixel just done, unless it is the only one. */
+        for (var tries = 0; tries < 8 && (!px || (W * H > 1 && px[0] === was[0] && px[1] === was[1])); tries++)
+          px = [Math.floor(Math.random() * W), Math.floor(Math.random() * H)];
+        return px;
+      }
+    }
     var L = this.lessons, k = this.meta.lessonIndex;
     if (typeof k !== 'number' || L.length < 2) return -1;
     for (var d = 1; d < L.length; d++) {
@@ -243,6 +374,17 @@
     var box = h('section', {'class': 'rs-quiz', hidden: true, 'aria-live': 'polite'});
     E.panel.insertBefore(box, E.panel.firstChild);
     this._quiz = {on: false, btn: btn, box: box, asking: null, rec: {results: {}}};
+    /* A click question is answered by a click that does not move (a move pans, as
+     * player-diagram.js's drag does); the point is read where the pointer went down. */
+    var down = null;
+    E.svg.addEventListener('pointerdown', function (ev) { down = ev.button === 0 ? [ev.clientX, ev.clientY] : null; });
+    E.svg.addEventListener('pointerup', function (ev) {
+      var q = self._quiz.asking, d = down;
+      down = null;
+      if (!d || !q || q.type !== 'click' || Math.hypot(ev.clientX - d[0], ev.clientY - d[1]) > 4) return;
+      var at = self._quizPlaneAt(d[0], d[1]);
+      if (at) self._quizAnswer(at);
+    });
     btn.textContent = this._qt('toggle');
     this.setQuiz(this._parseHash().mode === 'quiz');
   };
@@ -262,7 +404,7 @@
     if (!qz) return;
     qz.btn.textContent = this._qt('toggle');
     if (qz.asking) this._quizAsk(qz.asking.step);
-    else if (qz.feedback) this._quizFeedback(qz.feedback.q, qz.feedback.ok);
+    else if (qz.feedback) this._quizFeedback(qz.feedback.q, qz.feedback.ok, qz.feedback.given);
   };
 
   /* Digits 1–9 pick a choice (Tab and Enter work as on any button). */

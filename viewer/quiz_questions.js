@@ -4,9 +4,10 @@
  * first edge whose test fails, the child visited next, ...), never one recomputed here.
  * Works in the page (RS.quiz) and in Node (module.exports), for the tests.
  *
- * A question: {id, kind, step, type: 'choice' | 'number' | 'click', prompt: {pt, en},
- * choices: [{value, label: {pt, en}}] (choice), answer (a value, a number, or a point
- * [x, y, z] for click), tolerance ({rel} or {abs} for number, {abs} a distance for click),
+ * A question: {id, kind, question (its name within the kind), step, type: 'choice' |
+ * 'number' | 'click', prompt: {pt, en}, choices: [{value, label: {pt, en}}] (choice),
+ * answer (a value, a number, or a point [x, y, z] for click), tolerance ({rel} or {abs}
+ * for number; for click {abs} a world distance and {px} screen pixels, the larger wins),
  * explain: {pt, en} (the formula with its numbers, or the rule applied)}. */
 (function (RS) {
   'use strict';
@@ -49,14 +50,18 @@
   var MAKERS = {
     'camera.ray': function (s, k) {
       if (!Array.isArray(s.P) || !Array.isArray(s.P1) || !Array.isArray(s.P2)) return [];
-      /* Within a twentieth of the stretch P1 P2 that the pixel's row spans. */
+      /* Right within a twentieth of the row P1 P2 (in world units: P is x/W of the way
+       * along it, so up to a 20-pixel-wide image that is the pixel itself, and beyond it
+       * the construction rather than the pixel), or within 8 screen pixels of P however
+       * far the drawing is zoomed out: the dot drawn for P is 4.5 px in radius, and a
+       * click on it or just beside it is a right answer. */
       var span = Math.hypot(s.P2[0] - s.P1[0], s.P2[1] - s.P1[1], s.P2[2] - s.P1[2]);
-      return [{id: 'camera.P', kind: s.kind, step: k, type: 'click',
+      return [{id: 'camera.ray.P', kind: s.kind, step: k, type: 'click',
                prompt: both('Clique onde fica P, o ponto da tela por onde passa o raio do pixel (' + s.i + ', ' + s.j + ').',
                             'Click where P is, the point of the screen the ray of pixel (' + s.i + ', ' + s.j + ') goes through.'),
-               answer: s.P, tolerance: {abs: span / 20},
+               answer: s.P, tolerance: {abs: span / 20, px: 8},
                explain: text(function (l) {
-                 return 'P = P1 + (x/W)·(P2 − P1), x = ' + show(s.x, l) + ', W = ' + s.W;
+                 return 'P = P1 + (x/W)·(P2 − P1), x = ' + show(s.x, l) + ', W = ' + s.W + ' → P = ' + show(s.P, l);
                })}];
     },
     'sphere.algebraic': function (s, k) {
@@ -209,17 +214,38 @@
       }))];
   }
 
-  /* The questions of step k of a trace (none for a step that decides nothing). */
+  /* The questions of step k of a trace (none for a step that decides nothing). Each
+   * question's id is its step's kind and its name (q.question): sphere.algebraic.t0. */
   function questionsFor(trace, k) {
     var s = trace.steps[k];
     if (!s) return [];
-    if (s.kind === 'bvh.node') return bvhQuestion(trace.steps, k);
-    var make = MAKERS[s.kind];
-    return make ? make(s, k) : [];
+    var make = s.kind === 'bvh.node' ? function () { return bvhQuestion(trace.steps, k); } : MAKERS[s.kind];
+    return make ? make(s, k).map(function (q) { q.question = q.id.slice(s.kind.length + 1); return q; }) : [];
   }
 
   /* The kinds with questions (for the tests and the summary). */
   var KINDS = Object.keys(MAKERS).concat(['bvh.node']);
+
+  /* Each kind's question names: what an instructor's "quiz" in lesson.json may choose
+   * (lessons/make_traces.js checks its entries against this table). */
+  var QUESTIONS = {
+    'camera.ray': ['P'], 'sphere.algebraic': ['sign', 't0'], 'sphere.geometric': ['exit'], 'plane': ['parallel', 't'],
+    'triangle.edges': ['first', 'inside'], 'triangle.barycentric': ['alpha'], 'scene.closest': ['accepted'],
+    'bounds.visit': ['break'], 'bvh.node': ['first_child'], 'grid.cell': ['next_axis'], 'octree.cell': ['exit_face'],
+    'bsp.node': ['near_side', 'far_visited'], 'shade': ['shadowed']
+  };
+
+  /* The questions of step k that an instructor's choice keeps: `picks` is the trace's
+   * list from lesson.json ([{kind, question, step (optional)}]); without one, all. */
+  function chosenFor(trace, k, picks) {
+    var qs = questionsFor(trace, k);
+    if (!Array.isArray(picks)) return qs;
+    return qs.filter(function (q) {
+      return picks.some(function (p) {
+        return p && p.kind === q.kind && p.question === q.question && (p.step === undefined || p.step === k);
+      });
+    });
+  }
 
   /* Whether `given` answers q: the same choice; a number within the tolerance (inclusive);
    * a clicked point within the distance. */
@@ -232,11 +258,22 @@
       return Math.abs(x - q.answer) <= room;
     }
     if (q.type === 'click') {
-      if (!Array.isArray(given) || given.length !== 3) return false;
-      return Math.hypot(given[0] - q.answer[0], given[1] - q.answer[1], given[2] - q.answer[2]) <= q.tolerance.abs;
+      /* A point in space (3 numbers): its distance to P. A click on a drawing,
+       * {point, n, px}: the point of the drawing plane clicked, the plane's unit normal,
+       * the world length of one screen pixel there; the distance is then measured in the
+       * plane, from P seen on the drawing (P less its offset along n). */
+      var C = Array.isArray(given) ? given : given && given.point, n = given && given.n;
+      if (!Array.isArray(C) || C.length !== 3 || !C.every(isNum)) return false;
+      var d = [q.answer[0] - C[0], q.answer[1] - C[1], q.answer[2] - C[2]];
+      if (Array.isArray(n) && n.length === 3 && n.every(isNum)) {
+        var off = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+        d = [d[0] - off * n[0], d[1] - off * n[1], d[2] - off * n[2]];
+      }
+      var px = given && isNum(given.px) && given.px > 0 && isNum(q.tolerance.px) ? given.px * q.tolerance.px : 0;
+      return Math.hypot(d[0], d[1], d[2]) <= Math.max(q.tolerance.abs, px);
     }
     return false;
   }
 
-  RS.quiz = {questionsFor: questionsFor, check: check, KINDS: KINDS, show: show};
+  RS.quiz = {questionsFor: questionsFor, chosenFor: chosenFor, check: check, KINDS: KINDS, QUESTIONS: QUESTIONS, show: show};
 })(typeof window !== 'undefined' ? (window.RS = window.RS || {}) : module.exports);

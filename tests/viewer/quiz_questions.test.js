@@ -96,7 +96,7 @@ test('each answer is what the step decided, by independent reasoning', () => {
         assert.ok(Math.abs(q.answer - -(s.P0dotN + s.d) / s.VdotN) <= 1e-9 * Math.abs(q.answer), at);
         checked++;
         break;
-      case 'camera.P': {
+      case 'camera.ray.P': {
         const f = s.x / s.W;
         for (let a = 0; a < 3; a++) assert.ok(Math.abs(q.answer[a] - (s.P1[a] + f * (s.P2[a] - s.P1[a]))) <= 1e-9, at);
         checked++;

@@ -27,6 +27,8 @@
     var b = {a0: Infinity, a1: -Infinity, b0: Infinity, b1: -Infinity};
     pts.forEach(function (p) { b.a0 = Math.min(b.a0, p[0]); b.a1 = Math.max(b.a1, p[0]); b.b0 = Math.min(b.b0, p[1]); b.b1 = Math.max(b.b1, p[1]); });
     var v2 = new G.View(view.frame, {width: w, height: hh, bounds: b, pad: 0.12, margin: [34, 30, 22, 34]});
+    /* The quiz (quiz.js) maps a click in the close-up back to the drawing plane. */
+    box.g.rsView = v2;
     var g = S.g('rs-detail');
     /* The frustum edges, to the edge of the card. */
     [P1, P2].forEach(function (Pk) {
