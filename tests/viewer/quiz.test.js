@@ -17,7 +17,8 @@ const TRACES = path.join(H.ROOT, 'traces');
 const load = (f) => ({file: f, trace: JSON.parse(fs.readFileSync(path.join(TRACES, f), 'utf8'))});
 const lessonOf = (f) => f.split('.')[0];
 
-/* The first step (after step 0) with a question that the page asks (not a click), for every kind. */
+/* The first step after step 0 with a question asked on the step before it (not a click:
+ * step 0 and the clicks are asked on their own step, quiz_click.test.js), for every kind. */
 function firstAsked(trace, kind) {
   for (let k = 1; k < trace.steps.length; k++) {
     const qs = Q.questionsFor(trace, k).filter((q) => q.type !== 'click');
@@ -25,9 +26,17 @@ function firstAsked(trace, kind) {
   }
   return null;
 }
+/* Where the diagram drew P (its dot in the main view), in the page's coordinates: a right
+ * answer to camera.ray's click question. */
+function clickP(page) {
+  return page.evaluate(() => {
+    const r = document.querySelector('.rs-step-camera > .rs-pixel .rs-dot').getBoundingClientRect();
+    return [r.left + r.width / 2, r.top + r.height / 2];
+  }).then(([x, y]) => page.mouse.click(x, y));
+}
 
 const all = fs.readdirSync(TRACES).filter((f) => f.endsWith('.json')).sort().map(load);
-/* One trace per kind (camera.ray's question is a click on the diagram, not asked yet). */
+/* One trace per kind (camera.ray's click, asked on step 0: quiz_click.test.js). */
 const KINDS = Q.KINDS.filter((k) => k !== 'camera.ray');
 const perKind = KINDS.map((kind) => {
   const t = all.find((x) => firstAsked(x.trace, kind));
@@ -70,8 +79,10 @@ test('going forward stops before the step; a right then a wrong answer; the step
   assert.equal(qs[0].id, 'sphere.algebraic.sign');
   assert.equal(qs[1].id, 'sphere.algebraic.t0');
   const {page, errors, context} = await H.newPage(browser);
-  await page.goto(urlFor(file));
+  /* Opened on step 1: landing there asks nothing (step 0's question is asked on step 0). */
+  await page.goto(urlFor(file).replace('#step=0', '#step=1'));
   assert.equal(await page.getAttribute('.rs-quiz-toggle', 'aria-pressed'), 'true');
+  assert.equal((await state(page)).asking, null);
   const s = await forwardToQuestion(page);
   assert.deepEqual(s.asking, {id: 'sphere.algebraic.sign', step: k});
   assert.equal(s.step, k - 1, 'the step before the question is shown, not its outcome');
@@ -123,7 +134,7 @@ test('a number at the edge of its tolerance, typed with the decimal comma', asyn
 test('keyboard only: Tab to a choice and Enter, a digit picks a choice, Enter continues', async () => {
   const {file, trace} = load('03-sphere-algebraic.grazing.json');
   const {page, errors, context} = await H.newPage(browser);
-  await page.goto(urlFor(file));
+  await page.goto(urlFor(file).replace('#step=0', '#step=1'));
   let s = await forwardToQuestion(page);
   assert.match(s.focus, /rs-quiz-choice/, 'the first choice has the focus');
   const q1 = Q.questionsFor(trace, s.asking.step)[0];
@@ -157,12 +168,18 @@ test('the score survives a reload; an answered question is not asked again; the 
   const {file, trace} = load('03-sphere-algebraic.centre.json');
   const {page, errors, context} = await H.newPage(browser);
   await page.goto(urlFor(file));
+  /* Step 0's click question first, answered rightly. */
+  assert.equal((await state(page)).asking.id, 'camera.ray.P');
+  await clickP(page);
+  assert.match((await state(page)).text, /Certo!/);
+  await page.click('.rs-quiz-next');
   const s = await forwardToQuestion(page);
   await page.click('.rs-quiz-choice >> nth=0');
   await page.reload();
   const rec = await page.evaluate((key) => JSON.parse(localStorage.getItem(key)), 'raystep.quiz.' + file);
-  assert.equal(Object.keys(rec.results).length, 1);
+  assert.equal(Object.keys(rec.results).length, 2);
   await page.evaluate(() => window.RS.app.player.go(0, {replace: true}));
+  assert.equal((await state(page)).asking, null, 'step 0\'s answered question is not asked again');
   const again = await forwardToQuestion(page);
   assert.notDeepEqual(again.asking, s.asking, 'the answered question is not asked again');
   /* Answer every question left, rightly, to the end. */
@@ -172,11 +189,12 @@ test('the score survives a reload; an answered question is not asked again; the 
     if (t.asking) {
       const q = Q.questionsFor(trace, t.asking.step).find((x) => x.id === t.asking.id);
       if (q.type === 'choice') await page.click(`.rs-quiz-choice[data-value="${q.answer}"]`);
+      else if (q.type === 'click') await clickP(page);
       else { await page.fill('.rs-quiz-number', Q.show(q.answer, 'pt')); await page.press('.rs-quiz-number', 'Enter'); }
     } else if (await page.$('.rs-quiz:not([hidden]) .rs-quiz-next')) await page.click('.rs-quiz-next');
     else await page.keyboard.press('ArrowRight');
   }
-  const total = trace.steps.reduce((n, x, k) => n + (k ? Q.questionsFor(trace, k).filter((q) => q.type !== 'click').length : 0), 0);
+  const total = trace.steps.reduce((n, x, k) => n + Q.questionsFor(trace, k).length, 0);
   /* All right but the first, answered by its first choice before the reload. */
   const q0 = Q.questionsFor(trace, s.asking.step)[0];
   const right = total - (Q.check(q0, q0.choices[0].value) ? 0 : 1);
@@ -214,7 +232,7 @@ test('a standalone --html page asks too; the tree is hidden while asking; the to
   const {trace} = load('03-sphere-algebraic.centre.json');
   const url = H.standalone(trace, path.join(H.tmpDir('quiz-html'), 'page.html'));
   const {page, errors, context} = await H.newPage(browser);
-  await page.goto(url + '#step=0&mode=quiz');
+  await page.goto(url + '#step=1&mode=quiz');
   const s = await forwardToQuestion(page);
   assert.equal(s.asking.step, firstAsked(trace).k);
   assert.equal(await page.$eval('.rs-tree-inner', (e) => getComputedStyle(e).visibility), 'hidden');
