@@ -313,7 +313,8 @@
     var next = this._quizAnotherPixel(), buttons = [];
     if (next !== -1)
       buttons.push(h('button', {type: 'button', 'class': 'rs-btn rs-quiz-another', text: this._qt('another'), on: {click: function () {
-        if (Array.isArray(next)) { RS.studio.trace(next); return; }
+        /* The new pixel's trace opens at the step the address names: its first. */
+        if (Array.isArray(next)) { self._setHash(0); RS.studio.trace(next); return; }
         self._setHash(0, next);
         self.openLesson(next);
       }}}));
