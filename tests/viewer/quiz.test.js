@@ -46,7 +46,7 @@ const perKind = KINDS.map((kind) => {
 let browser, site, entries;
 before(async () => {
   browser = await H.launch();
-  const want = ['03-sphere-algebraic.centre.json', '03-sphere-algebraic.grazing.json', '07-triangle-barycentric.inside.json'];
+  const want = ['03-sphere-algebraic.centre.json', '03-sphere-algebraic.grazing.json', '07-triangle-barycentric.inside.json', '05-plane.floor.json'];
   const files = new Set(want.concat(perKind.filter((p) => p.entry).map((p) => p.entry.file)));
   entries = all.filter((t) => files.has(t.file));
   site = H.site(entries.map((t) => ({file: t.file, trace: t.trace, lesson: lessonOf(t.file), name: t.file})), 'quiz');
@@ -128,6 +128,35 @@ test('a number at the edge of its tolerance, typed with the decimal comma', asyn
     assert.match(t.text, right ? /Certo!/ : /Errado/, `α ${delta > 0 ? '+' : ''}${delta}`);
     assert.deepEqual(errors, []);
     await context.close();
+  }
+});
+
+test('a relative tolerance at its edge: t0 within 1 % of the step\'s own t0, and the plane\'s t', async () => {
+  for (const [file, id] of [['03-sphere-algebraic.centre.json', 'sphere.algebraic.t0'], ['05-plane.floor.json', 'plane.t']]) {
+    const {trace} = load(file);
+    let found = null;
+    for (let k = 1; k < trace.steps.length && !found; k++) for (const q of Q.questionsFor(trace, k)) if (q.id === id && !found) found = q;
+    assert.ok(found, `${file}: a ${id} question`);
+    const s = trace.steps[found.step], value = id === 'plane.t' ? s.t : s.t0;
+    assert.equal(found.answer, value, 'the step\'s own number');
+    for (const [f, right] of [[1.0099, true], [0.9901, true], [1.0101, false], [0.9899, false]]) {
+      const {page, errors, context} = await H.newPage(browser);
+      await page.goto(urlFor(file).replace('#step=0', '#step=1'));
+      await page.evaluate((m) => { const p = window.RS.app.player; p.go(m - 1, {replace: true}); p.go(m); }, found.step);
+      /* The step's earlier question (the sign, parallel?) first, rightly. */
+      for (let i = 0; i < 3 && (await state(page)).asking.id !== id; i++) {
+        const asking = (await state(page)).asking.id;
+        const q = Q.questionsFor(trace, found.step).find((x) => x.id === asking);
+        await page.click(`.rs-quiz-choice[data-value="${q.answer}"]`);
+        await page.click('.rs-quiz-next');
+      }
+      assert.equal((await state(page)).asking.id, id);
+      await page.fill('.rs-quiz-number', String(value * f).replace('.', ','));
+      await page.press('.rs-quiz-number', 'Enter');
+      assert.match((await state(page)).text, right ? /Certo!/ : /Errado/, `${id} × ${f}`);
+      assert.deepEqual(errors, []);
+      await context.close();
+    }
   }
 });
 
