@@ -14,6 +14,8 @@ PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS))
 PKG_LIBS   := $(shell pkg-config --libs $(PKGS))
 CMOCKA_CFLAGS := $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS   := $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
+# Optional, for the figure command's PNG writer only (see svg2png below).
+SVG2PNG_LIBS  := $(shell pkg-config --libs librsvg-2.0 cairo libpng 2>/dev/null)
 
 WARN   := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
 CFLAGS_ALL := -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(OPT) -g $(PKG_CFLAGS) $(EXTRA_CFLAGS)
@@ -130,8 +132,17 @@ chart: $(BUILD)/raystep
 # PNG and PDF through rsvg-convert): FIGURES=svg,png adds PNGs. A rerun with nothing changed
 # does no work.
 FIGURES ?= svg
-figures:
-	node viewer/figures.js traces/*.json -o $(BUILD)/figures --format $(FIGURES)
+figures: $(if $(SVG2PNG_LIBS),$(BUILD)/raystep-svg2png)
+	RAYSTEP_SVG2PNG=$(BUILD)/raystep-svg2png node viewer/figures.js traces/*.json -o $(BUILD)/figures --format $(FIGURES)
+
+# The figure command's PNG writer (src/tools/svg2png.c): librsvg in one long-lived process,
+# several times faster than a rsvg-convert per file. Optional: without librsvg2-dev,
+# figures.js uses rsvg-convert. Not linked into raystep.
+.PHONY: svg2png
+svg2png: $(BUILD)/raystep-svg2png
+$(BUILD)/raystep-svg2png: src/tools/svg2png.c
+	@mkdir -p $(dir $@)
+	$(CC) -std=c11 $(WARN) $(OPT) -g $(shell pkg-config --cflags librsvg-2.0 cairo libpng) -o $@ $< $(SVG2PNG_LIBS)
 
 test-traces: $(BUILD)/raystep
 	node lessons/make_traces.js --check --raystep $(BUILD)/raystep
@@ -140,9 +151,9 @@ test-traces: $(BUILD)/raystep
 # lessons (numbers from placeholders, the lecture's Portuguese) and raystep serve's API.
 JS_TESTS := $(wildcard tests/schema/*.test.js tests/viewer/*.test.js tests/lessons/*.test.js tests/install/*.test.js \
     tests/serve/*.test.js)
-test-js: $(BUILD)/raystep test-c
+test-js: $(BUILD)/raystep test-c $(if $(SVG2PNG_LIBS),$(BUILD)/raystep-svg2png)
 	@test -d node_modules || { echo "node_modules missing: run npm ci (bash .ci/install-deps does)"; exit 1; }
-	RAYSTEP=$(BUILD)/raystep node --test $(JS_TESTS)
+	RAYSTEP=$(BUILD)/raystep RAYSTEP_SVG2PNG=$(BUILD)/raystep-svg2png node --test $(JS_TESTS)
 
 test: test-c test-traces test-js
 

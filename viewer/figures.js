@@ -1,8 +1,9 @@
 #!/usr/bin/env node
 /* figures.js: figures for slides from traces, without a browser (issue 14). The viewer's
  * scripts run in a Node context (figure-load.js); RS.figure.build (figure.js, which the
- * viewer's export buttons call too) draws each step; SVG is written here, PNG and PDF by
- * librsvg's rsvg-convert. `node viewer/figures.js --help` lists the options. */
+ * viewer's export buttons call too) draws each step; SVG is written here, PNG by librsvg
+ * through raystep-svg2png (src/tools/svg2png.c) when built, else rsvg-convert, PDF by
+ * rsvg-convert. `node viewer/figures.js --help` lists the options. */
 'use strict';
 const fs = require('fs');
 const path = require('path');
@@ -27,8 +28,9 @@ Writes one figure per step of each trace: DIR/LESSON.TRACE.step-NNN.kind.svg (an
   --aspect 16:9|4:3|1:1  the figure's shape (default 16:9)
   --width PX             the PNG's width (default 1920: 1920x1080 at 16:9); the SVG's
                          width and height say the same size
-  --format LIST          svg, png, pdf, comma-separated (default svg); PNG and PDF through
-                         rsvg-convert (Debian package librsvg2-bin)
+  --format LIST          svg, png, pdf, comma-separated (default svg); PNG through build/raystep-svg2png
+                         (make svg2png; Debian librsvg2-dev) or else rsvg-convert,
+                         PDF through rsvg-convert (Debian librsvg2-bin)
   --formula              the step's formula with its numbers under the drawing
   --hints                keep the on-screen hints (drag: pan, wheel: zoom) and the insets'
                          collapse buttons
@@ -180,8 +182,54 @@ function figureSvg(RS, fr, trace, ix, i, o, file, cache, names) {
   return {name: fig.name, text, kind: String(ix.steps[i].kind)};
 }
 
-/* rsvg-convert, `jobs` at a time: [{svg, out, format}]. */
+/* The PNG writer built beside raystep (src/tools/svg2png.c, `make svg2png`): librsvg's
+ * pixels as rsvg-convert draws them, from one process for many files. RAYSTEP_SVG2PNG
+ * names another; set empty, it is not used. */
+function svg2pngBin() {
+  const env = process.env.RAYSTEP_SVG2PNG;
+  const bin = env !== undefined ? env : path.join(__dirname, '..', 'build', 'raystep-svg2png');
+  if (!bin) return null;
+  try { fs.accessSync(bin, fs.constants.X_OK); return bin; } catch (e) { return null; }
+}
+
+/* [{svg, out, width, height}] through `bin`, one process per share of `jobs`: each
+ * request a line, each answer "ok" or "error: ..." in order (svg2png.c's protocol). */
+function pngsThrough(bin, list, jobs) {
+  for (const t of list) {
+    if (/[\t\n]/.test(t.svg + t.out)) return Promise.reject(new Error('figures: a path with a tab or newline: ' + JSON.stringify(t.out)));
+  }
+  const n = Math.min(jobs, list.length);
+  const shares = Array.from({length: n}, (_, k) => list.filter((_, i) => i % n === k));
+  return Promise.all(shares.map((share) => new Promise((resolve, reject) => {
+    const p = spawn(bin, [], {stdio: ['pipe', 'pipe', 'pipe']});
+    let out = '', err = '';
+    p.stdout.on('data', (d) => { out += d; });
+    p.stderr.on('data', (d) => { err += d; });
+    p.on('error', reject);
+    p.on('close', (code) => {
+      const answers = out.split('\n').filter((l) => l);
+      const bad = answers.find((l) => l !== 'ok');
+      if (bad) reject(new Error('figures: ' + bin + ': ' + bad.replace(/^error: /, '')));
+      else if (code !== 0 || answers.length !== share.length) reject(new Error('figures: ' + bin + ' stopped after ' + answers.length + ' of ' + share.length + ' files' + (err ? ': ' + err.trim() : '')));
+      else resolve();
+    });
+    p.stdin.on('error', () => {});   /* a writer that died is reported by 'close' */
+    p.stdin.end(share.map((t) => t.width + '\t' + t.height + '\t' + t.svg + '\t' + t.out + '\n').join(''));
+  })));
+}
+
+/* [{svg, out, format}]: PNG through svg2png when built, the rest (and PNG without it)
+ * through rsvg-convert, `jobs` processes at a time. */
 function convertAll(list, jobs) {
+  const fast = svg2pngBin();
+  if (fast) {
+    const pngs = list.filter((t) => t.format === 'png');
+    return pngsThrough(fast, pngs, jobs).then(() => rsvgConvertAll(list.filter((t) => t.format !== 'png'), jobs));
+  }
+  return rsvgConvertAll(list, jobs);
+}
+
+function rsvgConvertAll(list, jobs) {
   if (!list.length) return Promise.resolve();
   const bin = process.env.RSVG_CONVERT || 'rsvg-convert';
   if (spawnSync(bin, ['--version']).error) {

@@ -37,6 +37,44 @@ function pngInfo(file) {
   return {w, h, px};
 }
 
+/* A whole 8-bit RGB or RGBA PNG decoded to RGBA bytes (the five row filters undone, by
+ * the PNG specification's section 9), to compare two writers' pixels. */
+function pngPixels(file) {
+  const b = fs.readFileSync(file);
+  const w = b.readUInt32BE(16), h = b.readUInt32BE(20), depth = b[24], colour = b[25];
+  assert.ok(depth === 8 && (colour === 2 || colour === 6) && b[28] === 0, file + ': 8-bit RGB or RGBA, not interlaced');
+  const idat = [];
+  for (let p = 8; p < b.length;) {
+    const len = b.readUInt32BE(p), type = b.toString('latin1', p + 4, p + 8);
+    if (type === 'IDAT') idat.push(b.subarray(p + 8, p + 8 + len));
+    p += 12 + len;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat)), bpp = colour === 6 ? 4 : 3, stride = w * bpp;
+  const cur = Buffer.alloc(stride), prev = Buffer.alloc(stride), rgba = Buffer.alloc(w * h * 4);
+  for (let y = 0; y < h; y++) {
+    const f = raw[y * (stride + 1)], row = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let i = 0; i < stride; i++) {
+      const a = i >= bpp ? cur[i - bpp] : 0, up = prev[i], c = i >= bpp ? prev[i - bpp] : 0;
+      let pred = 0;
+      if (f === 1) pred = a;
+      else if (f === 2) pred = up;
+      else if (f === 3) pred = (a + up) >> 1;
+      else if (f === 4) {
+        const pa = Math.abs(up - c), pb = Math.abs(a - c), pc = Math.abs(a + up - 2 * c);
+        pred = pa <= pb && pa <= pc ? a : pb <= pc ? up : c;
+      } else assert.equal(f, 0, file + ': a row filter 0 to 4');
+      cur[i] = (row[i] + pred) & 255;
+    }
+    for (let x = 0; x < w; x++) {
+      const o = (y * w + x) * 4;
+      rgba[o] = cur[x * bpp]; rgba[o + 1] = cur[x * bpp + 1]; rgba[o + 2] = cur[x * bpp + 2];
+      rgba[o + 3] = bpp === 4 ? cur[x * bpp + 3] : 255;
+    }
+    cur.copy(prev);
+  }
+  return {w, h, colour, rgba};
+}
+
 function tmp(tag) { return H.tmpDir('figures-' + tag); }
 
 /* Leaf marks (not texts) of a step layer, as sorted strings without style: what the label
@@ -232,6 +270,62 @@ test('PNG and PDF through rsvg-convert: 1920x1080, white or transparent', async 
   const q = pngInfo(path.join(out2, '03-sphere-algebraic.just-above.step-002.sphere.algebraic.png'));
   assert.deepEqual([q.w, q.h], [800, 600]);
   assert.equal(q.px[3], 0, 'a transparent corner');
+});
+
+/* build/raystep-svg2png (src/tools/svg2png.c, `make svg2png`) writes the PNGs when built:
+ * it must give the very pixels rsvg-convert gives for the same SVG and size, opaque and
+ * transparent, and answer a bad request without leaving a file. */
+const SVG2PNG = process.env.RAYSTEP_SVG2PNG || path.join(H.ROOT, 'build', 'raystep-svg2png');
+test('raystep-svg2png: the pixels rsvg-convert draws, one process for many files', async (t) => {
+  const built = fs.existsSync(SVG2PNG);
+  if (!built || !HAVE_RSVG) {
+    if (CI) assert.fail((built ? 'rsvg-convert' : SVG2PNG) + ' is missing (.ci/install-deps installs librsvg2-dev and librsvg2-bin; make test builds it)');
+    t.skip(built ? 'rsvg-convert is not installed' : SVG2PNG + ' is not built (needs librsvg2-dev: make svg2png)');
+    return;
+  }
+  const trace = path.join(H.ROOT, 'traces', '04-sphere-geometric.orange-ball.json');
+  const cases = [['white', ['--steps', '1-4']], ['transparent', ['--steps', '4', '--background', 'transparent', '--aspect', '4:3', '--width', '800']]];
+  for (const [tag, args] of cases) {
+    const svgs = tmp('px-svg-' + tag), fast = tmp('px-fast-' + tag), slow = tmp('px-slow-' + tag);
+    await F.run(F.parseArgs([trace, '-o', svgs, '--format', 'svg', '-q', ...args]));
+    const saved = process.env.RAYSTEP_SVG2PNG;
+    try {
+      process.env.RAYSTEP_SVG2PNG = SVG2PNG;
+      await F.run(F.parseArgs([trace, '-o', fast, '--format', 'png', '-q', ...args]));
+      process.env.RAYSTEP_SVG2PNG = '';
+      await F.run(F.parseArgs([trace, '-o', slow, '--format', 'png', '-q', ...args]));
+    } finally {
+      if (saved === undefined) delete process.env.RAYSTEP_SVG2PNG; else process.env.RAYSTEP_SVG2PNG = saved;
+    }
+    const names = fs.readdirSync(slow).filter((f) => f.endsWith('.png')).sort();
+    assert.ok(names.length >= 1, tag + ': figures written');
+    assert.deepEqual(fs.readdirSync(fast).filter((f) => f.endsWith('.png')).sort(), names, tag + ': the same files');
+    for (const f of names) {
+      const a = pngPixels(path.join(fast, f)), b = pngPixels(path.join(slow, f));
+      assert.deepEqual([a.w, a.h], [b.w, b.h], f + ': size');
+      assert.equal(a.colour, tag === 'white' ? 2 : 6, f + ': RGB when opaque, RGBA when not');
+      let differ = 0;
+      for (let i = 0; i < a.rgba.length; i++) if (a.rgba[i] !== b.rgba[i]) differ++;
+      assert.equal(differ, 0, f + ': every byte of every pixel equal to rsvg-convert\'s');
+    }
+  }
+  /* Bad requests: an answer each, in order, and no file left. */
+  const dir = tmp('px-bad'), svg = path.join(dir, 'a.svg');
+  fs.writeFileSync(svg, '<svg xmlns="http://www.w3.org/2000/svg" width="4" height="2"><rect width="4" height="2" fill="#f00"/></svg>');
+  fs.writeFileSync(path.join(dir, 'broken.svg'), '<svg xmlns="http://www.w3.org/2000/svg"><rect');
+  const req = ['4\t2\t' + svg + '\t' + path.join(dir, 'a.png'), '0\t2\t' + svg + '\t' + path.join(dir, 'zero.png'),
+    '4\t2\t' + path.join(dir, 'missing.svg') + '\t' + path.join(dir, 'missing.png'), '4\t2\t' + path.join(dir, 'broken.svg') + '\t' + path.join(dir, 'broken.png'),
+    'not a request', '4\t2\t' + svg + '\t' + path.join(dir, 'no-such-dir', 'x.png')].join('\n') + '\n';
+  const r = spawnSync(SVG2PNG, [], {input: req, encoding: 'utf8'});
+  assert.equal(r.status, 0);
+  const answers = r.stdout.trim().split('\n');
+  assert.equal(answers.length, 6, r.stdout);
+  assert.equal(answers[0], 'ok');
+  for (const k of [1, 2, 3, 4, 5]) assert.match(answers[k], /^error: /, 'request ' + k);
+  assert.match(answers[2], /missing\.svg/);
+  assert.deepEqual(fs.readdirSync(dir).sort(), ['a.png', 'a.svg', 'broken.svg']);
+  const red = pngPixels(path.join(dir, 'a.png'));
+  assert.deepEqual([red.w, red.h, ...red.rgba.subarray(0, 4)], [4, 2, 255, 0, 0, 255]);
 });
 
 test('every step of a trace: one SVG each, of its kind, rendered by rsvg-convert, listed in the index', async () => {
