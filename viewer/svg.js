@@ -25,8 +25,15 @@
     }
     return one;
   }
+  /* Parsed once per selector text: the layout pass asks the same few thousands of times. */
+  var parsed = {};
   function parseSelector(sel) {
-    return String(sel).split(',').map(function (part) {
+    sel = String(sel);
+    if (!Object.prototype.hasOwnProperty.call(parsed, sel)) parsed[sel] = parseSelectorText(sel);
+    return parsed[sel];
+  }
+  function parseSelectorText(sel) {
+    return sel.split(',').map(function (part) {
       var chain = part.trim().replace(/"[^"]*"/g, function (q) { return q.replace(/\s/g, '\u0000'); }).split(/\s+/)
         .map(function (c) { return parseCompound(c.replace(/\u0000/g, ' ')); });
       var one = chain.pop();
@@ -36,7 +43,7 @@
   }
   function matchOne(node, one) {
     if (one.tag && one.tag !== node.tagName) return false;
-    var cls = ' ' + (node.getAttribute('class') || '').split(/\s+/).join(' ') + ' ';
+    var cls = node.paddedClass();
     for (var i = 0; i < one.cls.length; i++) if (cls.indexOf(' ' + one.cls[i] + ' ') < 0) return false;
     for (var k = 0; k < one.attrs.length; k++) {
       var a = one.attrs[k];
@@ -66,12 +73,19 @@
   VNode.prototype.setAttribute = function (k, v) {
     if (!Object.prototype.hasOwnProperty.call(this.attrValues, k)) this.attrNames.push(k);
     this.attrValues[k] = String(v);
+    if (k === 'class') this._cls = null;
+  };
+  /* ' a b c ': the class names between single spaces, for matchOne; kept until the class changes. */
+  VNode.prototype.paddedClass = function () {
+    if (this._cls == null) this._cls = ' ' + (this.getAttribute('class') || '').split(/\s+/).join(' ') + ' ';
+    return this._cls;
   };
   VNode.prototype.getAttribute = function (k) { return this.hasAttribute(k) ? this.attrValues[k] : null; };
   VNode.prototype.hasAttribute = function (k) { return Object.prototype.hasOwnProperty.call(this.attrValues, k); };
   VNode.prototype.removeAttribute = function (k) {
     if (!this.hasAttribute(k)) return;
     delete this.attrValues[k];
+    if (k === 'class') this._cls = null;
     this.attrNames.splice(this.attrNames.indexOf(k), 1);
   };
   VNode.prototype.appendChild = function (c) { return this.insertBefore(c, null); };
