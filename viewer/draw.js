@@ -482,9 +482,11 @@
     return lg;
   }
 
-  /* A text line in a card: parts are strings or [text, cls]. */
+  /* A text line in a card: parts are strings or [text, cls]. Its spaces are kept as
+   * written (xml:space): the spaces between parts are often a part of their own, which
+   * librsvg drops otherwise (a figure's "tMax: x 1  y 2" read "tMax:x 1y 2"). */
   function cardLine(g, x, y, parts) {
-    var t = S.el('text', {x: S.f(x), y: S.f(y), 'class': 'rs-card-line'});
+    var t = S.el('text', {x: S.f(x), y: S.f(y), 'class': 'rs-card-line', 'xml:space': 'preserve'});
     parts.forEach(function (p) {
       if (p === null || p === undefined) return;
       var span = S.el('tspan', Array.isArray(p) && p[1] ? {'class': p[1]} : null);
