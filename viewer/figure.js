@@ -21,12 +21,14 @@
   }
 
   /* LESSON.TRACE.step-NNN.kind: the trace file's name (03-sphere-algebraic.centre) keeps the
-   * centre, grazing and just-above traces of one lesson apart; NNN is the viewer's #index. */
-  function name(file, index, step) {
+   * centre, grazing and just-above traces of one lesson apart; NNN is the viewer's #index,
+   * three digits or as many as the trace's last step needs (count: its number of steps),
+   * so that a folder's files sort in step order. */
+  function name(file, index, step, count) {
     var base = String(file || 'trace').replace(/^.*[\\/]/, '').replace(/\.json$/i, '').replace(/[^A-Za-z0-9._-]+/g, '_');
     var kind = String(step && step.kind || 'step').replace(/[^A-Za-z0-9._-]+/g, '_');
-    var n = String(index);
-    while (n.length < 3) n = '0' + n;
+    var n = String(index), width = Math.max(3, String(Math.max(0, (count | 0) - 1)).length);
+    while (n.length < width) n = '0' + n;
     return base + '.step-' + n + '.' + kind;
   }
 
@@ -340,7 +342,7 @@
     svg.setAttribute('width', String(Math.round(pw)));
     svg.setAttribute('height', String(Math.round(pw * H / W)));
     var title = S.el('title');
-    title.textContent = 'raystep · ' + name(o.file, index, step);
+    title.textContent = 'raystep · ' + name(o.file, index, step, ix.steps.length);
     svg.appendChild(title);
     /* The viewer's two stacked SVGs, as two groups with their classes (style.css styles
      * them apart): the scene's context below, the step above. */
@@ -410,7 +412,7 @@
       });
       svg.appendChild(g);
     }
-    return {svg: svg, width: W, height: H, view: v, name: name(o.file, index, step)};
+    return {svg: svg, width: W, height: H, view: v, name: name(o.file, index, step, ix.steps.length)};
   }
 
   RS.figure = {ASPECTS: ASPECTS, UNITS: UNITS, PNG_WIDTH: PNG_WIDTH, size: size, name: name, isDecision: isDecision,

@@ -15,7 +15,8 @@ const L = require('./figure-load.js');
 const HELP = `usage: node viewer/figures.js TRACE.json... [options]
 
 Writes one figure per step of each trace: DIR/LESSON.TRACE.step-NNN.kind.svg (and .png,
-.pdf), NNN the step's number in the viewer (#NNN), and an index page DIR/index.LANG.html.
+.pdf), NNN the step's number in the viewer (#NNN; four digits in a trace of more than 1000
+steps, so that names sort in step order), and an index page DIR/index.LANG.html.
 
   -o, --out DIR          where to write (default build/figures)
   --steps SPEC           all (default), decisions (the steps that decide: a test's hit or

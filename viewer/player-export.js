@@ -56,7 +56,7 @@
     }
   };
   Player.prototype._figureName = function () {
-    return RS.figure.name(this.figureOptions().file, this.index, this.step());
+    return RS.figure.name(this.figureOptions().file, this.index, this.step(), this.ix.steps.length);
   };
   Player.prototype._download = function (blob, name) {
     var url = URL.createObjectURL(blob);

@@ -188,21 +188,29 @@ test('the aspect asked, in the viewBox and the SVG size', () => {
   }
 });
 
-test('file names are unique per trace and step across traces/', () => {
+test('file names are unique per trace and step across traces/, and sort in step order', () => {
   const seen = new Map();
-  let n = 0;
+  let n = 0, longest = 0;
   for (const t of lessons) {
-    const ix = RS.player.buildIndex(t.trace), base = t.file.replace(/\.json$/, '');
+    const ix = RS.player.buildIndex(t.trace), base = t.file.replace(/\.json$/, ''), names = [];
     for (let i = 0; i < ix.n; i++) {
-      const name = RS.figure.name(t.file, i, ix.steps[i]);
+      const name = RS.figure.name(t.file, i, ix.steps[i], ix.steps.length);
       assert.ok(name.startsWith(base + '.step-'), name);
       assert.ok(!seen.has(name), name + ': also ' + seen.get(name));
       seen.set(name, t.file + ' ' + i);
+      names.push(name);
       n++;
     }
+    /* A folder listing (sorted by name) shows the steps in order, however many. */
+    assert.deepEqual(names.slice().sort(), names, t.file + ': names sort in step order');
+    longest = Math.max(longest, ix.n);
   }
   assert.ok(n > 1000, n + ' names');
-  assert.equal(RS.figure.name('traces/03-sphere-algebraic.just-above.json', 2, {kind: 'sphere.algebraic'}), '03-sphere-algebraic.just-above.step-002.sphere.algebraic');
+  assert.ok(longest > 1000, 'a lesson trace of more than 1000 steps is among them (' + longest + ')');
+  const name = (i, count) => RS.figure.name('traces/03-sphere-algebraic.just-above.json', i, {kind: 'sphere.algebraic'}, count);
+  assert.equal(name(2), '03-sphere-algebraic.just-above.step-002.sphere.algebraic');
+  assert.equal(name(2, 1000), '03-sphere-algebraic.just-above.step-002.sphere.algebraic', 'steps 0 to 999: three digits');
+  assert.equal(name(2, 1001), '03-sphere-algebraic.just-above.step-0002.sphere.algebraic', 'step 1000: four digits for all');
 });
 
 test('--steps: all, decisions, lists and ranges; bad ones refused', () => {
