@@ -57,14 +57,14 @@
    * goes on from where it stopped, so the list is the one of the whole trace's first
    * steps, as if it had been there at once. */
   var meshMemo = new WeakMap();
-  function meshTriangles(view, id) {
+  function meshEntry(view, id) {
     var steps = (view.ix && view.ix.steps) || (view.trace && view.trace.steps) || [];
     var memo = meshMemo.get(steps);
     if (!memo) meshMemo.set(steps, memo = new Map());
     var m = memo.get(id);
-    if (!m) memo.set(id, m = {seen: new Set(), out: [], scanned: 0});
+    if (!m) memo.set(id, m = {seen: new Set(), out: [], scanned: 0, paths: null});
     if (m.scanned < steps.length && m.out.length < MESH_MAX_TRIANGLES) collectTriangles(steps, id, m);
-    return m.out;
+    return m;
   }
   function collectTriangles(steps, id, m) {
     var seen = m.seen, out = m.out, i = m.scanned;
@@ -85,16 +85,24 @@
     var b = obj.bounds || {};
     var bp = D.boxPoints(view, G.vec(b.min), G.vec(b.max));
     if (bp && bp.pts.length >= 2) g.appendChild(S.poly(bp.pts, true, 'rs-mesh-bounds'));
-    var tris = meshTriangles(view, obj.id);
-    var proj = '', sec = '';
-    tris.forEach(function (T) {
-      var p = T.map(function (P) { return view.pt(P); });
-      proj += 'M' + S.f(p[0][0]) + ' ' + S.f(p[0][1]) + 'L' + S.f(p[1][0]) + ' ' + S.f(p[1][1]) + 'L' + S.f(p[2][0]) + ' ' + S.f(p[2][1]) + 'Z';
-      if (view.mode !== 'top') {
-        var s2 = G.triangleSection(view.frame, T);
-        if (s2) { var a = view.s2(s2[0]), c = view.s2(s2[1]); sec += 'M' + S.f(a[0]) + ' ' + S.f(a[1]) + 'L' + S.f(c[0]) + ' ' + S.f(c[1]); }
-      }
-    });
+    var m = meshEntry(view, obj.id), tris = m.out;
+    /* The paths depend only on the triangles and the view's projection (its frame, scale,
+     * centre and offset): a list trace's thousands of steps on one mesh draw the same
+     * paths, so they are built once per view and triangle count. */
+    var key = [view.mode, view.k, view.ca, view.cb, view.cx, view.cy, tris.length].join('|');
+    if (!m.paths || m.paths.frame !== view.frame || m.paths.key !== key) {
+      var pj = '', sc = '';
+      tris.forEach(function (T) {
+        var p = T.map(function (P) { return view.pt(P); });
+        pj += 'M' + S.f(p[0][0]) + ' ' + S.f(p[0][1]) + 'L' + S.f(p[1][0]) + ' ' + S.f(p[1][1]) + 'L' + S.f(p[2][0]) + ' ' + S.f(p[2][1]) + 'Z';
+        if (view.mode !== 'top') {
+          var s2 = G.triangleSection(view.frame, T);
+          if (s2) { var a = view.s2(s2[0]), c = view.s2(s2[1]); sc += 'M' + S.f(a[0]) + ' ' + S.f(a[1]) + 'L' + S.f(c[0]) + ' ' + S.f(c[1]); }
+        }
+      });
+      m.paths = {frame: view.frame, key: key, proj: pj, sec: sc};
+    }
+    var proj = m.paths.proj, sec = m.paths.sec;
     if (proj) g.appendChild(S.path(proj, 'rs-mesh-tris' + (view.mode === 'top' ? '' : ' rs-projected')));
     if (sec) g.appendChild(S.path(sec, 'rs-shape rs-mesh-section'));
     if (bp && bp.pts.length >= 2) {
