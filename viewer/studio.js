@@ -2,7 +2,10 @@
  * (GET /api/render, or the cost map, GET /api/heatmap), and a pixel clicked, tapped or
  * chosen with the arrow keys and Enter traced at once (GET /api/trace) and opened in
  * the viewer below (app.js's player). Switching accelerator or method re-traces the
- * same pixel. Errors come back as JSON {"error": the command line's message}. The
+ * same pixel. "Compare" traces the pixel under a second set of options (B) too and opens
+ * the viewer's compare view (compare-view.js) on the two traces; a new pixel, or a new
+ * choice on either side, traces both again. Errors come back as JSON {"error": the
+ * command line's message}. The
  * scene's text is edited in the page (PUT /api/scene, an error shown at its line) or on
  * disk (the page looks once a second): either way the picture and the pixel follow. */
 (function (RS) {
@@ -10,14 +13,16 @@
 
   var $ = function (id) { return document.getElementById(id); };
   var state = {width: 0, height: 0, sizeOf: undefined, pixel: null, cursor: null, lesson: null, seq: 0,
-               version: 0, sceneText: null, dirty: false};
+               version: 0, sceneText: null, dirty: false, comparing: false};
+  /* The options a trace takes, as A's controls (rs-studio-accel, ...) and B's
+   * (rs-studio-b-accel, ...) name them. */
+  var CHOICES = ['accel', 'sphere', 'triangle'];
 
-  /* The chosen accelerator and methods as query parameters (loadImage sets its own accel). */
-  function options() {
-    var p = new URLSearchParams();
-    p.set('accel', $('rs-studio-accel').value);
-    p.set('sphere', $('rs-studio-sphere').value);
-    p.set('triangle', $('rs-studio-triangle').value);
+  /* The chosen accelerator and methods as query parameters (loadImage sets its own accel);
+   * side 'b': the compare view's second set. */
+  function options(side) {
+    var p = new URLSearchParams(), pre = side === 'b' ? 'rs-studio-b-' : 'rs-studio-';
+    CHOICES.forEach(function (name) { p.set(name, $(pre + name).value); });
     if (state.lesson) p.set('lesson', state.lesson);
     return p;
   }
@@ -90,26 +95,118 @@
     c.style.height = Math.max(4, sy) + 'px';
   }
 
+  /* A trace's text (GET /api/trace): rejects with the command line's message. */
+  function fetchTrace(p) {
+    return fetch('api/trace?' + p).then(function (res) {
+      return res.text().then(function (text) {
+        if (!res.ok) throw new Error(errorOf(res, text));
+        return text;
+      });
+    });
+  }
+
+  /* A side's name in the compare view: its accelerator and methods. */
+  function sideName(p) { return CHOICES.map(function (name) { return p.get(name); }).join(' · '); }
+
+  /* The pixel traced with A's options, and while comparing with B's too (both asked at
+   * once); then the player opens A's trace at its first step, or the compare view both. */
   function trace(pixel) {
     state.pixel = pixel;
     state.cursor = pixel;
     drawCursor();
-    var p = options();
-    p.set('pixel', pixel[0] + ',' + pixel[1]);
+    var at = pixel[0] + ',' + pixel[1];
+    var queries = (state.comparing ? ['a', 'b'] : ['a']).map(function (side) {
+      var p = options(side);
+      p.set('pixel', at);
+      return p;
+    });
     var seq = ++state.seq, started = performance.now();
-    $('rs-studio-status').textContent = 'pixel ' + pixel[0] + ',' + pixel[1] + ' …';
-    fetch('api/trace?' + p).then(function (res) {
-      return res.text().then(function (text) {
-        if (seq !== state.seq) return; /* a later click won */
-        if (!res.ok) { showError(errorOf(res, text)); return; }
-        var tr = RS.app.parseTrace(text);
-        RS.app.player.open(tr, {name: 'pixel ' + pixel[0] + ',' + pixel[1] + ' · ' + p.get('accel')});
-        showError('');
-        $('rs-studio-status').textContent = 'pixel ' + pixel[0] + ',' + pixel[1] + ': ' + tr.steps.length + ' steps, ' +
-          Math.round(performance.now() - started) + ' ms';
-        document.body.setAttribute('data-traced', pixel[0] + ',' + pixel[1]);
+    $('rs-studio-status').textContent = 'pixel ' + at + ' …';
+    Promise.all(queries.map(fetchTrace)).then(function (texts) {
+      if (seq !== state.seq) return; /* a later click won */
+      var docs = texts.map(function (text) { return RS.app.parseTrace(text); });
+      var player = RS.app.player;
+      var ms = function () { return Math.round(performance.now() - started) + ' ms'; };
+      RS.studio.last = {pixel: pixel.slice(), queries: queries.map(String), texts: texts};
+      if (docs.length === 1) {
+        player.open(docs[0], {name: 'pixel ' + at + ' · ' + queries[0].get('accel')});
+        $('rs-studio-status').textContent = 'pixel ' + at + ': ' + docs[0].steps.length + ' steps, ' + ms();
+      } else {
+        /* A first, so that closing the compare view leaves its trace in the player. Its
+         * open closes a compare view already shown: that is no "compare off". */
+        state.reopening = true;
+        try { player.open(docs[0], {name: 'pixel ' + at + ' · A'}); } finally { state.reopening = false; }
+        /* An `--accel all` trace on side A: its first run (list) against B. */
+        var runA = Array.isArray(docs[0].runs) && docs[0].runs.length ? docs[0].runs[0].accel : null;
+        player.openCompare({doc: docs[0], run: runA, name: 'pixel ' + at + ' · ' + (runA ? sideName(queries[0]).replace(/^all/, runA) : sideName(queries[0]))},
+                           {doc: docs[1], run: null, name: sideName(queries[1])});
+        $('rs-studio-status').textContent = 'pixel ' + at + ': A ' + docs[0].steps.length + ' steps, B ' +
+          docs[1].steps.length + ' steps, ' + ms();
+      }
+      showError('');
+      document.body.setAttribute('data-traced', at);
+    }).catch(function (e) {
+      if (seq === state.seq) showError(e && e.message ? e.message : String(e));
+    });
+  }
+
+  /* ---- compare: A (the controls above) against B ---- */
+
+  /* B's controls offer A's choices (an `--accel all` trace is no one side). */
+  function fillB() {
+    CHOICES.forEach(function (name) {
+      var a = $('rs-studio-' + name), b = $('rs-studio-b-' + name);
+      Array.prototype.forEach.call(a.options, function (o) {
+        if (o.value !== 'all') b.appendChild(new Option(o.textContent, o.value));
       });
-    }).catch(function (e) { showError(String(e)); });
+    });
+  }
+
+  /* B's default, one question answered two ways: list against the chosen accelerator;
+   * with list chosen, the other sphere method when the scene holds a sphere, else the
+   * other triangle method when it holds triangles, else the BVH. */
+  function defaultB() {
+    CHOICES.forEach(function (name) { $('rs-studio-b-' + name).value = $('rs-studio-' + name).value; });
+    var accel = $('rs-studio-accel').value;
+    if (accel === 'all') { $('rs-studio-b-accel').value = 'bvh'; return; }
+    if (accel !== 'list') { $('rs-studio-b-accel').value = 'list'; return; }
+    var types = {};
+    try {
+      (JSON.parse(state.sceneText).objects || []).forEach(function (o) { if (o && typeof o.type === 'string') types[o.type] = true; });
+    } catch (e) { /* not read yet: the BVH */ }
+    var other = function (id) {
+      var sel = $(id), opts = Array.prototype.map.call(sel.options, function (o) { return o.value; });
+      sel.value = opts[(opts.indexOf(sel.value) + 1) % opts.length];
+    };
+    if (types.sphere) other('rs-studio-b-sphere');
+    else if (types.triangle || types.mesh) other('rs-studio-b-triangle');
+    else $('rs-studio-b-accel').value = 'bvh';
+  }
+
+  function showComparing(on) {
+    state.comparing = on;
+    $('rs-studio-compare').setAttribute('aria-pressed', on ? 'true' : 'false');
+    $('rs-studio-compare-b').hidden = !on;
+  }
+
+  function toggleCompare() {
+    if (state.comparing) {
+      showComparing(false);
+      if (RS.app.player.cmp) RS.app.player.closeCompare(); /* A's trace stays */
+      return;
+    }
+    defaultB();
+    showComparing(true);
+    if (state.pixel) trace(state.pixel);
+  }
+
+  /* The compare view closed from inside (its button, Escape): compare is off here too. */
+  function watchClose() {
+    var player = RS.app.player, close = player.closeCompare;
+    player.closeCompare = function () {
+      close.apply(this, arguments);
+      if (!state.reopening) showComparing(false);
+    };
   }
 
   function onKey(ev) {
@@ -122,11 +219,15 @@
                       Math.min(state.height - 1, Math.max(0, at[1] + moves[ev.key][1] * step))];
       $('rs-studio-status').textContent = 'pixel ' + state.cursor[0] + ',' + state.cursor[1] + ' (Enter: trace)';
       drawCursor();
-      ev.preventDefault();
     } else if (ev.key === 'Enter' || ev.key === ' ') {
       trace(at);
-      ev.preventDefault();
+    } else {
+      return;
     }
+    /* The picture's keys move its cursor: not also a step of the player (player-keys.js
+     * listens on the document). */
+    ev.preventDefault();
+    ev.stopPropagation();
   }
 
   function loadLessons() {
@@ -167,6 +268,12 @@
     /* The file edited in the user's own editor: the server reloads it; the page looks
      * once a second (not while hidden). */
     setInterval(function () { if (!document.hidden) pollScene(); }, 1000);
+    fillB();
+    watchClose();
+    $('rs-studio-compare').addEventListener('click', toggleCompare);
+    CHOICES.forEach(function (name) {
+      $('rs-studio-b-' + name).addEventListener('change', function () { if (state.pixel && state.comparing) trace(state.pixel); });
+    });
     ['rs-studio-accel', 'rs-studio-sphere', 'rs-studio-triangle'].forEach(function (id) {
       $(id).addEventListener('change', function () { /* accel, sphere, triangle */
         if ($('rs-studio-heatmap').checked) { loadImage(); loadCostliest(); } /* the cost depends on them */

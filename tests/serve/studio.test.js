@@ -216,3 +216,188 @@ test('the studio over the lessons: the lesson\'s text and traced pixels, hover, 
   await page.screenshot({path: path.join(H.tmpDir('studio-lessons'), 'studio-lessons.png'), fullPage: true});
   assert.deepEqual(await stop(s), {code: 0, signal: null});
 });
+
+/* ---- compare: the pixel under A's options and B's, in the viewer's compare view ---- */
+
+/* The trace `raystep trace` writes for the lesson's pixel under these options. */
+const cliTrace = (pixel, o) => cli(['trace', LESSON, '--pixel', pixel, '--accel', o.accel, '--sphere', o.sphere, '--triangle', o.triangle]).stdout.toString();
+
+/* The verdict line read back: {same: true, object, prim, t} or {same: false, a: {...}, b: {...}}
+ * (a miss on a side: null), whichever language the page shows. */
+function readVerdict(text) {
+  const num = (s) => Number(s.replace(',', '.'));
+  let m = /^(?:mesmo acerto: objeto|same hit: object) (\d+), (?:primitiva|primitive) (\d+), t = (\S+)$/.exec(text);
+  if (m) return {same: true, object: Number(m[1]), prim: Number(m[2]), t: num(m[3])};
+  m = /^(?:acertos diferentes|different hits) \(A: (.*); B: (.*)\)$/.exec(text);
+  assert.ok(m, 'a verdict: ' + text);
+  const side = (s) => {
+    const h = /^(\d+)\/(\d+), t = (\S+)$/.exec(s);
+    return h ? {object: Number(h[1]), prim: Number(h[2]), t: num(h[3])} : null;
+  };
+  return {same: false, a: side(m[1]), b: side(m[2])};
+}
+
+/* What the verdict must say, from the CLI's two traces alone: the same hit when both hit
+ * the same object and primitive at the same t (bit for bit), else each side's hit. */
+function expectedVerdict(textA, textB) {
+  const hit = (text) => {
+    const h = JSON.parse(text).hit;
+    return h && typeof h.t === 'number' && h.object >= 0 ? {object: h.object, prim: h.prim, t: h.t} : null;
+  };
+  const a = hit(textA), b = hit(textB);
+  if ((a === null) !== (b === null)) return {same: false, a, b};
+  if (a === null) return null; /* both miss: no numbers to read */
+  if (a.object === b.object && a.prim === b.prim && a.t === b.t) return {same: true, object: a.object, prim: a.prim, t: a.t};
+  return {same: false, a, b};
+}
+
+/* The compare view as shown: both sides' documents, the verdict, and the texts the page
+ * fetched with the queries it sent. */
+const shownCompare = (page) => page.evaluate(() => {
+  const c = window.RS.app.player.cmp, v = document.querySelector('.rs-cv-verdict');
+  return c && {a: JSON.stringify(c.a.doc), b: JSON.stringify(c.b.doc), verdict: v ? v.textContent : null,
+    last: window.RS.studio.last, counter: document.querySelector('.rs-cv-counter').textContent};
+});
+
+/* Checks the compare view shown for pixel I,J against the CLI's traces for A's and B's options. */
+async function checkCompare(page, pixel, A, B) {
+  const got = await shownCompare(page);
+  assert.ok(got, 'the compare view is open');
+  const textA = cliTrace(pixel, A), textB = cliTrace(pixel, B);
+  assert.deepEqual(got.last.pixel.join(','), pixel);
+  assert.equal(got.last.texts.length, 2);
+  assert.equal(got.last.texts[0], textA, 'A: the bytes of raystep trace ' + JSON.stringify(A));
+  assert.equal(got.last.texts[1], textB, 'B: the bytes of raystep trace ' + JSON.stringify(B));
+  assert.equal(got.a, JSON.stringify(JSON.parse(textA)), 'side A holds that trace');
+  assert.equal(got.b, JSON.stringify(JSON.parse(textB)), 'side B holds that trace');
+  const want = expectedVerdict(textA, textB);
+  if (want) assert.deepEqual(readVerdict(got.verdict), want, got.verdict);
+  return got;
+}
+
+const optionsOf = (page, pre) => page.evaluate((p) => ({accel: document.getElementById(p + 'accel').value,
+  sphere: document.getElementById(p + 'sphere').value, triangle: document.getElementById(p + 'triangle').value}), pre);
+
+test('the studio\'s compare: the pixel under two option sets, both the CLI\'s traces, in the compare view', async (t) => {
+  const s = await start([LESSON]);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const browser = await H.launch();
+  t.after(() => browser.close());
+  const {page, errors} = await H.newPage(browser);
+  await page.goto(s.url);
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth === 320 &&
+    document.getElementById('rs-studio-scene').value.length > 0);
+  const scale = (await page.locator('#rs-studio-image').boundingBox()).width / 320;
+  const traced = async (act, want) => {
+    await page.evaluate(() => document.body.removeAttribute('data-traced'));
+    await act();
+    await page.waitForFunction((w) => document.body.getAttribute('data-traced') === w, want);
+  };
+  const click = (i, j) => traced(async () => {
+    const box = await page.locator('#rs-studio-image').boundingBox();
+    await page.mouse.click(box.x + (i + 0.5) * scale, box.y + (j + 0.5) * scale);
+  }, i + ',' + j);
+
+  // A sphere pixel (lesson 01's gold ball) traced with list; compare on: B is, by default,
+  // the other sphere method (the scene holds spheres), the rest as A.
+  await click(160, 120);
+  assert.equal(await page.getAttribute('#rs-studio-compare', 'aria-pressed'), 'false');
+  await traced(() => page.click('#rs-studio-compare'), '160,120');
+  assert.equal(await page.getAttribute('#rs-studio-compare', 'aria-pressed'), 'true');
+  assert.equal(await page.isVisible('#rs-studio-compare-b'), true);
+  const A = await optionsOf(page, 'rs-studio-');
+  assert.deepEqual(A, {accel: 'list', sphere: 'algebraic', triangle: 'edges'});
+  let B = await optionsOf(page, 'rs-studio-b-');
+  assert.deepEqual(B, {accel: 'list', sphere: 'geometric', triangle: 'edges'});
+  assert.equal(await page.isVisible('.rs-cv'), true, 'the compare view is shown');
+  let got = await checkCompare(page, '160,120', A, B);
+  assert.deepEqual(JSON.parse(got.a).hit.object, 2, 'the gold ball');
+  assert.equal(JSON.parse(got.a).methods.sphere, 'algebraic');
+  assert.equal(JSON.parse(got.b).methods.sphere, 'geometric');
+  assert.equal(JSON.parse(got.a).hit.object, JSON.parse(got.b).hit.object, 'one sphere, two methods');
+
+  // B switched to the BVH with A's sphere method: list against bvh, the same hit bit for bit.
+  await traced(() => page.selectOption('#rs-studio-b-sphere', 'algebraic'), '160,120');
+  await traced(() => page.selectOption('#rs-studio-b-accel', 'bvh'), '160,120');
+  B = await optionsOf(page, 'rs-studio-b-');
+  assert.deepEqual(B, {accel: 'bvh', sphere: 'algebraic', triangle: 'edges'});
+  got = await checkCompare(page, '160,120', A, B);
+  assert.equal(readVerdict(got.verdict).same, true, 'an accelerator finds list\'s hit: ' + got.verdict);
+
+  // Another pixel while comparing: both sides traced again there (a background pixel too).
+  for (const [i, j] of [[120, 110], [5, 5]]) {
+    await click(i, j);
+    got = await checkCompare(page, i + ',' + j, A, B);
+    assert.deepEqual(JSON.parse(got.a).pixel, [i, j]);
+    assert.deepEqual(JSON.parse(got.b).pixel, [i, j]);
+  }
+  // A's accelerator switched: both again, A now the grid's.
+  await traced(() => page.selectOption('#rs-studio-accel', 'grid'), '5,5');
+  await checkCompare(page, '5,5', {accel: 'grid', sphere: 'algebraic', triangle: 'edges'}, B);
+
+  // Compare off: the player holds A's trace alone; a click traces A only.
+  await page.click('#rs-studio-compare');
+  assert.equal(await page.getAttribute('#rs-studio-compare', 'aria-pressed'), 'false');
+  assert.equal(await page.evaluate(() => window.RS.app.player.cmp), null);
+  assert.equal(await page.isVisible('.rs-cv'), false);
+  await click(160, 120);
+  assert.equal(await page.evaluate(() => JSON.stringify(window.RS.app.player.trace)),
+    JSON.stringify(JSON.parse(cliTrace('160,120', {accel: 'grid', sphere: 'algebraic', triangle: 'edges'}))));
+  assert.equal(await page.evaluate(() => window.RS.studio.last.texts.length), 1);
+  assert.deepEqual(errors, []);
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
+
+test('the studio\'s compare by keyboard alone: Tab to it, B chosen, a pixel picked, rows stepped, Escape', async (t) => {
+  const s = await start([LESSON]);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const browser = await H.launch();
+  t.after(() => browser.close());
+  const {page, errors} = await H.newPage(browser);
+  await page.goto(s.url);
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth === 320 &&
+    document.getElementById('rs-studio-scene').value.length > 0);
+  const focused = () => page.evaluate(() => document.activeElement && document.activeElement.id);
+  const tabTo = async (id) => {
+    for (let k = 0; k < 12 && await focused() !== id; k++) await page.keyboard.press('Tab');
+    assert.equal(await focused(), id, 'Tab reaches #' + id);
+  };
+  await tabTo('rs-studio-compare');
+  await page.keyboard.press('Enter');
+  assert.equal(await page.getAttribute('#rs-studio-compare', 'aria-pressed'), 'true');
+  assert.equal(await page.isVisible('#rs-studio-compare-b'), true);
+  // B's accelerator by typing its name's first letters (the drop-down's own keys).
+  await tabTo('rs-studio-b-accel');
+  await page.keyboard.type('bv');
+  assert.equal(await page.inputValue('#rs-studio-b-accel'), 'bvh');
+  // The picture: the cursor from the centre, two right, one down, Enter: both traced there.
+  await tabTo('rs-studio-picture');
+  await page.evaluate(() => document.body.removeAttribute('data-traced'));
+  for (const k of ['ArrowRight', 'ArrowRight', 'ArrowDown']) await page.keyboard.press(k);
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(() => document.body.getAttribute('data-traced') === '162,121');
+  const A = await optionsOf(page, 'rs-studio-'), B = await optionsOf(page, 'rs-studio-b-');
+  assert.deepEqual([A.accel, B.accel], ['list', 'bvh']);
+  let got = await checkCompare(page, '162,121', A, B);
+  assert.match(got.counter, /^linha 1 \/ \d+$/);
+  // The picture's arrows moved its cursor only; away from it, → steps the compare rows.
+  await page.keyboard.press('Tab');
+  assert.notEqual(await focused(), 'rs-studio-picture');
+  await page.keyboard.press('ArrowRight');
+  got = await shownCompare(page);
+  assert.match(got.counter, /^linha 2 \/ \d+$/);
+  // Escape closes the compare view, and compare is off in the studio too: Enter on the
+  // picture then traces A alone.
+  await page.keyboard.press('Escape');
+  assert.equal(await page.evaluate(() => window.RS.app.player.cmp), null);
+  assert.equal(await page.getAttribute('#rs-studio-compare', 'aria-pressed'), 'false');
+  assert.equal(await page.isVisible('#rs-studio-compare-b'), false);
+  await page.focus('#rs-studio-picture');
+  await page.evaluate(() => document.body.removeAttribute('data-traced'));
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(() => document.body.getAttribute('data-traced') === '162,121');
+  assert.equal(await page.evaluate(() => window.RS.studio.last.texts.length), 1);
+  await page.screenshot({path: require('path').join(H.tmpDir('studio-compare'), 'studio-compare.png'), fullPage: true});
+  assert.deepEqual(errors, []);
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
