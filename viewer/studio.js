@@ -357,7 +357,7 @@
         if (!Array.isArray(tr.pixel)) return;
         var b = document.createElement('button');
         b.type = 'button';
-        b.textContent = (tr.name || '') + ' ' + tr.pixel[0] + ',' + tr.pixel[1];
+        b.textContent = (pick(tr.name) || '') + ' ' + tr.pixel[0] + ',' + tr.pixel[1];
         b.title = pick(tr.caption) || '';
         b.setAttribute('data-pixel', tr.pixel[0] + ',' + tr.pixel[1]);
         b.addEventListener('click', function () {

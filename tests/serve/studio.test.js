@@ -173,11 +173,15 @@ test('the studio over the lessons: the lesson\'s text and traced pixels, hover, 
   const info = () => page.evaluate(() => ({
     title: document.querySelector('#rs-studio-lesson-info h2').textContent,
     paragraphs: document.querySelectorAll('#rs-studio-lesson-info p').length,
-    pixels: Array.from(document.querySelectorAll('#rs-studio-lesson-info button')).map((b) => b.getAttribute('data-pixel'))}));
+    pixels: Array.from(document.querySelectorAll('#rs-studio-lesson-info button')).map((b) => b.getAttribute('data-pixel')),
+    names: Array.from(document.querySelectorAll('#rs-studio-lesson-info button')).map((b) => b.textContent)}));
   let got = await info();
   assert.equal(got.title, first.title.pt);
   assert.equal(got.paragraphs, first.text.pt.length);
   assert.deepEqual(got.pixels, first.traces.map((tr) => tr.pixel.join(',')));
+  // Each named in the page's language (Portuguese, the default), then its I,J.
+  assert.deepEqual(got.names, first.traces.map((tr) => (tr.name && typeof tr.name === 'object' ? tr.name.pt : tr.name || '') + ' ' + tr.pixel.join(',')));
+  assert.ok(got.names.every((n) => !/object Object/.test(n)), got.names.join(' | '));
   // A traced pixel's button traces it, as the lesson's trace was made.
   await page.click('#rs-studio-lesson-info button >> nth=0');
   await page.waitForFunction((want) => document.body.getAttribute('data-traced') === want, first.traces[0].pixel.join(','));
