@@ -23,9 +23,16 @@
   function options(side) {
     var p = new URLSearchParams(), pre = side === 'b' ? 'rs-studio-b-' : 'rs-studio-';
     CHOICES.forEach(function (name) { p.set(name, $(pre + name).value); });
+    /* The image's size and samples are both sides': one pixel grid, one pixel. */
+    var size = $('rs-studio-size').value.trim(), spp = $('rs-studio-spp').value;
+    if (size) p.set('size', size);
+    if (spp) p.set('spp', spp);
     if (state.lesson) p.set('lesson', state.lesson);
     return p;
   }
+
+  /* What the pixel grid depends on: the scene (a lesson's) and the size asked for. */
+  function gridKey() { return (state.lesson || '') + '|' + $('rs-studio-size').value.trim(); }
 
   /* A new address for the picture once the scene changed (the server ignores "_"). */
   function pictureOptions() {
@@ -55,7 +62,7 @@
     var img = $('rs-studio-image');
     var show = function () {
       img.onload = function () {
-        if (!heat) { state.width = img.naturalWidth; state.height = img.naturalHeight; state.sizeOf = state.lesson; }
+        if (!heat) { state.width = img.naturalWidth; state.height = img.naturalHeight; state.sizeOf = gridKey(); }
         showError('');
         drawCursor();
       };
@@ -65,9 +72,9 @@
       };
       img.src = url;
     };
-    if (!heat || state.sizeOf === state.lesson && state.width) { show(); return; }
+    if (!heat || state.sizeOf === gridKey() && state.width) { show(); return; }
     var probe = new Image();
-    probe.onload = function () { state.width = probe.naturalWidth; state.height = probe.naturalHeight; state.sizeOf = state.lesson; show(); };
+    probe.onload = function () { state.width = probe.naturalWidth; state.height = probe.naturalHeight; state.sizeOf = gridKey(); show(); };
     probe.onerror = show;
     probe.src = 'api/render?' + p;
   }
@@ -126,10 +133,16 @@
       if (seq !== state.seq) return; /* a later click won */
       var docs = texts.map(function (text) { return RS.app.parseTrace(text); });
       var player = RS.app.player;
+      /* "Open at the step of the kind shown": the kind of the step the player shows now. */
+      var kind = $('rs-studio-at').value === 'kind' && player.trace && !player.cmp && player.step() ? player.step().kind : null;
       var ms = function () { return Math.round(performance.now() - started) + ' ms'; };
       RS.studio.last = {pixel: pixel.slice(), queries: queries.map(String), texts: texts};
       if (docs.length === 1) {
         player.open(docs[0], {name: 'pixel ' + at + ' · ' + queries[0].get('accel')});
+        /* The first step, or the first of that kind (none: the first step); the player
+         * would keep the address's step number, which means nothing in another trace. */
+        var first = kind === null ? 0 : Math.max(0, docs[0].steps.findIndex(function (st) { return st.kind === kind; }));
+        if (player.index !== first) player.go(first);
         $('rs-studio-status').textContent = 'pixel ' + at + ': ' + docs[0].steps.length + ' steps, ' + ms();
       } else {
         /* A first, so that closing the compare view leaves its trace in the player. Its
@@ -281,6 +294,19 @@
       });
     });
     $('rs-studio-heatmap').addEventListener('change', function () { loadImage(); loadCostliest(); });
+    /* Another size is another pixel grid: the pixel is forgotten. More samples, the same
+     * grid: the pixel traced again. */
+    $('rs-studio-size').addEventListener('change', function () {
+      state.pixel = state.cursor = null;
+      drawCursor();
+      loadImage();
+      loadCostliest();
+    });
+    $('rs-studio-spp').addEventListener('change', function () {
+      loadImage();
+      if ($('rs-studio-heatmap').checked) loadCostliest();
+      if (state.pixel) trace(state.pixel);
+    });
     loadLessons().catch(function () { /* one scene */ }).then(function () { loadImage(); pollScene(); loadLesson(); });
   }
 

@@ -6,7 +6,7 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const {LESSON, cli, start, stop} = require('./util.js');
+const {LESSON, cli, cliMessage, start, stop} = require('./util.js');
 const H = require('../viewer/helpers.js');
 
 test('the studio: click a pixel, see its trace', async (t) => {
@@ -51,6 +51,11 @@ test('the studio: click a pixel, see its trace', async (t) => {
   got = await shown();
   assert.equal(got.accel, 'bvh');
   assert.equal(got.text, JSON.stringify(JSON.parse(cli(['trace', LESSON, '--pixel', '7,230', '--accel', 'bvh']).stdout)));
+  // A method switched: the same pixel again, the BVH's, with the geometric sphere test.
+  await page.evaluate(() => document.body.removeAttribute('data-traced'));
+  await page.selectOption('#rs-studio-sphere', 'geometric');
+  await page.waitForFunction(() => document.body.getAttribute('data-traced') === '7,230');
+  assert.equal((await shown()).text, JSON.stringify(JSON.parse(cli(['trace', LESSON, '--pixel', '7,230', '--accel', 'bvh', '--sphere', 'geometric']).stdout)));
 
   // The keys: two to the right, one up, Enter.
   await page.focus('#rs-studio-picture');
@@ -403,5 +408,67 @@ test('the studio\'s compare by keyboard alone: Tab to it, B chosen, a pixel pick
   assert.equal(await page.evaluate(() => window.RS.studio.last.texts.length), 1);
   await page.screenshot({path: require('path').join(H.tmpDir('studio-compare'), 'studio-compare.png'), fullPage: true});
   assert.deepEqual(errors, []);
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
+
+test('the studio opens a trace at its first step or the kind shown; size and samples per pixel as render\'s', async (t) => {
+  const s = await start([LESSON]);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const browser = await H.launch();
+  t.after(() => browser.close());
+  const {page, errors} = await H.newPage(browser);
+  await page.goto(s.url);
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth === 320);
+  const traceAt = async (i, j) => {
+    await page.evaluate(() => document.body.removeAttribute('data-traced'));
+    await page.evaluate((px) => window.RS.studio.trace(px), [i, j]);
+    await page.waitForFunction((w) => document.body.getAttribute('data-traced') === w, i + ',' + j);
+    return page.evaluate(() => ({index: window.RS.app.player.index, text: JSON.stringify(window.RS.app.player.trace)}));
+  };
+  /* Through the BVH, where a step's place depends on the pixel (list tests every object). */
+  const cliSteps = (args) => JSON.parse(cli(['trace', LESSON, '--accel', 'bvh', ...args]).stdout).steps;
+  await page.selectOption('#rs-studio-accel', 'bvh');
+
+  // Stepped to the gold ball's shading, then another pixel: at its first step (not at the
+  // step number the address still holds).
+  await traceAt(160, 120);
+  const shadeAt = cliSteps(['--pixel', '160,120']).findIndex((st) => st.kind === 'shade');
+  assert.ok(shadeAt > 0);
+  await page.evaluate((k) => window.RS.app.player.go(k), shadeAt);
+  assert.equal((await traceAt(120, 110)).index, 0);
+
+  // "At the step of the kind shown": the new trace at its first shade step, which the
+  // command line's trace of that pixel places elsewhere; a pixel with none, its first step.
+  await page.selectOption('#rs-studio-at', 'kind');
+  await page.evaluate((k) => window.RS.app.player.go(k), cliSteps(['--pixel', '120,110']).findIndex((st) => st.kind === 'shade'));
+  const other = cliSteps(['--pixel', '200,150']).findIndex((st) => st.kind === 'shade');
+  assert.ok(other > 0 && other !== shadeAt, 'pixel 200,150 is shaded at another step: ' + other);
+  let got = await traceAt(200, 150);
+  assert.equal(got.index, other);
+  assert.equal(await page.evaluate(() => window.RS.app.player.step().kind), 'shade');
+  const sky = cliSteps(['--pixel', '5,5']);
+  assert.equal(sky.findIndex((st) => st.kind === 'shade'), -1, 'the background is not shaded');
+  assert.equal((await traceAt(5, 5)).index, 0);
+
+  // Another size: the picture's grid and the trace's are the command line's --size.
+  await page.fill('#rs-studio-size', '160x120');
+  await page.press('#rs-studio-size', 'Enter');
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth === 160 &&
+    document.getElementById('rs-studio-image').naturalHeight === 120);
+  got = await traceAt(80, 60);
+  assert.equal(got.text, JSON.stringify(JSON.parse(cli(['trace', LESSON, '--accel', 'bvh', '--pixel', '80,60', '--size', '160x120']).stdout)));
+  // Four samples per pixel: the pixel traced again with --spp 4 (and so is the render).
+  await page.evaluate(() => document.body.removeAttribute('data-traced'));
+  await page.selectOption('#rs-studio-spp', '4');
+  await page.waitForFunction(() => document.body.getAttribute('data-traced') === '80,60');
+  got = await page.evaluate(() => JSON.stringify(window.RS.app.player.trace));
+  assert.equal(got, JSON.stringify(JSON.parse(cli(['trace', LESSON, '--accel', 'bvh', '--pixel', '80,60', '--size', '160x120', '--spp', '4']).stdout)));
+  assert.match(await page.getAttribute('#rs-studio-image', 'src'), /size=160x120&spp=4/);
+  // A size the command line refuses: its message.
+  await page.fill('#rs-studio-size', '16384x16384');
+  await page.press('#rs-studio-size', 'Enter');
+  await page.waitForFunction(() => document.getElementById('rs-studio-error').textContent !== '');
+  assert.equal(await page.textContent('#rs-studio-error'), cliMessage(['render', LESSON, '--size', '16384x16384', '-o', '/dev/null']).message);
+  assert.deepEqual(errors.filter((e) => !/status of 400/.test(e)), []);
   assert.deepEqual(await stop(s), {code: 0, signal: null});
 });
