@@ -3,7 +3,8 @@
  * and /api/heatmap the PNG of `raystep render`, errors carry the CLI's own messages;
  * oversized and malformed requests are refused and the server keeps answering; 200
  * traces from 20 clients at once are all correct; the scene edited on disk or through
- * PUT (--writable only) is the one rendered; SIGTERM stops it cleanly. */
+ * PUT (--writable only) is the one rendered; SIGTERM and SIGINT (Ctrl-C) stop it
+ * cleanly; --open hands the URL to xdg-open. */
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
@@ -244,6 +245,33 @@ test('a lessons folder: each lesson\'s scene by ?lesson=NAME', async (t) => {
   assert.ok(r.body.equals(cli(['trace', 'lessons/02-ray-through-pixel/scene.json', '--pixel', '3,4']).stdout));
   assert.match(json(await get(s, '/api/trace?lesson=02-ray-through-pixe&pixel=3,4')).error, /did you mean 02-ray-through-pixel/);
   assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
+
+test('Ctrl-C (SIGINT) stops the server cleanly; --open hands its URL to xdg-open', async () => {
+  // A stand-in xdg-open first on PATH, which writes down what it was asked to open.
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'raystep-serve-open-'));
+  const asked = path.join(dir, 'asked');
+  fs.writeFileSync(path.join(dir, 'xdg-open'), '#!/bin/sh\nprintf "%s\\n" "$@" > "' + asked + '.tmp" && mv "' + asked + '.tmp" "' + asked + '"\n', {mode: 0o755});
+  const oldPath = process.env.PATH;
+  process.env.PATH = dir + ':' + oldPath;
+  let s;
+  try {
+    s = await start([LESSON, '--open']);
+  } finally {
+    process.env.PATH = oldPath;
+  }
+  try {
+    for (let k = 0; k < 100 && !fs.existsSync(asked); k++) await new Promise((r) => setTimeout(r, 50));
+    assert.equal(fs.readFileSync(asked, 'utf8'), s.url + '\n', 'xdg-open was given the printed URL');
+    assert.equal((await get(s, '/api/stats?size=8x8')).code, 200);
+    s.proc.removeAllListeners('exit'); /* start's: an exit before the URL */
+    const stopped = new Promise((resolve) => s.proc.on('exit', (code, signal) => resolve({code, signal})));
+    s.proc.kill('SIGINT');
+    assert.deepEqual(await stopped, {code: 0, signal: null}, 'SIGINT: exit 0, not killed by the signal');
+  } finally {
+    if (s.proc.exitCode === null && s.proc.signalCode === null) s.proc.kill('SIGKILL');
+    fs.rmSync(dir, {recursive: true, force: true});
+  }
 });
 
 test('bad usage of serve: exit 2 with a message', () => {
