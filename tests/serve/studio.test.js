@@ -472,3 +472,26 @@ test('the studio opens a trace at its first step or the kind shown; size and sam
   assert.deepEqual(errors.filter((e) => !/status of 400/.test(e)), []);
   assert.deepEqual(await stop(s), {code: 0, signal: null});
 });
+
+test('the studio on a touch screen: a tap on a pixel traces it', async (t) => {
+  const s = await start([LESSON]);
+  t.after(() => { if (s.proc.exitCode === null) s.proc.kill('SIGKILL'); });
+  const browser = await H.launch();
+  t.after(() => browser.close());
+  const {page, errors} = await H.newPage(browser, {hasTouch: true, isMobile: true, viewport: {width: 412, height: 900}});
+  await page.goto(s.url);
+  await page.waitForFunction(() => document.getElementById('rs-studio-image').naturalWidth === 320);
+  const box = await page.locator('#rs-studio-image').boundingBox();
+  const scale = box.width / 320;
+  // A touch lands on whole CSS pixels: tap at one, and expect the image pixel under it.
+  const x = Math.round(box.x + 160.5 * scale), y = Math.round(box.y + 120.5 * scale);
+  const want = [Math.floor((x - box.x) / scale), Math.floor((y - box.y) / scale)];
+  await page.touchscreen.tap(x, y);
+  await page.waitForFunction((w) => document.body.getAttribute('data-traced') === w, want.join(','));
+  const got = await page.evaluate(() => window.RS.app.player.trace.pixel);
+  assert.deepEqual(got, want);
+  assert.equal(await page.evaluate(() => JSON.stringify(window.RS.app.player.trace)),
+    JSON.stringify(JSON.parse(cli(['trace', LESSON, '--pixel', got.join(',')]).stdout)));
+  assert.deepEqual(errors, []);
+  assert.deepEqual(await stop(s), {code: 0, signal: null});
+});
