@@ -97,7 +97,7 @@ function instrument(page) {
   });
 }
 
-async function measure(browser, label, scene, accel, env) {
+async function measure(browser, label, scene, accel, env, clicks) {
   Object.assign(process.env, env || {});
   const s = await start([scene]);
   try {
@@ -111,7 +111,7 @@ async function measure(browser, label, scene, accel, env) {
     const box = await page.locator('#rs-studio-image').boundingBox();
     const scale = box.width / size[0];
     const runs = [];
-    for (const [i, j] of pixels(size[0], size[1], N + 1)) {
+    for (const [i, j] of pixels(size[0], size[1], (clicks || N) + 1)) {
       const want = i + ',' + j;
       await page.evaluate(() => document.body.removeAttribute('data-traced'));
       const drawn = page.evaluate((w) => window.__drawn(w), want);
@@ -149,7 +149,9 @@ async function main() {
   const lines = [];
   try {
     lines.push(await measure(browser, 'lesson 01', 'lessons/01-first-image/scene.json', 'list'));
-    lines.push(await measure(browser, 'lesson 13', 'lessons/13-triangle-mesh/scene.json', 'list'));
+    /* List over the torus's 2304 triangles: a 13 MB trace a click, no goal (its lesson's
+     * traces use the BVH); a few clicks only. */
+    lines.push(await measure(browser, 'lesson 13', 'lessons/13-triangle-mesh/scene.json', 'list', null, Math.min(N, 5)));
     lines.push(await measure(browser, 'lesson 13', 'lessons/13-triangle-mesh/scene.json', 'bvh'));
     const dir = meshDir();
     if (!dir) console.log('skipped: the Stanford bunny (no stanford-bunny.obj in MESH_DIR, RAYSTEP_MESHES or ../shared/data/meshes)');
@@ -157,10 +159,11 @@ async function main() {
   } finally {
     await browser.close();
   }
-  const goal = (l) => (l.scene === 'stanford bunny' ? 500 : 150);
+  const goal = (l) => (l.scene === 'stanford bunny' ? 500 : l.scene === 'lesson 13' && l.accel === 'list' ? Infinity : 150);
   for (const l of lines) {
     console.log(`${(l.scene + ' (' + l.accel + ')').padEnd(24)} ${l.clicks} clicks: median ${l.median_ms} ms, max ${l.max_ms} ms` +
-      ` (goal ${goal(l)} ms: ${l.max_ms < goal(l) ? 'met' : l.median_ms < goal(l) ? 'median met' : 'missed'}); first click ${l.first_click_ms} ms;` +
+      (goal(l) === Infinity ? ' (no goal)' : ` (goal ${goal(l)} ms: ${l.max_ms < goal(l) ? 'met' : l.median_ms < goal(l) ? 'median met' : 'missed'})`) +
+      `; first click ${l.first_click_ms} ms;` +
       ` trace received at ${l.median_fetched_ms} ms, step in the page at ${l.median_in_dom_ms} ms (medians);` +
       ` steps median ${l.median_steps}, max ${l.max_steps}; ${l.hits} of ${l.clicks} pixels hit`);
   }

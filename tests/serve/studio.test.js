@@ -1,8 +1,11 @@
 /* studio.test.js: the studio page of `raystep serve` in headless chromium: it shows
- * the render; a click on a pixel, or the arrow keys and Enter, traces that pixel
+ * the render; a click or a tap on a pixel, or the arrow keys and Enter, traces that pixel
  * (the player then holds the trace whose camera ray is through that I,J, the bytes of
- * `raystep trace`); switching the accelerator re-traces the same pixel; a bad request
- * shows the command line's message. */
+ * `raystep trace`), at its first step or at the first of the kind shown; switching the
+ * accelerator, a method, the size or the samples re-traces it; a bad request shows the
+ * command line's message; the scene editor; the lessons' picker; and compare: the pixel
+ * under two option sets in the compare view, both sides `raystep trace`'s bytes, the
+ * verdict the CLI's hits, by mouse and by keyboard alone. */
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
