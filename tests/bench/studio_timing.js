@@ -7,9 +7,18 @@
 // the trace's first step (the /api/trace request, the JSON parsed, the player's index and
 // drawing, one paint). The first click of a scene is reported apart: it builds the
 // accelerator, which the server then keeps. Goals (issue 16): under 150 ms for the lesson
-// scenes, under 500 ms for the Stanford bunny with the BVH.
+// scenes, under 500 ms for the Stanford bunny with the BVH. Then the issue's bounded load:
+// 200 traces of lesson 01 from 20 clients at once (five accelerators, ten pixels), its
+// wall time (goal: under 30 s; serve.test.js checks that the answers are right).
 //
 //   /work/campaign/quiet.sh node tests/bench/studio_timing.js   (on a busy machine)
+//
+// On a loaded machine the wall times above count the time other processes ran. So each
+// scene also reports the CPU time of a click, which the load does not change: the server's
+// (its user and system time over CPU_CLICKS more clicks, /proc/PID/stat) and the page's
+// main thread (the thread time of its tasks in a Chromium trace of those clicks; raster,
+// compositor and the browser process are not counted). A quiet machine's click takes
+// about their sum plus the wait for the next frame (at most 16.7 ms at 60 Hz).
 //
 // Environment: RAYSTEP (build/raystep), N (clicks per scene, 20), MESH_DIR (the shared
 // meshes, ../shared/data/meshes, else /work/shared/data/meshes; RAYSTEP_MESHES, when set,
@@ -19,11 +28,33 @@
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const {ROOT, start, stop} = require('../serve/util.js');
+const {ROOT, start, stop, get} = require('../serve/util.js');
 const H = require('../viewer/helpers.js');
 
 const N = Math.max(1, Number(process.env.N) || 20);
 const SHOTS = process.env.SHOTS || '';
+const CPU_CLICKS = Math.max(0, Number(process.env.CPU_CLICKS === undefined ? 5 : process.env.CPU_CLICKS) || 0);
+
+/* The server's user + system CPU time so far, in ms (/proc/PID/stat fields 14 and 15). */
+function cpuMs(pid) {
+  const f = fs.readFileSync('/proc/' + pid + '/stat', 'utf8').replace(/^.*\) /, '').split(' ');
+  const hz = 100; /* USER_HZ: 100 on Linux */
+  return (Number(f[11]) + Number(f[12])) * 1000 / hz;
+}
+
+/* The thread time (ms) of the page's main-thread tasks in a Chromium trace. */
+function mainThreadMs(file) {
+  const ev = JSON.parse(fs.readFileSync(file, 'utf8')).traceEvents;
+  const mains = new Set(ev.filter((e) => e.name === 'thread_name' && e.args && e.args.name === 'CrRendererMain').map((e) => e.pid + ':' + e.tid));
+  /* Top-level tasks only: a task's nested ones are inside its time. */
+  const tasks = ev.filter((e) => e.ph === 'X' && mains.has(e.pid + ':' + e.tid) && (e.name === 'RunTask' || e.name === 'ThreadControllerImpl::RunTask'))
+    .sort((a, b) => a.ts - b.ts);
+  let total = 0, end = -Infinity;
+  for (const e of tasks) {
+    if (e.ts >= end) { total += e.tdur || 0; end = e.ts + e.dur; }
+  }
+  return total / 1000;
+}
 
 function meshDir() {
   for (const d of [process.env.RAYSTEP_MESHES, process.env.MESH_DIR, path.join(ROOT, '..', 'shared', 'data', 'meshes'), '/work/shared/data/meshes']) {
@@ -111,18 +142,36 @@ async function measure(browser, label, scene, accel, env, clicks) {
     const box = await page.locator('#rs-studio-image').boundingBox();
     const scale = box.width / size[0];
     const runs = [];
-    for (const [i, j] of pixels(size[0], size[1], (clicks || N) + 1)) {
+    const clickAt = async ([i, j]) => {
       const want = i + ',' + j;
       await page.evaluate(() => document.body.removeAttribute('data-traced'));
       const drawn = page.evaluate((w) => window.__drawn(w), want);
       await page.mouse.click(box.x + (i + 0.5) * scale, box.y + (j + 0.5) * scale);
-      runs.push(await drawn);
+      return drawn;
+    };
+    const n = clicks || N, all = pixels(size[0], size[1], n + 1 + CPU_CLICKS);
+    for (const px of all.slice(0, n + 1)) runs.push(await clickAt(px));
+    /* The CPU time of CPU_CLICKS more clicks (traced apart: tracing slows the page). */
+    let cpu = null;
+    if (CPU_CLICKS && all.length > n + 1) {
+      const file = path.join(os.tmpdir(), 'raystep-studio-timing-' + process.pid + '.json');
+      const before = cpuMs(s.proc.pid);
+      await browser.startTracing(page, {path: file, categories: ['disabled-by-default-devtools.timeline']});
+      const more = all.slice(n + 1);
+      for (const px of more) await clickAt(px);
+      await browser.stopTracing();
+      cpu = {clicks: more.length, server_ms: (cpuMs(s.proc.pid) - before) / more.length, page_main_ms: mainThreadMs(file) / more.length};
+      fs.rmSync(file, {force: true});
     }
     const first = runs.shift(), ms = runs.map((r) => r.ms);
     const line = {scene: label, accel, clicks: runs.length, median_ms: +median(ms).toFixed(1), max_ms: +Math.max(...ms).toFixed(1),
       first_click_ms: +first.ms.toFixed(1), median_fetched_ms: +median(runs.map((r) => r.fetched)).toFixed(1),
       median_in_dom_ms: +median(runs.map((r) => r.dom)).toFixed(1), median_steps: median(runs.map((r) => r.steps)), max_steps: Math.max(...runs.map((r) => r.steps)),
       hits: runs.filter((r) => r.hit).length};
+    if (cpu) {
+      line.cpu_server_ms = +cpu.server_ms.toFixed(1);
+      line.cpu_page_main_ms = +cpu.page_main_ms.toFixed(1);
+    }
     if (errors.length) line.page_errors = errors;
     if (SHOTS) {
       fs.mkdirSync(SHOTS, {recursive: true});
@@ -139,6 +188,28 @@ async function measure(browser, label, scene, accel, env, clicks) {
     }
     await page.close();
     return line;
+  } finally {
+    await stop(s);
+  }
+}
+
+/* 200 /api/trace requests from 20 concurrent clients, as serve.test.js sends them. */
+async function load() {
+  const s = await start(['lessons/01-first-image/scene.json']);
+  try {
+    const pixels = ['0,0', '319,239', '120,110', '160,120', '40,200', '250,60', '10,100', '300,10', '77,133', '200,200'];
+    const accels = ['list', 'bvh', 'grid', 'octree', 'bsp'];
+    let next = 0, failed = 0;
+    const client = async () => {
+      while (next < 200) {
+        const k = next++;
+        const r = await get(s, '/api/trace?pixel=' + pixels[k % 10] + '&accel=' + accels[Math.floor(k / 10) % 5]);
+        if (r.code !== 200) failed++;
+      }
+    };
+    const t0 = process.hrtime.bigint();
+    await Promise.all(Array.from({length: 20}, client));
+    return {requests: 200, clients: 20, seconds: Number(process.hrtime.bigint() - t0) / 1e9, failed};
   } finally {
     await stop(s);
   }
@@ -165,9 +236,12 @@ async function main() {
       (goal(l) === Infinity ? ' (no goal)' : ` (goal ${goal(l)} ms: ${l.max_ms < goal(l) ? 'met' : l.median_ms < goal(l) ? 'median met' : 'missed'})`) +
       `; first click ${l.first_click_ms} ms;` +
       ` trace received at ${l.median_fetched_ms} ms, step in the page at ${l.median_in_dom_ms} ms (medians);` +
+      (l.cpu_page_main_ms !== undefined ? ` CPU a click: server ${l.cpu_server_ms} ms, page ${l.cpu_page_main_ms} ms;` : '') +
       ` steps median ${l.median_steps}, max ${l.max_steps}; ${l.hits} of ${l.clicks} pixels hit`);
   }
-  console.log(JSON.stringify(lines));
+  const l = await load();
+  console.log(`load: ${l.requests} traces from ${l.clients} clients in ${l.seconds.toFixed(2)} s (goal 30 s), ${l.failed} refused`);
+  console.log(JSON.stringify({clicks: lines, load: l}));
 }
 
 main().catch((e) => { console.error(e); process.exit(1); });
