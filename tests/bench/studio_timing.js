@@ -22,7 +22,8 @@
 //
 // Environment: RAYSTEP (build/raystep), N (clicks per scene, 20), MESH_DIR (the shared
 // meshes, ../shared/data/meshes, else /work/shared/data/meshes; RAYSTEP_MESHES, when set,
-// wins), SHOTS (a folder: a screenshot of each scene's studio after its clicks, and one
+// wins), ONLY (a regular expression: only the scenes whose "label accel" it matches, and no
+// load round), CPU_CLICKS (5), SHOTS (a folder: a screenshot of each scene's studio after its clicks, and one
 // of the compare view). The bunny is skipped, with a message, when its file is absent.
 'use strict';
 const fs = require('fs');
@@ -33,6 +34,7 @@ const H = require('../viewer/helpers.js');
 
 const N = Math.max(1, Number(process.env.N) || 20);
 const SHOTS = process.env.SHOTS || '';
+const ONLY = process.env.ONLY ? new RegExp(process.env.ONLY) : null;
 const CPU_CLICKS = Math.max(0, Number(process.env.CPU_CLICKS === undefined ? 5 : process.env.CPU_CLICKS) || 0);
 
 /* The server's user + system CPU time so far, in ms (/proc/PID/stat fields 14 and 15). */
@@ -129,6 +131,7 @@ function instrument(page) {
 }
 
 async function measure(browser, label, scene, accel, env, clicks) {
+  if (ONLY && !ONLY.test(label + ' ' + accel)) return null;
   Object.assign(process.env, env || {});
   const s = await start([scene]);
   try {
@@ -231,7 +234,7 @@ async function main() {
     await browser.close();
   }
   const goal = (l) => (l.scene === 'stanford bunny' ? 500 : l.scene === 'lesson 13' && l.accel === 'list' ? Infinity : 150);
-  for (const l of lines) {
+  for (const l of lines.filter(Boolean)) {
     console.log(`${(l.scene + ' (' + l.accel + ')').padEnd(24)} ${l.clicks} clicks: median ${l.median_ms} ms, max ${l.max_ms} ms` +
       (goal(l) === Infinity ? ' (no goal)' : ` (goal ${goal(l)} ms: ${l.max_ms < goal(l) ? 'met' : l.median_ms < goal(l) ? 'median met' : 'missed'})`) +
       `; first click ${l.first_click_ms} ms;` +
@@ -239,7 +242,7 @@ async function main() {
       (l.cpu_page_main_ms !== undefined ? ` CPU a click: server ${l.cpu_server_ms} ms, page ${l.cpu_page_main_ms} ms;` : '') +
       ` steps median ${l.median_steps}, max ${l.max_steps}; ${l.hits} of ${l.clicks} pixels hit`);
   }
-  const l = await load();
+  const l = ONLY ? {requests: 0, clients: 0, seconds: 0, failed: 0} : await load();
   console.log(`load: ${l.requests} traces from ${l.clients} clients in ${l.seconds.toFixed(2)} s (goal 30 s), ${l.failed} refused`);
   console.log(JSON.stringify({clicks: lines, load: l}));
 }
