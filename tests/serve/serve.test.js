@@ -13,7 +13,8 @@ const os = require('os');
 const path = require('path');
 const http = require('http');
 
-const {ROOT, LESSON, cli, cliMessage, start, stop, request, get, json, raw} = require('./util.js');
+const {spawn, spawnSync} = require('child_process');
+const {ROOT, BIN, LESSON, cli, cliMessage, start, stop, request, get, json, raw} = require('./util.js');
 
 test('raystep serve answers as the command line does', async (t) => {
   const s = await start([LESSON]);
@@ -282,6 +283,34 @@ test('bad usage of serve: exit 2 with a message', () => {
     assert.equal(r.status, 2, args.join(' '));
     assert.match(r.stderr, re);
   }
+});
+
+/* --host: a loopback address other than 127.0.0.1 serves without a warning; any other
+ * address warns on stderr before it listens. 192.0.2.1 (TEST-NET-1, RFC 5737) is no
+ * address of this machine, so the server warns and then cannot listen: nothing is ever
+ * reachable from elsewhere during the test. */
+test('--host: a warning for an address other machines could reach, none for loopback', async () => {
+  const far = spawnSync(BIN, ['serve', LESSON, '--host', '192.0.2.1', '--port', '0'], {cwd: ROOT, timeout: 20000});
+  const err = far.stderr.toString();
+  assert.match(err, /warning: --host 192\.0\.2\.1: the server is reachable from other machines/);
+  assert.ok(err.indexOf('warning') < err.indexOf('cannot listen'), 'the warning comes before the attempt: ' + err);
+  assert.notEqual(far.status, 0, 'it could not listen there');
+  await new Promise((resolve, reject) => {
+    const proc = spawn(BIN, ['serve', LESSON, '--host', '127.0.0.2', '--port', '0'], {cwd: ROOT});
+    let out = '', errs = '';
+    const timer = setTimeout(() => { proc.kill('SIGKILL'); reject(new Error('no URL: ' + errs)); }, 20000);
+    proc.stderr.on('data', (d) => { errs += d; });
+    proc.stdout.on('data', (d) => {
+      out += d;
+      if (/http:\/\/127\.0\.0\.2:\d+\//.test(out)) {
+        clearTimeout(timer);
+        proc.on('exit', () => {
+          try { assert.doesNotMatch(errs, /warning/, 'loopback: no warning'); resolve(); } catch (e) { reject(e); }
+        });
+        proc.kill('SIGTERM');
+      }
+    });
+  });
 });
 
 test('a client that leaves cancels its render; past the queue\'s limit, 503 at once', async (t) => {
