@@ -33,7 +33,7 @@ LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/viewer_assets.o
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
-.PHONY: chart heatmaps figures notrace traces test-traces test-js all test test-c test-js asan demo traces bench install clean
+.PHONY: chart heatmaps figures notrace traces test-traces test-js all test test-c test-js asan demo traces bench bench-accel install clean
 all: $(BUILD)/raystep
 
 # The messages' translations (GNU gettext, src/po/*.po; see src/po/README): each language's
@@ -176,6 +176,14 @@ bench: $(BUILD)/raystep notrace
 	@if [ -n "$(EMBREE_LIBS)" ]; then $(MAKE) --no-print-directory $(BUILD)/bench/embree_bench; \
 	 else echo "bench: Embree 3 not found (apt-get install libembree-dev): raystep only"; rm -f $(BUILD)/bench/embree_bench; fi
 	RAYSTEP=$(BUILD)/raystep NOTRACE=$(BUILD)/notrace/raystep BENCH_OUT=$(BUILD)/bench \
+	EMBREE=$$(test -x $(BUILD)/bench/embree_bench && echo $(BUILD)/bench/embree_bench) bash tests/bench/run.sh
+
+# Only issue 17's rows of `make bench` (bvh against Embree, camera and incoherent rays, and
+# the hits' agreement): about a minute, to iterate on the BVH.
+bench-accel: $(BUILD)/raystep
+	@if [ -n "$(EMBREE_LIBS)" ]; then $(MAKE) --no-print-directory $(BUILD)/bench/embree_bench; \
+	 else echo "bench-accel: Embree 3 not found (apt-get install libembree-dev): raystep only"; rm -f $(BUILD)/bench/embree_bench; fi
+	RAYSTEP=$(BUILD)/raystep BENCH_SECTIONS=accel BENCH_OUT=$(BUILD)/bench \
 	EMBREE=$$(test -x $(BUILD)/bench/embree_bench && echo $(BUILD)/bench/embree_bench) bash tests/bench/run.sh
 
 # The command, its manual page and bash completion, and the teaching material under

@@ -3,6 +3,7 @@
  * Lesson 15 (the BVH) and 19 (measured, not guessed): what a production BVH does.
  *
  *   embree_bench SCENE.json [--threads N] [--reps R] [--size WxH] [--rays FILE] [--dump-hits FILE]
+ *                [--write-rays FILE]
  *
  * The scene is loaded with raystep's own loader (linked from the build objects), so
  * the triangles and their order are raystep's: primitive k is Embree's primID k.
@@ -10,8 +11,12 @@
  * lecture's construction, in double) and are rounded to float for Embree. Prints one
  * JSON line with the fields of `raystep bench`; Embree has no counters, so
  * primitive_tests_per_ray and node_visits_per_ray are null. --dump-hits writes the
- * format of `raystep bench --dump-hits`. Optional: built by `make bench` only when
- * Embree 3 is installed; raystep never depends on it. */
+ * format of `raystep bench --dump-hits`; --write-rays the rays it cast (camera rays
+ * rounded to float) in the format of `raystep bench --rays`, so that raystep and
+ * brute force can be run on exactly Embree's rays. The scene is built with
+ * RTC_BUILD_QUALITY_HIGH (issue 17 compares against Embree's high-quality build).
+ * Optional: built by `make bench` only when Embree 3 is installed; raystep never
+ * depends on it. */
 #include <embree3/rtcore.h>
 #include <math.h>
 #include <pthread.h>
@@ -131,14 +136,14 @@ static void write_hits(const char *path, const job *j)
 static void usage(void)
 {
     fprintf(stderr, "usage: embree_bench SCENE.json [--threads N] [--reps R] [--size WxH] [--rays FILE] "
-                    "[--dump-hits FILE]\n");
+                    "[--dump-hits FILE] [--write-rays FILE]\n");
     exit(2);
 }
 
 int main(int argc, char **argv)
 {
     if (argc < 2) usage();
-    const char *scene_path = argv[1], *rays_path = NULL, *dump_path = NULL;
+    const char *scene_path = argv[1], *rays_path = NULL, *dump_path = NULL, *write_rays_path = NULL;
     int threads = 1, reps = 5, width = 0, height = 0;
     for (int a = 2; a < argc; a++) {
         if (a + 1 >= argc) usage();
@@ -146,6 +151,7 @@ int main(int argc, char **argv)
         else if (strcmp(argv[a], "--reps") == 0) reps = atoi(argv[++a]);
         else if (strcmp(argv[a], "--rays") == 0) rays_path = argv[++a];
         else if (strcmp(argv[a], "--dump-hits") == 0) dump_path = argv[++a];
+        else if (strcmp(argv[a], "--write-rays") == 0) write_rays_path = argv[++a];
         else if (strcmp(argv[a], "--size") == 0) {
             if (sscanf(argv[++a], "%dx%d", &width, &height) != 2) usage();
         } else usage();
@@ -175,6 +181,7 @@ int main(int argc, char **argv)
     }
     const double build_start = now_s();
     RTCScene rscene = rtcNewScene(device);
+    rtcSetSceneBuildQuality(rscene, RTC_BUILD_QUALITY_HIGH);
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     float *vb = rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
                                         (size_t)scene->n_vertices);
@@ -214,6 +221,13 @@ int main(int argc, char **argv)
                 f[0] = (float)r.P0.x; f[1] = (float)r.P0.y; f[2] = (float)r.P0.z;
                 f[3] = (float)r.V.x;  f[4] = (float)r.V.y;  f[5] = (float)r.V.z;
             }
+    }
+    if (write_rays_path != NULL) {
+        FILE *fp = fopen(write_rays_path, "wb");
+        if (fp == NULL || fwrite(rays, 6 * sizeof *rays, (size_t)n, fp) != (size_t)n || fclose(fp) != 0) {
+            fprintf(stderr, "embree_bench: %s: cannot write\n", write_rays_path);
+            return 1;
+        }
     }
     job j = {rscene, rays, n, NULL, NULL, prim_of_tri, 0};
     if (dump_path != NULL) {

@@ -8,13 +8,19 @@
 #     bvh, 1 and 2 threads, with Embree 3 beside it when EMBREE names its benchmark
 #     (tests/bench/embree_bench.c), measured alternately, and how often its hits
 #     agree with ours;
+#   - issue 17's rows (section "accel", also `make bench-accel`): bvh against Embree 3
+#     on the bunny and igea, 1024x768 camera rays and ACCEL_RAYS incoherent rays
+#     (incoherent_rays.js, seed ACCEL_SEED), 1 and 2 threads, alternated; and on each
+#     set of rays how often the two name the same primitive, brute force (list, in
+#     double) deciding every ray where they differ (agree.js);
 #   - time per ray against the number of primitives, 10^3 to 10^6 (synthetic scenes
 #     from scaling_scene.js), as BENCH_OUT/scaling.md and BENCH_OUT/scaling.svg.
 #   - fans of 10^3 to 10^6 triangles sharing a vertex (fan_scene.js, issue 19): build
 #     time and bytes of bvh, grid, octree and bsp (8x8 pixels, 1 thread).
 # Environment: RAYSTEP, NOTRACE, EMBREE (empty: no Embree), REPS, MESH_REPS (3),
 # MESH_DIR (../shared/data/meshes), BENCH_OUT (build/bench), SCALING_SIZES,
-# FAN_SIZES, BENCH_SECTIONS (default "render traces meshes scaling fans": the parts to run).
+# FAN_SIZES, ACCEL_RAYS (1000000), ACCEL_SEED (1), ACCEL_MESHES (stanford-bunny igea),
+# BENCH_SECTIONS (default "render traces accel meshes scaling fans": the parts to run).
 set -eu
 RAYSTEP=${RAYSTEP:-build/raystep}
 NOTRACE=${NOTRACE:-build/notrace/raystep}
@@ -24,7 +30,10 @@ MESH_REPS=${MESH_REPS:-3}
 BENCH_OUT=${BENCH_OUT:-build/bench}
 SCALING_SIZES=${SCALING_SIZES:-1000 3000 10000 30000 100000 300000 1000000}
 MESH_DIR=${MESH_DIR:-../shared/data/meshes}
-BENCH_SECTIONS=${BENCH_SECTIONS:-render traces meshes scaling fans}
+BENCH_SECTIONS=${BENCH_SECTIONS:-render traces accel meshes scaling fans}
+ACCEL_RAYS=${ACCEL_RAYS:-1000000}
+ACCEL_SEED=${ACCEL_SEED:-1}
+ACCEL_MESHES=${ACCEL_MESHES:-stanford-bunny igea}
 FAN_SIZES=${FAN_SIZES:-1000 10000 100000 1000000}
 want() { case " $BENCH_SECTIONS " in *" $1 "*) return 0 ;; esac; return 1; }
 [ -d "$MESH_DIR" ] || MESH_DIR=/work/shared/data/meshes
@@ -32,7 +41,7 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 mkdir -p "$BENCH_OUT"
-bash tests/bench/spheres.sh 500 7 > "$TMP/spheres500.json"
+want render && bash tests/bench/spheres.sh 500 7 > "$TMP/spheres500.json"
 
 seconds() { local s e; s=$(date +%s.%N); "$@" >/dev/null 2>&1; e=$(date +%s.%N); awk -v s="$s" -v e="$e" 'BEGIN { printf "%.6f\n", e - s }'; }
 median() { sort -g | awk '{ a[NR] = $1 } END { m = (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2; printf "%.4f", m }'; }
@@ -148,6 +157,74 @@ else
     if [ -n "$AGREE" ]; then
         echo
         echo "hits, raystep bvh (exact, double) against Embree (float), t within 1e-4 relative:"
+        printf '%s' "$AGREE"
+    fi
+fi
+fi
+
+# ---------------------------------------------------------------- accel (issue 17)
+if want accel; then
+echo
+if [ ! -d "$MESH_DIR" ]; then
+    echo "accel: $MESH_DIR not found, section skipped"
+else
+    echo "bvh against Embree (issue 17): Mrays/s, median of $MESH_REPS alternated runs of --reps 3; load average $(cut -d' ' -f1-3 /proc/loadavg)"
+    if [ -n "$EMBREE" ]; then
+        echo "(embree: Intel Embree 3 rtcIntersect1, high-quality build; camera rays are Embree's: rs_camera_ray rounded to float, cast by both)"
+    fi
+    echo "(incoherent: $ACCEL_RAYS rays from the sphere around the mesh's box to points in it, incoherent_rays.js seed $ACCEL_SEED)"
+    echo
+    echo "| mesh | rays | threads | raystep Mrays/s | embree Mrays/s | raystep / embree | node visits/ray | prim tests/ray |"
+    echo "|------|------|--------:|----------------:|---------------:|-----------------:|----------------:|---------------:|"
+    AGREE=""
+    for mesh in $ACCEL_MESHES; do
+        obj="$MESH_DIR/$mesh.obj"
+        [ -f "$obj" ] || { echo "| $mesh | missing | | | | | | |"; continue; }
+        node "$HERE/mesh_scene.js" "$obj" "$TMP/$mesh.json" 1024x768
+        node "$HERE/incoherent_rays.js" "$obj" "$ACCEL_RAYS" "$ACCEL_SEED" "$TMP/$mesh.incoherent.rays"
+        camera=(--size 1024x768)
+        if [ -n "$EMBREE" ]; then
+            "$EMBREE" "$TMP/$mesh.json" --reps 1 --size 1024x768 --write-rays "$TMP/$mesh.camera.rays" > /dev/null
+            camera=(--rays "$TMP/$mesh.camera.rays")
+        fi
+        for kind in camera incoherent; do
+            if [ "$kind" = camera ]; then rays=("${camera[@]}"); else rays=(--rays "$TMP/$mesh.incoherent.rays"); fi
+            for threads in 1 2; do
+                : > "$TMP/r"; : > "$TMP/e"
+                for _ in $(seq "$MESH_REPS"); do
+                    bench_once "$TMP/r" "$RAYSTEP" bench "$TMP/$mesh.json" --accel bvh --threads "$threads" --reps 3 "${rays[@]}"
+                    if [ -n "$EMBREE" ]; then
+                        bench_once "$TMP/e" "$EMBREE" "$TMP/$mesh.json" --threads "$threads" --reps 3 "${rays[@]}"
+                    fi
+                done
+                r=$(median_of "$TMP/r")
+                e="–"; vs="–"
+                if [ -s "$TMP/e" ]; then
+                    e=$(median_of "$TMP/e")
+                    vs=$(awk -v r="$r" -v e="$e" 'BEGIN { printf "%.2f", r / e }')
+                fi
+                printf '| %s | %s %s | %s | %s | %s | %s | %s | %s |\n' "$mesh" "$(field rays < "$TMP/r.json")" "$kind" \
+                    "$threads" "$r" "$e" "$vs" "$(field node_visits_per_ray < "$TMP/r.json")" \
+                    "$(field primitive_tests_per_ray < "$TMP/r.json")"
+            done
+            if [ -n "$EMBREE" ]; then
+                "$RAYSTEP" bench "$TMP/$mesh.json" --accel bvh --threads 2 --reps 1 "${rays[@]}" --dump-hits "$TMP/r.hits" > /dev/null
+                "$EMBREE" "$TMP/$mesh.json" --threads 2 --reps 1 "${rays[@]}" --dump-hits "$TMP/e.hits" > /dev/null
+                node "$HERE/agree.js" split "${rays[1]}" "$TMP/r.hits" "$TMP/e.hits" "$TMP/d.rays" "$TMP/d.index" > /dev/null
+                if [ -s "$TMP/d.rays" ]; then
+                    "$RAYSTEP" bench "$TMP/$mesh.json" --accel list --threads 2 --reps 1 --rays "$TMP/d.rays" \
+                        --dump-hits "$TMP/l.hits" > /dev/null
+                else
+                    : > "$TMP/l.hits"
+                fi
+                AGREE="$AGREE$mesh $kind: $(node "$HERE/agree.js" judge "$TMP/r.hits" "$TMP/e.hits" "$TMP/d.index" "$TMP/l.hits" || echo "(raystep differs from brute force)")"$'\n'
+            fi
+        done
+        rm -f "$TMP/$mesh.camera.rays" "$TMP/$mesh.incoherent.rays"
+    done
+    if [ -n "$AGREE" ]; then
+        echo
+        echo "hits, raystep bvh against Embree on the same rays, brute force (list, double) deciding where they differ:"
         printf '%s' "$AGREE"
     fi
 fi
