@@ -260,18 +260,19 @@ RS_TWIN bool rs_tri4_leaf(const rs_scene *scene, rs_tri4_ray *q, const int32_t *
         }
         unsigned out, in;
         rs_edges4(&L, q->V, q->V_l1, &out, &in);
-        for (uint32_t l = 0; l < lanes; l++) {
-            const int k = prims[base + l];
-            if (ti[l] >= 0 && (out & (1u << l))) {
-                if (stats != NULL) stats->prim_tests++;
-                continue;
-            }
-            if (ti[l] >= 0 && (in & (1u << l))) {
+        /* The lanes' outcomes read from the masks, the sure misses all at once (as in
+         * rs_tri4_leaf_pre; issue 17: a branch per lane mispredicted): a cleared lane
+         * is sure of nothing, so only a triangle's lane can be in out or in. */
+        const unsigned valid = (1u << lanes) - 1;
+        const unsigned missed = out & valid;
+        if (stats != NULL) stats->prim_tests += (0x4332322132212110ull >> (4 * missed)) & 0xf;
+        for (unsigned rest = valid & ~missed; rest != 0; rest &= rest - 1) {
+            const int l = __builtin_ctz(rest);
+            const int k = prims[base + (uint32_t)l];
+            if (in & (1u << l)) {
                 if (stats != NULL) stats->prim_tests++;
                 found |= rs_tri4_inside(scene, q, k, ti[l], ray, hit);
-                continue;
-            }
-            if (rs_accel_try_prim(scene, k, ray, m, hit, stats, tr)) {
+            } else if (rs_accel_try_prim(scene, k, ray, m, hit, stats, tr)) {
                 q->pending = false;
                 found = true;
             }
