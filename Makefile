@@ -33,7 +33,7 @@ LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/viewer_assets.o
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
-.PHONY: chart heatmaps figures notrace traces test-traces test-js all test test-c test-js asan demo traces bench bench-accel install clean
+.PHONY: chart heatmaps figures notrace traces test-traces test-js all test test-c test-js asan demo traces bench bench-accel bench-profile install clean
 all: $(BUILD)/raystep
 
 # The messages' translations (GNU gettext, src/po/*.po; see src/po/README): each language's
@@ -185,6 +185,14 @@ bench-accel: $(BUILD)/raystep
 	 else echo "bench-accel: Embree 3 not found (apt-get install libembree-dev): raystep only"; rm -f $(BUILD)/bench/embree_bench; fi
 	RAYSTEP=$(BUILD)/raystep BENCH_SECTIONS=accel BENCH_OUT=$(BUILD)/bench \
 	EMBREE=$$(test -x $(BUILD)/bench/embree_bench && echo $(BUILD)/bench/embree_bench) bash tests/bench/run.sh
+
+# Instructions, simulated cache misses and mispredicted branches per ray, bvh and Embree
+# (callgrind, the casting loop only; a few minutes): the profile issue 17 asks for.
+bench-profile: $(BUILD)/raystep
+	@if [ -n "$(EMBREE_LIBS)" ]; then $(MAKE) --no-print-directory $(BUILD)/bench/embree_bench; \
+	 else rm -f $(BUILD)/bench/embree_bench; fi
+	RAYSTEP=$(BUILD)/raystep BENCH_OUT=$(BUILD)/bench \
+	EMBREE=$$(test -x $(BUILD)/bench/embree_bench && echo $(BUILD)/bench/embree_bench) bash tests/bench/profile.sh
 
 # The command, its manual page and bash completion, and the teaching material under
 # PREFIX/share/raystep: lessons/, traces/ and viewer/ side by side, as the viewer's
