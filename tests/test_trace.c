@@ -509,7 +509,10 @@ static void note_values_are_the_numbers_of_the_step_and_the_text(void **state)
     s = rs_t_nth_step(r.doc, "scene.closest", 0);
     note = note_of(s, "ray.self_hit");
     assert_non_null(note);
-    assert_null(cJSON_GetObjectItemCaseSensitive(note, "values"));
+    values = cJSON_GetObjectItemCaseSensitive(note, "values");
+    assert_string_equal(rs_t_str(values, "case"), "rejected");
+    assert_true(note_num(note, "t") == rs_t_num(s, "t"));
+    assert_true(note_num(note, "epsilon") == rs_t_num(r.doc, "epsilon"));
     snprintf(want, sizeof want, "t = %.3g ≈ 0 is rejected (t ≤ ε = %g)", rs_t_num(s, "t"), rs_t_num(r.doc, "epsilon"));
     assert_non_null(strstr(rs_t_str(note, "text"), want));
     release(&r);

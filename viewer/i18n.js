@@ -382,18 +382,13 @@
    *   {name:word}  a code in words (note.word.CODE; the code itself when it has none)
    * Returns [{text}, or {text, full} for a number (its tooltip)], or null when there is no
    * template or a value it needs is missing (an older trace): the caller then shows the
-   * recorder's English text. The one note recorded without values (src/accel/accel.c:
-   * scene.closest rejecting a t ≈ 0) quotes the step's own t and the trace's ε, so they
-   * are its values. */
-  function noteValues(note, step, trace) {
-    if (note.values && typeof note.values === 'object') return note.values;
-    if (note.id === 'ray.self_hit' && step && step.kind === 'scene.closest' && typeof step.t === 'number' &&
-        trace && typeof trace.epsilon === 'number') return {'case': 'rejected', t: step.t, epsilon: trace.epsilon};
-    return {};
+   * recorder's English text. */
+  function noteValues(note) {
+    return note.values && typeof note.values === 'object' ? note.values : {};
   }
   function noteText(note, step, trace, lang) {
     if (!note || typeof note !== 'object' || typeof note.id !== 'string') return null;
-    var vals = noteValues(note, step, trace);
+    var vals = noteValues(note);
     var key = 'note.' + note.id + '.body' + (typeof vals['case'] === 'string' ? '.' + vals['case'] : '');
     if (!has(key)) return null;
     var F = RS.format || require('./format.js').format, out = [], ok = true;

@@ -198,10 +198,15 @@ void rs_accel_record_candidate(rs_trace *tr, int k, int object, bool line_hits, 
     rs_step_bool(s, "accepted", accepted);
     rs_step_str(s, "reason", reason);
     rs_step_num(s, "min_t", min_t);
-    if (line_hits && !accepted && fabs(t) <= RS_T_EPS)
-        rs_step_note(s, "ray.self_hit",
-                     "t = %.3g ≈ 0 is rejected (t ≤ ε = %g): a ray leaving a surface must not "
-                     "hit that same surface at its own origin.", t, RS_T_EPS);
+    if (line_hits && !accepted && fabs(t) <= RS_T_EPS) {
+        /* The values the text quotes, so the viewer writes it in the page's language. */
+        rs_step *note = rs_step_note(s, "ray.self_hit",
+                                     "t = %.3g ≈ 0 is rejected (t ≤ ε = %g): a ray leaving a surface must not "
+                                     "hit that same surface at its own origin.", t, RS_T_EPS);
+        rs_note_str(note, "case", "rejected");
+        rs_note_num(note, "t", t);
+        rs_note_num(note, "epsilon", RS_T_EPS);
+    }
 }
 
 static RS_COLD bool traced_intersect(const rs_accel *accel, const rs_ray *ray, double t_max, const rs_methods *m,

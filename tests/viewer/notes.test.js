@@ -138,9 +138,11 @@ test('a note the viewer has no template or values for shows the recorder\'s text
   const text = body.map((p) => p.text).join('');
   assert.ok(text.startsWith('t_ca = −2,93937 < 0, mas a origem está dentro da esfera (|L|² = 9 < r² = 225)'), text);
   assert.deepStrictEqual(Array.from(body.filter((p) => p.full), (p) => p.full), ['-2,93937133518789', '9', '225']);
-  /* scene.closest's self-hit carries no values: the step's t and the trace's epsilon. */
-  const closest = I.noteText({ id: 'ray.self_hit', text: 'x' }, { kind: 'scene.closest', t: -1.09e-15 }, { epsilon: 1e-6 }, 'pt');
+  /* scene.closest's self-hit (src/accel/accel.c) carries its t and ε like every note; an
+   * older trace's, without them, shows the recorder's text. */
+  const closest = I.noteText({ id: 'ray.self_hit', text: 'x', values: { case: 'rejected', t: -1.09e-15, epsilon: 1e-6 } }, { kind: 'scene.closest', t: -1.09e-15 }, { epsilon: 1e-6 }, 'pt');
   assert.strictEqual(closest.map((p) => p.text).join(''), 't = −1,09×10⁻¹⁵ ≈ 0 é rejeitado (t ≤ ε = 1×10⁻⁶): um raio que sai de uma superfície não pode acertar essa mesma superfície na sua própria origem.');
+  assert.strictEqual(I.noteText({ id: 'ray.self_hit', text: 'x' }, { kind: 'scene.closest', t: -1.09e-15 }, { epsilon: 1e-6 }, 'pt'), null, 'an older trace');
 });
 
 /* The English body is the recorder's sentence for every call in src/, the ones no trace at
