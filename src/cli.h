@@ -36,6 +36,7 @@ typedef struct rs_cli {
     bool all_rows;            /* diff --all */
     const char *output;       /* "-": standard output */
     const char *html;         /* trace, locate: standalone viewer page */
+    const char *compare;      /* trace --compare: the options of the second trace, one word */
     const char *stats;        /* render: statistics file */
     const char *heatmap;      /* render: cost image */
     long heatmap_max;         /* render: the cost at the top of the scale (0: the image's maximum) */
@@ -70,6 +71,12 @@ enum { RS_CLI_RUN = -1 };
  * or the version, 2 after printing a usage error to stderr. Safe to call again in the
  * same process (getopt's state is reset each time). */
 int rs_cli_parse(int argc, char **argv, rs_cli *c);
+
+/* trace --compare OPTIONS: into b, a copy of a with OPTIONS (a->compare, one argument
+ * of blank-separated options) applied on top, only those that change how the ray is
+ * tested (--accel but all, its build options, --sphere, --triangle). Returns
+ * RS_CLI_RUN, or 2 after printing a usage error as rs_cli_parse does. */
+int rs_cli_compare(const rs_cli *a, rs_cli *b);
 
 /* Prints "raystep: MESSAGE" and "(see raystep COMMAND --help)" to stderr; returns 2.
  * command may be NULL (then "(see raystep --help)"). */

@@ -38,7 +38,8 @@ typedef enum rs_opt_id {
     RS_OPT_OPEN,
     RS_OPT_WRITABLE,
     RS_OPT_JSON,
-    RS_OPT_ALL
+    RS_OPT_ALL,
+    RS_OPT_COMPARE
 } rs_opt_id;
 
 /* One long option (and its short letter, if any). */

@@ -37,6 +37,7 @@ const rs_cli_option rs_cli_options[] = {
     {"writable", RS_OPT_WRITABLE, false},
     {"json", RS_OPT_JSON, false},
     {"all", RS_OPT_ALL, false},
+    {"compare", RS_OPT_COMPARE, true},
 };
 const int rs_cli_n_options = (int)(sizeof rs_cli_options / sizeof rs_cli_options[0]);
 
@@ -79,6 +80,7 @@ static const rs_cli_entry trace_entries[] = {
     {RS_OPT_PIXEL, "I,J", N_("the pixel to trace: column I from the left, row J from the top (required)")},
     {RS_OPT_OUTPUT, "TRACE.json", N_("where to write the trace (default, or -: standard output)")},
     {RS_OPT_HTML, "OUT.html", N_("also write a self-contained viewer page with the trace inlined (then without -o no trace is printed)")},
+    {RS_OPT_COMPARE, "OPTIONS", N_("with --html: a second trace of the same pixel with OPTIONS (one argument, e.g. \"--sphere geometric\"; only --accel, its build options, --sphere and --triangle) applied on top of the others, both in the page, opened side by side; -o still writes the first")},
     MAX_STEPS_ENTRY,
     SIZE_ENTRY,
     {RS_OPT_ACCEL, "KIND", N_("list (brute force, default), bounds, bvh, grid, octree, bsp, or all: the same pixel through all six, in one file")},

@@ -145,6 +145,85 @@ static bool take_argument(rs_cli *c, const char *word)
     return false;
 }
 
+/* The options --compare may change: those that change how the same ray is tested (the
+ * accelerator and its build, the two methods), never which ray (the pixel, the size,
+ * the samples), so that both traces are of one pixel and can be aligned. */
+static bool comparable(int id)
+{
+    switch (id) {
+    case RS_OPT_ACCEL: case RS_OPT_GRID_RES: case RS_OPT_BSP_PLANES: case RS_OPT_OCTREE_DEPTH:
+    case RS_OPT_OCTREE_LEAF: case RS_OPT_SPHERE: case RS_OPT_TRIANGLE:
+        return true;
+    default:
+        return false;
+    }
+}
+
+int rs_cli_compare(const rs_cli *a, rs_cli *b)
+{
+    *b = *a;
+    b->compare = NULL;
+    const char *cname = a->command_name;
+    /* OPTIONS is one argument: its words split at blanks (no value of these options
+     * holds one), then read by getopt_long as the command line's own are. */
+    char buf[1024];
+    if (a->compare == NULL || strlen(a->compare) >= sizeof buf)
+        return rs_cli_usage_error(cname, "--compare wants at most 1023 characters of options");
+    memcpy(buf, a->compare, strlen(a->compare) + 1);
+    char *words[64];
+    int n = 0;
+    words[n++] = (char *)"--compare";   /* where getopt expects the program's name */
+    for (char *p = buf; *p != '\0';) {
+        while (*p == ' ' || *p == '\t' || *p == '\n') *p++ = '\0';
+        if (*p == '\0') break;
+        if (n == 63) return rs_cli_usage_error(cname, "--compare wants at most 62 words of options");
+        words[n++] = p;
+        while (*p != '\0' && *p != ' ' && *p != '\t' && *p != '\n') p++;
+    }
+    words[n] = NULL;
+    if (n == 1) return rs_cli_usage_error(cname, "--compare wants options, e.g. --compare \"--sphere geometric\"");
+
+    const rs_cli_command_info *info = &rs_cli_commands[a->command];
+    struct option longopts[64];
+    int nl = 0;
+    for (int k = 0; k < info->n_entries && nl < 63; k++) {
+        const rs_cli_option *o = rs_cli_option_by_id((int)info->entries[k].id);
+        if (comparable((int)o->id))
+            longopts[nl++] = (struct option){o->name, o->takes_value ? required_argument : no_argument, NULL, (int)o->id};
+    }
+    longopts[nl] = (struct option){NULL, 0, NULL, 0};
+    optind = 0;
+    opterr = 0;
+    int opt;
+    while ((opt = getopt_long(n, words, "-:", longopts, NULL)) != -1) {
+        const char *word = words[optind - 1];
+        if (opt == 1)
+            return rs_cli_usage_error(cname, "--compare takes options only, got '%s'", optarg);
+        if (opt == ':') {
+            const rs_cli_option *o = rs_cli_option_by_id(optopt);
+            return rs_cli_usage_error(cname, "option --%s needs a value", o != NULL ? o->name : "?");
+        }
+        if (opt == '?') {
+            char typed[64];
+            typed_name(word, typed, sizeof typed);
+            const rs_cli_option *known = strncmp(typed, "--", 2) == 0 ? rs_cli_option_by_name(typed + 2) : rs_cli_option_by_id(optopt);
+            if (known != NULL && rs_cli_command_takes(a->command, (int)known->id))
+                return rs_cli_usage_error(cname, "--compare cannot change %s: it takes --accel, --grid-res, --bsp-planes, "
+                                          "--octree-depth, --octree-leaf, --sphere and --triangle (how the same ray is tested)", typed);
+            return bad_option(a->command, word, optopt);
+        }
+        rs_error err = {0};
+        if (!rs_cli_take_value(b, opt, optarg, &err)) {
+            fprintf(stderr, "raystep: %s\n", err.msg); /* translated by rs_error_set */
+            return see_help(cname);
+        }
+        if (b->accel_all) return rs_cli_usage_error(cname, "--compare cannot take --accel all: trace --accel all compares the runs itself");
+    }
+    /* The words after a "--": not options, and --compare takes nothing else. */
+    if (optind < n) return rs_cli_usage_error(cname, "--compare takes options only, got '%s'", words[optind]);
+    return RS_CLI_RUN;
+}
+
 int rs_cli_parse(int argc, char **argv, rs_cli *c)
 {
     rs_cli_set_defaults(c);
@@ -211,5 +290,18 @@ int rs_cli_parse(int argc, char **argv, rs_cli *c)
     if (c->scene_path == NULL && c->command != RS_CMD_SERVE)
         return rs_cli_usage_error(c->command_name, "%s needs a scene file", c->command_name);
     if (c->command == RS_CMD_LOCATE && !c->have_accel) c->accel = RS_ACCEL_BSP;
+    if (c->compare != NULL) {
+        /* Both traces go into one page: without one, a single trace file could hold
+         * only one of them, so it is refused rather than guessed (-o still writes the
+         * first beside the page). */
+        if (c->html == NULL) return rs_cli_usage_error(c->command_name, "--compare needs --html OUT.html: the page holds both traces");
+        if (c->accel_all)
+            return rs_cli_usage_error(c->command_name, "--compare cannot be used with --accel all: its page compares the runs itself");
+        rs_cli second;
+        status = rs_cli_compare(c, &second);
+        /* getopt's state back to a fresh start for any later parse in this process. */
+        optind = 0;
+        if (status != RS_CLI_RUN) return status;
+    }
     return RS_CLI_RUN;
 }

@@ -100,6 +100,7 @@ bool rs_cli_take_value(rs_cli *c, int id, const char *v, rs_error *err)
     switch ((rs_opt_id)id) {
     case RS_OPT_OUTPUT: c->output = v; break;
     case RS_OPT_HTML: c->html = v; break;
+    case RS_OPT_COMPARE: c->compare = v; break;
     case RS_OPT_STATS: c->stats = v; break;
     case RS_OPT_HEATMAP: c->heatmap = v; break;
     case RS_OPT_RAYS: c->rays = v; break;

@@ -293,7 +293,37 @@ char *rs_html_studio(size_t *size, rs_error *err)
     return buf;
 }
 
-bool rs_html_write(const char *path, const char *trace_json, rs_error *err)
+/* A C string as a JSON string inside a <script>: quotes, backslashes and control
+ * characters escaped, and "<", ">", "&" as put_json writes them. */
+static void put_json_string(FILE *out, const char *s)
+{
+    fputc('"', out);
+    for (const unsigned char *p = (const unsigned char *)s; *p != '\0'; p++) {
+        if (*p == '"' || *p == '\\') fprintf(out, "\\%c", *p);
+        else if (*p < 0x20 || *p == '<' || *p == '>' || *p == '&') fprintf(out, "\\u%04x", *p);
+        else fputc(*p, out);
+    }
+    fputc('"', out);
+}
+
+/* The second trace of a compared page, whole, in the element rs-compare-trace, and
+ * what the page is told of the pair (compare-view.js opens it). It goes after the first
+ * trace's parts: the compare view waits for the whole page, the first trace's player
+ * does not. */
+static void put_compare(FILE *out, const rs_html_pair *pair)
+{
+    fputs("<script type=\"application/json\" id=\"rs-compare-trace\">\n", out);
+    put_json(out, pair->second, pair->second + strlen(pair->second));
+    fputs("\n</script>\n<script>window.RS_EMBEDDED_COMPARE = {element: 'rs-compare-trace', a: ", out);
+    put_json_string(out, pair->a_name);
+    fputs(", b: ", out);
+    put_json_string(out, pair->b_name);
+    fputs(", options: ", out);
+    put_json_string(out, pair->options);
+    fputs("};</script>\n", out);
+}
+
+static bool write_page(const char *path, const char *trace_json, const rs_html_pair *pair, rs_error *err)
 {
     const rs_asset *page = rs_asset_find("index.html");
     if (page == NULL) {
@@ -305,7 +335,7 @@ bool rs_html_write(const char *path, const char *trace_json, rs_error *err)
     const char *text = (const char *)page->data;
     trace_parts parts;
     split_trace(&parts, trace_json);
-    bool ok = true, trace_written = false, parts_written = parts.parts == 0;
+    bool ok = true, trace_written = false, parts_written = parts.parts == 0 && pair == NULL;
     while (ok && *text != '\0') {
         const char *end = strchr(text, '\n');
         const size_t len = end != NULL ? (size_t)(end - text) : strlen(text);
@@ -334,6 +364,7 @@ bool rs_html_write(const char *path, const char *trace_json, rs_error *err)
             if (trace_written && !parts_written && is_line(text, len, "</body>")) {
                 put_trace_parts(out.fp, &parts);
                 parts_written = true;
+                if (pair != NULL) put_compare(out.fp, pair);
             }
             fwrite(text, 1, len, out.fp);
             fputc('\n', out.fp);
@@ -353,4 +384,14 @@ bool rs_html_write(const char *path, const char *trace_json, rs_error *err)
         return false;
     }
     return rs_outfile_commit(&out, err);
+}
+
+bool rs_html_write(const char *path, const char *trace_json, rs_error *err)
+{
+    return write_page(path, trace_json, NULL, err);
+}
+
+bool rs_html_write_pair(const char *path, const char *trace_json, const rs_html_pair *pair, rs_error *err)
+{
+    return write_page(path, trace_json, pair, err);
 }

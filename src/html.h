@@ -23,6 +23,21 @@
 
 bool rs_html_write(const char *path, const char *trace_json, rs_error *err);
 
+/* `raystep trace ... --compare OPTIONS --html OUT.html`: the second trace and the names
+ * of both sides (the options each was traced with). */
+typedef struct rs_html_pair {
+    const char *second;     /* trace B's JSON text */
+    const char *a_name;     /* e.g. "--accel list --sphere algebraic --triangle edges" */
+    const char *b_name;
+    const char *options;    /* --compare's OPTIONS as given */
+} rs_html_pair;
+
+/* The page of rs_html_write with trace_json as A (in parts when big, as there) and
+ * pair->second whole in the element rs-compare-trace after A's parts, announced by
+ * window.RS_EMBEDDED_COMPARE = {element, a, b, options}: the page opens in the compare
+ * view (viewer/compare-view.js) once it is read whole. */
+bool rs_html_write_pair(const char *path, const char *trace_json, const rs_html_pair *pair, rs_error *err);
+
 /* The line of viewer/studio.html that stands for the viewer's scripts. */
 #define RS_HTML_SCRIPTS_MARK "<!-- the viewer's scripts: those of index.html (raystep serve writes them here) -->"
 

@@ -146,6 +146,52 @@ static int emit_text(const rs_cli *c, char *text)
     return status;
 }
 
+/* How a trace of a compared page was made: the options that --compare may change. */
+static void describe_side(const rs_cli *c, char *buf, size_t size)
+{
+    snprintf(buf, size, "--accel %s --sphere %s --triangle %s", rs_accel_kind_name(c->accel),
+             c->methods.sphere == RS_SPHERE_GEOMETRIC ? "geometric" : "algebraic",
+             c->methods.triangle == RS_TRIANGLE_BARYCENTRIC ? "barycentric" : "edges");
+}
+
+/* trace --compare OPTIONS: the same pixel again with OPTIONS on top (B, its own
+ * accelerator), both into the --html page; -o, when given, writes A as without it. */
+static int run_trace_compare(const rs_cli *c, const rs_scene *scene, char *text)
+{
+    rs_cli b;
+    if (rs_cli_compare(c, &b) != RS_CLI_RUN) {   /* checked by rs_cli_parse already */
+        free(text);
+        return 2;
+    }
+    rs_error err = {0};
+    rs_accel *accel_b = rs_accel_build_with(scene, b.accel, &b.accel_opt, &err);
+    if (accel_b == NULL) {
+        free(text);
+        return fail(&err);
+    }
+    rs_render_options opt;
+    fill_render_options(&b, scene, &opt);
+    char *second = rs_trace_pixel(scene, accel_b, &opt, rs_cli_scene_name(&b), b.pixel_i, b.pixel_j, b.max_steps, &err);
+    rs_accel_destroy(accel_b);
+    if (second == NULL) {
+        free(text);
+        return fail(&err);
+    }
+    char a_name[160], b_name[160];
+    describe_side(c, a_name, sizeof a_name);
+    describe_side(&b, b_name, sizeof b_name);
+    const rs_html_pair pair = {second, a_name, b_name, c->compare};
+    int status = rs_html_write_pair(c->html, text, &pair, &err) ? 0 : fail(&err);
+    free(second);
+    if (status == 0 && c->output != NULL) {
+        rs_cli only_a = *c;
+        only_a.html = NULL;
+        return emit_text(&only_a, text);
+    }
+    free(text);
+    return status;
+}
+
 /* The trace document itself comes from rs_trace_pixel (trace_pixel.c), shared with serve. */
 static int run_trace(const rs_cli *c, const rs_scene *scene, const rs_accel *accel)
 {
@@ -154,7 +200,8 @@ static int run_trace(const rs_cli *c, const rs_scene *scene, const rs_accel *acc
     if (!c->have_pixel) return rs_cli_usage_error(c->command_name, "trace needs --pixel I,J");
     rs_error err = {0};
     char *text = rs_trace_pixel(scene, accel, &opt, rs_cli_scene_name(c), c->pixel_i, c->pixel_j, c->max_steps, &err);
-    return text != NULL ? emit_text(c, text) : fail(&err);
+    if (text == NULL) return fail(&err);
+    return c->compare != NULL ? run_trace_compare(c, scene, text) : emit_text(c, text);
 }
 
 /* The same pixel through every accelerator, in one trace (rs_trace_pixel_all). Each

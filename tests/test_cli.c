@@ -105,6 +105,49 @@ static void each_command_takes_only_its_own_options(void **state)
     assert_int_equal(parse(&c, (char *[]){"help", "paint", NULL}), 2);
 }
 
+/* trace --compare OPTIONS: one argument parsed by the same parser, on top of the
+ * command's own options; only those that change how the ray is tested; a page needed. */
+static void compare_applies_options_on_top(void **state)
+{
+    (void)state;
+    rs_cli a, b;
+    assert_int_equal(parse(&a, (char *[]){"trace", "s.json", "-p", "3,4", "--accel", "bvh", "--triangle", "barycentric",
+                                          "--compare", "--sphere geometric  --accel=grid --grid-res 2,3,4", "--html", "p.html", NULL}),
+                     RS_CLI_RUN);
+    assert_int_equal(a.accel, RS_ACCEL_BVH);
+    assert_int_equal(a.methods.sphere, RS_SPHERE_ALGEBRAIC);
+    assert_int_equal(rs_cli_compare(&a, &b), RS_CLI_RUN);
+    assert_int_equal(b.accel, RS_ACCEL_GRID);
+    assert_int_equal(b.methods.sphere, RS_SPHERE_GEOMETRIC);
+    assert_int_equal(b.methods.triangle, RS_TRIANGLE_BARYCENTRIC);   /* A's, kept */
+    assert_int_equal(b.accel_opt.grid_res[0], 2);
+    assert_int_equal(b.accel_opt.grid_res[2], 4);
+    assert_int_equal(b.pixel_i, 3);
+    assert_int_equal(b.pixel_j, 4);
+    assert_null(b.compare);
+    /* A itself is untouched by B's options. */
+    assert_int_equal(a.accel, RS_ACCEL_BVH);
+    assert_int_equal(a.accel_opt.grid_res[0], 0);
+
+    char *refused[] = {"--pixel 1,1", "--size 4x4", "--spp 4", "--max-steps 3", "-o x.json", "--html y.html",
+                       "--accel all", "geometric", "--sphere", "--sphere round", "--spere geometric", "", "  ",
+                       "--sphere geometric -- x"};
+    for (size_t k = 0; k < sizeof refused / sizeof refused[0]; k++) {
+        rs_cli c;
+        if (parse(&c, (char *[]){"trace", "s.json", "-p", "1,1", "--html", "p.html", "--compare", refused[k], NULL}) != 2)
+            fail_msg("--compare '%s' was taken", refused[k]);
+    }
+    rs_cli c;
+    /* Without a page, and beside --accel all: refused. */
+    assert_int_equal(parse(&c, (char *[]){"trace", "s.json", "-p", "1,1", "--compare", "--sphere geometric", NULL}), 2);
+    assert_int_equal(parse(&c, (char *[]){"trace", "s.json", "-p", "1,1", "--accel", "all", "--html", "p.html",
+                                          "--compare", "--sphere geometric", NULL}), 2);
+    assert_int_equal(parse(&c, (char *[]){"render", "s.json", "-o", "a.png", "--compare", "--sphere geometric", NULL}), 2);
+    /* A parse after it starts afresh. */
+    assert_int_equal(parse(&c, (char *[]){"render", "-o", "x.png", "-j", "3", "s.json", NULL}), RS_CLI_RUN);
+    assert_int_equal(c.threads, 3);
+}
+
 /* The table itself: every command's options are distinct, each one known, each with a
  * help text; every option belongs to some command. */
 static void the_tables_are_consistent(void **state)
@@ -161,6 +204,7 @@ int main(void)
         cmocka_unit_test(stdin_and_stdout_are_a_dash),
         cmocka_unit_test(each_command_takes_only_its_own_options),
         cmocka_unit_test(the_tables_are_consistent),
+        cmocka_unit_test(compare_applies_options_on_top),
         cmocka_unit_test(suggestions_are_near_and_not_rewrites),
         cmocka_unit_test(text_columns_count_characters),
     };

@@ -56,14 +56,16 @@ static char *make_trace(int n_steps, int pad)
     return text;
 }
 
-static char *write_page(const char *trace)
+/* The page of one trace, or (pair not NULL) of a compared pair. */
+static char *write_page_of(const char *trace, const rs_html_pair *pair)
 {
     char path[] = "/tmp/raystep-test-html-XXXXXX";
     int fd = mkstemp(path);
     assert_true(fd >= 0);
     close(fd);
     rs_error err = {0};
-    if (!rs_html_write(path, trace, &err)) fail_msg("rs_html_write: %s", err.msg);
+    if (pair != NULL ? !rs_html_write_pair(path, trace, pair, &err) : !rs_html_write(path, trace, &err))
+        fail_msg("rs_html_write: %s", err.msg);
     FILE *fp = fopen(path, "rb");
     assert_non_null(fp);
     fseek(fp, 0, SEEK_END);
@@ -77,6 +79,8 @@ static char *write_page(const char *trace)
     unlink(path);
     return page;
 }
+
+static char *write_page(const char *trace) { return write_page_of(trace, NULL); }
 
 /* The text of the element whose start tag is `open`, as a malloc'd string, or NULL;
  * *where is set to the start tag. */
@@ -214,12 +218,82 @@ static void test_no_steps_is_carried_whole(void **state)
     }
 }
 
+/* A compared page (trace --compare): A as ever (here big, so in parts), then B whole in
+ * rs-compare-trace after A's last part, and the sides' names as JSON strings that no
+ * name can break out of. */
+static void test_pair_carries_both_traces(void **state)
+{
+    (void)state;
+    const int n = 9000;
+    char *a = make_trace(n, 400), *b = make_trace(30, 10);
+    const rs_html_pair pair = {b, "--accel list </script><!--", "B \"quoted\" \\", "--sphere geometric & <b>"};
+    char *page = write_page_of(a, &pair);
+    assert_non_null(strstr(page, PARTS));   /* A still comes in parts */
+    const char *b_at = NULL, *last = NULL;
+    char *text = element(page, "<script type=\"application/json\" id=\"rs-compare-trace\">", &b_at);
+    assert_non_null(text);
+    cJSON *got = cJSON_Parse(text), *want = cJSON_Parse(b);
+    assert_non_null(got);
+    assert_true(cJSON_Compare(got, want, true));
+    cJSON_Delete(got);
+    cJSON_Delete(want);
+    free(text);
+    /* After every part of A. */
+    for (const char *p = page; (p = strstr(p, "id=\"rs-trace-")) != NULL; p++) last = p;
+    assert_non_null(last);
+    assert_true(b_at > last);
+    /* The announcement: its strings read back as the names given, with no "<", ">" or
+     * "&" in the element. */
+    const char *spec = strstr(page, "<script>window.RS_EMBEDDED_COMPARE = {");
+    assert_non_null(spec);
+    assert_true(spec > b_at);
+    const char *end = strstr(spec, "</script>");
+    const char *body = spec + strlen("<script>");
+    for (const char *c = body; c < end; c++) assert_true(*c != '<' && *c != '>' && *c != '&');
+    /* The object's keys are bare words; quoted, it is JSON. */
+    char json[512];
+    const char *open = strchr(body, '{');
+    size_t len = (size_t)(strstr(open, "};") + 1 - open);
+    assert_true(len < 400);
+    char raw[400];
+    memcpy(raw, open, len);
+    raw[len] = '\0';
+    size_t w = 0;
+    const char *keys[] = {"element", "a", "b", "options"};
+    for (const char *c = raw; *c != '\0' && w < sizeof json - 16; c++) {
+        bool put = false;
+        for (size_t k = 0; k < 4 && !put; k++) {
+            size_t kl = strlen(keys[k]);
+            if ((c[-1] == '{' || c[-1] == ' ') && strncmp(c, keys[k], kl) == 0 && c[kl] == ':') {
+                w += (size_t)snprintf(json + w, sizeof json - w, "\"%s\"", keys[k]);
+                c += kl - 1;
+                put = true;
+            }
+        }
+        if (!put) json[w++] = *c == '\'' ? '"' : *c;
+    }
+    json[w] = '\0';
+    cJSON *meta = cJSON_Parse(json);
+    if (meta == NULL) fail_msg("not JSON: %s", json);
+    assert_string_equal(cJSON_GetObjectItemCaseSensitive(meta, "element")->valuestring, "rs-compare-trace");
+    assert_string_equal(cJSON_GetObjectItemCaseSensitive(meta, "a")->valuestring, pair.a_name);
+    assert_string_equal(cJSON_GetObjectItemCaseSensitive(meta, "b")->valuestring, pair.b_name);
+    assert_string_equal(cJSON_GetObjectItemCaseSensitive(meta, "options")->valuestring, pair.options);
+    cJSON_Delete(meta);
+    /* And the body ends after it. */
+    assert_true(strncmp(strstr(spec, "</script>\n") + strlen("</script>\n"), "</body>", 7) == 0);
+    free(page);
+    free(a);
+    free(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_small_trace_is_one_element),
         cmocka_unit_test(test_big_trace_comes_in_parts),
         cmocka_unit_test(test_no_steps_is_carried_whole),
+        cmocka_unit_test(test_pair_carries_both_traces),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
