@@ -9,8 +9,15 @@
  *
  * Opened by #compare=FILE beside a lesson's address (FILE: a trace of the lesson list, by
  * its file or its name; for an `--accel all` trace, #compare=RUN or RUN,RUN names its runs),
- * by picking or dropping two files, or by the toolbar's run pickers of an `--accel all`
- * trace. Its strings are here, in both languages. Lesson: 04, 07, 15, 19. */
+ * by a lesson's compared pair (lesson.json's "compare", a button in the toolbar, with its
+ * caption), by picking or dropping two files, by the toolbar's run pickers of an `--accel
+ * all` trace, or at once in a page of `raystep trace ... --compare OPTIONS --html` (the
+ * second trace in the element window.RS_EMBEDDED_COMPARE names; #compare=pair). The address
+ * keeps the pair and the row (&compare=...&row=K, player-address.js): reload, back and
+ * forward return to it. Both sides step together (← →) or one alone (a, Shift+A; b,
+ * Shift+B: the next or previous row where that side has a step). The list of rows draws
+ * only the rows in sight (ROW_H each), so a comparison of 20,000 rows opens and steps at
+ * once. Its strings are here, in both languages. Lesson: 04, 07, 15, 19. */
 (function (RS) {
   'use strict';
   var Player = RS.Player, h = RS.h, S = RS.svg, G = RS.geom, F = RS.format;
@@ -21,29 +28,48 @@
          fields: 'campos diferem', onlyA: 'só em A', onlyB: 'só em B', sameHit: 'mesmo acerto: objeto',
          prim: 'primitiva', diffHits: 'acertos diferentes', bothMiss: 'mesmo resultado: nenhum acerto',
          counts: 'alinhados {m} · só em A {a} · só em B {b} · diferentes {d}', runs: 'Comparar execuções',
-         go: 'Comparar', none: 'nenhum', field: 'campo'},
+         go: 'Comparar', none: 'nenhum', field: 'campo', exitA: 'saída antecipada em A', exitB: 'saída antecipada em B',
+         aNext: 'Próximo passo de A (a)', aPrev: 'Passo anterior de A (Shift+A)', bNext: 'Próximo passo de B (b)', bPrev: 'Passo anterior de B (Shift+B)',
+         both: 'os dois', pair: 'Comparar: {a} × {b}', steps: 'passo'},
     en: {title: 'Compare', close: 'Close compare', prev: 'Previous row', next: 'Next row',
          row: 'row', gap: 'gap: this side has no such step', same: 'same', kind: 'kind differs',
          fields: 'fields differ', onlyA: 'only in A', onlyB: 'only in B', sameHit: 'same hit: object',
          prim: 'primitive', diffHits: 'different hits', bothMiss: 'same outcome: no hit',
          counts: 'aligned {m} · only in A {a} · only in B {b} · differing {d}', runs: 'Compare runs',
-         go: 'Compare', none: 'none', field: 'field'}
+         go: 'Compare', none: 'none', field: 'field', exitA: 'early exit in A', exitB: 'early exit in B',
+         aNext: 'Next step of A (a)', aPrev: 'Previous step of A (Shift+A)', bNext: 'Next step of B (b)', bPrev: 'Previous step of B (Shift+B)',
+         both: 'both', pair: 'Compare: {a} × {b}', steps: 'step'}
   };
   Player.prototype._ct = function (key) { return (TEXT[this.lang] || TEXT.en)[key]; };
 
-  /* #compare=... as the page was opened: read before the player rewrites the address. */
-  var wanted = (function () {
+  /* #compare=...&row=K as the page was opened: read before the player rewrites the
+   * address. `stepOnly`: the address names a step but no compare (a compared page whose
+   * view was closed before a reload stays closed). */
+  var initial = (function () {
     /* (No location where the scripts run without a page: tests/viewer/kit.test.js.) */
-    var m = /(?:^#|&)compare=([^&]*)/.exec(String((window.location && window.location.hash) || ''));
-    try { return m ? decodeURIComponent(m[1]) : null; } catch (e) { return null; }
+    var hash = String((window.location && window.location.hash) || '');
+    var m = /(?:^#|&)compare=([^&]*)/.exec(hash), r = /(?:^#|&)row=(\d+)/.exec(hash);
+    var want = null;
+    try { want = m ? decodeURIComponent(m[1]) : null; } catch (e) { want = null; }
+    return {want: want, row: r ? parseInt(r[1], 10) : 0, stepOnly: !m && /(?:^#|&)step=/.test(hash)};
   })();
+  var wanted = initial.want;
+
+  /* The rows' height in the list, in CSS pixels (style.css .rs-cv-row), and how many rows
+   * beyond those in sight are drawn on each side; a list of at most WHOLE rows is drawn
+   * whole. */
+  var ROW_H = 20, PAD = 20, WHOLE = 400;
+
+  /* A compared page's second trace (window.RS_EMBEDDED_COMPARE), once read. */
+  var embedded = null;
 
   /* ---- opening ---- */
 
   /* a, b: {doc, run (or null), name}. Shows a message (and stays in the player) when a side
    * is not a trace to compare. */
-  Player.prototype.openCompare = function (a, b) {
+  Player.prototype.openCompare = function (a, b, how) {
     var sa, sb;
+    how = how || {};
     try {
       sa = RS.compare.side(a.doc, a.run);
       sb = RS.compare.side(b.doc, b.run);
@@ -52,20 +78,32 @@
       return false;
     }
     this.stop();
-    this.cmp = {a: a, b: b, sa: sa, sb: sb, res: RS.compare.align(sa, sb), row: 0,
+    this.cmp = {a: a, b: b, sa: sa, sb: sb, res: RS.compare.align(sa, sb), row: -1,
+                want: typeof how.want === 'string' ? how.want : null, caption: how.caption || null,
                 ixA: RS.player.buildIndex(a.doc), ixB: b.doc === a.doc ? null : RS.player.buildIndex(b.doc)};
     if (!this.cmp.ixB) this.cmp.ixB = this.cmp.ixA;
     this._buildCompare();
-    this.compareGo(0);
+    this.compareGo(how.row || 0, {push: !!how.push});
     return true;
   };
 
-  Player.prototype.closeCompare = function () {
-    var E = this.el;
+  /* push: the user closed it (a new entry in the history, so Back returns to it); not
+   * when the address itself closed it, or another trace was opened. */
+  Player.prototype.closeCompare = function (push) {
+    var E = this.el, had = !!(this.cmp && this.cmp.want !== null);
     this.cmp = null;
     if (E.cmp) { E.cmp.remove(); E.cmp = null; }
     E.main.hidden = false;
     E.transport.hidden = !this.trace;
+    if (push && had && this.trace) this._setHash(this.index, undefined, true);
+  };
+
+  /* &compare=...&row=K for the address (player-address.js), when the pair can be found
+   * again from it. */
+  Player.prototype._compareHash = function () {
+    var c = this.cmp;
+    if (!c || c.want === null || c.row < 0) return '';
+    return '&compare=' + encodeURIComponent(c.want) + '&row=' + c.row;
   };
 
   /* Two files picked or dropped together. */
@@ -101,18 +139,35 @@
       this._wrapSize = null;
       this._renderDiagram();
     }
-    if (this.cmp) this.closeCompare();
-    if (wanted === null) return;
-    var want = wanted;
+    if (this.cmp) this.closeCompare(false);
+    this._pairButtons();
+    var pend = this._cmpPending || null;
+    this._cmpPending = null;
+    if (!pend && wanted !== null) pend = {want: wanted, row: initial.row};
     wanted = null;
-    var tr = this.trace, runs = Array.isArray(tr.runs) ? tr.runs.map(function (r) { return r.accel; }) : null;
-    var me = {doc: tr, run: null, name: this.meta.name || ''};
+    /* A compared page opens in the compare view, unless its address says it was closed. */
+    if (window.RS_EMBEDDED_COMPARE && !this._embeddedSeen) {
+      this._embeddedSeen = true;
+      if (!pend && !initial.stepOnly) pend = {want: 'pair', row: initial.row};
+    }
+    if (pend) this._openWanted(pend.want, pend.row, false);
+  };
+
+  /* The pair an address names: `pair` (a compared page's two traces), RUN or RUN,RUN (an
+   * `--accel all` trace), or a trace of the lesson list by its file or name. push: a new
+   * entry in the history. */
+  Player.prototype._openWanted = function (want, row, push) {
+    var tr = this.trace;
+    if (!tr) return false;
+    if (want === 'pair') return this._openEmbedded(row, push);
+    var runs = Array.isArray(tr.runs) ? tr.runs.map(function (r) { return r.accel; }) : null;
     if (runs) {
       var two = want.split(',');
       if (two.length === 1) two.unshift(runs[0]);
-      this.openCompare({doc: tr, run: two[0], name: two[0]}, {doc: tr, run: two[1], name: two[1]});
-      return;
+      return this.openCompare({doc: tr, run: two[0], name: two[0]}, {doc: tr, run: two[1], name: two[1]},
+                              {want: two.join(','), row: row, push: push});
     }
+    var me = {doc: tr, run: null, name: this.meta.name || ''};
     var cur = this.lessons[this.meta.lessonIndex];
     var pick = null;
     this.lessons.forEach(function (l) {
@@ -120,8 +175,75 @@
       var sameLesson = !cur || l.lesson === cur.lesson;
       if (l.file === want || (sameLesson && (l.name === want || l.file === (cur ? cur.lesson : '') + '.' + want + '.json'))) pick = l;
     });
-    if (!pick) { this.showError(this._ct('title') + ': ' + this.t('app.error') + ' ' + want); return; }
-    this.openCompare(me, {doc: pick.trace, run: null, name: pick.file || pick.name});
+    if (!pick) { this.showError(this._ct('title') + ': ' + this.t('app.error') + ' ' + want); return false; }
+    /* The lesson's own pair (lesson.json "compare"): its caption too. */
+    var pair = cur && Array.isArray(cur.compare) ? cur.compare.filter(function (p) { return p && p.with === pick.file; })[0] : null;
+    return this.openCompare(me, {doc: pick.trace, run: null, name: pick.file || pick.name},
+                            {want: pick.file || want, row: row, push: push, caption: pair ? pair.caption : null});
+  };
+
+  /* A compared page: its second trace, read once the page is whole and the first trace's
+   * parts are all in (the alignment needs both whole). */
+  Player.prototype._openEmbedded = function (row, push) {
+    var self = this, tr = this.trace, spec = window.RS_EMBEDDED_COMPARE;
+    if (!spec) return false;
+    function ready() { return document.readyState !== 'loading' && self.ix && self.ix.loaded >= self.ix.n; }
+    function open() {
+      if (self.trace !== tr) return;
+      if (!ready()) { setTimeout(open, 30); return; }
+      if (!embedded) {
+        var el = document.getElementById(String(spec.element));
+        try { embedded = RS.app.parseTrace(el ? el.textContent : '', self.lang); }
+        catch (e) { self.showError(self._ct('title') + ': ' + e.message); return; }
+        if (el) el.textContent = '';   /* read: the page's text is not held twice */
+      }
+      self.openCompare({doc: tr, run: null, name: String(spec.a || 'A')},
+                       {doc: embedded, run: null, name: String(spec.b || 'B')}, {want: 'pair', row: row, push: push});
+    }
+    open();
+    return true;
+  };
+
+  /* The lesson's compared pairs (lesson.json "compare", in traces/index.js beside the
+   * first trace of each): one button each in the toolbar, the pair one click away. */
+  Player.prototype._pairButtons = function () {
+    var self = this, E = this.el;
+    if (!E.cmpPairs) {
+      E.cmpPairs = h('div', {'class': 'rs-cv-pairs'});
+      E.toolbar.insertBefore(E.cmpPairs, E.cmpRuns || E.resetBtn);
+    }
+    while (E.cmpPairs.firstChild) E.cmpPairs.removeChild(E.cmpPairs.firstChild);
+    var cur = this.lessons[this.meta.lessonIndex], list = cur && Array.isArray(cur.compare) ? cur.compare : [];
+    var lang = this.lang;
+    function label(l) { return l ? (l.label && l.label[lang]) || l.name || l.file : '?'; }
+    list.forEach(function (p) {
+      var other = self.lessons.filter(function (l) { return l && l.file === p.with; })[0];
+      E.cmpPairs.appendChild(h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-cv-pair', 'data-with': String(p.with),
+        title: p.caption ? String(p.caption[lang] || p.caption.en || '') : '',
+        text: self._ct('pair').replace('{a}', label(cur)).replace('{b}', label(other)),
+        on: {click: function () { self._openWanted(p.with, 0, true); }}}));
+    });
+    E.cmpPairs.hidden = !list.length;
+  };
+
+  /* The address changed (back, forward, a link): the compare view it names, or none.
+   * Returns whether that settled it (player-address.js then leaves the step alone). */
+  Player.prototype._compareFromHash = function () {
+    var q = this._parseHash(), c = this.cmp;
+    var row = /^\d+$/.test(q.row || '') ? parseInt(q.row, 10) : 0;
+    if (q.compare === undefined) {
+      if (c) this.closeCompare(false);
+      return false;
+    }
+    var k = this.lessonFromHash();
+    if (k >= 0 && k !== this.meta.lessonIndex) {
+      this._cmpPending = {want: q.compare, row: row};   /* _compareAfterOpen opens it */
+      this.openLesson(k);
+      return true;
+    }
+    if (c && c.want === q.compare) this.compareGo(row);
+    else this._openWanted(q.compare, row, false);
+    return true;
   };
 
   /* Two drop-downs of runs and a button in the toolbar, for an `--accel all` trace. */
@@ -131,7 +253,8 @@
       E.cmpRunA = h('select', {'class': 'rs-select rs-cv-run-a'});
       E.cmpRunB = h('select', {'class': 'rs-select rs-cv-run-b'});
       E.cmpRunGo = h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-cv-run-go', on: {click: function () {
-        self.openCompare({doc: self.trace, run: E.cmpRunA.value, name: E.cmpRunA.value}, {doc: self.trace, run: E.cmpRunB.value, name: E.cmpRunB.value});
+        self.openCompare({doc: self.trace, run: E.cmpRunA.value, name: E.cmpRunA.value}, {doc: self.trace, run: E.cmpRunB.value, name: E.cmpRunB.value},
+                         {want: E.cmpRunA.value + ',' + E.cmpRunB.value, push: true});
       }}});
       E.cmpRuns = h('div', {'class': 'rs-cv-runs'}, [E.cmpRunA, E.cmpRunB, E.cmpRunGo]);
       E.toolbar.insertBefore(E.cmpRuns, E.resetBtn);
@@ -155,41 +278,78 @@
     E.main.hidden = true;
     E.transport.hidden = true;
     E.banner.hidden = true;
-    E.cmpPrev = h('button', {type: 'button', 'class': 'rs-btn rs-cv-prev', text: '←', title: this._ct('prev'), 'aria-label': this._ct('prev'),
-                             on: {click: function () { self.compareGo(c.row - 1); }}});
-    E.cmpNext = h('button', {type: 'button', 'class': 'rs-btn rs-cv-next', text: '→', title: this._ct('next'), 'aria-label': this._ct('next'),
-                             on: {click: function () { self.compareGo(c.row + 1); }}});
+    function btn(cls, text, key, on) {
+      return h('button', {type: 'button', 'class': 'rs-btn ' + cls, text: text, title: self._ct(key), 'aria-label': self._ct(key), on: {click: on}});
+    }
+    E.cmpPrev = btn('rs-cv-prev', '←', 'prev', function () { self.compareGo(c.row - 1); });
+    E.cmpNext = btn('rs-cv-next', '→', 'next', function () { self.compareGo(c.row + 1); });
+    /* One side alone: the next or previous row where that side has a step. */
+    E.cmpAPrev = btn('rs-btn-quiet rs-cv-a-prev', 'A ←', 'aPrev', function () { self.compareStep('a', -1); });
+    E.cmpANext = btn('rs-btn-quiet rs-cv-a-next', 'A →', 'aNext', function () { self.compareStep('a', 1); });
+    E.cmpBPrev = btn('rs-btn-quiet rs-cv-b-prev', 'B ←', 'bPrev', function () { self.compareStep('b', -1); });
+    E.cmpBNext = btn('rs-btn-quiet rs-cv-b-next', 'B →', 'bNext', function () { self.compareStep('b', 1); });
     E.cmpCounter = h('span', {'class': 'rs-cv-counter'});
+    E.cmpSides = h('span', {'class': 'rs-cv-sidepos'});
     E.cmpVerdict = h('p', {'class': 'rs-cv-verdict ' + (c.res.sameHit ? 'rs-cv-samehit' : 'rs-cv-diffhit'), role: 'status', text: this._verdict()});
     var counts = this._ct('counts').replace('{m}', c.res.matched).replace('{a}', c.res.onlyA).replace('{b}', c.res.onlyB).replace('{d}', c.res.differing);
     E.cmpDiagrams = h('div', {'class': 'rs-cv-diagrams'}, [E.cmpDiagA = h('div', {'class': 'rs-cv-diagram rs-cv-side-a'}), E.cmpDiagB = h('div', {'class': 'rs-cv-diagram rs-cv-side-b'})]);
     E.cmpDetail = h('div', {'class': 'rs-cv-detail'});
-    E.cmpRows = h('div', {'class': 'rs-cv-rows', role: 'listbox', tabindex: '0'});
+    /* Each side's count of steps up to a row, for "A 4 / 28" and stepping one side. */
+    var n = c.res.rows.length, posA = new Int32Array(n), posB = new Int32Array(n), ka = 0, kb = 0;
+    c.res.rows.forEach(function (r, k) { if (r.a >= 0) ka++; if (r.b >= 0) kb++; posA[k] = ka; posB[k] = kb; });
+    c.posA = posA; c.posB = posB; c.nA = ka; c.nB = kb;
+    /* The list: a track as tall as every row, holding only the rows in sight. */
+    E.cmpTrack = h('div', {'class': 'rs-cv-track'});
+    E.cmpTrack.style.height = (n * ROW_H) + 'px';
+    E.cmpRows = h('div', {'class': 'rs-cv-rows', role: 'listbox', tabindex: '0', 'aria-label': this._ct('title')}, [E.cmpTrack]);
     E.cmpRows.addEventListener('click', function (ev) {
       var row = ev.target.closest ? ev.target.closest('[data-row]') : null;
       if (row) self.compareGo(parseInt(row.getAttribute('data-row'), 10));
     });
-    var frag = document.createDocumentFragment();
-    c.res.rows.forEach(function (r, k) { frag.appendChild(self._compareRow(r, k)); });
-    E.cmpRows.appendChild(frag);
+    var queued = false;
+    E.cmpRows.addEventListener('scroll', function () {
+      if (queued) return;
+      queued = true;
+      window.requestAnimationFrame(function () { queued = false; if (self.cmp === c) self._cvRows(); });
+    });
+    c.shown = {from: 0, to: 0};
+    var caption = c.caption ? String(c.caption[this.lang] || c.caption.en || '') : '';
     E.cmp = h('section', {'class': 'rs-cv'}, [
       h('div', {'class': 'rs-cv-head'}, [
         h('h2', {'class': 'rs-cv-title', text: this._ct('title')}),
         h('span', {'class': 'rs-cv-names', text: 'A: ' + sideName(c.a) + '   B: ' + sideName(c.b)}),
         h('div', {'class': 'rs-spacer'}),
+        h('span', {'class': 'rs-cv-alone', role: 'group'}, [E.cmpAPrev, E.cmpANext, E.cmpBPrev, E.cmpBNext]),
         E.cmpPrev, E.cmpCounter, E.cmpNext,
-        h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-cv-close', text: this._ct('close'), on: {click: function () { self.closeCompare(); }}})
+        h('button', {type: 'button', 'class': 'rs-btn rs-btn-quiet rs-cv-close', text: this._ct('close'), on: {click: function () { self.closeCompare(true); }}})
       ]),
+      caption ? h('p', {'class': 'rs-cv-caption', text: caption}) : null,
       E.cmpVerdict,
-      h('p', {'class': 'rs-cv-counts', text: counts}),
+      h('p', {'class': 'rs-cv-counts'}, [document.createTextNode(counts + ' · '), E.cmpSides]),
       E.cmpDiagrams,
       h('div', {'class': 'rs-cv-lower'}, [
         h('div', {'class': 'rs-cv-list'}, [
           h('div', {'class': 'rs-cv-colhead'}, [h('span', {text: 'A'}), h('span', {text: 'B'}), h('span', {text: ''})]),
           E.cmpRows]),
         E.cmpDetail])
-    ]);
+    ].filter(Boolean));
     this.root.insertBefore(E.cmp, E.main);
+  };
+
+  /* The rows in sight (and PAD more each side) in the track; all of a short list. */
+  Player.prototype._cvRows = function () {
+    var c = this.cmp, E = this.el, n = c.res.rows.length, from = 0, to = n;
+    if (n > WHOLE) {
+      var top = E.cmpRows.scrollTop, seen = E.cmpRows.clientHeight || 400;
+      from = Math.max(0, Math.floor(top / ROW_H) - PAD);
+      to = Math.min(n, Math.ceil((top + seen) / ROW_H) + PAD);
+    }
+    if (c.shown.from === from && c.shown.to === to && c.shown.current === c.row && c.shown.lang === this.lang) return;
+    var track = E.cmpTrack, frag = document.createDocumentFragment();
+    while (track.firstChild) track.removeChild(track.firstChild);
+    for (var k = from; k < to; k++) frag.appendChild(this._compareRow(c.res.rows[k], k));
+    track.appendChild(frag);
+    c.shown = {from: from, to: to, current: c.row, lang: this.lang};
   };
 
   function sideName(s) { return String(s.name || '') + (s.run && s.name !== s.run ? ' #' + s.run : ''); }
@@ -210,16 +370,26 @@
     return c.sa.steps[r.a].kind !== c.sb.steps[r.b].kind ? 'kind' : 'fields';
   }
 
+  /* Which side left its test early where the other has no such exit (the geometric
+   * sphere's t_ca < 0 or d² > r² against the algebraic discriminant): 'a', 'b' or ''. */
+  function earlyExit(c, r) {
+    if (r.a < 0 || r.b < 0) return '';
+    var x = c.sa.steps[r.a], y = c.sb.steps[r.b];
+    var ex = typeof x.exit === 'string' && x.exit !== '', ey = typeof y.exit === 'string' && y.exit !== '';
+    return ex && !('exit' in y) ? 'a' : ey && !('exit' in x) ? 'b' : '';
+  }
+
   function stepLabel(step) {
     var bits = ['#' + step.id, String(step.kind)];
     if (typeof step.object === 'number') bits.push('obj ' + step.object);
     if (typeof step.node === 'number') bits.push('node ' + step.node);
     if (step.hit === true || step.hit === false) bits.push(step.hit ? 'hit' : 'miss');
+    if (typeof step.exit === 'string' && step.exit) bits.push('exit ' + step.exit);
     return bits.join(' ');
   }
 
   Player.prototype._compareRow = function (r, k) {
-    var c = this.cmp, cls = rowClass(c, r);
+    var c = this.cmp, cls = rowClass(c, r), exit = earlyExit(c, r);
     var gap = this._ct('gap');
     function cell(steps, i, j, side) {
       if (i < 0) return h('span', {'class': 'rs-cv-cell rs-cv-gap', title: gap, text: '—'});
@@ -227,49 +397,76 @@
       var prim = j >= 0 && typeof steps[j].prim === 'number' ? ' prim ' + steps[j].prim : '';
       return h('span', {'class': 'rs-cv-cell rs-cv-side-' + side, text: stepLabel(steps[i]) + prim + (j >= 0 ? ' → ' + steps[j].kind : '')});
     }
-    return h('div', {'class': 'rs-cv-row rs-cv-' + cls, role: 'option', 'data-row': String(k),
-                     'data-a': r.a < 0 ? '' : String(r.a), 'data-b': r.b < 0 ? '' : String(r.b), 'data-mark': cls}, [
+    var el = h('div', {'class': 'rs-cv-row rs-cv-' + cls + (k === c.row ? ' rs-cv-current' : '') + (exit ? ' rs-cv-exit' : ''), role: 'option',
+                       'aria-selected': k === c.row ? 'true' : 'false', 'data-row': String(k),
+                       'data-a': r.a < 0 ? '' : String(r.a), 'data-b': r.b < 0 ? '' : String(r.b), 'data-mark': cls, 'data-exit': exit}, [
       cell(c.sa.steps, r.a, r.aClosest, 'a'), cell(c.sb.steps, r.b, r.bClosest, 'b'),
-      h('span', {'class': 'rs-cv-mark', text: this._ct(cls)})
+      h('span', {'class': 'rs-cv-mark', text: this._ct(cls) + (exit ? ' · ' + this._ct(exit === 'a' ? 'exitA' : 'exitB') : '')})
     ]);
+    el.style.top = (k * ROW_H) + 'px';
+    return el;
   };
 
   /* The language changed: the view again in it, on the same row. */
   Player.prototype._relabelCompare = function () {
     var row = this.cmp.row;
     this._buildCompare();
-    this.cmp.row = 0;
+    this.cmp.row = -1;
     this.compareGo(row);
     this._runPickers();
+    this._pairButtons();
   };
 
     /* ---- stepping ---- */
 
-  Player.prototype.compareGo = function (k) {
+  /* opt.push: a new entry in the history (the view just opened by a click). */
+  Player.prototype.compareGo = function (k, opt) {
     var c = this.cmp, E = this.el, n = c.res.rows.length;
     if (!n) { E.cmpCounter.textContent = '0 / 0'; return; }
     k = Math.max(0, Math.min(n - 1, k | 0));
-    var old = E.cmpRows.children[c.row];
-    if (old) { old.classList.remove('rs-cv-current'); old.setAttribute('aria-selected', 'false'); }
+    var moved = k !== c.row;
     c.row = k;
-    var cur = E.cmpRows.children[k];
-    cur.classList.add('rs-cv-current');
-    cur.setAttribute('aria-selected', 'true');
     /* Scroll the list alone (scrollIntoView would move the whole page too). */
-    var top = cur.offsetTop - E.cmpRows.offsetTop, box = E.cmpRows;
+    var top = k * ROW_H, box = E.cmpRows, seen = box.clientHeight;
     if (top < box.scrollTop) box.scrollTop = top;
-    else if (top + cur.offsetHeight > box.scrollTop + box.clientHeight) box.scrollTop = top + cur.offsetHeight - box.clientHeight;
+    else if (seen > 0 && top + ROW_H > box.scrollTop + seen) box.scrollTop = top + ROW_H - seen;
+    this._cvRows();
     E.cmpCounter.textContent = this._ct('row') + ' ' + (k + 1) + ' / ' + n;
+    E.cmpSides.textContent = 'A ' + this._ct('steps') + ' ' + c.posA[k] + ' / ' + c.nA + ' · B ' + this._ct('steps') + ' ' + c.posB[k] + ' / ' + c.nB;
     E.cmpPrev.disabled = k <= 0;
     E.cmpNext.disabled = k >= n - 1;
-    var r = c.res.rows[k];
-    this._compareDiagram(E.cmpDiagA, c.a.doc, c.ixA, r.a, 'A');
-    this._compareDiagram(E.cmpDiagB, c.b.doc, c.ixB, r.b, 'B');
-    this._compareDetail(r);
+    E.cmpAPrev.disabled = this._cvFind('a', k, -1) < 0;
+    E.cmpANext.disabled = this._cvFind('a', k, 1) < 0;
+    E.cmpBPrev.disabled = this._cvFind('b', k, -1) < 0;
+    E.cmpBNext.disabled = this._cvFind('b', k, 1) < 0;
+    if (moved || opt && opt.redraw !== false) {
+      var r = c.res.rows[k];
+      this._compareDiagram(E.cmpDiagA, c.a.doc, c.ixA, r.a, 'A');
+      this._compareDiagram(E.cmpDiagB, c.b.doc, c.ixB, r.b, 'B');
+      this._compareDetail(r);
+    }
+    /* The address keeps the pair and the row (player-address.js). */
+    if (this.trace && c.want !== null) this._setHash(this.index, undefined, !!(opt && opt.push));
   };
 
-  /* The keys in the compare view: ← → a row, Home End the first and last. Returns whether
-   * the key was the compare view's (player-keys.js). */
+  /* The next (dir 1) or previous (-1) row after k where side ('a' or 'b') has a step, or
+   * -1. The two sides' steps are in order in the rows, so this walks that side's trace. */
+  Player.prototype._cvFind = function (side, k, dir) {
+    var rows = this.cmp.res.rows;
+    for (var j = k + dir; j >= 0 && j < rows.length; j += dir) if (rows[j][side] >= 0) return j;
+    return -1;
+  };
+
+  /* One side alone: its next or previous step; the other side shows what is aligned
+   * with it (its own step, or a gap). */
+  Player.prototype.compareStep = function (side, dir) {
+    var j = this._cvFind(side, this.cmp.row, dir);
+    if (j >= 0) this.compareGo(j);
+  };
+
+  /* The keys in the compare view: ← → a row, Home End the first and last; a, b the next
+   * step of side A or B alone, Shift+A, Shift+B the previous. Returns whether the key was
+   * the compare view's (player-keys.js). */
   Player.prototype._compareKey = function (ev) {
     var c = this.cmp;
     switch (ev.key) {
@@ -277,13 +474,17 @@
       case 'ArrowLeft': this.compareGo(c.row - 1); return true;
       case 'Home': this.compareGo(0); return true;
       case 'End': this.compareGo(c.res.rows.length - 1); return true;
-      case 'Escape': this.closeCompare(); return true;
+      case 'a': this.compareStep('a', 1); return true;
+      case 'A': this.compareStep('a', -1); return true;
+      case 'b': this.compareStep('b', 1); return true;
+      case 'B': this.compareStep('b', -1); return true;
+      case 'Escape': this.closeCompare(true); return true;
       default: return false;
     }
   };
 
   /* The fields the current row's steps differ in, each with both values (and the same for
-   * a test's scene.closest). */
+   * a test's scene.closest); a field one side has not is a gap on that side. */
   Player.prototype._compareDetail = function (r) {
     var c = this.cmp, E = this.el, self = this;
     while (E.cmpDetail.firstChild) E.cmpDetail.removeChild(E.cmpDetail.firstChild);
@@ -300,9 +501,8 @@
       if (!names.length) return;
       any = true;
       var rows = [h('tr', {}, [h('th', {text: self._ct('field')}), h('th', {text: 'A #' + x.id}), h('th', {text: 'B #' + y.id})])];
-      names.forEach(function (f) {
-        rows.push(h('tr', {'data-field': f}, [h('td', {text: f}), h('td', {text: f in x ? F.full(x[f]) : '—'}), h('td', {text: f in y ? F.full(y[f]) : '—'})]));
-      });
+      function td(step, f) { return f in step ? h('td', {text: F.full(step[f])}) : h('td', {'class': 'rs-cv-gap', title: self._ct('gap'), text: '—'}); }
+      names.forEach(function (f) { rows.push(h('tr', {'data-field': f}, [h('td', {text: f}), td(x, f), td(y, f)])); });
       E.cmpDetail.appendChild(h('table', {'class': 'rs-cv-table'}, rows));
     });
     if (!any) E.cmpDetail.appendChild(h('p', {'class': 'rs-cv-note', text: this._ct('same')}));
