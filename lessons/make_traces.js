@@ -36,6 +36,14 @@
 // viewer shows collapsed under the text. A trace entry may carry "asserts": the claims its
 // caption makes in words ("count(1>triangle.edges) = 0"), checked when the lesson is built.
 //
+// A trace entry may name another scene file of its lesson folder ("scene": "pair.json"),
+// for a trace that the lesson's own scene would make too big.
+// The lesson's "compare" lists compared pairs, each {a, b, caption: {pt, en}}: two of its
+// traces (by name) of the same pixel, which the viewer offers side by side, one click
+// away (compare-view.js). Both must end on the same hit (the pairs show one question
+// answered two ways): checked here with the viewer's own alignment (compare_align.js).
+// The index's entry of trace a carries "compare": [{with: FILE of b, caption}].
+//
 // Every number a lesson string quotes from a trace or a stats file is a placeholder such as
 // {2.alpha:.2} (step 2's alpha, two decimals, written per language), filled here from the
 // traces just made (lessons/placeholders.js says the syntax); "{{" and "}}" are braces.
@@ -85,7 +93,7 @@ function traceJobs() {
       // File names from trace names (the English of a {pt, en} one): lower case, runs of
       // anything else become '-'.
       const slug = slugOf(t.name);
-      const scene = path.posix.join('lessons', name, 'scene.json');
+      const scene = path.posix.join('lessons', name, t.scene || 'scene.json');
       const where = t.point ? ['locate', scene, '--point', t.point.join(',')]
         : ['trace', scene, '--pixel', `${t.pixel[0]},${t.pixel[1]}`];
       jobs.push({ name, meta, t, file: `${name}.${slug}.json`, args: [...where, ...(t.args || [])] });
@@ -121,6 +129,44 @@ function nameProblems(name, meta) {
   return bad;
 }
 
+/* ---- compared pairs (lesson.json "compare") ---- */
+
+/* What is wrong with a lesson's pairs, before any trace is made. */
+function pairProblems(meta) {
+  const bad = [], byName = new Map((meta.traces || []).map((t) => [traceKey(t.name), t]));
+  if (meta.compare === undefined) return bad;
+  if (!Array.isArray(meta.compare)) return ['compare must be a list of {a, b, caption}'];
+  meta.compare.forEach((p, k) => {
+    const where = `compare[${k}]`;
+    if (!p || typeof p !== 'object') { bad.push(`${where} must be {a, b, caption}`); return; }
+    const a = byName.get(p.a), b = byName.get(p.b);
+    if (!a) bad.push(`${where}.a: "${p.a}" names no trace of the lesson`);
+    if (!b) bad.push(`${where}.b: "${p.b}" names no trace of the lesson`);
+    if (a && a === b) bad.push(`${where}: a and b are the same trace`);
+    if (a && b && (!a.pixel || !b.pixel || a.pixel.join() !== b.pixel.join() || (a.scene || '') !== (b.scene || '')))
+      bad.push(`${where}: "${p.a}" and "${p.b}" must trace the same pixel of the same scene`);
+    if (!p.caption || typeof p.caption.pt !== 'string' || typeof p.caption.en !== 'string' || !p.caption.pt || !p.caption.en)
+      bad.push(`${where}.caption needs {"pt", "en"}`);
+  });
+  return bad;
+}
+
+/* After the traces are made: each pair ends on the same hit, by the viewer's alignment. */
+function pairHitProblems(meta, traceOf) {
+  const C = require('../viewer/compare_align.js').compare;
+  return (meta.compare || []).flatMap((p, k) => {
+    const res = C.align(C.side(traceOf(p.a)), C.side(traceOf(p.b)));
+    return res.sameHit ? [] : [`compare[${k}]: "${p.a}" and "${p.b}" end on different hits`];
+  });
+}
+
+/* The pairs whose first trace is t, for its entry of the index. */
+function pairsOf(meta, t, fileOf) {
+  const list = (meta.compare || []).filter((p) => p.a === traceKey(t.name))
+    .map((p) => ({ with: fileOf(p.b), caption: { pt: p.caption.pt, en: p.caption.en } }));
+  return list.length ? list : undefined;
+}
+
 function generate() {
   fs.mkdirSync(outDir, { recursive: true });
   const jobs = traceJobs(), parsed = new Map();
@@ -133,10 +179,12 @@ function generate() {
   const filled = new Map();
   for (const { name, meta } of lessons()) {
     const traces = jobs.filter((j) => j.name === name).map((j) => [traceKey(j.t.name), parsed.get(j.file).trace]);
-    const bad = nameProblems(name, meta);
+    const bad = nameProblems(name, meta).concat(pairProblems(meta));
     if (bad.length) { console.error(bad.map((m) => `lessons/${name}/lesson.json: ${m}`).join('\n')); process.exit(2); }
     try { filled.set(name, fillLesson(path.join(root, 'lessons', name), meta, traces)); }
     catch (e) { console.error(`lessons/${e.message}`); process.exit(2); }
+    const hits = pairHitProblems(meta, (n) => new Map(traces).get(n));
+    if (hits.length) { console.error(hits.map((m) => `lessons/${name}/lesson.json: ${m}`).join('\n')); process.exit(2); }
   }
   const index = [];
   for (const { name, meta, t, file } of jobs) {
@@ -146,7 +194,8 @@ function generate() {
     index.push({ lesson: name, title: f.title, text: f.text, asides: f.asides || undefined, name: traceKey(t.name),
       label: t.name && typeof t.name === 'object' ? { pt: t.name.pt, en: t.name.en } : undefined,
       caption: f.captions.get(traceKey(t.name)) || null, images: images.length > 0 ? images : undefined,
-      objectNames: meta.objects || undefined, materialNames: meta.materials || undefined, file, trace: parsed.get(file).trace });
+      objectNames: meta.objects || undefined, materialNames: meta.materials || undefined,
+      compare: pairsOf(meta, t, (n) => `${name}.${slugOf(n)}.json`), file, trace: parsed.get(file).trace });
   }
   fs.writeFileSync(path.join(outDir, 'index.js'), renderIndex(index));
   return index.length;
