@@ -306,21 +306,28 @@ static void put_json_string(FILE *out, const char *s)
     fputc('"', out);
 }
 
-/* The second trace of a compared page, whole, in the element rs-compare-trace, and
- * what the page is told of the pair (compare-view.js opens it). It goes after the first
- * trace's parts: the compare view waits for the whole page, the first trace's player
- * does not. */
-static void put_compare(FILE *out, const rs_html_pair *pair)
+/* What the page is told of a compared pair, in the head (before app.js boots, which it
+ * does at once for a page in parts): compare-view.js opens the pair once the page is
+ * whole. */
+static void put_compare_spec(FILE *out, const rs_html_pair *pair)
 {
-    fputs("<script type=\"application/json\" id=\"rs-compare-trace\">\n", out);
-    put_json(out, pair->second, pair->second + strlen(pair->second));
-    fputs("\n</script>\n<script>window.RS_EMBEDDED_COMPARE = {element: 'rs-compare-trace', a: ", out);
+    fputs("<script>window.RS_EMBEDDED_COMPARE = {element: 'rs-compare-trace', a: ", out);
     put_json_string(out, pair->a_name);
     fputs(", b: ", out);
     put_json_string(out, pair->b_name);
     fputs(", options: ", out);
     put_json_string(out, pair->options);
     fputs("};</script>\n", out);
+}
+
+/* The second trace of a compared page, whole, in the element rs-compare-trace: after the
+ * first trace's parts, since the compare view waits for the whole page and the first
+ * trace's player does not. */
+static void put_compare(FILE *out, const rs_html_pair *pair)
+{
+    fputs("<script type=\"application/json\" id=\"rs-compare-trace\">\n", out);
+    put_json(out, pair->second, pair->second + strlen(pair->second));
+    fputs("\n</script>\n", out);
 }
 
 static bool write_page(const char *path, const char *trace_json, const rs_html_pair *pair, rs_error *err)
@@ -344,6 +351,7 @@ static bool write_page(const char *path, const char *trace_json, const rs_html_p
         if (match_reference(text, len, "<script src=\"", "\"></script>", name, sizeof name)) {
             if (strcmp(name, "../traces/index.js") == 0) {
                 put_trace_head(out.fp, &parts);
+                if (pair != NULL) put_compare_spec(out.fp, pair);
                 trace_written = true;
             } else if ((a = rs_asset_find(name)) != NULL) {
                 ok = put_inline(out.fp, "<script>", "</script>", a, err);

@@ -33,9 +33,9 @@ typedef struct rs_html_pair {
 } rs_html_pair;
 
 /* The page of rs_html_write with trace_json as A (in parts when big, as there) and
- * pair->second whole in the element rs-compare-trace after A's parts, announced by
- * window.RS_EMBEDDED_COMPARE = {element, a, b, options}: the page opens in the compare
- * view (viewer/compare-view.js) once it is read whole. */
+ * pair->second whole in the element rs-compare-trace after A's parts, announced after
+ * A's first element by window.RS_EMBEDDED_COMPARE = {element, a, b, options}: the page
+ * opens in the compare view (viewer/compare-view.js) once it is read whole. */
 bool rs_html_write_pair(const char *path, const char *trace_json, const rs_html_pair *pair, rs_error *err);
 
 /* The line of viewer/studio.html that stands for the viewer's scripts. */

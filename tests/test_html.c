@@ -219,8 +219,8 @@ static void test_no_steps_is_carried_whole(void **state)
 }
 
 /* A compared page (trace --compare): A as ever (here big, so in parts), then B whole in
- * rs-compare-trace after A's last part, and the sides' names as JSON strings that no
- * name can break out of. */
+ * rs-compare-trace after A's last part, and (in the head) the sides' names as JSON
+ * strings that no name can break out of. */
 static void test_pair_carries_both_traces(void **state)
 {
     (void)state;
@@ -244,9 +244,11 @@ static void test_pair_carries_both_traces(void **state)
     assert_true(b_at > last);
     /* The announcement: its strings read back as the names given, with no "<", ">" or
      * "&" in the element. */
+    /* Announced before the viewer's scripts run (a page in parts boots at once). */
     const char *spec = strstr(page, "<script>window.RS_EMBEDDED_COMPARE = {");
     assert_non_null(spec);
-    assert_true(spec > b_at);
+    const char *head_at = strstr(page, HEAD), *app = strstr(page, "RS.app = {");
+    assert_true(spec > head_at && spec < app);
     const char *end = strstr(spec, "</script>");
     const char *body = spec + strlen("<script>");
     for (const char *c = body; c < end; c++) assert_true(*c != '<' && *c != '>' && *c != '&');
@@ -280,8 +282,8 @@ static void test_pair_carries_both_traces(void **state)
     assert_string_equal(cJSON_GetObjectItemCaseSensitive(meta, "b")->valuestring, pair.b_name);
     assert_string_equal(cJSON_GetObjectItemCaseSensitive(meta, "options")->valuestring, pair.options);
     cJSON_Delete(meta);
-    /* And the body ends after it. */
-    assert_true(strncmp(strstr(spec, "</script>\n") + strlen("</script>\n"), "</body>", 7) == 0);
+    /* And the body ends after B. */
+    assert_true(strncmp(strstr(b_at, "</script>\n") + strlen("</script>\n"), "</body>", 7) == 0);
     free(page);
     free(a);
     free(b);

@@ -213,7 +213,7 @@
       E.toolbar.insertBefore(E.cmpPairs, E.cmpRuns || E.resetBtn);
     }
     while (E.cmpPairs.firstChild) E.cmpPairs.removeChild(E.cmpPairs.firstChild);
-    var cur = this.lessons[this.meta.lessonIndex], list = cur && Array.isArray(cur.compare) ? cur.compare : [];
+    var cur = this.meta ? this.lessons[this.meta.lessonIndex] : null, list = cur && Array.isArray(cur.compare) ? cur.compare : [];
     var lang = this.lang;
     function label(l) { return l ? (l.label && l.label[lang]) || l.name || l.file : '?'; }
     list.forEach(function (p) {
@@ -414,7 +414,7 @@
     this.cmp.row = -1;
     this.compareGo(row);
     this._runPickers();
-    this._pairButtons();
+    if (this.trace) this._pairButtons();
   };
 
     /* ---- stepping ---- */

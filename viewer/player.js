@@ -258,6 +258,7 @@
     if (this.trace) { this._renderBanner(); this._renderSource(); this._renderLesson(); this._render(); this._treeRendered = null; this._renderTreeRows(); }
     else this._renderEmpty();
     if (this.cmp) this._relabelCompare();   /* compare-view.js */
+    else if (this._pairButtons && this.el.cmpPairs) this._pairButtons();   /* the lesson's pairs, in the new language */
   };
   Player.prototype.setTheme = function (t) {
     this.theme = t === 'dark' ? 'dark' : 'light';
