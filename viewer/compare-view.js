@@ -129,18 +129,19 @@
   /* The hook at the end of Player.open: the run pickers of an `--accel all` trace, and
    * #compare=... of the address the page was opened with (once). */
   Player.prototype._compareAfterOpen = function () {
-    var shown = !!(this.el.cmpRuns && !this.el.cmpRuns.hidden);
+    var shown = !!(this.el.cmpRuns && !this.el.cmpRuns.hidden), tall = this.el.toolbar.offsetHeight;
     this._runPickers();
-    /* Showing or hiding the run pickers changes the toolbar's height, so the diagram drawn
-     * before them would be scaled to its new box: draw it again at its true size (the truth
-     * test measures drawn points against the ray in pixels). Only then: the first drawing
-     * of a big trace's step costs a second or more on a loaded machine (issue 13). */
-    if (this.ix && this._renderDiagram && shown !== !this.el.cmpRuns.hidden) {
+    this._pairButtons();
+    /* Showing or hiding the run pickers or the lesson's pair buttons can change the
+     * toolbar's height, so the diagram drawn before them would be scaled to its new box:
+     * draw it again at its true size (the truth test measures drawn points against the ray
+     * in pixels). Only then: the first drawing of a big trace's step costs a second or
+     * more on a loaded machine (issue 13). */
+    if (this.ix && this._renderDiagram && (shown !== !this.el.cmpRuns.hidden || tall !== this.el.toolbar.offsetHeight)) {
       this._wrapSize = null;
       this._renderDiagram();
     }
     if (this.cmp) this.closeCompare(false);
-    this._pairButtons();
     var pend = this._cmpPending || null;
     this._cmpPending = null;
     if (!pend && wanted !== null) pend = {want: wanted, row: initial.row};
