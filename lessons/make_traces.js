@@ -37,7 +37,8 @@
 // caption makes in words ("count(1>triangle.edges) = 0"), checked when the lesson is built.
 //
 // A trace entry may name another scene file of its lesson folder ("scene": "pair.json"),
-// for a trace that the lesson's own scene would make too big.
+// for a trace that the lesson's own scene would make too big; "objects" and "materials"
+// then name the objects and materials of every scene the lesson traces.
 // The lesson's "compare" lists compared pairs, each {a, b, caption: {pt, en}}: two of its
 // traces (by name) of the same pixel, which the viewer offers side by side, one click
 // away (compare-view.js). Both must end on the same hit (the pairs show one question
@@ -119,9 +120,14 @@ function mapProblems(field, map, names, what) {
   return bad;
 }
 function nameProblems(name, meta) {
-  const scene = JSON.parse(fs.readFileSync(path.join(root, 'lessons', name, 'scene.json'), 'utf8'));
-  const objects = new Set((scene.objects || []).map((o) => o.name).filter((n) => typeof n === 'string' && n !== ''));
-  const materials = new Set(scene.materials && typeof scene.materials === 'object' ? Object.keys(scene.materials) : []);
+  // The names of every scene the lesson traces: scene.json and any trace's own "scene".
+  const files = new Set(['scene.json', ...(meta.traces || []).map((t) => t.scene).filter(Boolean)]);
+  const objects = new Set(), materials = new Set();
+  for (const f of files) {
+    const scene = JSON.parse(fs.readFileSync(path.join(root, 'lessons', name, f), 'utf8'));
+    for (const o of scene.objects || []) if (typeof o.name === 'string' && o.name !== '') objects.add(o.name);
+    if (scene.materials && typeof scene.materials === 'object') for (const m of Object.keys(scene.materials)) materials.add(m);
+  }
   const bad = mapProblems('objects', meta.objects, objects, 'object').concat(mapProblems('materials', meta.materials, materials, 'material'));
   for (const [k, t] of (meta.traces || []).entries()) {
     if (t.name && typeof t.name === 'object' && (typeof t.name.pt !== 'string' || typeof t.name.en !== 'string')) bad.push(`traces[${k}].name needs {"pt", "en"}`);
