@@ -165,10 +165,10 @@
     if (runs) {
       var two = want.split(',');
       if (two.length === 1) two.unshift(runs[0]);
-      return this.openCompare({doc: tr, run: two[0], name: two[0]}, {doc: tr, run: two[1], name: two[1]},
+      return this.openCompare({doc: tr, run: two[0], name: two[0], names: this.meta.objectNames}, {doc: tr, run: two[1], name: two[1], names: this.meta.objectNames},
                               {want: two.join(','), row: row, push: push});
     }
-    var me = {doc: tr, run: null, name: this.meta.name || ''};
+    var me = {doc: tr, run: null, name: this.meta.name || '', names: this.meta.objectNames};
     var cur = this.lessons[this.meta.lessonIndex];
     var pick = null;
     this.lessons.forEach(function (l) {
@@ -179,7 +179,7 @@
     if (!pick) { this.showError(this._ct('title') + ': ' + this.t('app.error') + ' ' + want); return false; }
     /* The lesson's own pair (lesson.json "compare"): its caption too. */
     var pair = cur && Array.isArray(cur.compare) ? cur.compare.filter(function (p) { return p && p.with === pick.file; })[0] : null;
-    return this.openCompare(me, {doc: pick.trace, run: null, name: pick.file || pick.name},
+    return this.openCompare(me, {doc: pick.trace, run: null, name: pick.file || pick.name, names: pick.objectNames},
                             {want: pick.file || want, row: row, push: push, caption: pair ? pair.caption : null});
   };
 
@@ -442,8 +442,8 @@
     E.cmpBNext.disabled = this._cvFind('b', k, 1) < 0;
     if (moved || opt && opt.redraw !== false) {
       var r = c.res.rows[k];
-      this._compareDiagram(E.cmpDiagA, c.a.doc, c.ixA, r.a, 'A');
-      this._compareDiagram(E.cmpDiagB, c.b.doc, c.ixB, r.b, 'B');
+      this._compareDiagram(E.cmpDiagA, c.a.doc, c.ixA, r.a, 'A', c.a.names);
+      this._compareDiagram(E.cmpDiagB, c.b.doc, c.ixB, r.b, 'B', c.b.names);
       this._compareDetail(r);
     }
     /* The address keeps the pair and the row (player-address.js). */
@@ -511,7 +511,8 @@
 
   /* One side's step drawn as the player draws it: the scene's context and the step, in the
    * ray plane of the test (geometry.js), without pan or zoom. */
-  Player.prototype._compareDiagram = function (box, trace, ix, index, label) {
+  /* names: a lesson scene's object names in both languages (traces/index.js), or none. */
+  Player.prototype._compareDiagram = function (box, trace, ix, index, label, names) {
     while (box.firstChild) box.removeChild(box.firstChild);
     var w = Math.max(240, Math.round(box.clientWidth) || 480), hgt = Math.max(220, Math.round(box.clientHeight) || 340);
     var svg = S.el('svg', {'class': 'rs-cv-svg', xmlns: S.NS, role: 'img', viewBox: '0 0 ' + w + ' ' + hgt, width: String(w), height: String(hgt),
@@ -528,7 +529,7 @@
       var bounds = (tf && G.testBounds(tf, step)) || G.contextBounds(trace, frame);
       var view = new G.View(frame, {width: w, height: hgt, bounds: bounds, zoom: 1, pan: [0, 0], margin: [36, 40, 44, 48]});
       view.frameId = tf ? 'test:' + step.id : 'camera';
-      view.trace = trace; view.ix = ix; view.lang = this.lang; view.index = index; view.sub = null;
+      view.trace = trace; view.ix = ix; view.lang = this.lang; view.index = index; view.sub = null; view.names = names || null;
       var ctx = S.g('rs-layer-context'), layer = S.g('rs-layer-step'), over = S.g('rs-layer-over');
       ctx.appendChild(RS.draw.context(view));
       layer.appendChild(RS.draw.stepNode(step, view));

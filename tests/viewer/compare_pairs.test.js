@@ -115,6 +115,9 @@ test('lesson 07\'s pair: α, β beside the edge test\'s three signs, the same an
   const fields = await page.$$eval('.rs-cv-table tr[data-field]', (t) => t.map((x) => x.dataset.field));
   for (const f of ['alpha', 'beta', 'edges']) assert.ok(fields.includes(f), f);
   assert.match(await page.textContent('.rs-cv-verdict'), /^mesmo acerto/);
+  /* Both diagrams name the scene's objects in the page's language (lesson.json "objects"). */
+  const hit = lesson('07-triangle-barycentric').objects[a.objects[a.hit.object].name];
+  for (const side of ['a', 'b']) assert.ok((await page.textContent('.rs-cv-diagram.rs-cv-side-' + side)).includes(hit.pt), side + ': ' + hit.pt);
   await shot(page, 'compare-pair-07.png');
   /* The pair's button names both traces in the page's language. */
   await page.click('.rs-cv-close');
