@@ -63,11 +63,20 @@ mkdir "$TMP/folder"
 
 status=0
 finish "cli output paths ($who)" || status=1
-# As root, once more as an unprivileged user.
+# As root, once more as an unprivileged user. The user may not read the clone (a
+# private folder such as mktemp -d's), so it runs a copy of what it needs: this
+# script, cli_util.sh, the scene and the command, in a folder anyone may read.
 if [ "$(id -u)" -eq 0 ] && [ "${RS_OUTPUT_TEST_INNER:-}" = "" ]; then
     if command -v setpriv >/dev/null; then
-        RS_OUTPUT_TEST_INNER=1 RAYSTEP=$RAYSTEP setpriv --reuid=65534 --regid=65534 --clear-groups \
-            bash "$(pwd)/tests/cli_output_test.sh" || status=1
+        copy=$(mktemp -d)
+        mkdir -p "$copy/tests" "$copy/lessons/01-first-image" "$copy/build"
+        cp tests/cli_output_test.sh tests/cli_util.sh "$copy/tests/"
+        cp "$SCENE" "$copy/lessons/01-first-image/"
+        cp "$RAYSTEP" "$copy/build/raystep"
+        chmod -R a+rX "$copy"
+        (cd "$copy" && RS_OUTPUT_TEST_INNER=1 RAYSTEP=$copy/build/raystep setpriv --reuid=65534 --regid=65534 --clear-groups \
+            bash "$copy/tests/cli_output_test.sh") || status=1
+        rm -rf "$copy"
     else
         echo "cli output paths: setpriv missing, cannot run as a user"; status=1
     fi
