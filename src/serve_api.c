@@ -7,7 +7,8 @@
  *   GET /api/trace?pixel=I,J&accel=&sphere=&triangle=...      the JSON of trace (byte for byte)
  *   GET /api/scene, PUT /api/scene                            the scene's text; a new one (--writable)
  *   GET /api/lessons                                          the scenes served
- *   GET /api/lesson?lesson=NAME                               its lesson.json (title, text, traced pixels)
+ *   GET /api/lesson?lesson=NAME                               its lesson.json (title, text, traced pixels),
+ *                                                             the built texts when there are (serve_lesson.c)
  *   GET /api/hit?pixel=I,J&...                                what the pixel's ray hits (the studio's hover)
  *   GET /api/costliest?...                                    the costliest pixels of the cost map
  * Lesson: none. */
@@ -336,6 +337,12 @@ void rs_api_lesson(rs_server *sv, const rs_serve_query *q, rs_reply *r)
     rs_error err = {0};
     long size = 0;
     char *text = lesson_file(s, path, sizeof path) ? rs_read_text_file(path, RS_SERVE_MAX_BODY, &size, &err) : NULL;
+    char *built = text != NULL ? rs_built_lesson(path, text) : NULL;   /* its placeholders filled (serve_lesson.c) */
+    if (built != NULL) {
+        free(text);
+        text = built;
+        size = (long)strlen(built);
+    }
     if (text != NULL) rs_reply_set(r, 200, text, (size_t)size, "application/json");
     else if (err.msg[0] != '\0') rs_reply_fail(r, &err);
     else rs_reply_errorf(r, 404, "no lesson.json beside %s", s->path);

@@ -54,6 +54,11 @@ void rs_api_trace(rs_server *sv, const rs_serve_query *q, rs_reply *r);
 void rs_api_hit(rs_server *sv, const rs_serve_query *q, rs_reply *r);
 /* GET /api/lesson: the lesson.json beside the scene. */
 void rs_api_lesson(rs_server *sv, const rs_serve_query *q, rs_reply *r);
+/* lesson.json's text `raw` (read from lesson_path, lessons/NAME/lesson.json) with the title,
+ * text, asides and trace captions the lessons' build filled (traces/index.js beside
+ * lessons/), as newly allocated JSON; NULL when there is no such index or it does not know
+ * the lesson (then raw is the answer). serve_lesson.c. */
+char *rs_built_lesson(const char *lesson_path, const char *raw);
 /* GET /api/scene and PUT /api/scene (the request's body, len bytes). */
 void rs_api_get_scene(rs_server *sv, const rs_serve_query *q, rs_reply *r);
 void rs_api_put_scene(rs_server *sv, const rs_serve_query *q, const char *body, size_t len, rs_reply *r);

@@ -399,10 +399,39 @@ test('the studio\'s helpers: /api/hit, /api/costliest and /api/lesson against th
   const want = all.slice().sort((a, b) => b.cost - a.cost || (a.pixel[1] - b.pixel[1]) || (a.pixel[0] - b.pixel[0])).slice(0, 8);
   assert.deepEqual(c.pixels, want);
 
-  // A lesson's lesson.json, byte for byte; a scene without one: 404.
-  const l = await get(s, '/api/lesson?lesson=15-bvh');
-  assert.equal(l.code, 200);
-  assert.ok(l.body.equals(fs.readFileSync(path.join(ROOT, 'lessons/15-bvh/lesson.json'))));
+  // A lesson's lesson.json with the strings the lessons' build filled (traces/index.js,
+  // beside lessons/): the title, text, asides and trace captions as the static viewer shows
+  // them, every placeholder a number; the rest as lesson.json has it. A scene without one: 404.
+  const idxText = fs.readFileSync(path.join(ROOT, 'traces', 'index.js'), 'utf8');
+  const index = JSON.parse(idxText.slice(idxText.indexOf('=') + 1).trim().replace(/;\s*$/, ''));
+  const key = (n) => (n && typeof n === 'object' ? String(n.en) : String(n));
+  for (const x of json(await get(s, '/api/lessons')).lessons) {
+    const l = await get(s, '/api/lesson?lesson=' + x.name);
+    assert.equal(l.code, 200, x.name);
+    const want = JSON.parse(fs.readFileSync(path.join(ROOT, 'lessons', x.name, 'lesson.json'), 'utf8'));
+    const entries = index.filter((e) => e.lesson === x.name);
+    assert.ok(entries.length > 0, x.name + ' is in traces/index.js');
+    for (const k of ['title', 'text', 'asides']) if (entries[0][k] !== undefined && entries[0][k] !== null) want[k] = entries[0][k];
+    for (const t of want.traces || []) {
+      const e = entries.find((en) => en.name === key(t.name));
+      if (e && e.caption !== null && e.caption !== undefined) t.caption = e.caption;
+    }
+    const got = json(l);
+    assert.deepEqual(got, want, x.name);
+    const shown = JSON.stringify([got.title, got.text, got.asides, (got.traces || []).map((t) => t.caption)]);
+    assert.doesNotMatch(shown, /\{[^{}"]*[@.][^{}"]*\}/, x.name + ': no placeholder left');
+  }
+  /* The same lesson in a folder of its own, with no built index beside it: lesson.json as it is. */
+  const ownDir = fs.mkdtempSync(path.join(os.tmpdir(), 'raystep-lessons-'));
+  t.after(() => fs.rmSync(ownDir, {recursive: true, force: true}));
+  fs.mkdirSync(path.join(ownDir, 'lessons', '03-sphere-algebraic'), {recursive: true});
+  for (const f of ['scene.json', 'lesson.json']) fs.copyFileSync(path.join(ROOT, 'lessons/03-sphere-algebraic', f), path.join(ownDir, 'lessons/03-sphere-algebraic', f));
+  const own = await start([path.join(ownDir, 'lessons')]);
+  t.after(() => { if (own.proc.exitCode === null) own.proc.kill('SIGKILL'); });
+  const raw = await get(own, '/api/lesson?lesson=03-sphere-algebraic');
+  assert.equal(raw.code, 200);
+  assert.ok(raw.body.equals(fs.readFileSync(path.join(ROOT, 'lessons/03-sphere-algebraic/lesson.json'))), 'no index: lesson.json byte for byte');
+  await stop(own);
   assert.equal((await get(s, '/api/lesson?lesson=nope')).code, 404);
   assert.ok(json(await get(s, '/api/lessons')).lessons.every((x) => x.has_lesson === true), 'every lesson has its lesson.json');
   const one = await start([LESSON.replace('01-first-image/scene.json', '13-triangle-mesh/scene.json')]);

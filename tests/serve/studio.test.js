@@ -224,6 +224,16 @@ test('the studio over the lessons: the lesson\'s text and traced pixels, hover, 
   }, lessonOf('15-bvh').title.pt);
   got = await info();
   assert.deepEqual(got.pixels, lessonOf('15-bvh').traces.map((x) => x.pixel.join(',')));
+  /* Lesson 16's text quotes numbers of its traces: shown filled, as the static viewer
+   * shows them (serve_lesson.c), never as a "{coarse@stats.node_visits}". */
+  assert.match(JSON.stringify(lessonOf('16-uniform-grid').text.pt), /\{[^{}]*\}/, 'lesson 16\'s text has placeholders to fill');
+  await page.selectOption('#rs-studio-lesson', '16-uniform-grid');
+  await page.waitForFunction((want) => {
+    const h = document.querySelector('#rs-studio-lesson-info h2');
+    return h && h.textContent === want;
+  }, lessonOf('16-uniform-grid').title.pt);
+  const shownText = await page.evaluate(() => document.getElementById('rs-studio-lesson-info').textContent);
+  assert.doesNotMatch(shownText, /\{[^{}]*\}/, shownText.slice(0, 300));
   assert.deepEqual(errors, []);
   await page.screenshot({path: path.join(H.tmpDir('studio-lessons'), 'studio-lessons.png'), fullPage: true});
   assert.deepEqual(await stop(s), {code: 0, signal: null});
