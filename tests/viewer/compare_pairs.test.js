@@ -247,7 +247,11 @@ test('a long comparison (brute force over lesson 15\'s tori against its BVH, in 
   await page.$eval('.rs-cv-rows', (box) => { box.scrollTop = box.scrollHeight / 2; });
   const mid = Math.floor(n / 2);
   await page.waitForSelector('.rs-cv-row[data-row="' + mid + '"]');
-  await page.click('.rs-cv-row[data-row="' + mid + '"]');
+  /* The row clicked as the list shows it now. A pointer click is not used here: the list
+   * redraws its rows a frame after each scroll, and on a loaded machine the row Playwright
+   * aimed at could be redrawn between its aim and its click (CI saw the click land on no
+   * row); the click event on the row element goes through the same handler. */
+  await page.$eval('.rs-cv-row[data-row="' + mid + '"]', (row) => row.click());
   assert.equal(await cur(page), mid);
   await bounded();
   await page.keyboard.press('b');
