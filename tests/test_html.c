@@ -266,7 +266,7 @@ static void test_pair_carries_both_traces(void **state)
         bool put = false;
         for (size_t k = 0; k < 4 && !put; k++) {
             size_t kl = strlen(keys[k]);
-            if ((c[-1] == '{' || c[-1] == ' ') && strncmp(c, keys[k], kl) == 0 && c[kl] == ':') {
+            if (c > raw && (c[-1] == '{' || c[-1] == ' ') && strncmp(c, keys[k], kl) == 0 && c[kl] == ':') {
                 w += (size_t)snprintf(json + w, sizeof json - w, "\"%s\"", keys[k]);
                 c += kl - 1;
                 put = true;
