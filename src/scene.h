@@ -54,7 +54,8 @@ typedef struct rs_tri {
     int32_t v[3];         /* T1, T2, T3 */
     rs_vec3 N;            /* unit normal of (T2 − T1) × (T3 − T1) */
     double d;             /* plane: P·N + d = 0 */
-    double area;          /* > 0 */
+    double area;          /* > 0; 0 (N and d 0 too) for a degenerate mesh face, kept so that
+                             faces keep their numbers, which every ray misses (mesh.c) */
 } rs_tri;
 
 typedef struct rs_scene {

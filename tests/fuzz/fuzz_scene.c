@@ -26,10 +26,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 scene->objects[o].material >= scene->n_materials)
                 abort();
         }
-        for (int t = 0; t < scene->n_tris; t++)
+        for (int t = 0; t < scene->n_tris; t++) {
+            const rs_tri *tr = &scene->tris[t];
+            /* A positive area, or a degenerate mesh face kept with nothing to hit (mesh.c:
+             * area, N and d all 0), as a mesh placed 2e16 away collapses its faces to. */
+            const bool degenerate = tr->area == 0.0 && tr->N.x == 0.0 && tr->N.y == 0.0 && tr->N.z == 0.0 && tr->d == 0.0;
+            if (!(tr->area > 0) && !degenerate) abort();
             for (int i = 0; i < 3; i++)
-                if (scene->tris[t].v[i] < 0 || scene->tris[t].v[i] >= scene->n_vertices || !(scene->tris[t].area > 0))
-                    abort();
+                if (tr->v[i] < 0 || tr->v[i] >= scene->n_vertices) abort();
+        }
     }
     rs_scene_destroy(scene);
     free(text);
